@@ -1,0 +1,48 @@
+"""The ``ilrl`` command.
+
+    ilrl main [--seeds 5] [--out runs/main]      # the Doors table (README's first command)
+    ilrl list                                    # recipes
+    ilrl run bc env=doors seed=3 ...             # a recipe with hydra overrides
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ilrl", description="ilrl: imitation learning on TorchRL")
+    sub = parser.add_subparsers(dest="command", required=True)
+    table = sub.add_parser("main", help="run the Doors table of source 001 (no download)")
+    table.add_argument("--seeds", type=int, default=5)
+    table.add_argument("--out", default="runs/main")
+    table.add_argument("--row", action="append", help="only this row (repeatable)")
+    table.add_argument("overrides", nargs="*", help="key=value overrides for every recipe run")
+    sub.add_parser("list", help="list the recipes")
+    run = sub.add_parser("run", help="run a recipe: ilrl run <name> key=value ...")
+    run.add_argument("name")
+    run.add_argument("overrides", nargs="*")
+    args = parser.parse_args(argv)
+
+    if args.command == "main":
+        from ilrl.doors_table import main as doors_table
+
+        if args.seeds < 1:
+            parser.error("--seeds must be at least 1")
+        doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides)
+    elif args.command == "list":
+        from ilrl.recipes import available_recipes
+
+        for name, path in available_recipes().items():
+            print(f"{name:20s} {path}")
+    else:
+        from ilrl.recipes import run_recipe
+
+        metrics = run_recipe(args.name, args.overrides)
+        print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,5 @@
+"""Collection pieces TorchRL lacks for imitation: DAgger's β-mixture, expert relabelling, schedules."""
+
+from ilrl.collectors.dagger import BetaMixturePolicy, ExpertRelabel, beta_schedule, dagger_round
+
+__all__ = ["BetaMixturePolicy", "ExpertRelabel", "beta_schedule", "dagger_round"]

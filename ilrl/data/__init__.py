@@ -1,0 +1,28 @@
+"""Demonstration data: keys, collection, storage, validation and normalisation."""
+
+from ilrl.data.demos import (
+    collect_demonstrations,
+    demonstration_buffer,
+    load_demonstrations,
+    save_demonstrations,
+    subset_trajectories,
+)
+from ilrl.data.hdf5 import export_hdf5, import_hdf5
+from ilrl.data.minari import export_minari, import_minari
+from ilrl.data.normalize import ObservationNormalizer
+from ilrl.data.validate import DemonstrationError, validate_demonstrations
+
+__all__ = [
+    "DemonstrationError",
+    "ObservationNormalizer",
+    "collect_demonstrations",
+    "demonstration_buffer",
+    "export_hdf5",
+    "export_minari",
+    "import_hdf5",
+    "import_minari",
+    "load_demonstrations",
+    "save_demonstrations",
+    "subset_trajectories",
+    "validate_demonstrations",
+]

@@ -1,0 +1,406 @@
+"""Collect, save, load and subset demonstrations as TED replay buffers.
+
+A demonstration set is a TorchRL ``TensorDictReplayBuffer`` over a ``LazyMemmapStorage`` sized
+exactly to its transitions, one TED row per transition (schema in :mod:`ilrl.data.validate`). The
+buffer carries a plain ``dict`` as ``buffer.metadata`` (env, shapes, counts, episode returns and
+whatever the caller adds, e.g. a noise mix); :func:`save_demonstrations` writes it beside the
+buffer's own ``dumps`` as ``metadata.json`` and :func:`load_demonstrations` puts it back.
+
+What TorchRL lacks here: a rollout that stops once each env has finished one episode (``rollout``
+either stops on the first done or runs a fixed length), episode ids in collection order, an
+atomic on-disk set, and validation on load.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+import uuid
+from pathlib import Path
+
+import numpy as np
+import torch
+from tensordict import TensorDictBase
+from torchrl.data import Categorical, LazyMemmapStorage, OneHot, ReplayBuffer, TensorDictReplayBuffer
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+from ilrl.data import keys
+from ilrl.data.validate import (
+    BUFFER_INDEX,
+    NEXT_DONE,
+    NEXT_REWARD,
+    ROOT_DONE_FLAGS,
+    DemonstrationError,
+    as_tensordict,
+    episode_bounds,
+    extra_keys,
+    validate_demonstrations,
+)
+
+FORMAT = "ilrl-demonstrations"
+FORMAT_VERSION = 1
+METADATA_FILE = "metadata.json"
+BUFFER_DIR = "buffer"
+# Outputs of stochastic policy heads: they describe the policy, not the demonstration.
+POLICY_INTERNAL_KEYS = (keys.LOGITS, keys.LOC, keys.SCALE, keys.SAMPLE_LOG_PROB)
+
+
+def describe(demonstrations: TensorDictBase | ReplayBuffer) -> dict:
+    """Metadata computed from the data: shapes, dtypes, counts and per-episode returns.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> td = TensorDict({"observation": torch.zeros(3, 2), "action": torch.zeros(3, dtype=torch.int64),
+        ...     "episode": torch.tensor([0, 0, 1]), "next": {"reward": torch.ones(3, 1)}}, [3])
+        >>> info = describe(td)
+        >>> info["n_episodes"], info["episode_returns"], info["observation_shape"]
+        (2, [2.0, 1.0], [2])
+    """
+    td = as_tensordict(demonstrations)
+    reward = td.get(NEXT_REWARD).flatten()
+    returns = [float(reward[start:stop].sum()) for start, stop in episode_bounds(td.get(keys.EPISODE))]
+    return {
+        "observation_shape": list(td.get(keys.OBSERVATION).shape[1:]),
+        "observation_dtype": str(td.get(keys.OBSERVATION).dtype).removeprefix("torch."),
+        "action_shape": list(td.get(keys.ACTION).shape[1:]),
+        "action_dtype": str(td.get(keys.ACTION).dtype).removeprefix("torch."),
+        "n_episodes": len(returns),
+        "n_transitions": td.shape[0],
+        "episode_returns": returns,
+        "return_mean": float(np.mean(returns)) if returns else float("nan"),
+        "return_std": float(np.std(returns)) if returns else float("nan"),
+    }
+
+
+def demonstration_buffer(
+    demonstrations: TensorDictBase, metadata: dict | None = None, *, scratch_dir: str | Path | None = None
+) -> TensorDictReplayBuffer:
+    """Put TED transitions in a ``TensorDictReplayBuffer`` over a ``LazyMemmapStorage`` of exactly their size.
+
+    ``buffer.metadata`` is ``metadata`` updated with :func:`describe` of the data (the data wins
+    on counts and shapes, so they never go stale).
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> td = TensorDict({"observation": torch.zeros(3, 2), "action": torch.zeros(3, dtype=torch.int64),
+        ...     "episode": torch.tensor([0, 0, 1]), "next": {"reward": torch.ones(3, 1)}}, [3])
+        >>> buffer = demonstration_buffer(td, {"env_name": "toy"})
+        >>> len(buffer), buffer.metadata["env_name"], buffer.metadata["n_transitions"]
+        (3, 'toy', 3)
+    """
+    td = demonstrations.exclude(BUFFER_INDEX)
+    if td.shape[0] == 0:
+        raise DemonstrationError("demonstrations are empty: 0 transitions")
+    buffer = TensorDictReplayBuffer(storage=LazyMemmapStorage(td.shape[0], scratch_dir=scratch_dir))
+    buffer.extend(td)
+    buffer.metadata = {**(metadata or {}), **describe(td)}
+    return buffer
+
+
+def collect_demonstrations(
+    env,
+    policy,
+    n_episodes: int,
+    *,
+    max_steps: int = 1000,
+    reset_tensordict: TensorDictBase | None = None,
+    scratch_dir: str | Path | None = None,
+    exploration_type: ExplorationType = ExplorationType.DETERMINISTIC,
+    env_name: str | None = None,
+    metadata: dict | None = None,
+) -> TensorDictReplayBuffer:
+    """Roll ``policy`` in ``env`` until ``n_episodes`` complete episodes are collected, as a TED buffer.
+
+    ``env`` is a TorchRL env, unbatched or with a 1-d batch ``[B]``. Each round resets all ``B``
+    envs (with ``reset_tensordict`` when given, e.g. Doors' ``start_column``) and steps them until
+    each has finished one episode; episodes are numbered by env index within a round, rounds in
+    order, so ``DoorsEnv(15)`` reset with ``start_column=arange(15)`` gives episode ``i`` starting
+    at column ``i``. Runs under ``torch.no_grad()`` and ``set_exploration_type(exploration_type)``.
+
+    The env's own keys are kept (Doors' ``position``, ``start_column``...), plus ``action`` and an
+    int64 ``episode`` id; the root-level done flags and policy-distribution outputs (``logits``,
+    ``loc``, ``scale``, ``action_log_prob``) are dropped. ``buffer.metadata`` holds ``env_name``,
+    ``env_class``, ``action_n`` (discrete actions), the :func:`describe` fields and ``metadata``.
+
+    Raises:
+        RuntimeError: an episode did not end within ``max_steps`` (add a time limit to the env,
+            e.g. TorchRL's ``StepCounter(max_steps)``).
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.experts import DoorsExpert
+        >>> start = TensorDict({"start_column": torch.arange(15)}, [15])
+        >>> demos = collect_demonstrations(DoorsEnv(batch_size=15), DoorsExpert(), 15, reset_tensordict=start)
+        >>> len(demos), demos.metadata["n_episodes"], round(demos.metadata["return_mean"], 2)
+        (480, 15, 16.33)
+        >>> demos[:]["start_column"][demos[:]["episode"] == 3].unique().tolist()
+        [3]
+    """
+    if n_episodes < 1:
+        raise ValueError(f"n_episodes must be at least 1, got {n_episodes}")
+    if env.batch_dims > 1:
+        raise ValueError(
+            f"collect_demonstrations takes an unbatched or 1-d batched env, got batch_size {env.batch_size}"
+        )
+    episodes = []
+    with torch.no_grad(), set_exploration_type(exploration_type):
+        while len(episodes) < n_episodes:
+            wanted = n_episodes - len(episodes)
+            rollout = _rollout_until_each_done(env, policy, max_steps, reset_tensordict, wanted)
+            for env_index in range(min(wanted, rollout.shape[0])):
+                done = rollout[env_index].get(NEXT_DONE).flatten()
+                if not done.any():
+                    raise RuntimeError(
+                        f"the episode of env {env_index} did not end within max_steps={max_steps}; "
+                        "raise max_steps or add a time limit to the env (e.g. StepCounter)"
+                    )
+                length = int(done.nonzero()[0]) + 1
+                episode = rollout[env_index, :length]
+                episode.set(keys.EPISODE, torch.full((length,), len(episodes), dtype=torch.int64))
+                episodes.append(episode)
+    transitions = torch.cat(episodes).exclude(*ROOT_DONE_FLAGS, *POLICY_INTERNAL_KEYS)
+    env_metadata = {"env_name": env_name, "env_class": type(env).__name__}
+    action_spec = env.action_spec_unbatched
+    if isinstance(action_spec, (Categorical, OneHot)):
+        env_metadata["action_n"] = int(action_spec.space.n)
+    env_metadata["exploration_type"] = str(exploration_type)
+    return demonstration_buffer(transitions, {**env_metadata, **(metadata or {})}, scratch_dir=scratch_dir)
+
+
+def _rollout_until_each_done(env, policy, max_steps, reset_tensordict, wanted) -> TensorDictBase:
+    """Step all envs until the first ``wanted`` of them have each ended an episode; TED [B, T]."""
+    tensordict = env.reset(None if reset_tensordict is None else reset_tensordict.clone())
+    batch = env.batch_size.numel() if env.batch_dims else 1
+    finished = torch.zeros(batch, dtype=torch.bool)
+    steps = []
+    for _ in range(max_steps):
+        tensordict.update(policy(tensordict))
+        # Finished envs are reset and keep stepping with the rest; their later steps are discarded.
+        transition, tensordict = env.step_and_maybe_reset(tensordict)
+        steps.append(transition)
+        finished |= transition.get(NEXT_DONE).reshape(batch).cpu()
+        if finished[:wanted].all():
+            break
+    rollout = torch.stack(steps, dim=env.batch_dims)
+    return rollout if env.batch_dims else rollout.unsqueeze(0)
+
+
+def _to_json(value):
+    if isinstance(value, (torch.Tensor, np.ndarray, np.generic)):
+        return value.tolist()
+    if isinstance(value, (set, torch.Size)):
+        return list(value)
+    if isinstance(value, (Path, torch.dtype)):
+        return str(value)
+    raise TypeError(f"metadata value {value!r} of type {type(value).__name__} is not JSON-serialisable")
+
+
+def metadata_json(metadata: dict) -> str:
+    """``metadata`` as JSON text (tensors and arrays become lists); a TypeError names a bad value."""
+    return json.dumps(metadata, indent=2, default=_to_json)
+
+
+def save_demonstrations(
+    buffer: TensorDictReplayBuffer | TensorDictBase, path: str | Path, metadata: dict | None = None
+) -> Path:
+    """Save a demonstration buffer (or TED TensorDict) to the folder ``path``, atomically; returns ``path``.
+
+    The folder holds the buffer's own ``dumps`` (``buffer/``) and ``metadata.json`` (the buffer's
+    ``metadata`` updated with ``metadata``). The set is validated first, then written into a
+    temporary folder beside ``path`` and moved into place, so an interrupted or failed save leaves
+    either the old set or the new one, never half of one.
+
+    Example:
+        >>> import tempfile
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.experts import DoorsExpert
+        >>> demos = collect_demonstrations(DoorsEnv(batch_size=2), DoorsExpert(), 2)
+        >>> folder = tempfile.mkdtemp()
+        >>> path = save_demonstrations(demos, f"{folder}/doors", metadata={"noise": 0.0})
+        >>> sorted(p.name for p in path.iterdir())
+        ['buffer', 'metadata.json']
+    """
+    if not isinstance(buffer, ReplayBuffer):
+        buffer = demonstration_buffer(buffer)
+    validate_demonstrations(buffer)
+    path = Path(path)
+    stored_metadata = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        **getattr(buffer, "metadata", {}),
+        **(metadata or {}),
+        **describe(buffer),
+    }
+    text = metadata_json(stored_metadata)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    try:
+        buffer.dumps(staging / BUFFER_DIR)
+        (staging / METADATA_FILE).write_text(text)
+        replace_path(staging, path)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return path
+
+
+def replace_path(source: Path, target: Path) -> None:
+    """Move ``source`` onto ``target`` (files or folders); an existing ``target`` survives a failure.
+
+    ``os.replace`` is atomic for files but refuses a non-empty folder target, so an old folder is
+    first renamed aside and removed only once the new one is in place.
+    """
+    if not target.exists() or target.is_file():
+        os.replace(source, target)
+        return
+    aside = target.with_name(f".{target.name}.old-{uuid.uuid4().hex[:8]}")
+    os.replace(target, aside)
+    try:
+        os.replace(source, target)
+    except BaseException:
+        os.replace(aside, target)
+        raise
+    shutil.rmtree(aside, ignore_errors=True)
+
+
+def load_demonstrations(
+    path: str | Path,
+    env=None,
+    n_trajectories: int | None = None,
+    *,
+    scratch_dir: str | Path | None = None,
+) -> TensorDictReplayBuffer:
+    """Load a set saved by :func:`save_demonstrations`, validate it and return its buffer.
+
+    The data is copied into a fresh ``LazyMemmapStorage`` (in ``scratch_dir``, a temporary folder
+    by default), so the files on disk can be replaced while the buffer is in use. The saved
+    metadata is ``buffer.metadata``. With ``env`` the shapes and action range are checked against
+    its specs (:func:`~ilrl.data.validate.validate_demonstrations`); with ``n_trajectories`` only
+    the first that many episodes (by id) are kept.
+
+    Raises:
+        DemonstrationError: the folder is not a demonstration set or the data breaks the schema.
+
+    Example:
+        >>> import tempfile
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.experts import DoorsExpert
+        >>> env = DoorsEnv(batch_size=3)
+        >>> path = save_demonstrations(collect_demonstrations(env, DoorsExpert(), 3), f"{tempfile.mkdtemp()}/d")
+        >>> demos = load_demonstrations(path, env=env, n_trajectories=2)
+        >>> len(demos), demos.metadata["n_episodes"]
+        (64, 2)
+    """
+    path = Path(path)
+    metadata_file = path / METADATA_FILE
+    if not metadata_file.is_file() or not (path / BUFFER_DIR).is_dir():
+        raise DemonstrationError(
+            f"{path} is not a demonstration set: it needs {METADATA_FILE} and {BUFFER_DIR}/"
+        )
+    metadata = json.loads(metadata_file.read_text())
+    n_transitions = metadata.get("n_transitions")
+    if not isinstance(n_transitions, int) or n_transitions < 1:
+        raise DemonstrationError(f"{metadata_file} has no positive 'n_transitions' (got {n_transitions!r})")
+    buffer = TensorDictReplayBuffer(storage=LazyMemmapStorage(n_transitions, scratch_dir=scratch_dir))
+    buffer.loads(path / BUFFER_DIR)
+    if len(buffer) != n_transitions:
+        raise DemonstrationError(
+            f"{metadata_file} says n_transitions={n_transitions}, the buffer holds {len(buffer)}"
+        )
+    validate_demonstrations(buffer, env)
+    buffer.metadata = metadata
+    if n_trajectories is not None:
+        buffer = subset_trajectories(buffer, n_trajectories=n_trajectories, scratch_dir=scratch_dir)
+    return buffer
+
+
+def subset_trajectories(
+    demonstrations: TensorDictBase | TensorDictReplayBuffer,
+    n_trajectories: int | None = None,
+    n_transitions: int | None = None,
+    *,
+    scratch_dir: str | Path | None = None,
+) -> TensorDictBase | TensorDictReplayBuffer:
+    """The first ``n_trajectories`` episodes (by episode id), then the first ``n_transitions`` rows.
+
+    Returns the same kind it was given: a TensorDict, or a new buffer whose metadata records the
+    subset. Source 001's low-data protocol is ``n_transitions=240`` of the 15 Doors expert
+    trajectories ordered by start column: columns 0-6 and half of column 7. A transition cut can
+    end mid-episode, so such a subset is for training, and :func:`save_demonstrations` refuses it.
+    With neither count the input is returned unchanged.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.experts import DoorsExpert
+        >>> start = TensorDict({"start_column": torch.arange(15)}, [15])
+        >>> demos = collect_demonstrations(DoorsEnv(batch_size=15), DoorsExpert(), 15, reset_tensordict=start)
+        >>> low_data = subset_trajectories(demos, n_transitions=240)
+        >>> len(low_data), low_data[:]["start_column"].unique().tolist()
+        (240, [0, 1, 2, 3, 4, 5, 6, 7])
+        >>> len(subset_trajectories(demos, n_trajectories=2))
+        64
+    """
+    if n_trajectories is None and n_transitions is None:
+        return demonstrations
+    td = as_tensordict(demonstrations)
+    if n_trajectories is not None:
+        ids = td.get(keys.EPISODE).unique(sorted=True)
+        if not 1 <= n_trajectories <= ids.numel():
+            raise DemonstrationError(
+                f"n_trajectories={n_trajectories} asked of a set with {ids.numel()} episodes"
+            )
+        td = td[torch.isin(td.get(keys.EPISODE), ids[:n_trajectories])]
+    if n_transitions is not None:
+        if not 1 <= n_transitions <= td.shape[0]:
+            raise DemonstrationError(
+                f"n_transitions={n_transitions} asked of a set with {td.shape[0]} transitions"
+            )
+        td = td[:n_transitions]
+    if not isinstance(demonstrations, ReplayBuffer):
+        return td
+    metadata = dict(getattr(demonstrations, "metadata", {}))
+    metadata["subset"] = {"n_trajectories": n_trajectories, "n_transitions": n_transitions}
+    return demonstration_buffer(td, metadata, scratch_dir=scratch_dir)
+
+
+def infos_as_numpy(demonstrations: TensorDictBase) -> dict[str, np.ndarray]:
+    """Episode ids and the extra per-step fields as numpy arrays named by ``/``-joined keys (``"next/position"``).
+
+    Shared by the HDF5 and Minari writers, which both store them under ``infos``.
+    """
+    arrays = {keys.EPISODE: demonstrations.get(keys.EPISODE).cpu().numpy()}
+    for key in extra_keys(demonstrations):
+        name = "/".join(key) if isinstance(key, tuple) else key
+        arrays[name] = demonstrations.get(key).cpu().numpy()
+    return arrays
+
+
+def with_extras(demonstrations: TensorDictBase, arrays: dict[str, np.ndarray]) -> TensorDictBase:
+    """Set ``/``-named arrays (as :func:`infos_as_numpy` makes them) on ``demonstrations``; returns it."""
+    for name, array in arrays.items():
+        array = np.asarray(array)
+        if array.ndim == 0 or len(array) != demonstrations.shape[0]:
+            raise DemonstrationError(
+                f"extra field '{name}' has shape {array.shape}, expected {demonstrations.shape[0]} rows"
+            )
+        demonstrations.set(tuple(name.split("/")), torch.as_tensor(array))
+    return demonstrations
+
+
+def cast_float64(demonstrations: TensorDictBase) -> TensorDictBase:
+    """Cast every float64 field to float32: the explicit opt-in that importers offer for float64 files."""
+    return demonstrations.apply(lambda value: value.float() if value.dtype == torch.float64 else value)
+
+
+def episode_ids_from_done(done: torch.Tensor) -> torch.Tensor:
+    """int64 [N] episode ids 0, 1, ... from a done flag per transition (each episode ends on done)."""
+    done = done.reshape(-1).long()
+    return torch.cumsum(done, 0) - done

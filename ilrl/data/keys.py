@@ -1,0 +1,31 @@
+"""Every TensorDict key that ilrl reads or writes, with its shape and meaning.
+
+Shapes are given per transition; a batch adds leading dimensions. TorchRL's own keys
+(``observation``, ``action``, ``("next", ...)``, ``done``/``terminated``/``truncated``)
+keep their TorchRL meaning and are listed here so that one file documents the whole data layout.
+"""
+
+OBSERVATION = "observation"  # float32 [obs_dim]: what a policy reads
+ACTION = "action"  # int64 [] (discrete, an index) or float32 [act_dim] (continuous)
+REWARD = "reward"  # float32 [1]: stored under ("next", REWARD) as in TorchRL
+DONE = "done"  # bool [1]: terminated or truncated
+TERMINATED = "terminated"  # bool [1]: the MDP ended (no bootstrap, absorbing state follows)
+TRUNCATED = "truncated"  # bool [1]: a time limit cut the episode (values bootstrap through it)
+NEXT = "next"
+STEP_COUNT = "step_count"  # int64 [1]: steps taken in the current episode
+EPISODE = "episode"  # int64 []: episode id inside a demonstration set (TED layout)
+
+# Doors grid
+POSITION = "position"  # int64 [2]: (row, column) of the agent; for metrics and rendering, not for policies
+START_COLUMN = "start_column"  # int64 []: the column the episode started in (goal column = 14 - start)
+DOOR = "door"  # int64 []: multi-modal Doors, the door index (0, 1, 2) the episode's expert uses
+
+# Policy outputs
+LOGITS = "logits"  # float32 [n_actions]: categorical policy logits
+LOC = "loc"  # float32 [act_dim]: Gaussian mean
+SCALE = "scale"  # float32 [act_dim]: Gaussian standard deviation
+SAMPLE_LOG_PROB = "action_log_prob"  # float32 []: log-probability of the sampled action
+
+# Imitation data groups (DESIGN.md: expert and policy data as nested groups of one TensorDict)
+EXPERT = "expert"
+POLICY = "policy"

@@ -1,0 +1,140 @@
+"""The main job: source 001's Doors table, reproduced and extended.
+
+Runs, on the Doors grid with no download, the scripted expert, BC and BC with entropy (source 001's
+flat-grid encoding and the egocentric encoding) and DAgger on source 001's low-data protocol (the
+first 240 expert state-action pairs of the 15 trajectories ordered by start column; evaluation on
+all 15 start columns), each over several seeds; prints a table beside source 001's figures, and
+writes ``table.md``, ``table.json`` and ``table.png`` to the output folder. Later issues add rows
+by appending to ``ROWS``.
+"""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tqdm.auto import tqdm
+
+from ilrl.io import atomic_write_json, atomic_write_text
+
+# Source 001's results table (episodic return, std over evaluation episodes).
+SOURCE_001 = {
+    "Expert": (16.33, 1.97),
+    "DQN (forward RL)": (15.15, 4.42),
+    "PPO (forward RL)": (15.26, 3.03),
+    "BC": (11.49, 5.34),
+    "BC with entropy (MaxEnt)": (11.56, 5.32),
+    "GAIL": (12.07, 3.42),
+    "AIRL": (10.74, 4.27),
+    "InfoGAIL": (10.27, 4.30),
+}
+
+
+@dataclass
+class Row:
+    """One table row: a recipe and its overrides (``recipe=None``: the scripted expert)."""
+
+    label: str
+    recipe: str | None
+    overrides: list[str] = field(default_factory=list)
+    source_label: str | None = None
+
+
+ROWS = [
+    Row("Expert (scripted)", None, source_label="Expert"),
+    Row("BC, grid encoding", "bc", ["policy.encoding=grid"], "BC"),
+    Row("BC with entropy 0.5, grid", "bc", ["policy.encoding=grid", "loss.entropy_coef=0.5"], "BC with entropy (MaxEnt)"),
+    Row("BC, egocentric encoding", "bc", ["policy.encoding=egocentric"], "BC"),
+    Row("BC with entropy 0.5, egocentric", "bc", ["policy.encoding=egocentric", "loss.entropy_coef=0.5"],
+        "BC with entropy (MaxEnt)"),
+    Row("DAgger (6 rounds x 480 steps), grid", "dagger", ["policy.encoding=grid"]),
+    Row("DAgger (6 rounds x 480 steps), egocentric", "dagger", ["policy.encoding=egocentric"]),
+]
+
+
+def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict:
+    from ilrl.envs import DoorsEnv
+    from ilrl.evaluation import evaluate
+    from ilrl.experts import DoorsExpert
+    from ilrl.recipes import run_recipe
+
+    runs = []
+    for seed in seeds:
+        if row.recipe is None:
+            runs.append(evaluate(DoorsExpert(), DoorsEnv()))
+            continue
+        name = row.label.replace(",", "").replace(" ", "_").replace("(", "").replace(")", "")
+        overrides = [*row.overrides, f"seed={seed}", f"run_dir={out_dir / 'runs' / name / f'seed{seed}'}",
+                     "progress=false", *extra]
+        runs.append(run_recipe(row.recipe, overrides))
+    means = [r["return_mean"] for r in runs]
+    return {
+        "label": row.label,
+        "return_mean": statistics.fmean(means),
+        "return_std_over_seeds": statistics.pstdev(means) if len(means) > 1 else 0.0,
+        "episode_std": statistics.fmean(r["return_std"] for r in runs),
+        "normalized_return": statistics.fmean(r["normalized_return"] for r in runs),
+        "per_seed": means,
+        "n_seeds": len(runs),
+        "source_001": SOURCE_001.get(row.source_label) if row.source_label else None,
+        "overrides": row.overrides,
+    }
+
+
+def markdown_table(results: list[dict]) -> str:
+    lines = [
+        "| method | return (mean over seeds) | std over seeds | episode std | normalised | seeds | source 001 |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        source = f"{r['source_001'][0]:.2f} ± {r['source_001'][1]:.2f}" if r["source_001"] else "—"
+        lines.append(
+            f"| {r['label']} | {r['return_mean']:.2f} | {r['return_std_over_seeds']:.2f} | {r['episode_std']:.2f} "
+            f"| {r['normalized_return']:.3f} | {r['n_seeds']} | {source} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def plot_table(results: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9, 0.55 * len(results) + 1.8))
+    y = list(range(len(results)))[::-1]
+    ax.barh(y, [r["return_mean"] for r in results], xerr=[r["return_std_over_seeds"] for r in results],
+            color="tab:blue", alpha=0.8, label="ilrl (mean ± std over seeds)")
+    sources = [(yi, r["source_001"][0]) for yi, r in zip(y, results) if r["source_001"]]
+    if sources:
+        ax.scatter([s for _, s in sources], [yi for yi, _ in sources], color="tab:red", marker="D", zorder=3,
+                   label="source 001")
+    ax.set_yticks(y, [r["label"] for r in results])
+    ax.set_xlabel("episodic return over the 15 start columns")
+    ax.set_title("Doors grid, 240 expert state-action pairs")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, frameon=False)
+    ax.grid(axis="x", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(seeds: int = 5, out_dir: str | Path = "runs/main", rows: list[str] | None = None, extra: list[str] = ()) -> list[dict]:
+    """Run the table (``rows``: labels to keep; ``extra``: overrides for every recipe run)."""
+    import torch
+
+    torch.set_num_threads(1)
+    out_dir = Path(out_dir)
+    selected = [r for r in ROWS if rows is None or r.label in rows]
+    results = []
+    for row in tqdm(selected, desc="doors table", unit="row"):
+        results.append(run_row(row, list(range(seeds)), out_dir, list(extra)))
+        tqdm.write(f"{row.label:45s} {results[-1]['return_mean']:6.2f} ± {results[-1]['return_std_over_seeds']:.2f}")
+    table = markdown_table(results)
+    atomic_write_text(out_dir / "table.md", table)
+    atomic_write_json(out_dir / "table.json", results)
+    plot_table(results, out_dir / "table.png")
+    print("\n" + table)
+    print(f"wrote {out_dir / 'table.md'}, {out_dir / 'table.json'} and {out_dir / 'table.png'}")
+    return results

@@ -1,0 +1,160 @@
+"""``make_env``: one factory for every environment ilrl trains on.
+
+Accepted ids:
+
+- ``"doors"``, ``"doors-multimodal"``: the batched Doors grid (:class:`ilrl.envs.DoorsEnv`);
+- ``"gym:<id>"``: a gymnasium environment, e.g. ``gym:Hopper-v5``, ``gym:HalfCheetah-v5``;
+- ``"dmc:<domain>-<task>"``: a dm-control suite task, e.g. ``dmc:cheetah-run``, ``dmc:walker-walk``.
+
+Conventions shared by every env it returns:
+
+- **Batch size ``[num_envs]``, also for ``num_envs=1``**, so code downstream never branches on an
+  empty batch (Doors is batched natively and cannot be unbatched anyway).
+- One TorchRL step moves all ``num_envs`` simulators: gym and dm-control envs are gymnasium
+  ``SyncVectorEnv`` s behind one TorchRL ``GymWrapper`` (see :mod:`ilrl.envs.vector` for why, and
+  why not TorchRL's ``GymEnv(num_envs=N)``, which spawns gymnasium's subprocess ``AsyncVectorEnv``).
+- ``observation`` is one float32 vector; rewards are float32 (``DoubleToFloat``: MuJoCo and
+  dm-control give float64).
+- ``terminated`` and ``truncated`` are kept apart, ``done`` is either. Time limits (gymnasium's
+  ``TimeLimit``, dm-control's 1000-step limit, ``max_episode_steps``) are truncations.
+- ``step_count`` counts the steps of the current episode (a ``StepCounter``; Doors counts itself).
+- An :class:`ilrl.data.ObservationNormalizer` passed as ``normalizer`` is the last transform, so
+  policies see normalised ``observation`` and ``("next", "observation")``.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+import gymnasium as gym
+import torch
+from torchrl.envs import (
+    CatTensors,
+    Compose,
+    DMControlEnv,
+    DoubleToFloat,
+    EnvBase,
+    GymEnv,
+    GymWrapper,
+    SerialEnv,
+    StepCounter,
+    TransformedEnv,
+)
+
+from ilrl.data.normalize import ObservationNormalizer
+from ilrl.envs.doors import HORIZON, DoorsEnv
+from ilrl.envs.vector import DMControlGymEnv, sync_vector_env
+
+ACCEPTED_IDS = (
+    '"doors"',
+    '"doors-multimodal"',
+    '"gym:<gymnasium id>" (e.g. "gym:Hopper-v5")',
+    '"dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")',
+)
+
+
+def make_env(
+    env_id: str,
+    *,
+    num_envs: int = 1,
+    seed: int | None = None,
+    device: str | torch.device = "cpu",
+    normalizer: ObservationNormalizer | None = None,
+    max_episode_steps: int | None = None,
+    from_pixels: bool = False,
+    **kwargs,
+) -> TransformedEnv:
+    """Build the environment ``env_id`` with ``num_envs`` simulators behind one TorchRL env.
+
+    Args:
+        env_id: ``"doors"``, ``"doors-multimodal"``, ``"gym:<id>"`` or ``"dmc:<domain>-<task>"``.
+        num_envs: simulators stepped together; the env's batch size is ``[num_envs]``.
+        seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
+        device: device of the env's tensors.
+        normalizer: an :class:`~ilrl.data.ObservationNormalizer` appended as the last transform.
+        max_episode_steps: truncate episodes after this many steps (``StepCounter``; for gym ids it
+            also replaces gymnasium's own ``TimeLimit``). Doors episodes always last 32 steps.
+        from_pixels: also return rendered frames under ``"pixels"`` (gym and dm-control only). This
+            path uses TorchRL's own single envs in a ``SerialEnv``: rendering dominates its cost.
+            Needs a headless GL, e.g. ``MUJOCO_GL=egl``.
+        **kwargs: forwarded to the env: ``DoorsEnv`` (``start_column``), ``gymnasium.make``
+            (e.g. ``forward_reward_weight``) or the dm-control task (e.g. ``time_limit`` in seconds).
+
+    Returns:
+        a ``TransformedEnv`` of batch size ``[num_envs]``.
+
+    Raises:
+        ValueError: for an unknown id (the message lists the accepted forms) or bad arguments.
+
+    Example:
+        >>> env = make_env("gym:Pendulum-v1", num_envs=4, seed=0)
+        >>> env.batch_size
+        torch.Size([4])
+        >>> rollout = env.rollout(3)
+        >>> rollout["next", "observation"].shape, rollout["next", "observation"].dtype
+        (torch.Size([4, 3, 3]), torch.float32)
+        >>> make_env("doors", num_envs=15).rollout(32)["next", "truncated"][:, -1].all().item()
+        True
+        >>> make_env("atari:Pong")  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        ValueError: unknown env id 'atari:Pong'; accepted forms: "doors", "doors-multimodal", ...
+    """
+    if num_envs < 1:
+        raise ValueError(f"num_envs must be >= 1, got {num_envs}")
+    if max_episode_steps is not None and max_episode_steps < 1:
+        raise ValueError(f"max_episode_steps must be >= 1, got {max_episode_steps}")
+    if env_id in ("doors", "doors-multimodal"):
+        env = _make_doors(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs)
+    elif env_id.startswith("gym:") and len(env_id) > len("gym:"):
+        base = _make_gym(
+            env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, kwargs
+        )
+        env = TransformedEnv(base, Compose(DoubleToFloat(), StepCounter(max_episode_steps)))
+    elif env_id.startswith("dmc:") and "-" in env_id:
+        domain, task = env_id.removeprefix("dmc:").split("-", 1)
+        env = _make_dmc(domain, task, num_envs, device, from_pixels, kwargs)
+        env.append_transform(DoubleToFloat())
+        env.append_transform(StepCounter(max_episode_steps))
+    else:
+        raise ValueError(f"unknown env id {env_id!r}; accepted forms: {', '.join(ACCEPTED_IDS)}")
+    if normalizer is not None:
+        env.append_transform(normalizer.as_transform())
+    if seed is not None:
+        env.set_seed(seed)
+    return env
+
+
+def _make_doors(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
+    if max_episode_steps not in (None, HORIZON):
+        raise ValueError(f"Doors episodes last {HORIZON} steps; got max_episode_steps={max_episode_steps}")
+    if from_pixels:
+        raise ValueError("Doors has no pixel observations; its observation already is the grid")
+    multimodal = env_id == "doors-multimodal"
+    # No StepCounter: DoorsEnv writes step_count and truncates at 32 itself.
+    return TransformedEnv(
+        DoorsEnv(batch_size=num_envs, multimodal=multimodal, device=device, seed=seed, **kwargs)
+    )
+
+
+def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) -> EnvBase:
+    if max_episode_steps is not None:
+        # Match gymnasium's TimeLimit to ours, so that neither cuts an episode before the other.
+        kwargs = {**kwargs, "max_episode_steps": max_episode_steps}
+    if from_pixels:
+        make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device, **kwargs)
+        return SerialEnv(num_envs, make_one)
+    return GymWrapper(sync_vector_env(partial(gym.make, name, **kwargs), num_envs), device=device)
+
+
+def _make_dmc(domain, task, num_envs, device, from_pixels, kwargs) -> TransformedEnv:
+    if from_pixels:
+        make_one = partial(
+            DMControlEnv, domain, task, from_pixels=True, pixels_only=False, device=device, **kwargs
+        )
+        env = SerialEnv(num_envs, make_one)
+        # The same order as DMControlGymEnv: the task's observation_spec order.
+        state_keys = [key for key in env.observation_spec.keys() if key != "pixels"]
+        return TransformedEnv(env, CatTensors(state_keys, "observation", sort=False))
+    make_one = partial(DMControlGymEnv, domain, task, **kwargs)
+    return TransformedEnv(GymWrapper(sync_vector_env(make_one, num_envs), device=device))

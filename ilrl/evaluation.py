@@ -1,0 +1,170 @@
+"""Evaluation: returns over episodes (on Doors, one episode per start column), expert-normalised
+score and imitation gap. Every recipe's ``metrics.json`` is built from :func:`evaluate`'s dict."""
+
+from __future__ import annotations
+
+import functools
+
+import torch
+from tensordict import TensorDict
+from tensordict.nn import TensorDictModuleBase
+from torchrl.envs import EnvBase, TransformedEnv
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+from ilrl.data import keys
+from ilrl.envs.doors import SIZE, DoorsEnv
+
+
+def base_env(env: EnvBase) -> EnvBase:
+    while isinstance(env, TransformedEnv):
+        env = env.base_env
+    return env
+
+
+def doors_eval_env(env: EnvBase) -> tuple[EnvBase, TensorDict]:
+    """A 15-wide copy of a Doors env (same variant, same transforms) and the reset TensorDict
+    that starts episode i in column i."""
+    doors = base_env(env)
+    if doors.batch_size[0] != SIZE:
+        copy = DoorsEnv(batch_size=SIZE, multimodal=doors.multimodal, device=doors.device)
+        env = TransformedEnv(copy, env.transform.clone()) if isinstance(env, TransformedEnv) else copy
+    reset = TensorDict({keys.START_COLUMN: torch.arange(SIZE, device=doors.device)}, [SIZE])
+    return env, reset
+
+
+@torch.no_grad()
+def rollout_returns(
+    policy: TensorDictModuleBase,
+    env: EnvBase,
+    n_episodes: int,
+    *,
+    reset_tensordict: TensorDict | None = None,
+    max_steps: int = 100_000,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Undiscounted returns and lengths of the first ``n_episodes`` episodes that end (done) in a
+    batched env, in order of completion (env index order within a step)."""
+    if len(env.batch_size) > 1:
+        raise ValueError(f"evaluation takes envs with at most one batch dimension, got {env.batch_size}")
+    td = env.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
+    width = env.batch_size[0] if env.batch_size else 1
+    running = torch.zeros(width)
+    length = torch.zeros(width, dtype=torch.int64)
+    returns, lengths = [], []
+    for _ in range(max_steps):
+        td = policy(td)
+        td, next_td = env.step_and_maybe_reset(td)
+        running += td[keys.NEXT, keys.REWARD].reshape(width).cpu()
+        length += 1
+        done = td[keys.NEXT, keys.DONE].reshape(width).cpu()
+        for i in done.nonzero().flatten().tolist():
+            returns.append(running[i].item())
+            lengths.append(length[i].item())
+        running[done] = 0
+        length[done] = 0
+        if len(returns) >= n_episodes:
+            break
+        td = next_td
+    else:
+        raise RuntimeError(f"only {len(returns)} of {n_episodes} episodes ended within {max_steps} steps")
+    return torch.tensor(returns[:n_episodes]), torch.tensor(lengths[:n_episodes])
+
+
+def evaluate(
+    policy: TensorDictModuleBase,
+    env: EnvBase,
+    n_episodes: int | None = None,
+    *,
+    deterministic: bool = True,
+    expert_return: float | None = None,
+    random_return: float | None = None,
+    reset_tensordict: TensorDict | None = None,
+) -> dict:
+    """Mean and std of the undiscounted return of ``policy`` on ``env``.
+
+    On a Doors env with ``n_episodes=None`` it runs one episode per start column (source 001's
+    evaluation), and fills in the scripted expert's and a uniform random policy's returns.
+    Elsewhere ``n_episodes`` defaults to 10. With both reference returns known, the dict holds
+    ``normalized_return`` = (return - random) / (expert - random) and ``imitation_gap`` =
+    expert - return. The std is the population std (over the episodes run).
+
+    Example:
+        >>> from ilrl.experts import DoorsExpert
+        >>> metrics = evaluate(DoorsExpert(), DoorsEnv())
+        >>> metrics["n_episodes"], round(metrics["return_std"], 2), metrics["normalized_return"]
+        (15, 1.97, 1.0)
+    """
+    if isinstance(base_env(env), DoorsEnv) and n_episodes is None and reset_tensordict is None:
+        env, reset_tensordict = doors_eval_env(env)
+        n_episodes = SIZE
+        reference = doors_reference_returns(base_env(env).multimodal)
+        expert_return = reference["expert_return"] if expert_return is None else expert_return
+        random_return = reference["random_return"] if random_return is None else random_return
+    n_episodes = 10 if n_episodes is None else n_episodes
+    exploration = ExplorationType.DETERMINISTIC if deterministic else ExplorationType.RANDOM
+    with set_exploration_type(exploration):
+        returns, lengths = rollout_returns(policy, env, n_episodes, reset_tensordict=reset_tensordict)
+    metrics = {
+        "return_mean": returns.mean().item(),
+        "return_std": returns.std(unbiased=False).item(),
+        "n_episodes": len(returns),
+        "episode_length_mean": lengths.float().mean().item(),
+        "returns": returns.tolist(),
+        "expert_return": expert_return,
+        "random_return": random_return,
+        "normalized_return": None,
+        "imitation_gap": None,
+    }
+    if expert_return is not None:
+        metrics["imitation_gap"] = expert_return - metrics["return_mean"]
+        if random_return is not None:
+            metrics["normalized_return"] = normalized_return(metrics["return_mean"], expert_return, random_return)
+    return metrics
+
+
+def normalized_return(value: float, expert_return: float, random_return: float) -> float:
+    """(return - random) / (expert - random): 0 is random, 1 is expert (HumanCompatibleAI/imitation)."""
+    if expert_return == random_return:
+        raise ValueError("expert and random returns are equal: the normalised return is undefined")
+    return (value - random_return) / (expert_return - random_return)
+
+
+class UniformRandomPolicy(TensorDictModuleBase):
+    """Uniform random actions from an env's action spec (random_return baseline)."""
+
+    in_keys: list = []
+    out_keys = [keys.ACTION]
+
+    def __init__(self, action_spec, generator: torch.Generator | None = None):
+        super().__init__()
+        self.action_spec = action_spec
+        self.generator = generator
+
+    def forward(self, tensordict):
+        spec = self.action_spec
+        if hasattr(spec.space, "n"):
+            shape = tensordict.batch_size
+            action = torch.randint(spec.space.n, shape, generator=self.generator, device=spec.device)
+        else:
+            low, high = spec.space.low, spec.space.high
+            noise = torch.rand(tensordict.batch_size + spec.shape[-1:], generator=self.generator, device=spec.device)
+            action = low + (high - low) * noise
+        tensordict.set(keys.ACTION, action)
+        return tensordict
+
+
+@functools.cache
+def doors_reference_returns(multimodal: bool = False, random_episodes_per_start: int = 20) -> dict:
+    """The scripted expert's return over the 15 starts and a uniform random policy's mean return
+    (``random_episodes_per_start`` episodes per start, fixed seed) on the Doors grid."""
+    from ilrl.experts import DoorsExpert
+
+    expert_env = DoorsEnv(batch_size=SIZE, multimodal=multimodal)
+    start = TensorDict({keys.START_COLUMN: torch.arange(SIZE)}, [SIZE])
+    door = "from_env" if multimodal else None
+    expert, _ = rollout_returns(DoorsExpert(door=door), expert_env, SIZE, reset_tensordict=start)
+    width = SIZE * random_episodes_per_start
+    random_env = DoorsEnv(batch_size=width, multimodal=multimodal, seed=0)
+    random_start = TensorDict({keys.START_COLUMN: torch.arange(width) % SIZE}, [width])
+    policy = UniformRandomPolicy(random_env.action_spec, torch.Generator().manual_seed(0))
+    random, _ = rollout_returns(policy, random_env, width, reset_tensordict=random_start)
+    return {"expert_return": expert.mean().item(), "random_return": random.mean().item()}

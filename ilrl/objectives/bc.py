@@ -1,0 +1,124 @@
+"""Behavioural cloning as a TorchRL loss module."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from tensordict import TensorDict, TensorDictBase
+from tensordict.nn import TensorDictModule
+from tensordict.utils import NestedKey
+from torchrl.objectives import LossModule
+
+from ilrl.data import keys
+from ilrl.objectives import functional as Fn
+
+DISTRIBUTIONS = ("categorical", "normal", "tanh_normal")
+
+
+class BCLoss(LossModule):
+    """Maximum-likelihood behavioural cloning (Pomerleau 1991; source 000 eq. (1) in the tabular case),
+    with an optional entropy bonus ("BC with entropy", source 001's MaxEnt row):
+
+        loss_bc = -mean log π(a_E | s_E),    loss_entropy = -entropy_coef * mean H(π(· | s_E)).
+
+    The policy network is any TensorDictModule writing its distribution's parameters: ``logits``
+    (categorical) or ``loc`` and ``scale`` (normal, tanh_normal); the log-likelihood is computed by
+    :mod:`ilrl.objectives.functional` on plain tensors rather than through a distribution object,
+    which is what keeps it as fast as a hand-written PyTorch loop (TorchRL's own ``BCLoss`` is
+    MSE-only and 0.46x a plain loop with a tanh-Gaussian NLL on this machine). For ``tanh_normal``,
+    expert actions are mapped from ``[action_low, action_high]`` to (-1, 1) and kept inside the bounds.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> from tensordict.nn import TensorDictModule
+        >>> net = TensorDictModule(torch.nn.Linear(4, 3), ["observation"], ["logits"])
+        >>> loss = BCLoss(net, distribution="categorical", entropy_coef=0.5)
+        >>> batch = TensorDict({"observation": torch.randn(8, 4), "action": torch.randint(3, (8,))}, [8])
+        >>> out = loss(batch)
+        >>> sorted(out.keys())
+        ['accuracy', 'entropy', 'log_prob', 'loss_bc', 'loss_entropy']
+    """
+
+    @dataclass
+    class _AcceptedKeys:
+        """Keys the loss reads; change them with ``set_keys``.
+
+        Attributes:
+            action: expert action. logits: categorical logits written by the network.
+            loc, scale: Gaussian parameters written by the network.
+        """
+
+        action: NestedKey = keys.ACTION
+        logits: NestedKey = keys.LOGITS
+        loc: NestedKey = keys.LOC
+        scale: NestedKey = keys.SCALE
+
+    default_keys = _AcceptedKeys
+    tensor_keys: _AcceptedKeys
+
+    def __init__(
+        self,
+        actor_network: TensorDictModule,
+        *,
+        distribution: str = "categorical",
+        entropy_coef: float = 0.0,
+        action_low: float | torch.Tensor = -1.0,
+        action_high: float | torch.Tensor = 1.0,
+        reduction: str = "mean",
+    ):
+        if distribution not in DISTRIBUTIONS:
+            raise ValueError(f"distribution must be one of {DISTRIBUTIONS}, got {distribution!r}")
+        if reduction not in ("mean", "sum", "none"):
+            raise ValueError(f"reduction must be 'mean', 'sum' or 'none', got {reduction!r}")
+        if entropy_coef < 0:
+            raise ValueError(f"entropy_coef must be >= 0, got {entropy_coef}")
+        super().__init__()
+        self._set_deprecated_ctor_keys()
+        self.actor_network = actor_network
+        self.distribution = distribution
+        self.entropy_coef = entropy_coef
+        self.reduction = reduction
+        # Buffers, not attributes, so the bounds follow the module's device (no stored device).
+        self.register_buffer("action_low", torch.as_tensor(action_low, dtype=torch.float32))
+        self.register_buffer("action_high", torch.as_tensor(action_high, dtype=torch.float32))
+
+    def _forward_value_estimator_keys(self, **kwargs) -> None:
+        pass
+
+    def _reduce(self, value: torch.Tensor) -> torch.Tensor:
+        if self.reduction == "mean":
+            return value.mean()
+        if self.reduction == "sum":
+            return value.sum()
+        return value
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        params = self.actor_network(tensordict.select(*self.actor_network.in_keys, strict=True))
+        action = tensordict.get(self.tensor_keys.action)
+        diagnostics = {}
+        if self.distribution == "categorical":
+            logits = params.get(self.tensor_keys.logits)
+            log_prob = Fn.categorical_log_prob(logits, action)
+            entropy = Fn.categorical_entropy(logits)
+            diagnostics["accuracy"] = (logits.argmax(-1) == action).float().mean().detach()
+        else:
+            loc, scale = params.get(self.tensor_keys.loc), params.get(self.tensor_keys.scale)
+            if self.distribution == "normal":
+                log_prob = Fn.normal_log_prob(loc, scale, action)
+                entropy = Fn.normal_entropy(scale)
+            else:
+                log_prob = Fn.tanh_normal_log_prob(loc, scale, action, self.action_low, self.action_high)
+                entropy = Fn.tanh_normal_entropy_estimate(loc, scale)
+        out = {
+            "loss_bc": self._reduce(-log_prob),
+            "log_prob": log_prob.mean().detach(),
+            "entropy": entropy.mean().detach(),
+            **diagnostics,
+        }
+        if self.entropy_coef:
+            out["loss_entropy"] = self._reduce(-self.entropy_coef * entropy)
+        else:
+            out["loss_entropy"] = torch.zeros((), device=log_prob.device)
+        return TensorDict(out, batch_size=[])

@@ -1,0 +1,31 @@
+"""One optimisation step on a loss module's output, shared by every recipe."""
+
+from __future__ import annotations
+
+import torch
+from tensordict import TensorDictBase
+
+from ilrl.run import check_finite
+
+
+def total_loss(losses: TensorDictBase) -> torch.Tensor:
+    """The sum of the ``loss_*`` entries (TorchRL's convention: only these are backpropagated)."""
+    terms = [value for name, value in losses.items() if name.startswith("loss_")]
+    if not terms:
+        raise ValueError(f"the loss output has no loss_* entry (keys: {list(losses.keys())})")
+    return sum(terms)
+
+
+def optimizer_step(
+    losses: TensorDictBase, optimizer: torch.optim.Optimizer, *, step: int | None = None, max_grad_norm: float | None = None
+) -> dict[str, float]:
+    """Check every ``loss_*`` term is finite (a NaN stops the run naming the term), backpropagate
+    their sum, clip, step; returns the scalar entries as floats (``loss/...`` and diagnostics)."""
+    check_finite(losses, step)
+    optimizer.zero_grad(set_to_none=True)
+    total_loss(losses).backward()
+    if max_grad_norm is not None:
+        params = [p for group in optimizer.param_groups for p in group["params"]]
+        torch.nn.utils.clip_grad_norm_(params, max_grad_norm)
+    optimizer.step()
+    return {name: value.item() for name, value in losses.items() if value.numel() == 1}

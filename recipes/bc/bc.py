@@ -1,0 +1,65 @@
+"""Behavioural cloning (BC, and BC with entropy) from demonstrations.
+
+    python recipes/bc/bc.py                                   # Doors, source 001's 240 pairs
+    python recipes/bc/bc.py loss.entropy_coef=0.5             # BC with entropy (source 001's MaxEnt row)
+    python recipes/bc/bc.py env=gym:Hopper-v5 demos.path=... normalize=true demos.n_transitions=null
+"""
+
+from __future__ import annotations
+
+import hydra
+import torch
+from omegaconf import DictConfig
+
+from ilrl.builders import build_actor, build_demonstrations, build_env, build_normalizer, build_optimizer
+from ilrl.evaluation import evaluate
+from ilrl.objectives import BCLoss
+from ilrl.objectives.training import optimizer_step
+from ilrl.run import Run
+
+
+def train(cfg: DictConfig) -> dict:
+    torch.set_num_threads(1)
+    run = Run(cfg, algo="bc")
+    demos = build_demonstrations(cfg.env, cfg.demos)
+    normalizer = build_normalizer(demos, cfg.normalize)
+    eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
+    actor = build_actor(cfg.policy, eval_env)
+    loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=cfg.loss.entropy_coef,
+                  **action_bounds(eval_env, actor.distribution_name))
+    optimizer = build_optimizer(loss.parameters(), cfg.optim)
+    run.register(actor=actor, optimizer=optimizer)
+    if normalizer is not None:
+        run.register(normalizer=normalizer)
+
+    def evaluation() -> dict:
+        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+
+    for step in run.steps(cfg.updates):
+        batch = demos.sample(cfg.batch_size)
+        if normalizer is not None:
+            batch = normalizer.apply_to(batch)
+        stats = optimizer_step(loss(batch), optimizer, step=step)
+        run.counters["updates"] = step + 1
+        if (step + 1) % 50 == 0:
+            run.log({f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}, step + 1)
+        if (step + 1) % cfg.eval_every == 0:
+            run.log({"eval/return_mean": evaluation()["return_mean"]}, step + 1)
+    return run.finish(evaluation(), n_demo_transitions=len(demos))
+
+
+def action_bounds(env, distribution: str) -> dict:
+    if distribution != "tanh_normal":
+        return {}
+    space = env.action_spec_unbatched.space
+    return {"action_low": space.low, "action_high": space.high}
+
+
+@hydra.main(config_path=".", config_name="config", version_base="1.3")
+def main(cfg: DictConfig) -> None:
+    metrics = train(cfg)
+    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,38 @@
+# Behavioural cloning. Every key here is read by recipes/bc/bc.py; override on the command line,
+# e.g. `python recipes/bc/bc.py policy.encoding=egocentric loss.entropy_coef=0.5 seed=3`.
+env: doors
+seed: 0
+demos:
+  path: null            # a set saved by ilrl.data.save_demonstrations; null = the zoo expert (Doors: scripted)
+  n_trajectories: null
+  n_transitions: 240    # source 001's low-data protocol: the first 240 pairs of the 15 ordered trajectories
+normalize: false        # fit the observation normalizer on the demonstrations (use it on MuJoCo)
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null    # null = categorical (discrete) / tanh_normal (bounded continuous)
+  encoding: grid        # Doors only: grid (source 001's flat grid) | egocentric
+loss:
+  entropy_coef: 0.0     # > 0: "BC with entropy" (source 001 used 0.5)
+optim:
+  name: adam
+  lr: 0.001
+  weight_decay: 0.0
+batch_size: 64
+updates: 2000
+eval_every: 500
+eval_episodes: 10       # non-Doors envs; Doors evaluates once per start column
+eval_num_envs: 10
+# run machinery (ilrl.run)
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv             # csv | wandb | none
+wandb_mode: offline
+checkpoint_every: 500
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .

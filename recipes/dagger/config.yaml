@@ -1,0 +1,44 @@
+# DAgger (Ross et al. 2011): BC on the demonstrations, then rounds of beta-mixture rollouts,
+# expert relabelling of every visited state, aggregation and retraining.
+env: doors
+seed: 0
+demos:
+  path: null
+  n_trajectories: null
+  n_transitions: 240    # start from source 001's low-data set
+normalize: false
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: grid
+loss:
+  entropy_coef: 0.0
+optim:
+  name: adam
+  lr: 0.001
+  weight_decay: 0.0
+batch_size: 64
+dagger:
+  rounds: 6                 # rounds of collection after the initial BC fit
+  frames_per_round: 480     # env steps per round (Doors: 15 episodes)
+  num_envs: 15              # envs stepped together while collecting (random start columns)
+  updates_per_round: 1000   # BC updates after each aggregation (and for the initial fit)
+  beta:
+    kind: exponential       # constant | linear | exponential
+    beta0: 0.5              # beta of the first collection round
+    decay: 0.5
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 500
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .

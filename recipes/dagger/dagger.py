@@ -1,0 +1,70 @@
+"""DAgger: dataset aggregation with a scripted or trained expert labelling the learner's states.
+
+    python recipes/dagger/dagger.py                          # Doors, from source 001's 240 pairs
+    python recipes/dagger/dagger.py dagger.beta.kind=linear dagger.rounds=6
+"""
+
+from __future__ import annotations
+
+import hydra
+import torch
+from omegaconf import DictConfig
+from torchrl.data import LazyMemmapStorage, TensorDictReplayBuffer
+
+from ilrl.builders import build_actor, build_demonstrations, build_env, build_normalizer, build_optimizer
+from ilrl.collectors import BetaMixturePolicy, ExpertRelabel, beta_schedule, dagger_round
+from ilrl.data import keys
+from ilrl.evaluation import evaluate
+from ilrl.experts import load_expert
+from ilrl.objectives import BCLoss
+from ilrl.objectives.training import optimizer_step
+from ilrl.run import GeneratorState, Run
+
+
+def train(cfg: DictConfig) -> dict:
+    torch.set_num_threads(1)
+    run = Run(cfg, algo="dagger")
+    demos = build_demonstrations(cfg.env, cfg.demos)
+    normalizer = build_normalizer(demos, cfg.normalize)
+    collect_env = build_env(cfg.env, num_envs=cfg.dagger.num_envs, seed=cfg.seed, normalizer=normalizer)
+    eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
+    actor = build_actor(cfg.policy, eval_env)
+    loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=cfg.loss.entropy_coef)
+    optimizer = build_optimizer(loss.parameters(), cfg.optim)
+    # The expert labels raw observations; a normalised learner is fed through the env's transform.
+    expert = load_expert(cfg.env)
+    rounds, per_round = cfg.dagger.rounds, cfg.dagger.updates_per_round
+    capacity = len(demos) + rounds * cfg.dagger.frames_per_round
+    aggregate = TensorDictReplayBuffer(storage=LazyMemmapStorage(capacity), batch_size=cfg.batch_size)
+    aggregate.extend(demos[:].select(keys.OBSERVATION, keys.ACTION))
+    run.register(actor=actor, optimizer=optimizer, aggregate=aggregate,
+                 collect_env_rng=GeneratorState(collect_env.base_env._generator))
+
+    def evaluation() -> dict:
+        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+
+    for step in run.steps((rounds + 1) * per_round):
+        round_index, update = divmod(step, per_round)
+        if update == 0 and round_index > 0:
+            beta = beta_schedule(cfg.dagger.beta.kind, round_index - 1, beta0=cfg.dagger.beta.beta0,
+                                 n_rounds=rounds, decay=cfg.dagger.beta.decay)
+            batch = dagger_round(collect_env, BetaMixturePolicy(actor, expert, beta), ExpertRelabel(expert),
+                                 aggregate, cfg.dagger.frames_per_round)
+            run.counters["env_steps"] += batch.numel()
+            run.log({"train/beta": beta, "train/aggregate_size": len(aggregate),
+                     "train/learner_agreement": (batch["executed_action"] == batch[keys.ACTION]).float().mean()}, step)
+        stats = optimizer_step(loss(aggregate.sample()), optimizer, step=step)
+        run.counters["updates"] = step + 1
+        if update + 1 == per_round:
+            run.log({"loss/bc": stats["loss_bc"], "eval/return_mean": evaluation()["return_mean"]}, step + 1)
+    return run.finish(evaluation(), aggregate_size=len(aggregate))
+
+
+@hydra.main(config_path=".", config_name="config", version_base="1.3")
+def main(cfg: DictConfig) -> None:
+    metrics = train(cfg)
+    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+
+
+if __name__ == "__main__":
+    main()

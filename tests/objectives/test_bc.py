@@ -1,0 +1,102 @@
+"""BCLoss: closed-form values, contract, and an "it learns" test."""
+
+import math
+
+import pytest
+import torch
+from tensordict import TensorDict
+from tensordict.nn import TensorDictModule
+from torch import nn
+
+from ilrl.data import keys
+from ilrl.objectives import BCLoss
+from ilrl.objectives import functional as Fn
+
+
+class Constant(nn.Module):
+    """Ignores the input, returns fixed parameters (closed-form checks)."""
+
+    def __init__(self, *values):
+        super().__init__()
+        self.values = nn.ParameterList([nn.Parameter(v.clone()) for v in values])
+
+    def forward(self, observation):
+        out = [v.expand(observation.shape[0], *v.shape) for v in self.values]
+        return out[0] if len(out) == 1 else tuple(out)
+
+
+def test_categorical_closed_form_with_entropy():
+    logits = torch.log(torch.tensor([0.5, 0.25, 0.25]))
+    net = TensorDictModule(Constant(logits), ["observation"], ["logits"])
+    loss = BCLoss(net, distribution="categorical", entropy_coef=0.5)
+    batch = TensorDict({"observation": torch.zeros(4, 2), "action": torch.tensor([0, 0, 1, 2])}, [4])
+    out = loss(batch)
+    expected_nll = -(2 * math.log(0.5) + 2 * math.log(0.25)) / 4
+    entropy = -(0.5 * math.log(0.5) + 2 * 0.25 * math.log(0.25))
+    assert out["loss_bc"].item() == pytest.approx(expected_nll, rel=1e-6)
+    assert out["loss_entropy"].item() == pytest.approx(-0.5 * entropy, rel=1e-6)
+    assert out["entropy"].item() == pytest.approx(entropy, rel=1e-6)
+    assert out["accuracy"].item() == pytest.approx(0.5)
+
+
+def test_normal_closed_form():
+    loc, scale = torch.tensor([0.0, 1.0]), torch.tensor([1.0, 2.0])
+    net = TensorDictModule(Constant(loc, scale), ["observation"], ["loc", "scale"])
+    loss = BCLoss(net, distribution="normal")
+    action = torch.tensor([[1.0, 1.0]])
+    out = loss(TensorDict({"observation": torch.zeros(1, 3), "action": action}, [1]))
+    expected = torch.distributions.Normal(loc, scale).log_prob(action).sum()
+    assert out["loss_bc"].item() == pytest.approx(-expected.item(), rel=1e-6)
+    assert out["entropy"].item() == pytest.approx(torch.distributions.Normal(loc, scale).entropy().sum().item())
+
+
+def test_tanh_normal_matches_change_of_variables_and_bounds():
+    loc, scale = torch.tensor([0.3]), torch.tensor([0.7])
+    low, high = torch.tensor([-2.0]), torch.tensor([2.0])
+    action = torch.tensor([[1.2]])
+    u = torch.atanh(action / 2)
+    expected = torch.distributions.Normal(loc, scale).log_prob(u) - torch.log(2 * (1 - torch.tanh(u) ** 2))
+    got = Fn.tanh_normal_log_prob(loc, scale, action, low, high)
+    assert got.item() == pytest.approx(expected.item(), rel=1e-5)
+    # expert actions on (or past) the bounds stay finite: kept inside
+    edge = Fn.tanh_normal_log_prob(loc, scale, torch.tensor([[2.0], [-2.5]]), low, high)
+    assert torch.isfinite(edge).all()
+
+
+def test_contract_keys_and_set_keys():
+    net = TensorDictModule(nn.Linear(2, 3), ["observation"], ["my_logits"])
+    loss = BCLoss(net)
+    loss.set_keys(logits="my_logits", action="expert_action")
+    batch = TensorDict({"observation": torch.randn(5, 2), "expert_action": torch.randint(3, (5,))}, [5])
+    out = loss(batch)
+    assert {"loss_bc", "loss_entropy"} <= set(out.keys())
+    for name, value in out.items():
+        assert value.requires_grad == name.startswith("loss_bc"), name
+    assert loss.tensor_keys.action == "expert_action"
+
+
+def test_bad_arguments():
+    net = TensorDictModule(nn.Linear(2, 3), ["observation"], ["logits"])
+    with pytest.raises(ValueError, match="distribution"):
+        BCLoss(net, distribution="beta")
+    with pytest.raises(ValueError, match="entropy_coef"):
+        BCLoss(net, entropy_coef=-1)
+
+
+def test_bc_learns_a_linear_rule():
+    torch.manual_seed(0)
+    observation = torch.randn(512, 4)
+    action = (observation[:, 0] > 0).long() + 2 * (observation[:, 1] > 0).long()
+    net = TensorDictModule(nn.Sequential(nn.Linear(4, 32), nn.Tanh(), nn.Linear(32, 4)), ["observation"], ["logits"])
+    loss = BCLoss(net)
+    optimizer = torch.optim.Adam(loss.parameters(), lr=1e-2)
+    data = TensorDict({keys.OBSERVATION: observation, keys.ACTION: action}, [512])
+    first = loss(data)["loss_bc"].item()
+    for _ in range(300):
+        out = loss(data[torch.randint(512, (64,))])
+        optimizer.zero_grad()
+        out["loss_bc"].backward()
+        optimizer.step()
+    final = loss(data)
+    assert final["loss_bc"].item() < 0.25 * first
+    assert final["accuracy"].item() > 0.95
