@@ -95,7 +95,10 @@ class BCLoss(LossModule):
         return value
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        params = self.actor_network(tensordict.select(*self.actor_network.in_keys, strict=True))
+        inputs = tensordict.select(*self.actor_network.in_keys, strict=True)
+        # A probabilistic actor's parameter modules only: sampling an action here would be wasted work.
+        get_params = getattr(self.actor_network, "get_dist_params", None)
+        params = get_params(inputs) if get_params is not None else self.actor_network(inputs)
         action = tensordict.get(self.tensor_keys.action)
         diagnostics = {}
         if self.distribution == "categorical":

@@ -29,3 +29,19 @@ def test_recipe_smoke(name, tmp_path):
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):
     with pytest.raises(ValueError, match="n_trajectory"):
         run_recipe("bc", ["+demos.n_trajectory=3", f"run_dir={tmp_path}", "progress=false"])
+
+
+def test_bc_on_a_gym_env_from_saved_demonstrations(tmp_path):
+    """Any make_env id works given demonstrations (here: a random Pendulum policy's)."""
+    from ilrl.data import collect_demonstrations, save_demonstrations
+    from ilrl.envs import make_env
+    from ilrl.evaluation import UniformRandomPolicy
+
+    env = make_env("gym:Pendulum-v1", num_envs=2, seed=0, max_episode_steps=50)
+    demos = collect_demonstrations(env, UniformRandomPolicy(env.action_spec_unbatched), 4, env_name="gym:Pendulum-v1")
+    path = save_demonstrations(demos, tmp_path / "demos")
+    metrics = run_recipe("bc", ["env=gym:Pendulum-v1", f"demos.path={path}", "demos.n_transitions=null",
+                                "normalize=true", "updates=40", "eval_every=20", "eval_episodes=2",
+                                "eval_num_envs=2", f"run_dir={tmp_path / 'run'}", "progress=false"])
+    assert metrics["n_episodes"] == 2 and metrics["n_demo_transitions"] == 4 * 50
+    assert metrics["normalized_return"] is None  # no expert return known for a user's own demonstrations
