@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import torch
+from torchrl.collectors import Collector
 from torchrl.data import TensorDictReplayBuffer
 from torchrl.envs import EnvBase
 
@@ -13,7 +14,14 @@ from ilrl.data import ObservationNormalizer, load_demonstrations, subset_traject
 from ilrl.envs import make_env
 from ilrl.envs.doors import DoorsEnv
 from ilrl.evaluation import base_env
-from ilrl.modules import make_actor, make_doors_encoder
+from ilrl.modules import (
+    make_actor,
+    make_deterministic_actor,
+    make_doors_encoder,
+    make_q_values,
+    make_state_action_value,
+    make_value,
+)
 
 
 def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
@@ -41,20 +49,61 @@ def build_env(env_id: str, *, num_envs: int = 1, seed: int | None = None, normal
     return make_env(env_id, num_envs=num_envs, seed=seed, normalizer=normalizer, **kwargs)
 
 
+def _encoder(network: dict, env: EnvBase):
+    """Pop ``encoding``/``radius`` from a network sub-config and build the Doors encoder."""
+    encoding = network.pop("encoding", "grid")
+    radius = network.pop("radius", 3)
+    if isinstance(base_env(env), DoorsEnv):
+        return make_doors_encoder(encoding, **({"radius": radius} if encoding == "egocentric" else {}))
+    if encoding != "grid":
+        raise ValueError(f"encoding={encoding!r} is for Doors envs only")
+    return None
+
+
+def observation_dim(env: EnvBase) -> int:
+    return env.observation_spec["observation"].shape[-1]
+
+
 def build_actor(policy: Mapping, env: EnvBase):
     """``policy``: ``hidden_sizes``, ``activation``, ``distribution`` and, on Doors, ``encoding``
     (``grid`` or ``egocentric``) and ``radius``."""
     policy = dict(policy)
-    encoding = policy.pop("encoding", "grid")
-    radius = policy.pop("radius", 3)
-    encoder = None
-    if isinstance(base_env(env), DoorsEnv):
-        encoder = make_doors_encoder(encoding, **({"radius": radius} if encoding == "egocentric" else {}))
-    elif encoding != "grid":
-        raise ValueError(f"policy.encoding={encoding!r} is for Doors envs only")
-    observation_dim = env.observation_spec["observation"].shape[-1]
-    action_spec = env.action_spec_unbatched if hasattr(env, "action_spec_unbatched") else env.action_spec
-    return make_actor(observation_dim, action_spec, encoder=encoder, **policy)
+    encoder = _encoder(policy, env)
+    return make_actor(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **policy)
+
+
+def build_deterministic_actor(policy: Mapping, env: EnvBase):
+    """A deterministic (TD3) actor from a ``policy`` sub-config (``hidden_sizes``, ``activation``)."""
+    return make_deterministic_actor(observation_dim(env), env.action_spec_unbatched, **dict(policy))
+
+
+def build_value(critic: Mapping, env: EnvBase):
+    """V(s) from a ``critic`` sub-config (``hidden_sizes``, ``activation``, ``encoding``)."""
+    critic = dict(critic)
+    encoder = _encoder(critic, env)
+    return make_value(observation_dim(env), encoder=encoder, **critic)
+
+
+def build_q_values(critic: Mapping, env: EnvBase):
+    """Q(s, ·) for a discrete-action env from a ``critic`` sub-config."""
+    critic = dict(critic)
+    encoder = _encoder(critic, env)
+    return make_q_values(observation_dim(env), env.action_spec_unbatched.space.n, encoder=encoder, **critic)
+
+
+def build_state_action_value(critic: Mapping, env: EnvBase):
+    """Q(s, a) for a continuous-action env from a ``critic`` sub-config."""
+    return make_state_action_value(observation_dim(env), env.action_spec_unbatched.shape[-1], **dict(critic))
+
+
+def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames: int, **kwargs) -> Collector:
+    """TorchRL's single-process ``Collector``; ``frames_per_batch`` counts env steps over the whole
+    batch of envs (a [num_envs, frames_per_batch / num_envs] batch per iteration)."""
+    width = env.batch_size[0] if env.batch_size else 1
+    if frames_per_batch % width:
+        raise ValueError(f"frames_per_batch={frames_per_batch} must be a multiple of num_envs={width}")
+    return Collector(env, policy, frames_per_batch=frames_per_batch, total_frames=total_frames,
+                     auto_register_policy_transforms=False, **kwargs)
 
 
 def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:

@@ -295,3 +295,43 @@ class GeneratorState:
 
     def load_state_dict(self, state: Mapping) -> None:
         self.generator.set_state(state["state"])
+
+
+def episode_returns(batch) -> torch.Tensor:
+    """Returns of the episodes that end inside a collected [B, T] batch, read from the
+    ``episode_reward`` TorchRL's ``RewardSum`` writes when present, else summed over the batch's
+    rows (episodes that started before the batch are then partial)."""
+    done = batch["next", "done"].squeeze(-1)
+    if ("next", "episode_reward") in batch.keys(True):
+        return batch["next", "episode_reward"].squeeze(-1)[done]
+    reward = batch["next", "reward"].squeeze(-1)
+    returns = []
+    for row in range(done.shape[0]):
+        start = 0
+        for end in done[row].nonzero().flatten().tolist():
+            returns.append(reward[row, start : end + 1].sum())
+            start = end + 1
+    return torch.stack(returns) if returns else torch.zeros(0)
+
+
+class UpdateBudget:
+    """Gradient updates owed at an update-to-data ratio: ``take(n_env_steps)`` returns how many
+    updates to run now, carrying the fraction over (UTD 0.25 gives one update every 4 steps)."""
+
+    def __init__(self, ratio: float):
+        if ratio <= 0:
+            raise ValueError(f"the update-to-data ratio must be > 0, got {ratio}")
+        self.ratio = ratio
+        self.owed = 0.0
+
+    def take(self, env_steps: int) -> int:
+        self.owed += self.ratio * env_steps
+        now = int(self.owed)
+        self.owed -= now
+        return now
+
+    def state_dict(self) -> dict:
+        return {"owed": self.owed}
+
+    def load_state_dict(self, state: Mapping) -> None:
+        self.owed = float(state["owed"])

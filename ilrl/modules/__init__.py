@@ -1,7 +1,8 @@
 """Networks as TensorDictModules: actor factories and Doors encoders (discriminators and posteriors
 come with their issues)."""
 
-from ilrl.modules.actors import actor_distribution, make_actor, make_mlp
+from ilrl.modules.actors import actor_distribution, make_actor, make_deterministic_actor, make_mlp
+from ilrl.modules.critics import make_q_values, make_state_action_value, make_value
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
 
-__all__ = ["DoorsEgocentricEncoder", "actor_distribution", "make_actor", "make_doors_encoder", "make_mlp"]
+__all__ = ["DoorsEgocentricEncoder", "actor_distribution", "make_actor", "make_deterministic_actor", "make_doors_encoder", "make_mlp", "make_q_values", "make_state_action_value", "make_value"]

@@ -97,3 +97,39 @@ def make_actor(
         )
     actor.distribution_name = name
     return actor
+
+
+class _ScaledTanh(nn.Module):
+    """Maps a pre-activation to the action box [low, high] through tanh."""
+
+    def __init__(self, low: torch.Tensor, high: torch.Tensor):
+        super().__init__()
+        self.register_buffer("center", (high + low) / 2)
+        self.register_buffer("half_range", (high - low) / 2)
+
+    def forward(self, x):
+        return self.center + self.half_range * torch.tanh(x)
+
+
+def make_deterministic_actor(
+    observation_dim: int,
+    action_spec: TensorSpec,
+    *,
+    hidden_sizes: Sequence[int] = (256, 256),
+    activation: str = "relu",
+    in_key: str = keys.OBSERVATION,
+) -> TensorDictModule:
+    """A deterministic policy a = low + (high - low)(tanh(MLP(s)) + 1)/2 writing ``action`` (TD3).
+
+    Example:
+        >>> from torchrl.data import Bounded
+        >>> actor = make_deterministic_actor(3, Bounded(-2.0, 2.0, shape=(1,)))
+        >>> actor.out_keys
+        ['action']
+    """
+    if not isinstance(action_spec, Bounded):
+        raise ValueError(f"a deterministic actor needs a bounded action spec, got {type(action_spec).__name__}")
+    action_dim = action_spec.shape[-1]
+    net = nn.Sequential(make_mlp(observation_dim, action_dim, hidden_sizes, activation),
+                        _ScaledTanh(action_spec.space.low.float(), action_spec.space.high.float()))
+    return TensorDictModule(net, [in_key], [keys.ACTION])

@@ -9,23 +9,35 @@ from ilrl.run import check_finite
 
 
 def total_loss(losses: TensorDictBase) -> torch.Tensor:
-    """The sum of the ``loss_*`` entries (TorchRL's convention: only these are backpropagated)."""
-    terms = [value for name, value in losses.items() if name.startswith("loss_")]
+    """The sum of the ``loss_*`` entries (TorchRL's convention: only these are backpropagated; some
+    TorchRL losses, e.g. ``DQNLoss``, name their single term ``loss``)."""
+    terms = [value for name, value in losses.items() if name == "loss" or name.startswith("loss_")]
     if not terms:
         raise ValueError(f"the loss output has no loss_* entry (keys: {list(losses.keys())})")
     return sum(terms)
 
 
 def optimizer_step(
-    losses: TensorDictBase, optimizer: torch.optim.Optimizer, *, step: int | None = None, max_grad_norm: float | None = None
+    losses: TensorDictBase,
+    optimizer: torch.optim.Optimizer | list[torch.optim.Optimizer],
+    *,
+    step: int | None = None,
+    max_grad_norm: float | None = None,
 ) -> dict[str, float]:
     """Check every ``loss_*`` term is finite (a NaN stops the run naming the term), backpropagate
-    their sum, clip, step; returns the scalar entries as floats (``loss/...`` and diagnostics)."""
+    their sum once, clip each optimizer's parameters, step each optimizer; returns the scalar
+    entries as floats (``loss/...`` and diagnostics).
+
+    Several optimizers step only after the single backward pass, so no in-place parameter update
+    can corrupt a graph that another term still needs (SAC's actor term reads the critic)."""
     check_finite(losses, step)
-    optimizer.zero_grad(set_to_none=True)
+    optimizers = optimizer if isinstance(optimizer, (list, tuple)) else [optimizer]
+    for opt in optimizers:
+        opt.zero_grad(set_to_none=True)
     total_loss(losses).backward()
-    if max_grad_norm is not None:
-        params = [p for group in optimizer.param_groups for p in group["params"]]
-        torch.nn.utils.clip_grad_norm_(params, max_grad_norm)
-    optimizer.step()
+    for opt in optimizers:
+        if max_grad_norm is not None:
+            params = [p for group in opt.param_groups for p in group["params"]]
+            torch.nn.utils.clip_grad_norm_(params, max_grad_norm)
+        opt.step()
     return {name: value.item() for name, value in losses.items() if value.numel() == 1}

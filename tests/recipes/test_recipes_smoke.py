@@ -8,8 +8,17 @@ from ilrl.recipes import available_recipes, run_recipe
 
 SMOKE = {
     "bc": ["updates=60", "eval_every=30"],
+    "ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1"],
+    "dqn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
+    "sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+            "max_episode_steps=20", "batch_size=16"],
+    "td3": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+            "max_episode_steps=20", "batch_size=16"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
+
+
+DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn"}
 
 
 def test_every_recipe_has_a_smoke_run():
@@ -22,7 +31,7 @@ def test_recipe_smoke(name, tmp_path):
     metrics = run_recipe(name, [*SMOKE[name], f"run_dir={tmp_path}", "progress=false"])
     on_disk = json.loads((tmp_path / "metrics.json").read_text())
     assert on_disk["return_mean"] == metrics["return_mean"]
-    assert on_disk["n_episodes"] == 15 and on_disk["updates"] > 0
+    assert on_disk["n_episodes"] == (15 if name in DOORS_RECIPES else 1) and on_disk["updates"] > 0
     assert (tmp_path / "config.yaml").exists()
 
 

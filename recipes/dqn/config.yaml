@@ -1,0 +1,40 @@
+# DQN with the environment's reward (source 001's off-policy forward-RL baseline on Doors).
+env: doors
+seed: 0
+num_envs: 64                  # envs stepped together
+frames_per_batch: 256         # env steps collected between updates (over all envs)
+total_frames: 300000
+init_random_frames: 5000
+updates_per_batch: 4          # gradient steps per collected batch
+buffer_size: 100000
+batch_size: 256
+critic:
+  hidden_sizes: [128, 128]
+  activation: relu
+  encoding: grid
+dqn:
+  gamma: 0.99
+  double_dqn: true
+  loss_function: smooth_l1
+  lr: 0.0001
+  target_update_tau: 0.002    # soft (Polyak) target update per gradient step
+  max_grad_norm: 10.0
+exploration:
+  eps_init: 1.0
+  eps_end: 0.05
+  annealing_frames: 150000
+eval_every: 100               # collection iterations
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 200
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .

@@ -1,0 +1,42 @@
+# PPO with the environment's reward (source 001's forward-RL baseline on Doors).
+env: doors
+seed: 0
+num_envs: 64                 # envs stepped together (Doors: one tensor step moves all of them)
+frames_per_batch: 2048       # env steps per PPO iteration, over all envs
+total_frames: 400000
+normalize: false
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: grid
+critic:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: grid
+ppo:                         # ilrl.rl.PPOUpdater kwargs
+  gamma: 0.99
+  lmbda: 0.95
+  clip_epsilon: 0.2
+  entropy_coeff: 0.01
+  critic_coeff: 0.5
+  normalize_advantage: true
+  epochs: 4
+  minibatch_size: 256
+  lr: 0.0003
+  max_grad_norm: 0.5
+eval_every: 20               # PPO iterations
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 20
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .

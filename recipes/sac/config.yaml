@@ -1,0 +1,39 @@
+# Soft actor-critic with the environment's reward (experts for the zoo; the DAC generator).
+env: gym:Pendulum-v1
+seed: 0
+num_envs: 1                  # simulators behind one TorchRL env
+frames_per_batch: 8          # env steps (over all envs) between update rounds
+total_frames: 20000
+init_random_frames: 1000
+utd_ratio: 1.0               # gradient updates per env step
+buffer_size: 1000000
+batch_size: 256
+max_episode_steps: null
+policy:
+  hidden_sizes: [256, 256]
+  activation: relu
+  distribution: tanh_normal
+critic:
+  hidden_sizes: [256, 256]
+  activation: relu
+sac:                         # ilrl.rl.SACUpdater kwargs
+  gamma: 0.99
+  tau: 0.005
+  lr: 0.0003
+  alpha_init: 1.0
+  target_entropy: auto
+eval_every: 5000             # env steps
+eval_episodes: 5
+eval_num_envs: 5
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 5000       # collection iterations
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .
