@@ -20,6 +20,13 @@ def main(argv: list[str] | None = None) -> int:
     table.add_argument("--row", action="append", help="only this row (repeatable)")
     table.add_argument("overrides", nargs="*", help="key=value overrides for every recipe run")
     sub.add_parser("list", help="list the recipes")
+    zoo = sub.add_parser("zoo", help="the expert zoo: `ilrl zoo list`, `ilrl zoo train <env_id>`")
+    zoo.add_argument("action", choices=["list", "train"])
+    zoo.add_argument("env_id", nargs="?")
+    zoo.add_argument("--seed", type=int, default=0)
+    zoo.add_argument("--n-demos", type=int, default=25)
+    zoo.add_argument("--out", default=None, help="zoo root (default: the package's ilrl/experts/zoo)")
+    zoo.add_argument("overrides", nargs="*", help="key=value overrides for the RL recipe")
     run = sub.add_parser("run", help="run a recipe: ilrl run <name> key=value ...")
     run.add_argument("name")
     run.add_argument("overrides", nargs="*")
@@ -31,6 +38,19 @@ def main(argv: list[str] | None = None) -> int:
         if args.seeds < 1:
             parser.error("--seeds must be at least 1")
         doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides)
+    elif args.command == "zoo":
+        from ilrl.experts import shipped_envs
+        from ilrl.experts.train import train_expert
+
+        if args.action == "list":
+            print("\n".join(shipped_envs()))
+        elif args.env_id is None:
+            parser.error("ilrl zoo train needs an env id, e.g. gym:Pendulum-v1")
+        else:
+            meta = train_expert(args.env_id, out_root=args.out, seed=args.seed, n_demos=args.n_demos,
+                                overrides=args.overrides)
+            print(f"expert {meta['expert']['demo_return_mean']:.1f}; snapshots "
+                  f"{[round(s['demo_return_mean'], 1) for s in meta['snapshots']]}")
     elif args.command == "list":
         from ilrl.recipes import available_recipes
 

@@ -207,6 +207,24 @@ class Run:
             for sig, handler in handlers.items():
                 signal.signal(sig, handler)
 
+    def save_snapshot(self, module: torch.nn.Module, **info) -> Path:
+        """Keep ``module``'s weights at the current env-step count under ``snapshots/`` with
+        ``info`` (e.g. its evaluation return) appended to ``snapshots/index.json``; for the
+        expert zoo's weaker policies."""
+        folder = self.dir / "snapshots"
+        folder.mkdir(exist_ok=True)
+        env_steps = int(self.counters["env_steps"])
+        path = folder / f"step{env_steps:09d}.pt"
+        tmp = path.with_suffix(".tmp")
+        torch.save(module.state_dict(), tmp)
+        os.replace(tmp, path)
+        index_path = folder / "index.json"
+        index = json.loads(index_path.read_text()) if index_path.exists() else []
+        index = [row for row in index if row["env_steps"] != env_steps]
+        index.append({"env_steps": env_steps, "path": path.name, **info})
+        atomic_write_json(index_path, index)
+        return path
+
     def log(self, metrics: Mapping[str, float], step: int | None = None) -> None:
         """Log scalars (``train/``, ``eval/``, ``loss/``, ``time/`` namespaces) to the logger,
         the history and the progress bar's postfix."""
@@ -335,3 +353,12 @@ class UpdateBudget:
 
     def load_state_dict(self, state: Mapping) -> None:
         self.owed = float(state["owed"])
+
+
+def keep_snapshot(run: Run, module: torch.nn.Module):
+    """An ``on_evaluation`` callback saving ``module`` with its evaluation return."""
+
+    def callback(metrics: Mapping) -> None:
+        run.save_snapshot(module, return_mean=metrics["return_mean"], return_std=metrics["return_std"])
+
+    return callback

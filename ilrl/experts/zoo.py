@@ -7,6 +7,7 @@ under ``ilrl/experts/zoo/<env>/`` by the expert-training issue. Until an env has
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import torch
@@ -27,20 +28,54 @@ def shipped_envs() -> list[str]:
     return sorted(SCRIPTED) + shipped
 
 
-def load_expert(env_id: str) -> TensorDictModuleBase:
-    """The expert policy for ``env_id`` as a TensorDictModule writing ``action``.
+def zoo_folder(env_id: str) -> Path:
+    folder = ZOO_DIR / env_id.replace(":", "_", 1)
+    if not (folder / "metadata.json").exists():
+        raise KeyError(f"no expert for {env_id!r} in the zoo (available: {shipped_envs()}); train one with "
+                       f"`ilrl zoo train {env_id}` or pass recorded demonstrations with demos.path=...")
+    return folder
+
+
+def zoo_metadata(env_id: str) -> dict:
+    """The zoo entry's metadata: expert and snapshot returns, env steps, normalizer statistics."""
+    return json.loads((zoo_folder(env_id) / "metadata.json").read_text())
+
+
+def build_zoo_actor(policy: dict, env):
+    """Rebuild a zoo actor from its ``policy.json`` (recipe name and policy sub-config)."""
+    from ilrl.builders import build_actor, build_deterministic_actor
+
+    build = build_deterministic_actor if policy["recipe"] == "td3" else build_actor
+    return build(policy["policy"], env)
+
+
+def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
+    """The expert policy for ``env_id`` as a TensorDictModule writing ``action`` (a trained one is
+    read from the zoo; ``quality="snapshot1"``... gives a weaker snapshot). No training, no network.
 
     Example:
         >>> type(load_expert("doors")).__name__
         'DoorsExpert'
     """
     if env_id in SCRIPTED:
+        if quality != "expert":
+            raise KeyError(f"{env_id} has a scripted expert only, no {quality!r}")
         return SCRIPTED[env_id]()
-    raise KeyError(f"no expert for {env_id!r} in the zoo (available: {shipped_envs()}); "
-                   "pass recorded demonstrations with demos.path=... instead")
+    from ilrl.envs import make_env
+
+    folder = zoo_folder(env_id)
+    policy = json.loads((folder / "policy.json").read_text())
+    weights = folder / "expert.pt" if quality == "expert" else folder / "snapshots" / f"{quality}.pt"
+    if not weights.exists():
+        names = ["expert"] + sorted(p.stem for p in (folder / "snapshots").glob("*.pt"))
+        raise KeyError(f"{env_id} has no {quality!r} in the zoo; available: {names}")
+    actor = build_zoo_actor(policy, make_env(env_id))
+    actor.load_state_dict(torch.load(weights, weights_only=True))
+    return actor
 
 
-def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, multimodal_doors_per_start: int = 1):
+def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, quality: str = "expert",
+                          multimodal_doors_per_start: int = 1):
     """Demonstrations of the zoo expert for ``env_id`` as a TED replay buffer.
 
     On Doors: one trajectory per start column, ordered by column (source 001's set, 15 x 32
@@ -65,5 +100,11 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, mul
         start = TensorDict({keys.START_COLUMN: torch.arange(width) % SIZE, keys.DOOR: door}, [width])
         buffer = collect_demonstrations(env, DoorsExpert(door="from_env"), width, reset_tensordict=start, env_name=env_id)
     else:
-        raise KeyError(f"no demonstrations for {env_id!r} in the zoo (available: {shipped_envs()})")
+        from ilrl.data import load_demonstrations
+
+        path = zoo_folder(env_id) / "demos" / quality
+        if not path.exists():
+            raise KeyError(f"{env_id} has no {quality!r} demonstrations; available: "
+                           f"{sorted(p.name for p in path.parent.iterdir())}")
+        buffer = load_demonstrations(path)
     return subset_trajectories(buffer, n_trajectories=n_trajectories)

@@ -23,9 +23,11 @@ def off_policy_loop(
     init_random_frames: int,
     utd_ratio: float,
     eval_every: int,
+    on_evaluation: Callable[[dict], None] | None = None,
 ) -> None:
     """``update()`` samples and trains once (so a DAC recipe can also train its discriminator);
-    the loop owns the update budget and checkpoints it with the run."""
+    the loop owns the update budget and checkpoints it with the run. ``on_evaluation(metrics)``
+    runs after each periodic evaluation (the expert zoo keeps snapshots there)."""
     budget = UpdateBudget(utd_ratio)
     run.register(budget=budget)
     eval_period = max(1, eval_every // frames_per_batch)
@@ -41,7 +43,10 @@ def off_policy_loop(
                 run.counters["updates"] += 1
         collector.update_policy_weights_()
         if (iteration + 1) % eval_period == 0:
-            metrics = {"eval/return_mean": evaluation()["return_mean"]}
+            evaluated = evaluation()
+            if on_evaluation is not None:
+                on_evaluation(evaluated)
+            metrics = {"eval/return_mean": evaluated["return_mean"]}
             metrics.update({f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")})
             run.log(metrics, run.counters["env_steps"])
     collector.shutdown()

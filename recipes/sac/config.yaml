@@ -23,6 +23,7 @@ sac:                         # ilrl.rl.SACUpdater kwargs
   alpha_init: 1.0
   target_entropy: auto
 eval_every: 5000             # env steps
+snapshots: false             # keep the actor at every evaluation (the expert zoo's weaker snapshots)
 eval_episodes: 5
 eval_num_envs: 5
 run_dir: null

@@ -15,7 +15,7 @@ from ilrl.builders import build_actor, build_collector, build_env, build_state_a
 from ilrl.evaluation import evaluate
 from ilrl.rl import SACUpdater
 from ilrl.rl.offpolicy import off_policy_loop
-from ilrl.run import Run
+from ilrl.run import Run, keep_snapshot
 
 
 def train(cfg: DictConfig) -> dict:
@@ -33,7 +33,8 @@ def train(cfg: DictConfig) -> dict:
     off_policy_loop(run, collector=collector, buffer=buffer, update=lambda: sac.update(buffer.sample()),
                     evaluation=lambda: evaluate(actor, eval_env, cfg.eval_episodes), total_frames=cfg.total_frames,
                     frames_per_batch=cfg.frames_per_batch, init_random_frames=cfg.init_random_frames,
-                    utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every)
+                    utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every,
+                    on_evaluation=keep_snapshot(run, actor) if cfg.snapshots else None)
     return run.finish(evaluate(actor, eval_env, cfg.eval_episodes))
 
 

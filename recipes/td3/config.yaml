@@ -24,6 +24,7 @@ td3:                         # ilrl.rl.TD3Updater kwargs
   policy_delay: 2
 exploration_noise: 0.1          # std of the Gaussian action noise while collecting
 eval_every: 5000             # env steps
+snapshots: false             # keep the actor at every evaluation (the expert zoo's weaker snapshots)
 eval_episodes: 5
 eval_num_envs: 5
 run_dir: null

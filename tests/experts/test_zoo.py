@@ -1,0 +1,45 @@
+"""The expert zoo: snapshot selection, and a tiny train -> record -> load round trip."""
+
+import json
+
+import pytest
+import torch
+
+from ilrl.experts import expert_demonstrations, load_expert, zoo
+from ilrl.experts.train import pick_snapshots, train_expert
+
+
+def test_pick_snapshots_spreads_weaker_policies():
+    index = [{"env_steps": 1000 * i, "return_mean": r, "path": f"{i}.pt"}
+             for i, r in enumerate([-1500, -1200, -900, -600, -300, -160, -150, -155])]
+    best, weaker = pick_snapshots(index, random_return=-1400, n_snapshots=3)
+    assert best["return_mean"] == -150
+    returns = [row["return_mean"] for row in weaker]
+    assert returns == sorted(returns) and len(set(returns)) == 3
+    assert all(r <= -1400 + 0.9 * (1250) for r in returns)  # clearly below the best
+
+
+def test_unknown_env_has_a_clear_error():
+    with pytest.raises(KeyError, match="zoo train"):
+        load_expert("gym:NoSuchEnv-v0")
+
+
+def test_tiny_zoo_round_trip(tmp_path, monkeypatch):
+    monkeypatch.setattr(zoo, "ZOO_DIR", tmp_path / "zoo")
+    meta = train_expert(
+        "gym:Pendulum-v1", out_root=tmp_path / "zoo", n_demos=2, n_snapshots=2, run_dir=tmp_path / "run",
+        overrides=["total_frames=160", "init_random_frames=40", "eval_every=40", "eval_episodes=1",
+                   "eval_num_envs=1", "batch_size=16", "max_episode_steps=20", "progress=false", "logger=none"],
+    )
+    folder = tmp_path / "zoo" / "gym_Pendulum-v1"
+    on_disk = json.loads((folder / "metadata.json").read_text())
+    assert on_disk == json.loads(json.dumps(meta))
+    assert (folder / "expert.pt").exists() and on_disk["expert"]["env_steps"] > 0
+    actor = load_expert("gym:Pendulum-v1")
+    assert torch.equal(actor.state_dict()[next(iter(actor.state_dict()))],
+                       torch.load(folder / "expert.pt")[next(iter(actor.state_dict()))])
+    demos = expert_demonstrations("gym:Pendulum-v1", n_trajectories=1)
+    assert demos.metadata["quality"] == "expert" and demos.metadata["n_episodes"] == 1
+    for snapshot in on_disk["snapshots"]:
+        assert expert_demonstrations("gym:Pendulum-v1", quality=snapshot["name"]).metadata["n_episodes"] == 2
+    assert "gym:Pendulum-v1" in zoo.shipped_envs()
