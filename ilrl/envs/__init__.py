@@ -2,5 +2,6 @@
 
 from ilrl.envs.doors import DoorsEnv
 from ilrl.envs.make import make_env
+from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, TabularEnv
 
-__all__ = ["DoorsEnv", "make_env"]
+__all__ = ["DoorsEnv", "FiniteMDP", "ResetCliff", "StandardImitation", "TabularEnv", "make_env"]

@@ -21,8 +21,12 @@ SMOKE = {
 DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn"}
 
 
+# Recipes whose output is not one policy's return have smoke tests of their own.
+SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py"}
+
+
 def test_every_recipe_has_a_smoke_run():
-    missing = set(available_recipes()) - set(SMOKE)
+    missing = set(available_recipes()) - set(SMOKE) - set(SMOKED_ELSEWHERE)
     assert not missing, f"add a smoke run for {sorted(missing)}"
 
 
