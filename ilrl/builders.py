@@ -96,6 +96,17 @@ def build_state_action_value(critic: Mapping, env: EnvBase):
     return make_state_action_value(observation_dim(env), env.action_spec_unbatched.shape[-1], **dict(critic))
 
 
+def build_discriminator(discriminator: Mapping, env: EnvBase):
+    """A discriminator (``ilrl.modules.make_discriminator``) from a ``discriminator`` sub-config:
+    ``input`` (state, state_action, state_next, state_action_next), ``hidden_sizes``, ``activation``
+    and, on Doors, ``encoding``."""
+    from ilrl.modules.discriminators import make_discriminator
+
+    discriminator = dict(discriminator)
+    encoder = _encoder(discriminator, env)
+    return make_discriminator(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **discriminator)
+
+
 def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames: int, **kwargs) -> Collector:
     """TorchRL's single-process ``Collector``; ``frames_per_batch`` counts env steps over the whole
     batch of envs (a [num_envs, frames_per_batch / num_envs] batch per iteration)."""

@@ -315,14 +315,12 @@ class GeneratorState:
         self.generator.set_state(state["state"])
 
 
-def episode_returns(batch) -> torch.Tensor:
-    """Returns of the episodes that end inside a collected [B, T] batch, read from the
-    ``episode_reward`` TorchRL's ``RewardSum`` writes when present, else summed over the batch's
-    rows (episodes that started before the batch are then partial)."""
+def episode_returns(batch, reward_key=("next", "reward")) -> torch.Tensor:
+    """Returns of the episodes that end inside a collected [B, T] batch, summed over the batch's
+    rows (episodes that started before the batch are then partial); ``reward_key`` picks the
+    reward (``("next", "env_reward")``: the true one under an imitation reward)."""
     done = batch["next", "done"].squeeze(-1)
-    if ("next", "episode_reward") in batch.keys(True):
-        return batch["next", "episode_reward"].squeeze(-1)[done]
-    reward = batch["next", "reward"].squeeze(-1)
+    reward = batch[reward_key].squeeze(-1)
     returns = []
     for row in range(done.shape[0]):
         start = 0

@@ -3,6 +3,26 @@ come with their issues)."""
 
 from ilrl.modules.actors import actor_distribution, make_actor, make_deterministic_actor, make_mlp
 from ilrl.modules.critics import make_q_values, make_state_action_value, make_value
+from ilrl.modules.discriminators import (
+    AIRLDiscriminator,
+    make_airl_reward_net,
+    make_airl_shaping_net,
+    make_discriminator,
+)
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
 
-__all__ = ["DoorsEgocentricEncoder", "actor_distribution", "make_actor", "make_deterministic_actor", "make_doors_encoder", "make_mlp", "make_q_values", "make_state_action_value", "make_value"]
+__all__ = [
+    "AIRLDiscriminator",
+    "make_airl_reward_net",
+    "make_airl_shaping_net",
+    "make_discriminator",
+    "DoorsEgocentricEncoder",
+    "actor_distribution",
+    "make_actor",
+    "make_deterministic_actor",
+    "make_doors_encoder",
+    "make_mlp",
+    "make_q_values",
+    "make_state_action_value",
+    "make_value",
+]

@@ -1,5 +1,7 @@
 """Imitation-learning losses as TorchRL ``LossModule``s; their math lives in ``functional``."""
 
+from ilrl.objectives.airl import AIRLLoss
 from ilrl.objectives.bc import BCLoss
+from ilrl.objectives.discriminator import DiscriminatorLoss
 
-__all__ = ["BCLoss"]
+__all__ = ["AIRLLoss", "BCLoss", "DiscriminatorLoss"]

@@ -125,3 +125,19 @@ class BCLoss(LossModule):
         else:
             out["loss_entropy"] = torch.zeros((), device=log_prob.device)
         return TensorDict(out, batch_size=[])
+
+
+def pretrain_bc(actor, demonstrations, *, updates: int, batch_size: int = 64, lr: float = 1e-3,
+                entropy_coef: float = 0.0, normalizer=None) -> dict[str, float]:
+    """BC warm start of ``actor`` on a demonstration buffer (the adversarial recipes' option);
+    returns the last update's statistics."""
+    from ilrl.objectives.training import optimizer_step
+
+    loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=entropy_coef)
+    optimizer = torch.optim.Adam(loss.parameters(), lr=lr)
+    stats: dict[str, float] = {}
+    for step in range(updates):
+        batch = demonstrations.sample(batch_size)
+        stats = optimizer_step(loss(normalizer.apply_to(batch) if normalizer is not None else batch), optimizer,
+                               step=step)
+    return stats

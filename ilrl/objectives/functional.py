@@ -61,3 +61,134 @@ def tanh_normal_entropy_estimate(loc: torch.Tensor, scale: torch.Tensor) -> torc
     pre_tanh = loc + scale * torch.randn_like(loc)
     log_det = 2 * (math.log(2) - pre_tanh - F.softplus(-2 * pre_tanh))
     return normal_entropy(scale) + log_det.sum(-1)
+
+
+# ---------------------------------------------------------------------------------------------
+# Adversarial imitation: classification losses on discriminator logits (high = expert)
+# ---------------------------------------------------------------------------------------------
+#
+# Every loss below is a margin loss ℓ(m) of the margin m = y·z, with z the discriminator logit and
+# y = +1 for expert samples, -1 for policy samples. All are written on logits with softplus, so
+# none of them takes the log of a sigmoid that has underflowed (finite values and gradients at
+# z = ±100 in float32).
+
+
+def logistic_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = log(1 + e^{-m}) = softplus(-m): GAIL's binary cross-entropy (Ho & Ermon 2016) in
+    logit form. Not symmetric: ℓ(m) + ℓ(-m) = |m| + 2 softplus(-|m|) grows with |m|."""
+    return F.softplus(-margin)
+
+
+def unhinged_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = 1 - m (van Rooyen et al. 2015). Symmetric: ℓ(m) + ℓ(-m) = 2."""
+    return 1 - margin
+
+
+def sigmoid_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = σ(-m). Symmetric: ℓ(m) + ℓ(-m) = 1."""
+    return torch.sigmoid(-margin)
+
+
+def ramp_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = clip(½ - ½m, 0, 1). Symmetric: ℓ(m) + ℓ(-m) = 1."""
+    return (0.5 - 0.5 * margin).clamp(0.0, 1.0)
+
+
+def normalized_logistic_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = log σ(m) / (log σ(m) + log σ(-m)) = softplus(-m) / (softplus(-m) + softplus(m)): the
+    logistic loss normalised into a symmetric one (Ma et al. 2020's normalisation; source 004's
+    "the loss can become symmetric after normalization"). Symmetric: ℓ(m) + ℓ(-m) = 1. The
+    denominator is ≥ 2 log 2, so the ratio is always finite."""
+    pos, neg = F.softplus(-margin), F.softplus(margin)
+    return pos / (pos + neg)
+
+
+def ap_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = ½ normalized_logistic(m) + ½ sigmoid(m): the active-passive loss (Ma et al. 2020, "APL":
+    an "active" normalised loss plus a "passive" one) that RIL-Co's reference code uses (its
+    ``APL_Loss``, alpha = beta = ½, "NCE and RCE"; Tangkaratt et al. 2020). Source 004's summary
+    calls it "average precision"; the code computes no average precision. Symmetric:
+    ℓ(m) + ℓ(-m) = 1."""
+    return 0.5 * normalized_logistic_loss(margin) + 0.5 * sigmoid_loss(margin)
+
+
+def wasserstein_loss(margin: torch.Tensor) -> torch.Tensor:
+    """ℓ(m) = -m: the WGAN critic (Arjovsky et al. 2017; InfoGAIL's discriminator), whose balanced
+    risk is -E_expert[z] + E_policy[z]. It is the unhinged loss minus 1 (same gradients), so it
+    satisfies ℓ(m) + ℓ(-m) = 0 as well; unbounded below, it needs a Lipschitz constraint such as
+    the gradient penalty (Gulrajani et al. 2017)."""
+    return -margin
+
+
+MARGIN_LOSSES = {
+    "logistic": logistic_loss,
+    "unhinged": unhinged_loss,
+    "sigmoid": sigmoid_loss,
+    "ramp": ramp_loss,
+    "normalized_logistic": normalized_logistic_loss,
+    "ap": ap_loss,
+    "wasserstein": wasserstein_loss,
+}
+
+# ℓ(m) + ℓ(-m) for the symmetric losses (Charoenphakdee et al. 2019); "logistic" is not symmetric.
+SYMMETRIC_LOSS_CONSTANTS = {
+    "unhinged": 2.0,
+    "sigmoid": 1.0,
+    "ramp": 1.0,
+    "normalized_logistic": 1.0,
+    "ap": 1.0,
+    "wasserstein": 0.0,
+}
+
+
+def margin_loss(margin: torch.Tensor, loss: str) -> torch.Tensor:
+    """ℓ(m) elementwise for the classification loss named ``loss`` (a key of ``MARGIN_LOSSES``)."""
+    if loss not in MARGIN_LOSSES:
+        raise ValueError(f"loss must be one of {sorted(MARGIN_LOSSES)}, got {loss!r}")
+    return MARGIN_LOSSES[loss](margin)
+
+
+def balanced_risk(
+    expert_logits: torch.Tensor,
+    policy_logits: torch.Tensor,
+    loss: str = "logistic",
+    expert_weight: float = 1.0,
+    policy_weight: float = 1.0,
+) -> torch.Tensor:
+    """The balanced risk w_E·mean ℓ(z_E) + w_π·mean ℓ(-z_π) (expert label +1, policy label -1),
+    each group averaged on its own so unequal batch sizes do not reweight the classes (source
+    004's balanced risk). With weights ½, ½ and equal batch sizes, ``logistic`` is exactly
+    ``BCEWithLogits`` on the concatenated batch; ``wasserstein`` gives -E_E[z] + E_π[z]."""
+    return expert_weight * margin_loss(expert_logits, loss).mean() + policy_weight * margin_loss(
+        -policy_logits, loss
+    ).mean()
+
+
+def bernoulli_entropy(logits: torch.Tensor) -> torch.Tensor:
+    """Entropy of Bernoulli(σ(z)), elementwise and stable: σ(z)·softplus(-z) + σ(-z)·softplus(z)."""
+    return torch.sigmoid(logits) * F.softplus(-logits) + torch.sigmoid(-logits) * F.softplus(logits)
+
+
+def interpolate(expert: torch.Tensor, policy: torch.Tensor, coefficient: torch.Tensor) -> torch.Tensor:
+    """ε·expert + (1-ε)·policy with one coefficient ε per sample: ``coefficient`` has shape [n]
+    and is broadcast over the trailing (feature) dimensions of the [n, ...] inputs."""
+    eps = coefficient.reshape(coefficient.shape + (1,) * (expert.dim() - coefficient.dim()))
+    return eps * expert + (1 - eps) * policy
+
+
+def gradient_norm(logits: torch.Tensor, inputs: list[torch.Tensor], eps: float = 1e-12) -> torch.Tensor:
+    """Per-sample norm ‖∇_x z(x)‖ [n] of logits [n] or [n, 1] w.r.t. the inputs ([n, ...] each,
+    requiring grad): the input parts (observation, action, next observation) count as one
+    vector x per sample. The graph is kept (``create_graph``) so a penalty on it trains the
+    network; ``eps`` inside the square root keeps the gradient finite at a zero norm."""
+    grads = torch.autograd.grad(logits.sum(), inputs, create_graph=True)
+    n = logits.shape[0]
+    squared = sum(g.reshape(n, -1).pow(2).sum(-1) for g in grads)
+    return (squared + eps).sqrt()
+
+
+def gradient_penalty(logits: torch.Tensor, inputs: list[torch.Tensor], target: float = 1.0) -> torch.Tensor:
+    """mean over samples of (‖∇_x z(x)‖ - target)²: WGAN-GP's penalty (Gulrajani et al. 2017) with
+    the norm taken per sample (TorchRL's ``GAILLoss`` takes it per element). target=0 on expert
+    inputs gives an R1-style penalty (Mescheder et al. 2018) without its ½ factor."""
+    return (gradient_norm(logits, inputs) - target).pow(2).mean()

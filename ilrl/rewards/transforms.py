@@ -1,0 +1,230 @@
+"""``DiscriminatorReward``: the learned reward as a TorchRL transform, for envs and replay buffers."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import torch
+from tensordict import TensorDict, TensorDictBase
+from tensordict.nn import TensorDictModuleBase
+from tensordict.utils import NestedKey
+from torchrl.data import Composite, Unbounded
+from torchrl.envs import Transform
+
+from ilrl.data import keys
+from ilrl.modules.discriminators import module_output
+from ilrl.rewards.functional import Clip, _clip, reward_function
+
+NEXT_REWARD = (keys.NEXT, keys.REWARD)
+NEXT_ENV_REWARD = (keys.NEXT, "env_reward")
+
+
+def _as_tuple(key: NestedKey) -> tuple:
+    return key if isinstance(key, tuple) else (key,)
+
+
+def _strip_next(key: NestedKey) -> NestedKey:
+    """("next", *rest) -> rest (a str when one name is left); raises for keys outside "next"."""
+    key = _as_tuple(key)
+    if len(key) < 2 or key[0] != keys.NEXT:
+        raise ValueError(f"the key must live under 'next', got {key}")
+    rest = key[1:]
+    return rest[0] if len(rest) == 1 else rest
+
+
+class DiscriminatorReward(Transform):
+    """Writes a discriminator's reward into ``("next", "reward")``: the adversarial-imitation
+    reward (GAIL, AIRL, FAIRL, ...) as a TorchRL transform. TorchRL has no such transform.
+
+    It holds a **reference** to the very network the loss trains (``DiscriminatorLoss(disc)`` and
+    ``DiscriminatorReward(disc)`` share ``disc``; nothing is copied), evaluated under
+    ``torch.no_grad``, so every reward it writes reflects the latest discriminator update. The
+    network is deliberately not registered as a submodule: a replay buffer calls ``.eval()`` on
+    its transforms and an env may be moved with ``.to()``, neither of which should change the
+    trained network's mode or device, and the env's ``state_dict`` does not duplicate its weights.
+
+    Two uses:
+
+    * **Env / collector transform** (on-policy): ``TransformedEnv(env, DiscriminatorReward(disc))``.
+      At each step it reads (s, a, s') of the transition (``in_keys`` under ``"next"`` from the
+      step's output, the others from its input) and overwrites ``("next", "reward")``. Put it
+      after any observation normalisation so it sees what the loss sees.
+    * **Replay-buffer transform** (off-policy):
+      ``TensorDictReplayBuffer(storage=..., transform=DiscriminatorReward(disc))``: the reward is
+      computed on each sampled batch at sample time, so it is never stale (DAC, Kostrikov et al.
+      2019), whatever reward was stored.
+
+    For AIRL give it ``AIRLLoss.reward_module()`` with ``reward="airl"``: the logit f - log π
+    reads ``action_log_prob``, which an on-policy collector's actor writes (the current policy).
+    At replay-buffer sample time that stored value is the behaviour policy's; refresh it (or use
+    ``reward_module("f")``/``("g")``, which need no log π) before relying on it off-policy.
+
+    The env's own reward is kept under ``("next", "env_reward")`` (``env_reward_key``; ``None``
+    drops it) for logging the true return; it is copied only where that key is absent, so a
+    buffer of transitions that already carry it keeps the true value.
+
+    Sign convention: logits high = expert; ``reward`` names a form of :mod:`ilrl.rewards.functional`
+    (``"gail"`` softplus(z), ``"airl"`` z, ``"log_d"`` log D, ``"fairl"`` -z·e^z) or is a callable
+    logits -> reward; ``clip=(low, high)`` is applied after it.
+
+    Args:
+        discriminator: a TensorDict module writing ``logits_key`` [..., 1] (e.g.
+            :func:`ilrl.modules.make_discriminator`, or ``AIRLLoss.reward_module()``).
+        reward: the reward form.
+        clip: optional (low, high) clipping of the reward.
+        in_keys: the transition keys fed to the discriminator, positionally matched to its
+            ``in_keys`` (a rename); default its own ``in_keys``.
+        out_key: where the reward is written; must live under ``"next"``.
+        env_reward_key: where the env's reward is kept (under ``"next"``), or ``None``.
+        logits_key: the discriminator's output key.
+        normalizer: optional callable (e.g. :class:`ilrl.data.normalize.ObservationNormalizer`)
+            applied to the ``normalize_keys`` inputs, for a transform that sees raw observations
+            while the discriminator was trained on normalised ones. Leave it ``None`` when the env
+            or the buffer already holds normalised observations (DESIGN.md: one normalizer,
+            applied once).
+        normalize_keys: the input keys the normalizer applies to.
+
+    Example:
+        >>> import torch
+        >>> from torchrl.envs import TransformedEnv
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.modules.discriminators import make_discriminator
+        >>> disc = make_discriminator(225, DoorsEnv(1).action_spec_unbatched, input="state_action")
+        >>> env = TransformedEnv(DoorsEnv(4), DiscriminatorReward(disc, reward="gail"))
+        >>> rollout = env.rollout(3)
+        >>> bool((rollout["next", "reward"] > 0).all())  # softplus rewards are positive
+        True
+        >>> rollout["next", "env_reward"].shape
+        torch.Size([4, 3, 1])
+    """
+
+    def __init__(
+        self,
+        discriminator: TensorDictModuleBase,
+        reward: str | Callable[[torch.Tensor], torch.Tensor] = "gail",
+        *,
+        clip: Clip = None,
+        in_keys: Sequence[NestedKey] | None = None,
+        out_key: NestedKey = NEXT_REWARD,
+        env_reward_key: NestedKey | None = NEXT_ENV_REWARD,
+        logits_key: NestedKey = keys.LOGITS,
+        normalizer: Callable[[torch.Tensor], torch.Tensor] | None = None,
+        normalize_keys: Sequence[NestedKey] = (keys.OBSERVATION, (keys.NEXT, keys.OBSERVATION)),
+    ):
+        disc_keys = list(discriminator.in_keys)
+        in_keys = disc_keys if in_keys is None else list(in_keys)
+        if len(in_keys) != len(disc_keys):
+            raise ValueError(
+                f"in_keys {in_keys} must match the discriminator's in_keys {disc_keys} one to one"
+            )
+        self._reward_leaf = _strip_next(out_key)
+        self._env_reward_leaf = None if env_reward_key is None else _strip_next(env_reward_key)
+        out_keys = [self._reward_leaf] + ([] if self._env_reward_leaf is None else [self._env_reward_leaf])
+        super().__init__(in_keys=in_keys, out_keys=out_keys)
+        # A plain reference, not a submodule (see the class docstring).
+        self.__dict__["_discriminator"] = discriminator
+        self.reward_fn = reward_function(reward)
+        self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
+        self.clip = clip
+        self.out_key = _as_tuple(out_key)
+        self.env_reward_key = None if env_reward_key is None else _as_tuple(env_reward_key)
+        self.logits_key = logits_key
+        self.__dict__["_normalizer"] = normalizer  # a reference too: the checkpoint saves the one normalizer
+        self.normalize_keys = [_as_tuple(k) for k in normalize_keys]
+        self._rename = list(zip(in_keys, disc_keys))
+
+    @property
+    def discriminator(self) -> TensorDictModuleBase:
+        """The shared network (the loss's own object)."""
+        return self.__dict__["_discriminator"]
+
+    @property
+    def normalizer(self) -> Callable[[torch.Tensor], torch.Tensor] | None:
+        """The observation normalizer applied to the inputs, if any."""
+        return self.__dict__["_normalizer"]
+
+    # -- the reward -----------------------------------------------------------------------------
+
+    def reward(self, get: Callable[[NestedKey], torch.Tensor], batch_size: torch.Size) -> torch.Tensor:
+        """The reward [..., 1] from the transition entries ``get(key)`` returns."""
+        inputs = TensorDict({}, batch_size=batch_size)
+        for source, target in self._rename:
+            value = get(source)
+            if self.normalizer is not None and _as_tuple(source) in self.normalize_keys:
+                value = self.normalizer(value)
+            inputs.set(target, value)
+        with torch.no_grad():
+            logits = module_output(self.discriminator, inputs, self.logits_key)
+            return _clip(self.reward_fn(logits), self.clip)
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        """On a full transition batch (a replay-buffer sample): writes the reward in place."""
+        reward = self.reward(tensordict.get, tensordict.batch_size)
+        present = tensordict.keys(include_nested=True)
+        if self.env_reward_key is not None and self.env_reward_key not in present and self.out_key in present:
+            tensordict.set(self.env_reward_key, tensordict.get(self.out_key))
+        tensordict.set(self.out_key, reward.to(self._reward_dtype(tensordict)))
+        return tensordict
+
+    def _reward_dtype(self, tensordict: TensorDictBase) -> torch.dtype:
+        existing = tensordict.get(self.out_key, None) if tensordict is not None else None
+        return existing.dtype if existing is not None else torch.float32
+
+    def _step(self, tensordict: TensorDictBase, next_tensordict: TensorDictBase) -> TensorDictBase:
+        def get(key):
+            key = _as_tuple(key)
+            if key[0] == keys.NEXT:
+                return next_tensordict.get(key[1:] if len(key) > 2 else key[1])
+            return tensordict.get(key if len(key) > 1 else key[0])
+
+        reward = self.reward(get, next_tensordict.batch_size)
+        existing = next_tensordict.get(self._reward_leaf, None)
+        if self._env_reward_leaf is not None and existing is not None:
+            if self._env_reward_leaf not in next_tensordict.keys(include_nested=True):
+                next_tensordict.set(self._env_reward_leaf, existing)
+        dtype = existing.dtype if existing is not None else torch.float32
+        next_tensordict.set(self._reward_leaf, reward.to(dtype))
+        return next_tensordict
+
+    def _call(self, next_tensordict: TensorDictBase) -> TensorDictBase:
+        return next_tensordict  # rewards need (s, a, s'): written in _step, not from s' alone
+
+    def _reset(self, tensordict: TensorDictBase, tensordict_reset: TensorDictBase) -> TensorDictBase:
+        # The extra entries are declared as observations (so collectors preallocate them);
+        # zeros at reset, as TorchRL's RewardSum does for its episode reward.
+        parent = self.parent
+        if parent is None:
+            return tensordict_reset
+        template = self._reward_template(parent.full_reward_spec)
+        present = tensordict_reset.keys(include_nested=True)
+        for leaf in self._extra_leaves(parent.full_reward_spec):
+            if leaf not in present:
+                tensordict_reset.set(leaf, template.zero())
+        return tensordict_reset
+
+    # -- specs ----------------------------------------------------------------------------------
+
+    @staticmethod
+    def _reward_template(reward_spec: Composite):
+        reward_keys = list(reward_spec.keys(True, True))
+        return reward_spec[keys.REWARD] if keys.REWARD in reward_keys else reward_spec[reward_keys[0]]
+
+    def _extra_leaves(self, reward_spec: Composite) -> list:
+        """Entries this transform adds beside the env's reward(s): declared as observations."""
+        leaves = [] if self._env_reward_leaf is None else [self._env_reward_leaf]
+        if self._reward_leaf not in list(reward_spec.keys(True, True)):
+            leaves.append(self._reward_leaf)
+        return leaves
+
+    def transform_output_spec(self, output_spec: Composite) -> Composite:
+        output_spec = output_spec.clone()
+        reward_spec = output_spec["full_reward_spec"]
+        observation_spec = output_spec["full_observation_spec"]
+        template = self._reward_template(reward_spec)
+        for leaf in self._extra_leaves(reward_spec):
+            dtype = template.dtype if leaf == self._env_reward_leaf else torch.float32
+            observation_spec[leaf] = Unbounded(shape=template.shape, dtype=dtype, device=template.device)
+        return output_spec
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(reward={self.reward_name!r}, clip={self.clip}, out_key={self.out_key})"

@@ -1,0 +1,69 @@
+# GAIL (Ho & Ermon 2016) on PPO: a discriminator between expert and policy transitions, its
+# reward written by DiscriminatorReward on every collected step.
+env: doors
+seed: 0
+demos:
+  path: null
+  n_trajectories: null
+  n_transitions: 240           # source 001's low-data protocol on Doors
+normalize: false               # fit the one observation normalizer on the demonstrations
+num_envs: 64
+frames_per_batch: 2048
+total_frames: 800000
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: grid
+critic:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: grid
+ppo:
+  gamma: 0.99
+  lmbda: 0.95
+  clip_epsilon: 0.2
+  entropy_coeff: 0.01
+  critic_coeff: 0.5
+  normalize_advantage: true
+  epochs: 4
+  minibatch_size: 256
+  lr: 0.0003
+  max_grad_norm: 0.5
+discriminator:                 # ilrl.modules.make_discriminator
+  input: state_action
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: grid
+discriminator_loss:            # ilrl.objectives.DiscriminatorLoss
+  loss: logistic
+  gradient_penalty: 0.0
+  gp_target: 1.0
+  gp_mode: interpolate
+  entropy_bonus: 0.0
+  weight_decay: 0.0
+discriminator_optim:
+  lr: 0.0003
+  updates_per_iteration: 4     # discriminator steps per PPO iteration
+  batch_size: 256              # expert and policy samples per discriminator step (each)
+reward:
+  form: gail                   # gail | airl | log_d | fairl
+  clip: null
+bc_warm_start:
+  updates: 0                   # > 0: BC on the demonstrations before adversarial training
+  lr: 0.001
+eval_every: 20
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 20
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .
