@@ -107,6 +107,23 @@ def build_discriminator(discriminator: Mapping, env: EnvBase):
     return make_discriminator(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **discriminator)
 
 
+def build_airl_loss(airl: Mapping, loss: Mapping, env: EnvBase, *, gamma: float):
+    """AIRL's g and h networks (``airl`` sub-config: ``state_only``, ``reward_hidden_sizes``,
+    ``shaping_hidden_sizes``, ``activation``, ``encoding``) and their ``AIRLLoss``."""
+    from ilrl.modules.discriminators import make_airl_reward_net, make_airl_shaping_net
+    from ilrl.objectives import AIRLLoss
+
+    airl = dict(airl)
+    encoder = _encoder(dict(encoding=airl.pop("encoding", "grid"), radius=airl.pop("radius", 3)), env)
+    shaping_encoder = _encoder(dict(encoding="grid" if encoder is None else "egocentric",
+                                    radius=getattr(encoder, "radius", 3)), env)
+    g = make_airl_reward_net(observation_dim(env), env.action_spec_unbatched, state_only=airl["state_only"],
+                             hidden_sizes=airl["reward_hidden_sizes"], activation=airl["activation"], encoder=encoder)
+    h = make_airl_shaping_net(observation_dim(env), hidden_sizes=airl["shaping_hidden_sizes"],
+                              activation=airl["activation"], encoder=shaping_encoder)
+    return AIRLLoss(g, h, gamma=gamma, state_only=airl["state_only"], **dict(loss))
+
+
 def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames: int, **kwargs) -> Collector:
     """TorchRL's single-process ``Collector``; ``frames_per_batch`` counts env steps over the whole
     batch of envs (a [num_envs, frames_per_batch / num_envs] batch per iteration)."""
@@ -125,3 +142,17 @@ def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:
     if name not in classes:
         raise ValueError(f"optim.name must be one of {sorted(classes)}, got {name!r}")
     return classes[name](parameters, **optim)
+
+
+def register_env_state(env: EnvBase, normalizer=None) -> dict:
+    """Checkpoint components a run needs beyond its networks: the env's own generator (Doors)
+    and the observation normalizer, when there are any."""
+    from ilrl.run import GeneratorState
+
+    components = {}
+    generator = getattr(base_env(env), "_generator", None)
+    if generator is not None:
+        components["env_rng"] = GeneratorState(generator)
+    if normalizer is not None:
+        components["normalizer"] = normalizer
+    return components

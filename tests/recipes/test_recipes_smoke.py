@@ -14,11 +14,14 @@ SMOKE = {
             "max_episode_steps=20", "batch_size=16"],
     "td3": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
             "max_episode_steps=20", "batch_size=16"],
+    "gail_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1",
+                 "discriminator_loss.gradient_penalty=1.0", "bc_warm_start.updates=5"],
+    "airl_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
 
-DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn"}
+DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo"}
 
 
 # Recipes whose output is not one policy's return have smoke tests of their own.
@@ -37,6 +40,8 @@ def test_recipe_smoke(name, tmp_path):
     assert on_disk["return_mean"] == metrics["return_mean"]
     assert on_disk["n_episodes"] == (15 if name in DOORS_RECIPES else 1) and on_disk["updates"] > 0
     assert (tmp_path / "config.yaml").exists()
+    if name == "airl_ppo":
+        assert (tmp_path / "airl_reward.pt").exists()
 
 
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):

@@ -1,0 +1,70 @@
+# AIRL (Fu, Luo & Levine 2018) on PPO: f(s, a, s') = g(s, a) + γ h(s') - h(s), discriminator logit
+# f - log π(a|s) with the current policy; the policy's reward is that logit.
+env: doors
+seed: 0
+demos:
+  path: null
+  n_trajectories: null
+  n_transitions: 240           # source 001's low-data protocol on Doors
+normalize: false               # fit the one observation normalizer on the demonstrations
+num_envs: 64
+frames_per_batch: 2048
+total_frames: 800000
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: grid
+critic:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: grid
+ppo:
+  gamma: 0.99
+  lmbda: 0.95
+  clip_epsilon: 0.2
+  entropy_coeff: 0.01
+  critic_coeff: 0.5
+  normalize_advantage: true
+  epochs: 4
+  minibatch_size: 256
+  lr: 0.0003
+  max_grad_norm: 0.5
+airl:
+  state_only: false            # g(s) instead of g(s, a): the disentangled reward of the paper
+  reward_hidden_sizes: [32, 32]
+  shaping_hidden_sizes: [32, 32]
+  activation: relu
+  encoding: grid               # Doors only: grid | egocentric (for g and h)
+discriminator_loss:            # ilrl.objectives.AIRLLoss (gamma comes from ppo.gamma)
+  loss: logistic
+  gradient_penalty: 0.0
+  gp_target: 1.0
+  gp_mode: interpolate
+  entropy_bonus: 0.0
+  weight_decay: 0.0
+discriminator_optim:
+  lr: 0.0003
+  updates_per_iteration: 4     # discriminator steps per PPO iteration
+  batch_size: 256              # expert and policy samples per discriminator step (each)
+reward:
+  form: airl                   # the AIRL logit f - log π (entropy-regularised RL)
+  clip: null
+bc_warm_start:
+  updates: 0                   # > 0: BC on the demonstrations before adversarial training
+  lr: 0.001
+eval_every: 20
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 20
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .
