@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # AIRL (Fu, Luo & Levine 2018) on PPO: f(s, a, s') = g(s, a) + γ h(s') - h(s), discriminator logit
 # f - log π(a|s) with the current policy; the policy's reward is that logit.
 env: doors

@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # Behavioural cloning. Every key here is read by recipes/bc/bc.py; override on the command line,
 # e.g. `python recipes/bc/bc.py policy.encoding=egocentric loss.entropy_coef=0.5 seed=3`.
 env: doors

@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # DAgger (Ross et al. 2011): BC on the demonstrations, then rounds of beta-mixture rollouts,
 # expert relabelling of every visited state, aggregation and retraining.
 env: doors

@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # DQN with the environment's reward (source 001's off-policy forward-RL baseline on Doors).
 env: doors
 seed: 0

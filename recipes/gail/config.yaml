@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # GAIL (Ho & Ermon 2016) on PPO: a discriminator between expert and policy transitions, its
 # reward written by DiscriminatorReward on every collected step.
 env: doors

@@ -1,9 +1,12 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # PPO with the environment's reward (source 001's forward-RL baseline on Doors).
 env: doors
 seed: 0
 num_envs: 64                 # envs stepped together (Doors: one tensor step moves all of them)
 frames_per_batch: 2048       # env steps per PPO iteration, over all envs
-total_frames: 400000
+total_frames: 800000
 normalize: false
 policy:
   hidden_sizes: [64, 64]

@@ -1,3 +1,6 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
 # Soft actor-critic with the environment's reward (experts for the zoo; the DAC generator).
 env: gym:Pendulum-v1
 seed: 0
