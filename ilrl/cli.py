@@ -18,6 +18,7 @@ def main(argv: list[str] | None = None) -> int:
     table.add_argument("--seeds", type=int, default=5)
     table.add_argument("--out", default="runs/main")
     table.add_argument("--row", action="append", help="only this row (repeatable)")
+    table.add_argument("--all", action="store_true", help="also the forward-RL and adversarial rows (slow)")
     table.add_argument("overrides", nargs="*", help="key=value overrides for every recipe run")
     sub.add_parser("list", help="list the recipes")
     zoo = sub.add_parser("zoo", help="the expert zoo: `ilrl zoo list`, `ilrl zoo train <env_id>`")
@@ -37,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
 
         if args.seeds < 1:
             parser.error("--seeds must be at least 1")
-        doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides)
+        doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides, everything=args.all)
     elif args.command == "zoo":
         from ilrl.experts import shipped_envs
         from ilrl.experts.train import train_expert

@@ -39,6 +39,7 @@ class Row:
     recipe: str | None
     overrides: list[str] = field(default_factory=list)
     source_label: str | None = None
+    default: bool = True  # False: only with `ilrl main --all` (minutes per seed)
 
 
 ROWS = [
@@ -50,6 +51,10 @@ ROWS = [
         "BC with entropy (MaxEnt)"),
     Row("DAgger (6 rounds x 480 steps), grid", "dagger", ["policy.encoding=grid"]),
     Row("DAgger (6 rounds x 480 steps), egocentric", "dagger", ["policy.encoding=egocentric"]),
+    Row("PPO, env reward (800k steps)", "ppo", [], "PPO (forward RL)", default=False),
+    Row("DQN, env reward (300k steps)", "dqn", [], "DQN (forward RL)", default=False),
+    Row("GAIL-PPO, grid", "gail_ppo", [], "GAIL", default=False),
+    Row("AIRL-PPO, grid", "airl_ppo", [], "AIRL", default=False),
 ]
 
 
@@ -120,13 +125,15 @@ def plot_table(results: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def main(seeds: int = 5, out_dir: str | Path = "runs/main", rows: list[str] | None = None, extra: list[str] = ()) -> list[dict]:
-    """Run the table (``rows``: labels to keep; ``extra``: overrides for every recipe run)."""
+def main(seeds: int = 5, out_dir: str | Path = "runs/main", rows: list[str] | None = None, extra: list[str] = (),
+         everything: bool = False) -> list[dict]:
+    """Run the table (``rows``: labels to keep; ``everything``: also the forward-RL and adversarial
+    rows, minutes per seed each; ``extra``: overrides for every recipe run)."""
     import torch
 
     torch.set_num_threads(1)
     out_dir = Path(out_dir)
-    selected = [r for r in ROWS if rows is None or r.label in rows]
+    selected = [r for r in ROWS if (r.label in rows if rows is not None else r.default or everything)]
     results = []
     for row in tqdm(selected, desc="doors table", unit="row"):
         results.append(run_row(row, list(range(seeds)), out_dir, list(extra)))
