@@ -181,9 +181,15 @@ def gradient_norm(logits: torch.Tensor, inputs: list[torch.Tensor], eps: float =
     requiring grad): the input parts (observation, action, next observation) count as one
     vector x per sample. The graph is kept (``create_graph``) so a penalty on it trains the
     network; ``eps`` inside the square root keeps the gradient finite at a zero norm."""
-    grads = torch.autograd.grad(logits.sum(), inputs, create_graph=True)
+    grads = torch.autograd.grad(logits.sum(), inputs, create_graph=True, allow_unused=True)
+    if all(g is None for g in grads):
+        raise ValueError(
+            "gradient penalty: the logits do not depend differentiably on any input (is the observation "
+            "encoder non-differentiable, e.g. the Doors egocentric encoder?); set gradient_penalty=0"
+        )
     n = logits.shape[0]
-    squared = sum(g.reshape(n, -1).pow(2).sum(-1) for g in grads)
+    # An input the network reads through a non-differentiable encoder contributes no gradient.
+    squared = sum(g.reshape(n, -1).pow(2).sum(-1) for g in grads if g is not None)
     return (squared + eps).sqrt()
 
 

@@ -369,3 +369,26 @@ def test_it_learns_two_gaussians(name, gp):
     # the Bayes accuracy of N(±1, I) in 4 dims is Φ(2) ≈ 0.977
     assert out["expert_accuracy"] > 0.9 and out["policy_accuracy"] > 0.9, (name, out)
     assert out["expert_logit_mean"] > 0 > out["policy_logit_mean"]
+
+
+def test_gradient_penalty_through_a_non_differentiable_encoder():
+    """The Doors egocentric encoder decodes the grid (argmax): no gradient reaches the observation,
+    so the penalty covers the action alone, and a state-only discriminator is a clear error."""
+    import pytest
+    import torch
+    from tensordict import TensorDict
+
+    from ilrl.envs import DoorsEnv
+    from ilrl.modules import DoorsEgocentricEncoder, make_discriminator
+    from ilrl.objectives import DiscriminatorLoss
+
+    env = DoorsEnv(8)
+    td = env.rollout(2).reshape(-1)
+    pair = TensorDict({"expert": td, "policy": td.clone()}, [])
+    state_action = make_discriminator(225, env.action_spec_unbatched, input="state_action",
+                                      encoder=DoorsEgocentricEncoder())
+    out = DiscriminatorLoss(state_action, gradient_penalty=10.0)(pair)
+    assert torch.isfinite(out["loss_gradient_penalty"])
+    state_only = make_discriminator(225, input="state", encoder=DoorsEgocentricEncoder())
+    with pytest.raises(ValueError, match="non-differentiable"):
+        DiscriminatorLoss(state_only, gradient_penalty=10.0)(pair)
