@@ -38,6 +38,7 @@ from torchrl.data import Categorical, OneHot, TensorSpec
 
 from ilrl.data import keys
 from ilrl.modules.actors import make_mlp
+from ilrl.modules.direct import module_output
 
 NEXT_OBSERVATION = (keys.NEXT, keys.OBSERVATION)
 # The roles each input name reads, in the order the network concatenates them.
@@ -108,44 +109,6 @@ def one_hot_action(action: torch.Tensor, n: int, reference: torch.Tensor | None 
     if reference is not None and action.dim() == reference.dim() and action.shape[-1] == 1:
         action = action.squeeze(-1)
     return F.one_hot(action.long(), n).float()
-
-
-def direct_network(module: TensorDictModuleBase, out_key: NestedKey | None = None) -> nn.Module | None:
-    """The ``nn.Module`` inside a plain single-output :class:`~tensordict.nn.TensorDictModule`
-    (called positionally on its in_keys' tensors, it computes exactly what the TensorDictModule
-    writes under ``out_key``), or ``None`` for any other module (hooks, kwargs, methods, several
-    outputs, a subclass). :func:`module_output` and the losses call it to skip the TensorDict
-    round trip: tensordict 0.14's ``TensorDictModule`` passes every output through
-    ``TensorDict.from_any``, which runs ``importlib.util.find_spec("pandas")`` on each call (about
-    60 µs on this machine), an overhead a discriminator update would pay on every step."""
-    out_keys = module.out_keys
-    if (
-        type(module) is TensorDictModule
-        and len(out_keys) == 1
-        and (out_key is None or out_key == out_keys[0])
-        and module._kwargs is None
-        and module.method is None
-        and not module._forward_hooks
-        and not module._forward_pre_hooks
-    ):
-        return module.module
-    return None
-
-
-def module_output(module: TensorDictModuleBase, tensordict: TensorDictBase, out_key: NestedKey | None = None):
-    """The tensor ``module`` writes under ``out_key`` (default its first out key) on ``tensordict``,
-    without writing it back; through :func:`direct_network` when it can.
-
-    Example:
-        >>> disc = make_discriminator(2, input="state")
-        >>> td = TensorDict({"observation": torch.zeros(3, 2)}, [3])
-        >>> torch.equal(module_output(disc, td), disc(td)["logits"])
-        True
-    """
-    network = direct_network(module, out_key)
-    if network is not None:
-        return network(*(tensordict.get(key) for key in module.in_keys))
-    return module(tensordict).get(module.out_keys[0] if out_key is None else out_key)
 
 
 class DiscriminatorNet(nn.Module):

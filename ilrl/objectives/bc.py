@@ -11,6 +11,7 @@ from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
 
 from ilrl.data import keys
+from ilrl.modules.direct import module_outputs, parameter_module
 from ilrl.objectives import functional as Fn
 
 DISTRIBUTIONS = ("categorical", "normal", "tanh_normal")
@@ -25,8 +26,9 @@ class BCLoss(LossModule):
     The policy network is any TensorDictModule writing its distribution's parameters: ``logits``
     (categorical) or ``loc`` and ``scale`` (normal, tanh_normal); the log-likelihood is computed by
     :mod:`ilrl.objectives.functional` on plain tensors rather than through a distribution object,
-    which is what keeps it as fast as a hand-written PyTorch loop (TorchRL's own ``BCLoss`` is
-    MSE-only and 0.46x a plain loop with a tanh-Gaussian NLL on this machine). For ``tanh_normal``,
+    and the parameter network is called directly on tensors: about 0.85x a hand-written PyTorch loop
+    per update on this machine, against 0.48x for TorchRL's own ``BCLoss`` with a tanh-Gaussian
+    NLL (BENCHMARKS.md). For ``tanh_normal``,
     expert actions are mapped from ``[action_low, action_high]`` to (-1, 1) and kept inside the bounds.
 
     Example:
@@ -39,6 +41,9 @@ class BCLoss(LossModule):
         >>> out = loss(batch)
         >>> sorted(out.keys())
         ['accuracy', 'entropy', 'log_prob', 'loss_bc', 'loss_entropy']
+
+    Diagnostics: ``log_prob``, ``accuracy`` (categorical), ``entropy`` (exact for categorical and
+    normal; for tanh_normal only with an entropy bonus, as its estimate costs a sample).
     """
 
     @dataclass
@@ -83,6 +88,8 @@ class BCLoss(LossModule):
         # Buffers, not attributes, so the bounds follow the module's device (no stored device).
         self.register_buffer("action_low", torch.as_tensor(action_low, dtype=torch.float32))
         self.register_buffer("action_high", torch.as_tensor(action_high, dtype=torch.float32))
+        # The unit box needs no rescaling of the expert actions: skip those ops on the hot path.
+        self.unit_bounds = bool((self.action_low == -1).all() and (self.action_high == 1).all())
 
     def _forward_value_estimator_keys(self, **kwargs) -> None:
         pass
@@ -95,31 +102,30 @@ class BCLoss(LossModule):
         return value
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        inputs = tensordict.select(*self.actor_network.in_keys, strict=True)
-        # A probabilistic actor's parameter modules only: sampling an action here would be wasted work.
-        get_params = getattr(self.actor_network, "get_dist_params", None)
-        params = get_params(inputs) if get_params is not None else self.actor_network(inputs)
+        # The parameter network only (sampling an action would be wasted work), called directly on
+        # tensors where that is exact (ilrl.modules.direct: TensorDictModule's per-call overhead).
+        params_module = parameter_module(self.actor_network) or self.actor_network
+        params = module_outputs(params_module, tensordict)
         action = tensordict.get(self.tensor_keys.action)
         diagnostics = {}
         if self.distribution == "categorical":
-            logits = params.get(self.tensor_keys.logits)
+            logits = params[self.tensor_keys.logits]
             log_prob = Fn.categorical_log_prob(logits, action)
             entropy = Fn.categorical_entropy(logits)
             diagnostics["accuracy"] = (logits.argmax(-1) == action).float().mean().detach()
         else:
-            loc, scale = params.get(self.tensor_keys.loc), params.get(self.tensor_keys.scale)
+            loc, scale = params[self.tensor_keys.loc], params[self.tensor_keys.scale]
             if self.distribution == "normal":
                 log_prob = Fn.normal_log_prob(loc, scale, action)
                 entropy = Fn.normal_entropy(scale)
             else:
-                log_prob = Fn.tanh_normal_log_prob(loc, scale, action, self.action_low, self.action_high)
-                entropy = Fn.tanh_normal_entropy_estimate(loc, scale)
-        out = {
-            "loss_bc": self._reduce(-log_prob),
-            "log_prob": log_prob.mean().detach(),
-            "entropy": entropy.mean().detach(),
-            **diagnostics,
-        }
+                bounds = (None, None) if self.unit_bounds else (self.action_low, self.action_high)
+                log_prob = Fn.tanh_normal_log_prob(loc, scale, action, *bounds)
+                # No closed form: the sampled estimate is computed only when the bonus needs it.
+                entropy = Fn.tanh_normal_entropy_estimate(loc, scale) if self.entropy_coef else None
+        out = {"loss_bc": self._reduce(-log_prob), "log_prob": log_prob.mean().detach(), **diagnostics}
+        if entropy is not None:
+            out["entropy"] = entropy.mean().detach()
         if self.entropy_coef:
             out["loss_entropy"] = self._reduce(-self.entropy_coef * entropy)
         else:

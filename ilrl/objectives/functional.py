@@ -37,22 +37,30 @@ def tanh_normal_log_prob(
     loc: torch.Tensor,
     scale: torch.Tensor,
     action: torch.Tensor,
-    low: torch.Tensor | float = -1.0,
-    high: torch.Tensor | float = 1.0,
+    low: torch.Tensor | float | None = None,
+    high: torch.Tensor | float | None = None,
     eps: float = 1e-6,
 ) -> torch.Tensor:
-    """log-density of a = low + (high - low)(tanh(u) + 1)/2 with u ~ N(loc, scale²).
+    """log-density of a = low + (high - low)(tanh(u) + 1)/2 with u ~ N(loc, scale²); ``low`` and
+    ``high`` None mean the unit box [-1, 1] (no rescaling, the common case kept cheap).
 
     Expert actions on (or beyond) the bounds have no finite pre-image, so they are first pulled
     inside by ``eps`` (in the [-1, 1] scale) rather than producing infinite losses.
     log|d tanh(u)/du| = log(1 - tanh²u) = 2(log 2 - u - softplus(-2u)), the stable form.
     """
-    half_range = (torch.as_tensor(high) - torch.as_tensor(low)) / 2
-    unit = ((action - low) / half_range - 1).clamp(-1 + eps, 1 - eps)
-    pre_tanh = torch.atanh(unit)
+    if low is None and high is None:
+        unit, log_half_range = action, None
+    else:
+        low = -1.0 if low is None else low
+        high = 1.0 if high is None else high
+        half_range = (torch.as_tensor(high) - torch.as_tensor(low)) / 2
+        unit = (action - low) / half_range - 1
+        log_half_range = torch.log(half_range).to(loc).expand_as(loc)
+    pre_tanh = torch.atanh(unit.clamp(-1 + eps, 1 - eps))
     log_det = 2 * (math.log(2) - pre_tanh - F.softplus(-2 * pre_tanh))
-    log_half_range = torch.log(half_range).to(loc).expand_as(loc)
-    return normal_log_prob(loc, scale, pre_tanh) - (log_det + log_half_range).sum(-1)
+    if log_half_range is not None:
+        log_det = log_det + log_half_range
+    return normal_log_prob(loc, scale, pre_tanh) - log_det.sum(-1)
 
 
 def tanh_normal_entropy_estimate(loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:

@@ -12,7 +12,7 @@ from torchrl.data import Composite, Unbounded
 from torchrl.envs import Transform
 
 from ilrl.data import keys
-from ilrl.modules.discriminators import module_output
+from ilrl.modules.direct import module_output
 from ilrl.rewards.functional import Clip, _clip, reward_function
 
 NEXT_REWARD = (keys.NEXT, keys.REWARD)

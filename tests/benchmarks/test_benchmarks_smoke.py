@@ -1,0 +1,61 @@
+"""Smoke runs of the benchmark scripts with --quick: they run, print a markdown table, write JSON.
+
+The imitation rows are skipped (they need benchmarks/.venv-imitation and ~10 s of imports).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def run_script(name: str, tmp_path: Path, *extra: str) -> tuple[str, dict]:
+    out = tmp_path / f"{name}.json"
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "WANDB_MODE": "disabled"}
+    proc = subprocess.run(
+        [sys.executable, str(REPO / "benchmarks" / f"{name}.py"), "--quick", "--out", str(out), *extra],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=REPO,
+        env=env,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return proc.stdout, json.loads(out.read_text())
+
+
+def table_rows(stdout: str) -> list[str]:
+    lines = [line for line in stdout.splitlines() if line.startswith("|")]
+    assert len(lines) >= 3, stdout  # header, separator, at least one row
+    assert set(lines[1].replace("|", "").replace(":", "").strip()) <= {"-", " "}, lines[1]
+    return lines[2:]
+
+
+def test_bc_throughput_quick(tmp_path):
+    stdout, report = run_script("bc_throughput", tmp_path, "--no-imitation")
+    rows = table_rows(stdout)
+    assert any(row.startswith("| plain PyTorch loop |") for row in rows)
+    assert any(row.startswith("| ilrl BCLoss + TensorDictReplayBuffer |") for row in rows)
+    assert {r["row"] for r in report["rows"]} >= {"plain PyTorch loop", "ilrl BCLoss (update only)"}
+    assert all(r["samples_per_s"] > 0 for r in report["rows"])
+    assert report["ratios"]["ilrl_rb_vs_plain"]["wall"] > 0
+    assert report["ratios"]["ilrl_rb_vs_plain"]["cpu"] > 0
+    assert "imitation" in " ".join(report["notes"])
+
+
+@pytest.mark.parametrize("script", ["doors_throughput"])
+def test_doors_throughput_quick(tmp_path, script):
+    stdout, report = run_script(script, tmp_path)
+    rows = table_rows(stdout)
+    assert len(rows) == len(report["rows"])
+    methods = {(r["policy"], r["method"]) for r in report["rows"]}
+    assert ("random", "env.rollout") in methods and ("expert", "env.rollout") in methods
+    assert any(m.startswith("Collector") for _, m in methods)
+    assert all(r["env_steps_per_s"] > 0 for r in report["rows"])
