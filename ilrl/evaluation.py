@@ -168,3 +168,24 @@ def doors_reference_returns(multimodal: bool = False, random_episodes_per_start:
     policy = UniformRandomPolicy(random_env.action_spec, torch.Generator().manual_seed(0))
     random, _ = rollout_returns(policy, random_env, width, reset_tensordict=random_start)
     return {"expert_return": expert.mean().item(), "random_return": random.mean().item()}
+
+
+@torch.no_grad()
+def reward_correlation(reward_module: TensorDictModuleBase, transitions: TensorDict,
+                       true_reward_key=(keys.NEXT, keys.REWARD), out_key: str = keys.LOGITS) -> float:
+    """Pearson correlation between a learned reward (``reward_module`` writing ``out_key``, e.g.
+    AIRL's g or f) and the true reward on the same transitions (reward recovery, AIRL Sec. 5).
+
+    Example:
+        >>> from tensordict.nn import TensorDictModule
+        >>> td = TensorDict({"x": torch.arange(5.0).unsqueeze(-1), "next": {"reward": torch.arange(5.0).unsqueeze(-1)}}, [5])
+        >>> round(reward_correlation(TensorDictModule(lambda x: -2 * x, ["x"], ["logits"]), td), 6)
+        -1.0
+    """
+    learned = reward_module(transitions.select(*reward_module.in_keys).clone())[out_key].flatten().double()
+    true = transitions[true_reward_key].flatten().double()
+    learned, true = learned - learned.mean(), true - true.mean()
+    denominator = (learned.norm() * true.norm()).item()
+    if denominator == 0:
+        return float("nan")
+    return (learned @ true).item() / denominator

@@ -10,6 +10,7 @@ from __future__ import annotations
 import hydra
 import torch
 from omegaconf import DictConfig
+from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 from ilrl.builders import (
     build_actor,
@@ -22,7 +23,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.data import keys
-from ilrl.evaluation import evaluate
+from ilrl.evaluation import evaluate, reward_correlation
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.rewards import DiscriminatorReward
 from ilrl.rl import PPOUpdater
@@ -67,10 +68,17 @@ def train(cfg: DictConfig) -> dict:
                          discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
                          iterations=cfg.total_frames // cfg.frames_per_batch, evaluation=evaluation,
                          eval_every=cfg.eval_every)
-    # Reward recovery: the learned g (the disentangled reward with state_only) and the shaped f.
+    # Reward recovery: the learned g (the disentangled reward with state_only) and the shaped f,
+    # saved, and correlated with the true reward on the expert's transitions and the policy's own.
     torch.save({"g": airl.reward_module("g").state_dict(), "f": airl.reward_module("f").state_dict()},
                run.dir / "airl_reward.pt")
-    return run.finish(evaluation(), n_demo_transitions=len(demos))
+    with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
+        rollout = eval_env.rollout(cfg.recovery_steps, actor, break_when_any_done=False).reshape(-1)
+    rollout.set(keys.SAMPLE_LOG_PROB, policy_log_prob(actor, rollout))
+    expert_now = expert.clone().set(keys.SAMPLE_LOG_PROB, policy_log_prob(actor, expert))
+    recovery = {f"reward_correlation_{part}_{data}": reward_correlation(airl.reward_module(part), batch)
+                for part in ("g", "f") for data, batch in (("expert", expert_now), ("policy", rollout))}
+    return run.finish(evaluation(), n_demo_transitions=len(demos), **recovery)
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

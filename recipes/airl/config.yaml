@@ -57,6 +57,7 @@ bc_warm_start:
   updates: 0                   # > 0: BC on the demonstrations before adversarial training
   lr: 0.001
 eval_every: 20
+recovery_steps: 64               # steps of the final policy's rollout used for the reward correlation
 eval_episodes: 10
 eval_num_envs: 10
 run_dir: null
