@@ -54,3 +54,8 @@ def compose_config(name: str, overrides: list[str] | tuple = ()) -> DictConfig:
 def run_recipe(name: str, overrides: list[str] | tuple = ()) -> dict:
     """Run recipe ``name`` in this process; returns its final metrics (``metrics.json``)."""
     return load_recipe(name).train(compose_config(name, overrides))
+
+
+def print_result(metrics: dict) -> None:
+    """A recipe's last line: its final return and where its run folder is."""
+    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")

@@ -19,6 +19,7 @@ from typing import NamedTuple
 
 import numpy as np
 import torch
+from scipy import sparse
 from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import TensorDictModule
 from torch import nn
@@ -71,17 +72,23 @@ class FiniteMDP:
     """A finite-horizon MDP ``(S, A, P, r, rho, H)`` with exact policy evaluation.
 
     Args:
-        transitions: ``P[s, a, s']`` (stationary, broadcast over steps) or ``P[h, s, a, s']``.
+        transitions: ``P[s, a, s']`` (stationary, broadcast over steps) or ``P[h, s, a, s']`` as a
+            dense tensor; or, for large MDPs, a ``scipy.sparse`` matrix ``[S * A, S]`` (row
+            ``s * A + a`` is ``P(.|s, a)``, stationary): see :meth:`deterministic`.
         rewards: ``r[s, a]`` or ``r[h, s, a]``.
         rho: initial state distribution ``rho[s]``.
         horizon: number of decisions ``H`` per episode.
         expert_policy: optional ``pi_E[h, s, a]`` (or ``[s, a]``), used by :meth:`imitation_gap`.
 
-    Everything is stored as float64; ``transitions`` is ``[H, S, A, S]`` and ``rewards``
+    Everything is stored as float64; dense ``transitions`` are ``[H, S, A, S]`` and ``rewards``
     ``[H, S, A]`` (expanded views when given stationary). The backward and forward loops over
     ``h`` run on numpy views of these tensors and return tensors: on such small arrays numpy's
     per-call overhead is about a fifth of torch's (one evaluation at ``H = 80``, ``|S| = 10``:
-    0.3 ms against 1.5 ms), and the iterative solvers call them thousands of times.
+    0.3 ms against 1.5 ms), and the iterative solvers call them thousands of times. Solvers
+    reach the transitions only through :meth:`backup`, :meth:`push`, :meth:`transition_matrix`
+    and :meth:`next_state_distribution`, which work for both storages; a sparse MDP (the
+    3375-state Doors grid, :mod:`ilrl.tabular.doors`, whose dense ``P`` would take 455 MB) has
+    no dense ``transitions`` tensor.
 
     Example:
         >>> P = torch.tensor([[[1.0, 0.0], [0.0, 1.0]], [[0.0, 1.0], [0.0, 1.0]]])
@@ -95,7 +102,7 @@ class FiniteMDP:
 
     def __init__(
         self,
-        transitions: torch.Tensor,
+        transitions: torch.Tensor | sparse.spmatrix | sparse.sparray,
         rewards: torch.Tensor,
         rho: torch.Tensor,
         horizon: int,
@@ -103,17 +110,44 @@ class FiniteMDP:
     ):
         if not isinstance(horizon, int) or horizon < 1:
             raise ValueError(f"horizon must be a positive int, got {horizon!r}")
-        transitions = torch.as_tensor(transitions, dtype=DTYPE)
         rewards = torch.as_tensor(rewards, dtype=DTYPE)
         rho = torch.as_tensor(rho, dtype=DTYPE)
-        if transitions.dim() == 3:
-            transitions = transitions.expand(horizon, *transitions.shape)
-        if transitions.dim() != 4 or transitions.shape[0] != horizon or transitions.shape[1] != transitions.shape[3]:
-            raise ValueError(
-                f"transitions must be [S, A, S] or [H={horizon}, S, A, S], got {tuple(transitions.shape)}"
-            )
-        n_states, n_actions = transitions.shape[1], transitions.shape[2]
-        _check_distribution(transitions, "transitions P[h, s, a, :]")
+        self._dense: torch.Tensor | None = None
+        self._matrices: dict[int, sparse.csr_matrix] = {}
+        if sparse.issparse(transitions):
+            if rewards.dim() not in (2, 3):
+                raise ValueError(f"rewards must be [S, A] or [H, S, A], got {tuple(rewards.shape)}")
+            n_states, n_actions = rewards.shape[-2], rewards.shape[-1]
+            matrix = sparse.csr_matrix(transitions, dtype=np.float64)
+            if matrix.shape != (n_states * n_actions, n_states):
+                raise ValueError(
+                    f"sparse transitions must be [S * A = {n_states * n_actions}, S = {n_states}] (S, A from "
+                    f"rewards), got {matrix.shape}"
+                )
+            if matrix.nnz and matrix.data.min() < -PROBABILITY_ATOL:
+                raise ValueError(f"transitions has negative entries (min {matrix.data.min():.3g})")
+            sums = np.asarray(matrix.sum(1)).ravel()
+            if not np.allclose(sums, 1.0, atol=PROBABILITY_ATOL):
+                raise ValueError(
+                    f"transitions P[s, a, :] must sum to 1 over its last dimension "
+                    f"(off by up to {np.abs(sums - 1).max():.3g})"
+                )
+            matrix.sort_indices()
+            self._matrices = {h: matrix for h in range(horizon)}
+            self._stationary = True
+        else:
+            transitions = torch.as_tensor(transitions, dtype=DTYPE)
+            self._stationary = transitions.dim() == 3
+            if transitions.dim() == 3:
+                transitions = transitions.expand(horizon, *transitions.shape)
+            if transitions.dim() != 4 or transitions.shape[0] != horizon or transitions.shape[1] != transitions.shape[3]:
+                raise ValueError(
+                    f"transitions must be [S, A, S] or [H={horizon}, S, A, S], got {tuple(transitions.shape)}"
+                )
+            n_states, n_actions = transitions.shape[1], transitions.shape[2]
+            _check_distribution(transitions, "transitions P[h, s, a, :]")
+            self._dense = transitions
+            self._dense_np = transitions.numpy()
         if rewards.dim() == 2:
             rewards = rewards.expand(horizon, *rewards.shape)
         if tuple(rewards.shape) != (horizon, n_states, n_actions):
@@ -126,10 +160,95 @@ class FiniteMDP:
         self.n_states = n_states
         self.n_actions = n_actions
         self.horizon = horizon
-        self.transitions = transitions
         self.rewards = rewards
         self.rho = rho
         self.expert_policy = None if expert_policy is None else self.as_policy(expert_policy)
+
+    @classmethod
+    def deterministic(
+        cls,
+        next_state: torch.Tensor,
+        rewards: torch.Tensor,
+        rho: torch.Tensor,
+        horizon: int,
+        expert_policy: torch.Tensor | None = None,
+    ) -> FiniteMDP:
+        """An MDP with deterministic stationary transitions ``s' = next_state[s, a]``, stored sparse.
+
+        Example:
+            >>> next_state = torch.tensor([[0, 1], [1, 1]])  # action 1 moves state 0 to state 1
+            >>> mdp = FiniteMDP.deterministic(next_state, torch.tensor([[0.0, 0.0], [1.0, 1.0]]),
+            ...                               torch.tensor([1.0, 0.0]), horizon=3)
+            >>> mdp.is_sparse, mdp.value(torch.tensor([[0.0, 1.0], [1.0, 0.0]]))
+            (True, 2.0)
+        """
+        next_state = torch.as_tensor(next_state, dtype=torch.int64)
+        if next_state.dim() != 2:
+            raise ValueError(f"next_state must be [S, A], got {tuple(next_state.shape)}")
+        n_states, n_actions = next_state.shape
+        if next_state.min() < 0 or next_state.max() >= n_states:
+            raise ValueError(f"next_state must lie in 0..{n_states - 1}")
+        flat = next_state.reshape(-1).numpy()
+        matrix = sparse.csr_matrix((np.ones(flat.size), (np.arange(flat.size), flat)), shape=(flat.size, n_states))
+        return cls(matrix, rewards, rho, horizon, expert_policy)
+
+    @property
+    def is_sparse(self) -> bool:
+        """True when the transitions are stored as a sparse ``[S * A, S]`` matrix (no dense tensor)."""
+        return self._dense is None
+
+    @property
+    def is_stationary(self) -> bool:
+        """True when ``P_h`` is the same for every step (given as ``[S, A, S]`` or sparse)."""
+        return self._stationary
+
+    @property
+    def transitions(self) -> torch.Tensor:
+        """Dense ``P[h, s, a, s']``, ``[H, S, A, S]``; a sparse MDP has none (use :meth:`transition_matrix`)."""
+        if self._dense is None:
+            raise AttributeError(
+                f"this MDP stores its {self.n_states}-state transitions sparse and has no dense tensor: "
+                "use transition_matrix(h), backup, push or next_state_distribution"
+            )
+        return self._dense
+
+    def transition_matrix(self, h: int) -> sparse.csr_matrix:
+        """``P_h`` as a scipy CSR matrix ``[S * A, S]`` (row ``s * A + a``), cached."""
+        if not 0 <= h < self.horizon:
+            raise ValueError(f"h must be in 0..{self.horizon - 1}, got {h}")
+        key = 0 if self._stationary else h
+        if key not in self._matrices:
+            matrix = sparse.csr_matrix(self._dense_np[h].reshape(self.n_states * self.n_actions, self.n_states))
+            matrix.sort_indices()
+            self._matrices[key] = matrix
+        return self._matrices[key]
+
+    def backup(self, h: int, values: np.ndarray) -> np.ndarray:
+        """``sum_s' P_h(s'|s, a) values[s']``, numpy ``[S, A]`` (``values``: numpy ``[S]``).
+
+        Example (Reset Cliff: the expert action resets by rho, the other one falls into the bad state 2):
+            >>> mdp = ResetCliff(n_states=3, horizon=2)
+            >>> mdp.backup(0, np.array([1.0, 3.0, 0.0])).tolist()
+            [[2.0, 0.0], [2.0, 0.0], [0.0, 0.0]]
+            >>> mdp.push(0, np.array([[0.5, 0.0], [0.0, 0.5], [0.0, 0.0]])).tolist()
+            [0.25, 0.25, 0.5]
+        """
+        if self._dense is not None:
+            return self._dense_np[h] @ values
+        return (self.transition_matrix(h) @ values).reshape(self.n_states, self.n_actions)
+
+    def push(self, h: int, state_action: np.ndarray) -> np.ndarray:
+        """``sum_{s,a} state_action[s, a] P_h(s'|s, a)``, numpy ``[S]``: the next step's state distribution."""
+        if self._dense is not None:
+            return state_action.reshape(-1) @ self._dense_np[h].reshape(-1, self.n_states)
+        return self.transition_matrix(h).T @ state_action.reshape(-1)
+
+    def next_state_distribution(self, h: int, states: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """``P_h(.|s, a)`` for index tensors ``states`` and ``actions`` (shape ``[n]``), float64 ``[n, S]``."""
+        if self._dense is not None:
+            return self._dense[h, states, actions]
+        rows = (states * self.n_actions + actions).numpy()
+        return torch.from_numpy(self.transition_matrix(h)[rows].toarray())
 
     def as_policy(self, policy: torch.Tensor) -> torch.Tensor:
         """Validate a policy and return it as float64 ``[H, S, A]`` (a ``[S, A]`` one is broadcast)."""
@@ -161,11 +280,10 @@ class FiniteMDP:
         """
         policy = self.as_policy(policy).numpy()
         reward = self._reward(reward).numpy()
-        transitions = self.transitions.numpy()
         values = np.zeros((self.horizon + 1, self.n_states))
         q_values = np.zeros((self.horizon, self.n_states, self.n_actions))
         for h in reversed(range(self.horizon)):
-            q_values[h] = reward[h] + transitions[h] @ values[h + 1]
+            q_values[h] = reward[h] + self.backup(h, values[h + 1])
             values[h] = (policy[h] * q_values[h]).sum(-1)
         return torch.from_numpy(values), torch.from_numpy(q_values)
 
@@ -177,11 +295,10 @@ class FiniteMDP:
         here, and flatter every method that best-responds to a learned reward (FEM, GTAL).
         """
         reward = self._reward(reward).numpy()
-        transitions = self.transitions.numpy()
         values = np.zeros(self.n_states)
         policy = np.zeros((self.horizon, self.n_states, self.n_actions))
         for h in reversed(range(self.horizon)):
-            q_values = reward[h] + transitions[h] @ values
+            q_values = reward[h] + self.backup(h, values)
             values = q_values.max(-1)
             best = q_values >= values[:, None] - tie_tolerance * (1.0 + np.abs(values[:, None]))
             policy[h] = best / best.sum(-1, keepdims=True)
@@ -200,12 +317,10 @@ class FiniteMDP:
         if tuple(initial.shape) != (self.n_states,):
             raise ValueError(f"initial must have shape [S={self.n_states}], got {tuple(initial.shape)}")
         _check_distribution(initial, "initial")
-        transitions = self.transitions.numpy()
         occupancy = np.zeros((self.horizon, self.n_states))
         occupancy[0] = initial.numpy()
         for h in range(self.horizon - 1):
-            state_action = occupancy[h][:, None] * policy[h]
-            occupancy[h + 1] = state_action.reshape(-1) @ transitions[h].reshape(-1, self.n_states)
+            occupancy[h + 1] = self.push(h, occupancy[h][:, None] * policy[h])
         return torch.from_numpy(occupancy)
 
     def occupancy(self, policy: torch.Tensor, initial: torch.Tensor | None = None) -> torch.Tensor:
@@ -238,7 +353,7 @@ class FiniteMDP:
             action = torch.multinomial(policy[h, state], 1, generator=generator).squeeze(-1)
             states[:, h], actions[:, h] = state, action
             if h + 1 < self.horizon:
-                next_distribution = self.transitions[h, state, action]
+                next_distribution = self.next_state_distribution(h, state, action)
                 state = torch.multinomial(next_distribution, 1, generator=generator).squeeze(-1)
         return Trajectories(states, actions)
 
@@ -419,7 +534,7 @@ class TabularEnv(EnvBase):
         # a step past the horizon (never taken by a rollout of H steps) reuses the last step's tensors
         h = self._steps.squeeze(-1).clamp_max(self.mdp.horizon - 1)
         reward = self.mdp.rewards[h, self._state, action]
-        next_distribution = self.mdp.transitions[h, self._state, action]
+        next_distribution = self.mdp.next_state_distribution(h, self._state, action)
         self._state = torch.multinomial(next_distribution, 1, generator=self._generator).squeeze(-1)
         self._steps = self._steps + 1
         out = self._state_td()

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from torchrl.data import ReplayBuffer
+from torchrl.data import LazyTensorStorage, ReplayBuffer, TensorDictReplayBuffer
 
 from ilrl.run import Run, UpdateBudget
 
@@ -50,3 +50,24 @@ def off_policy_loop(
             metrics.update({f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")})
             run.log(metrics, run.counters["env_steps"])
     collector.shutdown()
+
+
+def train_off_policy(cfg, run: Run, *, env, eval_env, actor, behaviour, updater) -> dict:
+    """Wire and run an off-policy RL recipe from its config (``buffer_size``, ``batch_size``,
+    ``frames_per_batch``, ``total_frames``, ``init_random_frames``, ``utd_ratio``, ``eval_every``,
+    ``eval_episodes``, ``snapshots``): a replay buffer, a collector running ``behaviour`` (the actor,
+    or the actor plus exploration noise), :func:`off_policy_loop`; returns the final metrics."""
+    from ilrl.builders import build_collector
+    from ilrl.evaluation import evaluate
+    from ilrl.run import keep_snapshot
+
+    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
+    run.register(actor=actor, updater=updater, buffer=buffer)
+    collector = build_collector(env, behaviour, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
+                                init_random_frames=cfg.init_random_frames)
+    off_policy_loop(run, collector=collector, buffer=buffer, update=lambda: updater.update(buffer.sample()),
+                    evaluation=lambda: evaluate(actor, eval_env, cfg.eval_episodes), total_frames=cfg.total_frames,
+                    frames_per_batch=cfg.frames_per_batch, init_random_frames=cfg.init_random_frames,
+                    utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every,
+                    on_evaluation=keep_snapshot(run, actor) if cfg.snapshots else None)
+    return run.finish(evaluate(actor, eval_env, cfg.eval_episodes))

@@ -11,10 +11,13 @@ and imitation gap the MDP computes exactly.
 * :func:`mimic_md`: the split estimator of eq. (5) matched over BC-consistent policies, an LP.
 * :func:`tail`: the same problem as a game solved by no-regret dynamics (low memory).
 * :func:`maxent_irl`: Ziebart's maximum-entropy IRL, returning a reward and its soft-optimal policy.
+* :func:`maxent_doors`: MaxEnt IRL on source 001's Doors grid as a 3375-state tabular MDP
+  (:func:`doors_mdp`), on the 240-pair protocol, evaluated exactly on the 15 start columns.
 """
 
 from ilrl.tabular.bc import behavioral_cloning
 from ilrl.tabular.counts import empirical_occupancy, visit_counts, visited_states
+from ilrl.tabular.doors import doors_mdp, maxent_doors
 from ilrl.tabular.features import one_hot_features
 from ilrl.tabular.fem import FEMResult, feature_expectation_matching
 from ilrl.tabular.gtal import GTALResult, gtal, signed_one_hot_features
@@ -32,11 +35,13 @@ __all__ = [
     "OptimalSet",
     "TAILResult",
     "behavioral_cloning",
+    "doors_mdp",
     "empirical_occupancy",
     "feature_expectation_matching",
     "flow_constraints",
     "gtal",
     "l1_matching",
+    "maxent_doors",
     "maxent_irl",
     "mimic_md",
     "mimic_md_estimator",

@@ -19,9 +19,10 @@ import torch
 
 from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, Trajectories, lower_bound_rho
 from ilrl.tabular.bc import behavioral_cloning
+from ilrl.tabular.counts import empirical_occupancy
 from ilrl.tabular.fem import feature_expectation_matching
 from ilrl.tabular.gtal import gtal
-from ilrl.tabular.mimic_md import mimic_md
+from ilrl.tabular.mimic_md import mimic_md, mimic_md_estimator
 from ilrl.tabular.tail import tail
 from ilrl.tabular.vail import vail
 
@@ -84,6 +85,12 @@ def _tail(mdp: FiniteMDP, data: Trajectories, settings: SolverSettings) -> dict[
     return {"tail": tail(mdp, data, n_iterations=settings.tail_iterations).policy}
 
 
+ESTIMATORS: dict[str, Callable[[FiniteMDP, Trajectories], torch.Tensor]] = {
+    # the occupancy estimate each method matches: eq. (2) (VAIL, FEM, GTAL) and eq. (5) (MIMIC-MD, TAIL)
+    "vail": lambda mdp, data: empirical_occupancy(data, mdp.n_states, mdp.n_actions),
+    "mimic_md": lambda mdp, data: mimic_md_estimator(mdp, data).target,
+}
+
 ALGORITHMS: dict[str, Algorithm] = {
     "bc": _bc,
     "vail": _vail,
@@ -103,21 +110,26 @@ def gap_samples(
     n_draws: int,
     seed: int = 0,
     settings: SolverSettings | None = None,
+    estimators: tuple[str, ...] = (),
 ) -> dict[str, np.ndarray]:
     """Exact imitation gaps, ``{label: array [n_points, n_draws]}``, for ``points`` = ``[(H, N), ...]``.
 
     Labels are the algorithms' outputs (``"vail"``, ``"vail_best"``, ``"vail_worst"``, ...). Draw
     ``j`` of point ``i`` uses a generator seeded by ``(seed, i, j)``, so a run is reproducible and
-    adding algorithms does not change the datasets.
+    adding algorithms does not change the datasets. ``estimators`` (names in :data:`ESTIMATORS`)
+    adds, under ``"error_<name>"``, the exact estimation error ``sum_h ||d_est_h - d_h^E||_1`` of the
+    occupancy estimate that algorithm matches, on the same datasets.
 
     Example:
-        >>> gaps = gap_samples("reset_cliff", "uniform", 4, [(5, 2), (5, 8)], ["bc"], n_draws=3)
-        >>> gaps["bc"].shape
-        (2, 3)
+        >>> gaps = gap_samples("reset_cliff", "uniform", 4, [(5, 2), (5, 8)], ["bc"], n_draws=3, estimators=("vail",))
+        >>> gaps["bc"].shape, sorted(gaps)
+        ((2, 3), ['bc', 'error_vail'])
     """
     unknown = [name for name in algorithms if name not in ALGORITHMS]
+    unknown += [name for name in estimators if name not in ESTIMATORS]
     if unknown:
-        raise ValueError(f"unknown algorithms {unknown}; choose from {list(ALGORITHMS)}")
+        raise ValueError(f"unknown algorithms or estimators {unknown}; choose from {list(ALGORITHMS)}, "
+                         f"{list(ESTIMATORS)}")
     settings = settings or SolverSettings()
     gaps: dict[str, np.ndarray] = {}
     for i, (horizon, n_trajectories) in enumerate(points):
@@ -128,6 +140,11 @@ def gap_samples(
             for name in algorithms:
                 for label, policy in ALGORITHMS[name](mdp, data, settings).items():
                     gaps.setdefault(label, np.zeros((len(points), n_draws)))[i, j] = mdp.imitation_gap(policy)
+            if estimators:
+                expert_occupancy = mdp.occupancy(mdp.expert_policy)
+            for name in estimators:
+                error = float((ESTIMATORS[name](mdp, data) - expert_occupancy).abs().sum())
+                gaps.setdefault(f"error_{name}", np.zeros((len(points), n_draws)))[i, j] = error
     return gaps
 
 

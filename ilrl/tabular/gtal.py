@@ -100,7 +100,7 @@ def _solve_game_lp(mdp: FiniteMDP, features: torch.Tensor, expert_features: torc
     a_eq = sparse.hstack([flow, sparse.csr_matrix((flow.shape[0], horizon))], format="csr")
     cost = np.concatenate([np.zeros(n), -np.ones(horizon)])
     bounds = [(0, None)] * n + [(None, None)] * horizon
-    solution = solve(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=flow_rhs, bounds=bounds)
+    solution = solve(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=flow_rhs, bounds=bounds).x
     return torch.from_numpy(solution[:n].copy()).reshape(horizon, mdp.n_states, mdp.n_actions)
 
 

@@ -63,7 +63,7 @@ def mimic_md_estimator(mdp: FiniteMDP, trajectories: Trajectories) -> MimicTarge
     for h in range(horizon):
         red[h] = inside.unsqueeze(-1) * bc_policy[h]
         if h + 1 < horizon:
-            inflow = red[h].reshape(-1) @ mdp.transitions[h].reshape(-1, n_states)
+            inflow = torch.from_numpy(mdp.push(h, red[h].numpy()))
             inside = inflow * known[h + 1]
 
     blue = torch.zeros(horizon, n_states * n_actions, dtype=DTYPE)

@@ -15,6 +15,7 @@ from ilrl.builders import build_actor, build_demonstrations, build_env, build_no
 from ilrl.evaluation import evaluate
 from ilrl.objectives import BCLoss
 from ilrl.objectives.training import optimizer_step
+from ilrl.recipes import print_result
 from ilrl.run import Run
 
 
@@ -57,8 +58,7 @@ def action_bounds(env, distribution: str) -> dict:
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
-    metrics = train(cfg)
-    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    print_result(train(cfg))
 
 
 if __name__ == "__main__":

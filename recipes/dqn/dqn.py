@@ -17,6 +17,7 @@ from ilrl.builders import build_collector, build_env, build_q_values
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.objectives.training import optimizer_step
+from ilrl.recipes import print_result
 from ilrl.run import GeneratorState, Run
 
 
@@ -64,8 +65,7 @@ def train(cfg: DictConfig) -> dict:
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
-    metrics = train(cfg)
-    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    print_result(train(cfg))
 
 
 if __name__ == "__main__":

@@ -12,63 +12,26 @@ import hydra
 import torch
 from omegaconf import DictConfig
 
-from ilrl.builders import (
-    build_actor,
-    build_collector,
-    build_demonstrations,
-    build_discriminator,
-    build_env,
-    build_normalizer,
-    build_value,
-    register_env_state,
-)
-from ilrl.evaluation import evaluate
+from ilrl.builders import build_discriminator
 from ilrl.objectives import DiscriminatorLoss
-from ilrl.objectives.bc import pretrain_bc
-from ilrl.rewards import DiscriminatorReward
-from ilrl.rl import PPOUpdater
-from ilrl.rl.adversarial import DiscriminatorTrainer, adversarial_ppo_loop
+from ilrl.recipes import print_result
+from ilrl.rl.adversarial import ImitationSetup, train_adversarial_ppo
 from ilrl.run import Run
 
 
 def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
     run = Run(cfg, algo="gail")
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    # Expert data normalised once, as the env normalises the learner's observations (one normalizer).
-    expert = normalizer.apply_to(demos[:]) if normalizer is not None else demos[:]
-    env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer)
-    discriminator = build_discriminator(cfg.discriminator, env)
-    reward = DiscriminatorReward(discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
-    env.append_transform(reward)  # after the normalizer: it sees what the loss sees
-    eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
-    actor, critic = build_actor(cfg.policy, env), build_value(cfg.critic, env)
-    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo)
-    disc_optimizer = torch.optim.Adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
-    trainer = DiscriminatorTrainer(DiscriminatorLoss(discriminator, **cfg.discriminator_loss), disc_optimizer,
-                                   expert, batch_size=cfg.discriminator_optim.batch_size)
-    run.register(actor=actor, critic=critic, ppo=ppo, discriminator=discriminator, disc_optimizer=disc_optimizer,
-                 **register_env_state(env, normalizer))
-    if cfg.bc_warm_start.updates and not cfg.resume:
-        pretrain_bc(actor, demos, updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr, normalizer=normalizer)
-
-    def evaluation() -> dict:
-        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
-
-    adversarial_ppo_loop(run, collector=build_collector(env, actor, frames_per_batch=cfg.frames_per_batch,
-                                                        total_frames=-1),
-                         ppo=ppo, reward=reward, discriminator=trainer,
-                         discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
-                         iterations=cfg.total_frames // cfg.frames_per_batch, evaluation=evaluation,
-                         eval_every=cfg.eval_every)
-    return run.finish(evaluation(), n_demo_transitions=len(demos))
+    setup = ImitationSetup.from_config(cfg)
+    discriminator = build_discriminator(cfg.discriminator, setup.env)
+    loss = DiscriminatorLoss(discriminator, **cfg.discriminator_loss)
+    actor = train_adversarial_ppo(cfg, run, setup, loss=loss, reward_network=discriminator)
+    return run.finish(setup.evaluate(actor, cfg), n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
-    metrics = train(cfg)
-    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    print_result(train(cfg))
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ from omegaconf import DictConfig
 
 from ilrl.builders import build_actor, build_collector, build_env, build_value
 from ilrl.evaluation import evaluate
+from ilrl.recipes import print_result
 from ilrl.rl import PPOUpdater
 from ilrl.run import GeneratorState, Run, episode_returns
 
@@ -54,8 +55,7 @@ def env_rng(env) -> dict:
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
-    metrics = train(cfg)
-    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    print_result(train(cfg))
 
 
 if __name__ == "__main__":

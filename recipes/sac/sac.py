@@ -9,13 +9,12 @@ from __future__ import annotations
 import hydra
 import torch
 from omegaconf import DictConfig
-from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
-from ilrl.builders import build_actor, build_collector, build_env, build_state_action_value
-from ilrl.evaluation import evaluate
+from ilrl.builders import build_actor, build_env, build_state_action_value
+from ilrl.recipes import print_result
 from ilrl.rl import SACUpdater
-from ilrl.rl.offpolicy import off_policy_loop
-from ilrl.run import Run, keep_snapshot
+from ilrl.rl.offpolicy import train_off_policy
+from ilrl.run import Run
 
 
 def train(cfg: DictConfig) -> dict:
@@ -26,22 +25,12 @@ def train(cfg: DictConfig) -> dict:
                          max_episode_steps=cfg.max_episode_steps)
     actor, qvalue = build_actor(cfg.policy, env), build_state_action_value(cfg.critic, env)
     sac = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched)
-    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
-    run.register(actor=actor, sac=sac, buffer=buffer)
-    collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
-                                init_random_frames=cfg.init_random_frames)
-    off_policy_loop(run, collector=collector, buffer=buffer, update=lambda: sac.update(buffer.sample()),
-                    evaluation=lambda: evaluate(actor, eval_env, cfg.eval_episodes), total_frames=cfg.total_frames,
-                    frames_per_batch=cfg.frames_per_batch, init_random_frames=cfg.init_random_frames,
-                    utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every,
-                    on_evaluation=keep_snapshot(run, actor) if cfg.snapshots else None)
-    return run.finish(evaluate(actor, eval_env, cfg.eval_episodes))
+    return train_off_policy(cfg, run, env=env, eval_env=eval_env, actor=actor, behaviour=actor, updater=sac)
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
-    metrics = train(cfg)
-    print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
+    print_result(train(cfg))
 
 
 if __name__ == "__main__":

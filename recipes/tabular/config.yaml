@@ -9,6 +9,7 @@ quick: false                  # smoke-test sizes (see QUICK in the script); over
 instances: [reset_cliff, standard_imitation]
 rho_kinds: [uniform, lower_bound]   # lower_bound: ilrl.envs.tabular.lower_bound_rho, rebuilt for every N
 algorithms: [bc, vail, fem, gtal, mimic_md, tail]
+estimators: [vail, mimic_md]      # exact sum_h ||d_est_h - d_h^E||_1 of eq. (2) and eq. (5)
 n_states: 10                  # |S| (Reset Cliff: 9 good states + the bad one)
 n_draws: 16                   # expert datasets drawn per point
 n_bootstrap: 1000             # bootstrap replicates for the intervals of means and slopes

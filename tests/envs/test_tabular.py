@@ -1,3 +1,4 @@
+import numpy as np
 import pytest
 import torch
 from torchrl.envs.utils import check_env_specs
@@ -173,3 +174,61 @@ def test_monte_carlo_return_matches_exact_value():
     assert abs(returns.mean() - mdp.value(policy)) < 4 * standard_error
     estimate = empirical_occupancy(trajectories_from_rollout(rollout), mdp.n_states, mdp.n_actions)
     assert (estimate - mdp.occupancy(policy)).abs().max() < 0.04
+
+
+def sparse_copy(mdp):
+    """The same MDP with its (stationary) transitions stored as a scipy sparse [S * A, S] matrix."""
+    from scipy import sparse
+
+    matrix = sparse.csr_matrix(mdp.transitions[0].reshape(-1, mdp.n_states).numpy())
+    return FiniteMDP(matrix, mdp.rewards, mdp.rho, mdp.horizon, mdp.expert_policy)
+
+
+@pytest.mark.parametrize("mdp", [ResetCliff(6, 3, 5), random_mdp(5, 3, 6, time_dependent=False)], ids=["cliff", "random"])
+def test_sparse_transitions_give_the_same_mdp(mdp):
+    copy = sparse_copy(mdp)
+    assert copy.is_sparse and not mdp.is_sparse and copy.is_stationary
+    policy = random_policy(mdp)
+    for dense_value, sparse_value in zip(mdp.evaluate(policy), copy.evaluate(policy)):
+        torch.testing.assert_close(dense_value, sparse_value)
+    torch.testing.assert_close(mdp.occupancy(policy), copy.occupancy(policy))
+    torch.testing.assert_close(mdp.optimal_policy(), copy.optimal_policy())
+    states, actions = torch.tensor([0, 1, 2]), torch.tensor([2, 0, 1])
+    torch.testing.assert_close(mdp.next_state_distribution(1, states, actions),
+                               copy.next_state_distribution(1, states, actions))
+    first = mdp.sample(policy, 50, torch.Generator().manual_seed(0))
+    second = copy.sample(policy, 50, torch.Generator().manual_seed(0))
+    assert torch.equal(first.states, second.states) and torch.equal(first.actions, second.actions)
+    with pytest.raises(AttributeError, match="sparse"):
+        copy.transitions  # noqa: B018
+
+
+def test_deterministic_constructor_and_its_checks():
+    next_state = torch.tensor([[1, 0], [1, 1]])
+    mdp = FiniteMDP.deterministic(next_state, torch.tensor([[0.0, 0.0], [1.0, 0.0]]), torch.tensor([1.0, 0.0]), 4)
+    assert mdp.value(torch.tensor([[1.0, 0.0], [1.0, 0.0]])) == pytest.approx(3.0)
+    with pytest.raises(ValueError, match="next_state"):
+        FiniteMDP.deterministic(torch.tensor([[2, 0], [1, 1]]), torch.zeros(2, 2), torch.tensor([1.0, 0.0]), 4)
+    from scipy import sparse
+
+    with pytest.raises(ValueError, match="sum to 1"):
+        FiniteMDP(sparse.csr_matrix(np.full((4, 2), 0.7)), torch.zeros(2, 2), torch.tensor([1.0, 0.0]), 4)
+    with pytest.raises(ValueError, match=r"S \* A"):
+        FiniteMDP(sparse.csr_matrix(np.full((3, 2), 0.5)), torch.zeros(2, 2), torch.tensor([1.0, 0.0]), 4)
+
+
+@pytest.mark.parametrize("mdp", [ResetCliff(6, 2, 5, lower_bound_rho(5, 8)), random_mdp(time_dependent=True)],
+                         ids=["cliff", "random"])
+def test_empirical_occupancies_converge_to_the_exact_ones_at_the_monte_carlo_rate(mdp):
+    # E ||d_hat - d||_1 shrinks like 1/sqrt(N): 16x the data, about 4x smaller error
+    policy = random_policy(mdp, seed=2)
+    exact = mdp.occupancy(policy)
+    generator = torch.Generator().manual_seed(0)
+
+    def mean_error(n, draws=8):
+        return sum(float((empirical_occupancy(mdp.sample(policy, n, generator), mdp.n_states, mdp.n_actions)
+                          - exact).abs().sum()) for _ in range(draws)) / draws
+
+    small, large = mean_error(250), mean_error(4000)
+    assert 3.0 < small / large < 5.3
+    assert large < 0.3  # summed over all H * S * A entries

@@ -48,5 +48,16 @@ def test_make_instance_rejects_unknown_names():
         make_instance("cliff", 5, 4, "uniform", 10)
     with pytest.raises(ValueError, match="rho_kind"):
         make_instance("reset_cliff", 5, 4, "zipf", 10)
+    with pytest.raises(ValueError, match="estimators"):
+        gap_samples("reset_cliff", "uniform", 5, [(4, 4)], ["bc"], n_draws=1, estimators=("bc",))
     with pytest.raises(ValueError, match="algorithms"):
         gap_samples("reset_cliff", "uniform", 5, [(4, 4)], ["gail"], n_draws=1)
+
+
+def test_estimation_errors_use_the_same_datasets_and_mimic_md_is_never_worse_with_full_coverage():
+    points = [(4, 64)]
+    with_errors = gap_samples("standard_imitation", "uniform", 4, points, ["bc"], 3, estimators=("vail", "mimic_md"))
+    plain = gap_samples("standard_imitation", "uniform", 4, points, ["bc"], 3)
+    np.testing.assert_array_equal(with_errors["bc"], plain["bc"])
+    assert (with_errors["error_vail"] > 0).all()
+    np.testing.assert_allclose(with_errors["error_mimic_md"], 0.0, atol=1e-12)  # every state seen: red part only

@@ -1,7 +1,7 @@
 import pytest
 import torch
 
-from ilrl.envs.tabular import ResetCliff, StandardImitation, Trajectories
+from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, Trajectories
 from ilrl.tabular import (
     behavioral_cloning,
     feature_expectation_matching,
@@ -72,3 +72,52 @@ def test_maxent_irl_recovers_a_reward_that_explains_the_expert():
     assert result.feature_gap < 0.02
     assert mdp.imitation_gap(result.policy) < 0.05
     assert mdp.imitation_gap(behavioral_cloning(data, 3, 2)) == 0.0
+
+
+def deterministic_mdp_and_prefixes():
+    generator = torch.Generator().manual_seed(0)
+    next_state = torch.randint(5, (5, 3), generator=generator)
+    rewards = torch.rand(5, 3, generator=generator, dtype=torch.float64)
+    mdp = FiniteMDP.deterministic(next_state, rewards, torch.full((5,), 0.2, dtype=torch.float64), horizon=4)
+    behaviour = torch.rand(5, 3, generator=generator, dtype=torch.float64)
+    data = mdp.sample(behaviour / behaviour.sum(-1, keepdim=True), 3, generator)
+    features = torch.randn(5, 3, 4, generator=generator, dtype=torch.float64)
+    return mdp, data, features, torch.tensor([4, 2, 1])  # states[i, L] is where the last observed action led
+
+
+def prefix_log_likelihood(mdp, data, features, lengths, weights):
+    policy = soft_value_iteration(mdp, features @ weights)
+    total = sum(float(torch.log(policy[h, data.states[i, h], data.actions[i, h]]))
+                for i in range(len(lengths)) for h in range(int(lengths[i])))
+    return total / (len(lengths) * mdp.horizon)
+
+
+def test_maxent_gradient_is_the_prefix_log_likelihood_gradient():
+    # one step of size 1 from 0 is the gradient at 0; a second step of size 0.5 gives the gradient at w1
+    mdp, data, features, lengths = deterministic_mdp_and_prefixes()
+    first = maxent_irl(mdp, data, features, learning_rate=0.5, n_iterations=1, lengths=lengths).weights
+    second = maxent_irl(mdp, data, features, learning_rate=0.5, n_iterations=2, lengths=lengths).weights
+    for point, gradient in ((torch.zeros(4, dtype=torch.float64), first / 0.5), (first, (second - first) / 0.5)):
+        numeric = torch.zeros(4, dtype=torch.float64)
+        for k in range(4):
+            step = torch.zeros(4, dtype=torch.float64)
+            step[k] = 1e-5
+            numeric[k] = (prefix_log_likelihood(mdp, data, features, lengths, point + step)
+                          - prefix_log_likelihood(mdp, data, features, lengths, point - step)) / 2e-5
+        torch.testing.assert_close(gradient, numeric, atol=1e-7, rtol=1e-5)
+
+
+def test_maxent_sparse_features_equal_dense_ones_and_lengths_are_checked():
+    from scipy import sparse
+
+    mdp, data, features, lengths = deterministic_mdp_and_prefixes()
+    dense = maxent_irl(mdp, data, features, n_iterations=5, lengths=lengths)
+    sparse_result = maxent_irl(mdp, data, sparse.csr_matrix(features.reshape(15, 4).numpy()), n_iterations=5,
+                               lengths=lengths)
+    torch.testing.assert_close(dense.weights, sparse_result.weights)
+    torch.testing.assert_close(dense.policy, sparse_result.policy)
+    full = maxent_irl(mdp, data, features, n_iterations=5)
+    torch.testing.assert_close(full.weights, maxent_irl(mdp, data, features, n_iterations=5,
+                                                        lengths=torch.full((3,), 4)).weights)
+    with pytest.raises(ValueError, match="lengths"):
+        maxent_irl(mdp, data, features, lengths=torch.tensor([0, 2, 1]))

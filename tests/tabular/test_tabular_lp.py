@@ -4,7 +4,6 @@ import torch
 
 from ilrl.envs.tabular import ResetCliff, StandardImitation, Trajectories, lower_bound_rho
 from ilrl.tabular import (
-    behavioral_cloning,
     flow_constraints,
     l1_matching,
     mimic_md,
@@ -14,35 +13,6 @@ from ilrl.tabular import (
 )
 
 TOLERANCE = 1e-6
-
-
-def two_state_example():
-    """Source 000's VAIL example: H = 1, rho = (0.5, 0.5), 4 trajectories from s1 and 6 from s2."""
-    mdp = StandardImitation(n_states=2, n_actions=2, horizon=1)
-    data = Trajectories(torch.tensor([[0]] * 4 + [[1]] * 6), torch.zeros(10, 1, dtype=torch.int64))
-    return mdp, data
-
-
-def test_vail_two_state_example_from_the_lecture():
-    mdp, data = two_state_example()
-    assert mdp.imitation_gap(behavioral_cloning(data, 2, 2)) == 0.0  # BC recovers the expert
-    result = vail(mdp, data)
-    gaps = result.gaps(mdp)
-    assert result.loss == pytest.approx(0.2, abs=1e-8)
-    assert gaps["best"] == pytest.approx(0.0, abs=1e-6)
-    assert gaps["worst"] == pytest.approx(0.1, abs=1e-6)  # pi(a1|s1) = 0.8 is optimal too
-    assert -TOLERANCE <= gaps["solver"] <= 0.1 + TOLERANCE
-
-
-def test_vail_recovers_the_expert_on_the_lectures_reset_cliff_example():
-    # 3 states (s1, s2 good, b bad), H = 2; tr1 = (s1,a1) -> (s1,a1), tr2 = (s1,a1) -> (s2,a1)
-    mdp = ResetCliff(n_states=3, n_actions=2, horizon=2)
-    data = Trajectories(torch.tensor([[0, 0], [0, 1]]), torch.zeros(2, 2, dtype=torch.int64))
-    assert mdp.imitation_gap(behavioral_cloning(data, 3, 2)) == pytest.approx(0.5)  # 0.25 per step, 2 steps
-    result = vail(mdp, data)
-    assert result.loss == pytest.approx(1.0, abs=1e-8)  # Loss(beta) = 2 - beta at beta = 1
-    for gap in result.gaps(mdp).values():
-        assert gap == pytest.approx(0.0, abs=1e-6)  # the optimum is unique: the expert
 
 
 @pytest.mark.parametrize("instance", [ResetCliff, StandardImitation])
