@@ -134,6 +134,18 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
                      auto_register_policy_transforms=False, **kwargs)
 
 
+def build_bc_loss(loss: Mapping, actor, env: EnvBase):
+    """``BCLoss`` for ``actor`` (its distribution) from a ``loss`` sub-config (``entropy_coef``),
+    with the env's action bounds for a tanh-Gaussian."""
+    from ilrl.objectives import BCLoss
+
+    bounds = {}
+    if actor.distribution_name == "tanh_normal":
+        space = env.action_spec_unbatched.space
+        bounds = {"action_low": space.low, "action_high": space.high}
+    return BCLoss(actor, distribution=actor.distribution_name, **dict(loss), **bounds)
+
+
 def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:
     """``optim``: ``name`` (adam, adamw, sgd) plus the optimizer's kwargs (``lr``, ``weight_decay``...)."""
     optim = dict(optim)

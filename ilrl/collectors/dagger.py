@@ -90,6 +90,24 @@ class BetaMixturePolicy(TensorDictModuleBase):
         return tensordict
 
 
+class RawObservationExpert(TensorDictModuleBase):
+    """An expert trained on raw observations, acting in an env that normalises them for the
+    learner: it un-normalises ``observation`` before the expert reads it (one normalizer, DESIGN.md)."""
+
+    def __init__(self, expert: TensorDictModuleBase, normalizer):
+        super().__init__()
+        self.expert = expert
+        self.normalizer = normalizer
+        self.in_keys = list(expert.in_keys)
+        self.out_keys = [keys.ACTION]
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        raw = tensordict.select(*self.in_keys).clone(False)
+        raw.set(keys.OBSERVATION, self.normalizer.denormalize(raw.get(keys.OBSERVATION)))
+        tensordict.set(keys.ACTION, self.expert(raw).get(keys.ACTION))
+        return tensordict
+
+
 class ExpertRelabel:
     """Label visited states with the expert's action: keeps the executed action under
     ``executed_action`` and writes the expert's under ``action`` (the BC target), so a relabelled

@@ -109,6 +109,11 @@ class ObservationNormalizer(nn.Module):
         """
         return (observation - self.loc) / self.scale
 
+    def denormalize(self, observation: torch.Tensor) -> torch.Tensor:
+        """The inverse, ``observation * scale + loc``: raw observations for an expert that reads them
+        beside a learner that sees normalised ones (DAgger)."""
+        return observation * self.scale + self.loc
+
     def forward(self, observation: torch.Tensor) -> torch.Tensor:
         """Same as :meth:`normalize`, so the normalizer can sit in an ``nn.Sequential``."""
         return self.normalize(observation)

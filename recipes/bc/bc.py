@@ -11,9 +11,16 @@ import hydra
 import torch
 from omegaconf import DictConfig
 
-from ilrl.builders import build_actor, build_demonstrations, build_env, build_normalizer, build_optimizer
+from ilrl.builders import (
+    build_actor,
+    build_bc_loss,
+    build_demonstrations,
+    build_env,
+    build_normalizer,
+    build_optimizer,
+    register_env_state,
+)
 from ilrl.evaluation import evaluate
-from ilrl.objectives import BCLoss
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -26,12 +33,9 @@ def train(cfg: DictConfig) -> dict:
     normalizer = build_normalizer(demos, cfg.normalize)
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
     actor = build_actor(cfg.policy, eval_env)
-    loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=cfg.loss.entropy_coef,
-                  **action_bounds(eval_env, actor.distribution_name))
+    loss = build_bc_loss(cfg.loss, actor, eval_env)
     optimizer = build_optimizer(loss.parameters(), cfg.optim)
-    run.register(actor=actor, optimizer=optimizer)
-    if normalizer is not None:
-        run.register(normalizer=normalizer)
+    run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
 
     def evaluation() -> dict:
         return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
@@ -47,13 +51,6 @@ def train(cfg: DictConfig) -> dict:
         if (step + 1) % cfg.eval_every == 0:
             run.log({"eval/return_mean": evaluation()["return_mean"]}, step + 1)
     return run.finish(evaluation(), n_demo_transitions=len(demos))
-
-
-def action_bounds(env, distribution: str) -> dict:
-    if distribution != "tanh_normal":
-        return {}
-    space = env.action_spec_unbatched.space
-    return {"action_low": space.low, "action_high": space.high}
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

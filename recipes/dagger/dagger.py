@@ -11,15 +11,28 @@ import torch
 from omegaconf import DictConfig
 from torchrl.data import LazyMemmapStorage, TensorDictReplayBuffer
 
-from ilrl.builders import build_actor, build_demonstrations, build_env, build_normalizer, build_optimizer
-from ilrl.collectors import BetaMixturePolicy, ExpertRelabel, beta_schedule, dagger_round
+from ilrl.builders import (
+    build_actor,
+    build_bc_loss,
+    build_demonstrations,
+    build_env,
+    build_normalizer,
+    build_optimizer,
+    register_env_state,
+)
+from ilrl.collectors import (
+    BetaMixturePolicy,
+    ExpertRelabel,
+    RawObservationExpert,
+    beta_schedule,
+    dagger_round,
+)
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.experts import load_expert
-from ilrl.objectives import BCLoss
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
-from ilrl.run import GeneratorState, Run
+from ilrl.run import Run
 
 
 def train(cfg: DictConfig) -> dict:
@@ -30,16 +43,19 @@ def train(cfg: DictConfig) -> dict:
     collect_env = build_env(cfg.env, num_envs=cfg.dagger.num_envs, seed=cfg.seed, normalizer=normalizer)
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
     actor = build_actor(cfg.policy, eval_env)
-    loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=cfg.loss.entropy_coef)
+    loss = build_bc_loss(cfg.loss, actor, eval_env)
     optimizer = build_optimizer(loss.parameters(), cfg.optim)
-    # The expert labels raw observations; a normalised learner is fed through the env's transform.
+    # The learner sees normalised observations (the env's transform); the expert reads raw ones.
     expert = load_expert(cfg.env)
+    if normalizer is not None:
+        expert = RawObservationExpert(expert, normalizer)
     rounds, per_round = cfg.dagger.rounds, cfg.dagger.updates_per_round
     capacity = len(demos) + rounds * cfg.dagger.frames_per_round
     aggregate = TensorDictReplayBuffer(storage=LazyMemmapStorage(capacity), batch_size=cfg.batch_size)
-    aggregate.extend(demos[:].select(keys.OBSERVATION, keys.ACTION))
+    start = normalizer.apply_to(demos[:]) if normalizer is not None else demos[:]
+    aggregate.extend(start.select(keys.OBSERVATION, keys.ACTION))
     run.register(actor=actor, optimizer=optimizer, aggregate=aggregate,
-                 collect_env_rng=GeneratorState(collect_env.base_env._generator))
+                 **register_env_state(collect_env, normalizer))
 
     def evaluation() -> dict:
         return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)

@@ -40,3 +40,17 @@ def test_beta_one_is_the_expert():
     td = mixture(env.reset())
     assert td["from_expert"].all()
     assert torch.equal(td["action"], DoorsExpert()(env.reset())["action"])
+
+
+def test_raw_observation_expert_sees_what_it_was_trained_on():
+    from tensordict import TensorDict
+
+    from ilrl.collectors import RawObservationExpert
+    from ilrl.data import ObservationNormalizer
+
+    env = DoorsEnv(batch_size=6)
+    raw = env.reset()
+    normalizer = ObservationNormalizer.fit(torch.randn(50, 225) * 3 + 1)
+    normalised = TensorDict({"observation": normalizer.normalize(raw["observation"])}, [6])
+    wrapped = RawObservationExpert(DoorsExpert(), normalizer)(normalised)
+    assert torch.equal(wrapped["action"], DoorsExpert()(raw.clone())["action"])

@@ -62,3 +62,16 @@ def test_mean_bc_gap_on_reset_cliff_matches_its_expectation():
     expected = horizon - sum((1 - unseen / 2) ** h for h in range(1, horizon + 1))
     gaps = gap_samples("reset_cliff", "lower_bound", N_STATES, [(horizon, n_trajectories)], ["bc"], 2000)["bc"][0]
     assert abs(gaps.mean() - expected) < 4 * gaps.std() / np.sqrt(gaps.size)
+
+
+def test_theorem_3_sample_barrier_on_standard_imitation_and_mimic_md_estimator_breaks_it():
+    # Theorem 3: VAIL's (worst optimal) gap and its estimator's error fall like sqrt(|S| / N) under a
+    # uniform rho; MIMIC-MD's split estimator is exact once its first half covers every state
+    n_trajectories = np.array([128, 256, 512, 1024])
+    points = [(10, int(n)) for n in n_trajectories]
+    gaps = gap_samples("standard_imitation", "uniform", N_STATES, points, ["vail"], 16, estimators=("vail", "mimic_md"))
+    for label in ("vail_worst", "error_vail"):
+        fit = fit_power_law(n_trajectories, gaps[label], 200, np.random.default_rng(0))
+        assert -0.7 < fit.slope < -0.3, label
+    assert gaps["error_mimic_md"][-2:].max() == 0.0
+    assert gaps["error_mimic_md"].mean() < 0.05 * gaps["error_vail"].mean()
