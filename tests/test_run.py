@@ -89,3 +89,18 @@ def test_sigterm_checkpoints_and_exits_130(tmp_path):
     assert len(checkpoints) == 1
     step = Checkpoint.manifest(checkpoints[0])["metadata"]["step"]
     assert 0 < step < 100_000
+
+
+def test_wandb_logger_offline_by_config(tmp_path, monkeypatch):
+    monkeypatch.setenv("WANDB_MODE", "disabled")
+    run = Run({"seed": 0, "run_dir": str(tmp_path / "w"), "env": "doors", "progress": False, "logger": "wandb"},
+              algo="toy")
+    for step in run.steps(2):
+        run.log({"loss/x": 1.0}, step)
+    run.finish({"return_mean": 0.0, "return_std": 0.0, "n_episodes": 1})
+    assert (tmp_path / "w" / "metrics.json").exists()
+
+
+def test_bad_logger_is_a_clear_error(tmp_path):
+    with pytest.raises(ValueError, match="logger"):
+        Run({"run_dir": str(tmp_path), "logger": "tensorbored"}, algo="toy")
