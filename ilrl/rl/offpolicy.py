@@ -24,10 +24,12 @@ def off_policy_loop(
     utd_ratio: float,
     eval_every: int,
     on_evaluation: Callable[[dict], None] | None = None,
+    preprocess: Callable | None = None,
 ) -> None:
     """``update()`` samples and trains once (so a DAC recipe can also train its discriminator);
     the loop owns the update budget and checkpoints it with the run. ``on_evaluation(metrics)``
-    runs after each periodic evaluation (the expert zoo keeps snapshots there)."""
+    runs after each periodic evaluation (the expert zoo keeps snapshots there); ``preprocess`` maps
+    each collected (flattened) batch to the transitions stored (DAC's absorbing states)."""
     budget = UpdateBudget(utd_ratio)
     run.register(budget=budget)
     eval_period = max(1, eval_every // frames_per_batch)
@@ -35,7 +37,8 @@ def off_policy_loop(
     stats: dict = {}
     for iteration in run.steps(math.ceil(total_frames / frames_per_batch)):
         batch = next(batches)
-        buffer.extend(batch.reshape(-1))
+        transitions = batch.reshape(-1)
+        buffer.extend(preprocess(transitions) if preprocess is not None else transitions)
         run.counters["env_steps"] += batch.numel()
         if run.counters["env_steps"] >= init_random_frames:
             for _ in range(budget.take(batch.numel())):

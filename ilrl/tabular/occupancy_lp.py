@@ -11,14 +11,14 @@ of optimal policies), so :func:`l1_matching` returns the solver's optimum and, f
 over the optimal set, the optima of highest and lowest true value.
 
 How :func:`l1_matching` stays fast (``|S| = 100``, ``|A| = 2``, ``H = 100``: a few tenths of a
-second for all three LPs, where the plain formulation took over three minutes on Reset Cliff;
+second for all three LPs, where the plain formulation took two to three minutes on Reset Cliff;
 ``benchmarks/tabular_speed.py`` and ``benchmarks/TABULAR.md`` have the figures), with the
 answers unchanged:
 
 * **Aggregation.** At step ``h``, states whose target row is zero and that have the same
   transition rows, rewards and allowed actions are interchangeable: their cost is their mass
   whatever they play, and they send it to the same places. They become one variable block
-  (Reset Cliff's unvisited good states: one block per step instead of ~40 at N = 100). A
+  (Reset Cliff's unvisited good states: one block per step instead of ~36 at N = 100). A
   block's action distribution is played by each of its states, which reproduces the block's
   occupancy exactly.
 * **Shared transition rows.** Rows of the (aggregated) transition matrix that repeat (Reset
@@ -26,13 +26,13 @@ answers unchanged:
   auxiliary variable per step, ``z = sum`` of the occupancies that share the row, instead of
   once per state: about 50 thousand non-zeros instead of a million.
 * **L1 form.** ``|d - t| = d + t - 2 w`` with ``0 <= w <= t`` and ``w <= d``, one variable and
-  one inequality per matched entry; HiGHS's dual simplex needs far fewer iterations on it
+  one inequality per matched entry; HiGHS's dual simplex was several times faster on it
   than on the split form ``d - t = u - v``.
 * **The optimal set by complementary slackness**, not by a loss cap. With one optimal dual of
   the matching LP fixed, a feasible point is optimal exactly when it is complementary to that
   dual: variables with positive reduced cost sit at their bounds, inequalities with non-zero
-  multipliers are tight. The best and worst LPs keep the flow constraints and only change
-  bounds; the alternative, a constraint ``loss(d) <= L*`` (``optimal_set="loss_cap"``, kept for
+  multipliers are tight. The best and worst LPs keep the constraints, change bounds and turn
+  the tight inequalities into equalities; the alternative, a constraint ``loss(d) <= L*`` (``optimal_set="loss_cap"``, kept for
   checking), is one dense row on a degenerate face, and HiGHS took 68 s and 121 s on those two
   LPs at the size above.
 """

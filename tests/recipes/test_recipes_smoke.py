@@ -17,6 +17,8 @@ SMOKE = {
     "gail_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1",
                  "discriminator_loss.gradient_penalty=1.0", "bc_warm_start.updates=5"],
     "airl_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1"],
+    "dac_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+                "batch_size=16", "discriminator_optim.batch_size=16", "demos.n_trajectories=2"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 

@@ -1,0 +1,102 @@
+"""Absorbing states (Kostrikov et al. 2019, "Discriminator-Actor-Critic", Sec. 4.2).
+
+An episode that *terminates* enters an absorbing state that loops on itself forever, so an
+adversarial reward can value termination: a survival bonus (GAIL's positive −log(1 − D)) or a
+termination incentive (log D, negative) no longer leaks into the policy through the episode's
+length. Truncation (a time limit) is not an MDP event and gets no absorbing state (DESIGN.md:
+terminated ≠ truncated).
+
+Observations gain one last feature, the absorbing indicator: 0 for every real state, 1 for the
+absorbing state (all other features 0). :class:`AbsorbingStateTransform` adds the 0 column to an
+env's observations; :meth:`AbsorbingStateTransform.absorb` rewrites a batch of transitions (expert
+demonstrations and agent data alike) the way the paper does: a terminated transition now leads to
+the absorbing state and is no longer terminal (its value bootstraps through the absorbing state's),
+and one absorbing → absorbing transition is added after it.
+"""
+
+from __future__ import annotations
+
+import torch
+from tensordict import TensorDictBase
+from torchrl.data import Unbounded
+from torchrl.envs import Transform
+
+from ilrl.data import keys
+
+NEXT_OBSERVATION = (keys.NEXT, keys.OBSERVATION)
+TERMINATED = (keys.NEXT, keys.TERMINATED)
+TRANSITION_KEYS = (keys.OBSERVATION, keys.ACTION, NEXT_OBSERVATION, (keys.NEXT, keys.REWARD),
+                   (keys.NEXT, keys.DONE), TERMINATED, (keys.NEXT, keys.TRUNCATED))
+
+
+def with_indicator(observation: torch.Tensor, value: float = 0.0) -> torch.Tensor:
+    """Observations [..., d] -> [..., d + 1] with the absorbing indicator set to ``value``."""
+    return torch.cat([observation, torch.full_like(observation[..., :1], value)], -1)
+
+
+class AbsorbingStateTransform(Transform):
+    """Appends the absorbing indicator (0) to ``observation`` as an env transform, and rewrites
+    transition batches with :meth:`absorb`.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> absorbing = AbsorbingStateTransform()
+        >>> batch = TensorDict({"observation": torch.ones(2, 3), "action": torch.ones(2, 1),
+        ...     "next": {"observation": torch.ones(2, 3), "reward": torch.ones(2, 1),
+        ...              "terminated": torch.tensor([[False], [True]]), "truncated": torch.zeros(2, 1, dtype=torch.bool),
+        ...              "done": torch.tensor([[False], [True]])}}, [2])
+        >>> out = absorbing.absorb(absorbing.add_indicator(batch))
+        >>> out.shape, out["next", "observation"][1].tolist(), out["observation"][2].tolist()
+        (torch.Size([3]), [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0])
+        >>> out["next", "terminated"].any().item()
+        False
+    """
+
+    def __init__(self, in_keys=(keys.OBSERVATION,)):
+        super().__init__(in_keys=list(in_keys), out_keys=list(in_keys))
+
+    def _apply_transform(self, observation: torch.Tensor) -> torch.Tensor:
+        return with_indicator(observation)
+
+    def _reset(self, tensordict: TensorDictBase, tensordict_reset: TensorDictBase) -> TensorDictBase:
+        return self._call(tensordict_reset)
+
+    def transform_observation_spec(self, observation_spec):
+        for key in self.in_keys:
+            spec = observation_spec[key]
+            shape = (*spec.shape[:-1], spec.shape[-1] + 1)
+            observation_spec[key] = Unbounded(shape=shape, dtype=spec.dtype, device=spec.device)
+        return observation_spec
+
+    @staticmethod
+    def add_indicator(batch: TensorDictBase) -> TensorDictBase:
+        """Offline data (demonstrations): add the 0 indicator to ``observation`` and its next."""
+        batch = batch.clone(False)
+        for key in (keys.OBSERVATION, NEXT_OBSERVATION):
+            batch.set(key, with_indicator(batch.get(key)))
+        return batch
+
+    @staticmethod
+    def absorb(batch: TensorDictBase) -> TensorDictBase:
+        """Transitions (with indicators) [N] -> [N + n_terminated]: each terminated transition's next
+        state becomes the absorbing state and stops being terminal, and an absorbing self-loop
+        (zero action, zero reward, not done) follows it. Truncated transitions are left as they are."""
+        batch = batch.select(*TRANSITION_KEYS, strict=False).clone()
+        terminated = batch.get(TERMINATED).reshape(batch.shape[0])
+        if not terminated.any():
+            return batch
+        absorbing = torch.zeros_like(batch.get(keys.OBSERVATION)[0])
+        absorbing[-1] = 1.0
+        next_observation = batch.get(NEXT_OBSERVATION)
+        next_observation[terminated] = absorbing
+        loops = batch[terminated].clone()
+        loops.set(keys.OBSERVATION, absorbing.expand_as(loops.get(keys.OBSERVATION)).clone())
+        loops.set(NEXT_OBSERVATION, absorbing.expand_as(loops.get(keys.OBSERVATION)).clone())
+        loops.set(keys.ACTION, torch.zeros_like(loops.get(keys.ACTION)))
+        for key in loops.keys(True, True):
+            if key[0] == keys.NEXT and key not in (NEXT_OBSERVATION,):
+                loops.set(key, torch.zeros_like(loops.get(key)))
+        batch.set(TERMINATED, torch.zeros_like(batch.get(TERMINATED)))
+        # done marks the end of the stored trajectory (it still ends there); only bootstrapping changes.
+        return torch.cat([batch, loops])
