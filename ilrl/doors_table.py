@@ -11,12 +11,19 @@ by appending to ``ROWS``.
 from __future__ import annotations
 
 import statistics
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from tqdm.auto import tqdm
 
 from ilrl.io import atomic_write_json, atomic_write_text
+
+
+def maxent_doors(**kwargs) -> dict:
+    from ilrl.tabular import maxent_doors as solve
+
+    return solve(**kwargs)
 
 # Source 001's results table (episodic return, std over evaluation episodes).
 SOURCE_001 = {
@@ -33,13 +40,15 @@ SOURCE_001 = {
 
 @dataclass
 class Row:
-    """One table row: a recipe and its overrides (``recipe=None``: the scripted expert)."""
+    """One table row: a recipe and its overrides; ``recipe=None``: the scripted expert, or
+    ``solver(seed)`` when given (an exact tabular method returning evaluate()'s keys)."""
 
     label: str
     recipe: str | None
     overrides: list[str] = field(default_factory=list)
     source_label: str | None = None
     default: bool = True  # False: only with `ilrl main --all` (minutes per seed)
+    solver: Callable[[int], dict] | None = None
 
 
 ROWS = [
@@ -51,6 +60,9 @@ ROWS = [
         "BC with entropy (MaxEnt)"),
     Row("DAgger (6 rounds x 480 steps), grid", "dagger", ["policy.encoding=grid"]),
     Row("DAgger (6 rounds x 480 steps), egocentric", "dagger", ["policy.encoding=egocentric"]),
+    Row("MaxEnt IRL (tabular, exact; cell + goal-offset features)", None,
+        solver=lambda seed: maxent_doors(seed=seed)),
+    Row("MaxEnt IRL (tabular, exact; cell features)", None, solver=lambda seed: maxent_doors(seed=seed, features="cells")),
     Row("PPO, env reward (800k steps)", "ppo", [], "PPO (forward RL)", default=False),
     Row("DQN, env reward (300k steps)", "dqn", [], "DQN (forward RL)", default=False),
     Row("GAIL-PPO, grid", "gail_ppo", [], "GAIL", default=False),
@@ -66,6 +78,9 @@ def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict
 
     runs = []
     for seed in seeds:
+        if row.solver is not None:
+            runs.append(row.solver(seed))
+            continue
         if row.recipe is None:
             runs.append(evaluate(DoorsExpert(), DoorsEnv()))
             continue
