@@ -12,7 +12,7 @@ over the optimal set, the optima of highest and lowest true value.
 
 How :func:`l1_matching` stays fast (``|S| = 100``, ``|A| = 2``, ``H = 100``: a few tenths of a
 second for all three LPs, where the plain formulation took two to three minutes on Reset Cliff;
-``benchmarks/tabular_speed.py`` and ``benchmarks/TABULAR.md`` have the figures), with the
+``benchmarks/tabular_speed.py`` and ``BENCHMARKS.md`` have the figures), with the
 answers unchanged:
 
 * **Aggregation.** At step ``h``, states whose target row is zero and that have the same
