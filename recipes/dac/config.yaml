@@ -9,7 +9,7 @@ demos:
   path: null                  # null = the zoo expert's demonstrations
   n_trajectories: 10
   n_transitions: null
-normalize: true
+normalize: false             # true standardises by the expert's statistics: on InvertedPendulum one expert feature has std 0.014, so the learner's falling states become inputs of ~70 (see README)
 absorbing: true               # absorbing states on termination (never on truncation)
 num_envs: 1
 frames_per_batch: 8
