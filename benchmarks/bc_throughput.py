@@ -38,7 +38,6 @@ import importlib.util
 import json
 import math
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -47,9 +46,8 @@ import warnings
 from collections.abc import Callable
 from pathlib import Path
 
-import tensordict
 import torch
-import torchrl
+from reporting import command_line, machine_note, write_report
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModule
 from torch import nn
@@ -260,27 +258,8 @@ def load_bcloss(path: str):
     return module.BCLoss
 
 
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
-def machine_note() -> dict:
-    return {
-        "cpu_count": os.cpu_count(),
-        "processor": cpu_model(),
-        "python": platform.python_version(),
-        "torch": torch.__version__,
-        "torchrl": torchrl.__version__,
-        "tensordict": tensordict.__version__,
-        "torch_threads": torch.get_num_threads(),
-        "loadavg_start": os.getloadavg(),
-    }
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -514,7 +493,7 @@ def main(argv: list[str] | None = None) -> dict:
 
     report = {
         "benchmark": "bc_throughput",
-        "command": " ".join([Path(sys.argv[0]).name] + (argv if argv is not None else sys.argv[1:])),
+        "command": command_line(argv),
         "config": {k: v for k, v in vars(args).items()},
         "machine": machine,
         "imitation": imitation_info,
@@ -523,10 +502,7 @@ def main(argv: list[str] | None = None) -> dict:
         "ratios": ratios,
         "notes": notes,
     }
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(report, indent=2))
-    print(f"\nwrote {out}")
+    write_report(args.out, report)
     return report
 
 

@@ -24,18 +24,14 @@ hand-written loop saves or costs). One torch thread (DESIGN.md: collection runs 
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
 import statistics
-import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
 
-import tensordict
 import torch
-import torchrl
+from reporting import command_line, machine_note, write_report
 from torchrl.collectors import Collector
 from torchrl.envs.utils import step_mdp
 
@@ -49,14 +45,6 @@ DEFAULT_STEPS = {1: 512, 64: 256, 4096: 32}
 QUICK_STEPS = {1: 32, 64: 32}
 
 
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def rollout_chunk(env: DoorsEnv, steps: int, policy=None) -> Callable[[], float]:
@@ -228,17 +216,7 @@ def main(argv: list[str] | None = None) -> dict:
         same = by_key.get((r["batch"], r["policy"], "env.rollout"))
         r["ratio_vs_rollout_same_batch"] = r["env_steps_per_s"] / same if same else None
     load_end = os.getloadavg()
-    machine = {
-        "cpu_count": os.cpu_count(),
-        "processor": cpu_model(),
-        "python": platform.python_version(),
-        "torch": torch.__version__,
-        "torchrl": torchrl.__version__,
-        "tensordict": tensordict.__version__,
-        "torch_threads": torch.get_num_threads(),
-        "loadavg_start": load_start,
-        "loadavg_end": load_end,
-    }
+    machine = {**machine_note(loadavg_end=load_end), "loadavg_start": load_start}
 
     print("\n## DoorsEnv throughput (env steps/s = TorchRL steps x batch)\n")
     print(
@@ -260,15 +238,12 @@ def main(argv: list[str] | None = None) -> dict:
 
     report = {
         "benchmark": "doors_throughput",
-        "command": " ".join([Path(sys.argv[0]).name] + (argv if argv is not None else sys.argv[1:])),
+        "command": command_line(argv),
         "config": vars(args),
         "machine": machine,
         "rows": results,
     }
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(report, indent=2))
-    print(f"\nwrote {out}")
+    write_report(args.out, report)
     return report
 
 

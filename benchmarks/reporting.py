@@ -1,0 +1,50 @@
+"""What every benchmark script records beside its figures: the machine, and the JSON report."""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import sys
+from pathlib import Path
+
+import tensordict
+import torch
+import torchrl
+
+
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def machine_note(**extra) -> dict:
+    """Cores, CPU, versions, torch threads and the load average now (the machine is shared)."""
+    return {
+        "cpu_count": os.cpu_count(),
+        "processor": cpu_model(),
+        "python": platform.python_version(),
+        "torch": torch.__version__,
+        "torchrl": torchrl.__version__,
+        "tensordict": tensordict.__version__,
+        "torch_threads": torch.get_num_threads(),
+        "loadavg_start": os.getloadavg(),
+        **extra,
+    }
+
+
+def command_line(argv: list[str] | None) -> str:
+    return " ".join([Path(sys.argv[0]).name] + (argv if argv is not None else sys.argv[1:]))
+
+
+def write_report(out: str | Path, report: dict) -> Path:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=2))
+    print(f"\nwrote {out}")
+    return out
