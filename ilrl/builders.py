@@ -114,13 +114,12 @@ def build_airl_loss(airl: Mapping, loss: Mapping, env: EnvBase, *, gamma: float)
     from ilrl.objectives import AIRLLoss
 
     airl = dict(airl)
-    encoder = _encoder(dict(encoding=airl.pop("encoding", "grid"), radius=airl.pop("radius", 3)), env)
-    shaping_encoder = _encoder(dict(encoding="grid" if encoder is None else "egocentric",
-                                    radius=getattr(encoder, "radius", 3)), env)
+    encoding = {"encoding": airl.pop("encoding", "grid"), "radius": airl.pop("radius", 3)}
     g = make_airl_reward_net(observation_dim(env), env.action_spec_unbatched, state_only=airl["state_only"],
-                             hidden_sizes=airl["reward_hidden_sizes"], activation=airl["activation"], encoder=encoder)
+                             hidden_sizes=airl["reward_hidden_sizes"], activation=airl["activation"],
+                             encoder=_encoder(dict(encoding), env))
     h = make_airl_shaping_net(observation_dim(env), hidden_sizes=airl["shaping_hidden_sizes"],
-                              activation=airl["activation"], encoder=shaping_encoder)
+                              activation=airl["activation"], encoder=_encoder(dict(encoding), env))
     return AIRLLoss(g, h, gamma=gamma, state_only=airl["state_only"], **dict(loss))
 
 
@@ -154,6 +153,12 @@ def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:
     if name not in classes:
         raise ValueError(f"optim.name must be one of {sorted(classes)}, got {name!r}")
     return classes[name](parameters, **optim)
+
+
+def eval_episodes(cfg) -> int | None:
+    """Episodes per evaluation: ``None`` on Doors (``evaluate`` then runs one per start column,
+    source 001's protocol), else ``cfg.eval_episodes``."""
+    return None if cfg.env.startswith("doors") else cfg.eval_episodes
 
 
 def register_env_state(env: EnvBase, normalizer=None) -> dict:

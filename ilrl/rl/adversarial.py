@@ -20,6 +20,7 @@ from ilrl.builders import (
     build_env,
     build_normalizer,
     build_value,
+    eval_episodes,
     register_env_state,
 )
 from ilrl.data import ObservationNormalizer
@@ -118,7 +119,7 @@ class ImitationSetup:
         return cls(demos, normalizer, expert, env, eval_env)
 
     def evaluate(self, actor, cfg) -> dict:
-        return evaluate(actor, self.eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+        return evaluate(actor, self.eval_env, eval_episodes(cfg))
 
 
 def train_adversarial_ppo(

@@ -18,6 +18,7 @@ from ilrl.builders import (
     build_env,
     build_normalizer,
     build_optimizer,
+    eval_episodes,
     register_env_state,
 )
 from ilrl.evaluation import evaluate
@@ -38,7 +39,7 @@ def train(cfg: DictConfig) -> dict:
     run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
 
     def evaluation() -> dict:
-        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+        return evaluate(actor, eval_env, eval_episodes(cfg))
 
     for step in run.steps(cfg.updates):
         batch = demos.sample(cfg.batch_size)

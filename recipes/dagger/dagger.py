@@ -18,6 +18,7 @@ from ilrl.builders import (
     build_env,
     build_normalizer,
     build_optimizer,
+    eval_episodes,
     register_env_state,
 )
 from ilrl.collectors import (
@@ -58,7 +59,7 @@ def train(cfg: DictConfig) -> dict:
                  **register_env_state(collect_env, normalizer))
 
     def evaluation() -> dict:
-        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+        return evaluate(actor, eval_env, eval_episodes(cfg))
 
     for step in run.steps((rounds + 1) * per_round):
         round_index, update = divmod(step, per_round)

@@ -1,6 +1,6 @@
 """DQN (TorchRL's DQNLoss, double-Q, Polyak target, ε-greedy) with the environment's reward.
 
-    python recipes/dqn/dqn.py                                  # Doors
+python recipes/dqn/dqn.py                                  # Doors
 """
 
 from __future__ import annotations
@@ -13,12 +13,12 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.modules import EGreedyModule, QValueActor
 from torchrl.objectives import DQNLoss, SoftUpdate
 
-from ilrl.builders import build_collector, build_env, build_q_values
+from ilrl.builders import build_collector, build_env, build_q_values, eval_episodes, register_env_state
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
-from ilrl.run import GeneratorState, Run
+from ilrl.run import Run
 
 
 def train(cfg: DictConfig) -> dict:
@@ -26,24 +26,35 @@ def train(cfg: DictConfig) -> dict:
     run = Run(cfg, algo="dqn")
     env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed)
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1)
-    q_actor = QValueActor(build_q_values(cfg.critic, env), in_keys=[keys.OBSERVATION], spec=env.action_spec_unbatched)
+    q_actor = QValueActor(
+        build_q_values(cfg.critic, env), in_keys=[keys.OBSERVATION], spec=env.action_spec_unbatched
+    )
     annealing_steps = cfg.exploration.annealing_frames // cfg.frames_per_batch
-    greedy = EGreedyModule(env.action_spec_unbatched, cfg.exploration.eps_init, cfg.exploration.eps_end,
-                           annealing_num_steps=annealing_steps)
-    loss = DQNLoss(q_actor, loss_function=cfg.dqn.loss_function, delay_value=True, double_dqn=cfg.dqn.double_dqn)
+    greedy = EGreedyModule(
+        env.action_spec_unbatched,
+        cfg.exploration.eps_init,
+        cfg.exploration.eps_end,
+        annealing_num_steps=annealing_steps,
+    )
+    loss = DQNLoss(
+        q_actor, loss_function=cfg.dqn.loss_function, delay_value=True, double_dqn=cfg.dqn.double_dqn
+    )
     loss.make_value_estimator(gamma=cfg.dqn.gamma)
     target = SoftUpdate(loss, tau=cfg.dqn.target_update_tau)
     optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.dqn.lr)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
-    run.register(loss=loss, optimizer=optimizer, greedy=greedy, buffer=buffer)
-    if getattr(env.base_env, "_generator", None) is not None:
-        run.register(env_rng=GeneratorState(env.base_env._generator))
-    collector = build_collector(env, TensorDictSequential(q_actor, greedy), frames_per_batch=cfg.frames_per_batch,
-                                total_frames=-1, init_random_frames=cfg.init_random_frames)
+    run.register(loss=loss, optimizer=optimizer, greedy=greedy, buffer=buffer, **register_env_state(env))
+    collector = build_collector(
+        env,
+        TensorDictSequential(q_actor, greedy),
+        frames_per_batch=cfg.frames_per_batch,
+        total_frames=-1,
+        init_random_frames=cfg.init_random_frames,
+    )
     batches = iter(collector)
 
     def evaluation() -> dict:
-        return evaluate(q_actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+        return evaluate(q_actor, eval_env, eval_episodes(cfg))
 
     for iteration in run.steps(cfg.total_frames // cfg.frames_per_batch):
         batch = next(batches)

@@ -1,7 +1,7 @@
 """PPO (TorchRL's ClipPPOLoss + GAE) with the environment's own reward.
 
-    python recipes/ppo/ppo.py                                 # Doors, 64 grids per tensor step
-    python recipes/ppo/ppo.py env=gym:InvertedPendulum-v5 num_envs=8 total_frames=200000
+python recipes/ppo/ppo.py                                 # Doors, 64 grids per tensor step
+python recipes/ppo/ppo.py env=gym:InvertedPendulum-v5 num_envs=8 total_frames=200000
 """
 
 from __future__ import annotations
@@ -10,11 +10,18 @@ import hydra
 import torch
 from omegaconf import DictConfig
 
-from ilrl.builders import build_actor, build_collector, build_env, build_value
+from ilrl.builders import (
+    build_actor,
+    build_collector,
+    build_env,
+    build_value,
+    eval_episodes,
+    register_env_state,
+)
 from ilrl.evaluation import evaluate
 from ilrl.recipes import print_result
 from ilrl.rl import PPOUpdater
-from ilrl.run import GeneratorState, Run, episode_returns
+from ilrl.run import Run, episode_returns
 
 
 def train(cfg: DictConfig) -> dict:
@@ -24,11 +31,11 @@ def train(cfg: DictConfig) -> dict:
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1)
     actor, critic = build_actor(cfg.policy, env), build_value(cfg.critic, env)
     ppo = PPOUpdater.from_config(actor, critic, cfg.ppo)
-    run.register(actor=actor, critic=critic, ppo=ppo, **env_rng(env))
+    run.register(actor=actor, critic=critic, ppo=ppo, **register_env_state(env))
     iterations = cfg.total_frames // cfg.frames_per_batch
 
     def evaluation() -> dict:
-        return evaluate(actor, eval_env, None if cfg.env.startswith("doors") else cfg.eval_episodes)
+        return evaluate(actor, eval_env, eval_episodes(cfg))
 
     collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1)
     batches = iter(collector)
@@ -39,18 +46,17 @@ def train(cfg: DictConfig) -> dict:
         run.counters["updates"] += 1
         collector.update_policy_weights_()
         finished = episode_returns(batch)
-        run.log({**{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")},
-                 **({"train/return_mean": finished.mean().item()} if finished.numel() else {})}, iteration + 1)
+        run.log(
+            {
+                **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")},
+                **({"train/return_mean": finished.mean().item()} if finished.numel() else {}),
+            },
+            iteration + 1,
+        )
         if (iteration + 1) % cfg.eval_every == 0:
             run.log({"eval/return_mean": evaluation()["return_mean"]}, iteration + 1)
     collector.shutdown()
     return run.finish(evaluation())
-
-
-def env_rng(env) -> dict:
-    """The env's own generator, when it has one (Doors), as a checkpoint component."""
-    generator = getattr(env.base_env, "_generator", None)
-    return {"env_rng": GeneratorState(generator)} if generator is not None else {}
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
