@@ -20,6 +20,9 @@ POSITION = "position"  # int64 [2]: (row, column) of the agent; for metrics and 
 START_COLUMN = "start_column"  # int64 []: the column the episode started in (goal column = 14 - start)
 DOOR = "door"  # int64 []: multi-modal Doors, the door index (0, 1, 2) the episode's expert uses
 
+# Multi-modal imitation (InfoGAIL)
+LATENT_CODE = "latent_code"  # float32 [code_dim]: the episode's latent code c (one-hot or continuous), fixed within an episode
+
 # Policy outputs
 LOGITS = "logits"  # float32 [n_actions]: categorical policy logits
 LOC = "loc"  # float32 [act_dim]: Gaussian mean

@@ -23,7 +23,7 @@ ZOO_RECIPES = {
     "gym:Pendulum-v1": ("sac", ["total_frames=12000", "init_random_frames=1000", "eval_every=1000"]),
     "gym:InvertedPendulum-v5": ("sac", ["total_frames=15000", "init_random_frames=1000", "eval_every=1000"]),
     "gym:HalfCheetah-v5": ("sac", ["total_frames=1000000", "init_random_frames=10000", "eval_every=20000"]),
-    "gym:Hopper-v5": ("sac", ["total_frames=1000000", "init_random_frames=10000", "eval_every=20000"]),
+    "gym:Hopper-v5": ("sac", ["total_frames=200000", "init_random_frames=5000", "eval_every=10000"]),
     "gym:Walker2d-v5": ("sac", ["total_frames=1000000", "init_random_frames=10000", "eval_every=20000"]),
     "dmc:cheetah-run": ("sac", ["total_frames=1000000", "init_random_frames=10000", "eval_every=20000"]),
     "dmc:walker-walk": ("sac", ["total_frames=1000000", "init_random_frames=10000", "eval_every=20000"]),
