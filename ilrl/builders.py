@@ -54,7 +54,7 @@ def _encoder(network: dict, env: EnvBase):
     encoding = network.pop("encoding", "grid")
     radius = network.pop("radius", 3)
     if isinstance(base_env(env), DoorsEnv):
-        return make_doors_encoder(encoding, **({"radius": radius} if encoding == "egocentric" else {}))
+        return make_doors_encoder(encoding, **({"radius": radius} if encoding.startswith("egocentric") else {}))
     if encoding != "grid":
         raise ValueError(f"encoding={encoding!r} is for Doors envs only")
     return None
@@ -64,12 +64,14 @@ def observation_dim(env: EnvBase) -> int:
     return env.observation_spec["observation"].shape[-1]
 
 
-def build_actor(policy: Mapping, env: EnvBase):
+def build_actor(policy: Mapping, env: EnvBase, *, latent_dim: int = 0):
     """``policy``: ``hidden_sizes``, ``activation``, ``distribution`` and, on Doors, ``encoding``
-    (``grid`` or ``egocentric``) and ``radius``."""
+    (``grid``, ``egocentric`` or ``egocentric_position``) and ``radius``; ``latent_dim`` > 0 for
+    π(a | s, c)."""
     policy = dict(policy)
     encoder = _encoder(policy, env)
-    return make_actor(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **policy)
+    return make_actor(observation_dim(env), env.action_spec_unbatched, encoder=encoder, latent_dim=latent_dim,
+                      **policy)
 
 
 def build_deterministic_actor(policy: Mapping, env: EnvBase):
@@ -77,11 +79,12 @@ def build_deterministic_actor(policy: Mapping, env: EnvBase):
     return make_deterministic_actor(observation_dim(env), env.action_spec_unbatched, **dict(policy))
 
 
-def build_value(critic: Mapping, env: EnvBase):
-    """V(s) from a ``critic`` sub-config (``hidden_sizes``, ``activation``, ``encoding``)."""
+def build_value(critic: Mapping, env: EnvBase, *, latent_dim: int = 0):
+    """V(s) (V(s, c) with ``latent_dim``) from a ``critic`` sub-config (``hidden_sizes``,
+    ``activation``, ``encoding``)."""
     critic = dict(critic)
     encoder = _encoder(critic, env)
-    return make_value(observation_dim(env), encoder=encoder, **critic)
+    return make_value(observation_dim(env), encoder=encoder, latent_dim=latent_dim, **critic)
 
 
 def build_q_values(critic: Mapping, env: EnvBase):
@@ -105,6 +108,17 @@ def build_discriminator(discriminator: Mapping, env: EnvBase):
     discriminator = dict(discriminator)
     encoder = _encoder(discriminator, env)
     return make_discriminator(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **discriminator)
+
+
+def build_posterior(posterior: Mapping, env: EnvBase, latent_dim: int, kind: str = "categorical"):
+    """InfoGAIL's Q(c | s, a) (``ilrl.modules.make_posterior``) from a ``posterior`` sub-config
+    shaped like the discriminator's (``input``, ``hidden_sizes``, ``activation``, ``encoding``)."""
+    from ilrl.modules.posteriors import make_posterior
+
+    posterior = dict(posterior)
+    encoder = _encoder(posterior, env)
+    return make_posterior(observation_dim(env), env.action_spec_unbatched, latent_dim, kind=kind, encoder=encoder,
+                          **posterior)
 
 
 def build_airl_loss(airl: Mapping, loss: Mapping, env: EnvBase, *, gamma: float):

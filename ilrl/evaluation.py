@@ -8,11 +8,11 @@ import functools
 import torch
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModuleBase
-from torchrl.envs import EnvBase, TransformedEnv
+from torchrl.envs import Compose, EnvBase, TransformedEnv
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 from ilrl.data import keys
-from ilrl.envs.doors import SIZE, DoorsEnv
+from ilrl.envs.doors import HORIZON, SIZE, DoorsEnv
 
 
 def base_env(env: EnvBase) -> EnvBase:
@@ -189,3 +189,126 @@ def reward_correlation(reward_module: TensorDictModuleBase, transitions: TensorD
     if denominator == 0:
         return float("nan")
     return (learned @ true).item() / denominator
+
+
+# -- mode recovery (multi-modal imitation: InfoGAIL) ---------------------------------------------
+
+
+def mode_recovery(modes_per_code: list[torch.Tensor], n_modes: int, *, threshold: float = 0.9) -> dict:
+    """Which mode each latent code's rollouts follow, from one tensor of mode samples per code
+    (mode indices in [0, n_modes), -1 for none; a sample is an episode or a step, as the caller's
+    mode function defines).
+
+    Returns ``mode_share`` [n_codes][n_modes] (the fraction of each code's samples in each mode),
+    ``assignment`` (the code -> mode matching maximising the matched share, Hungarian algorithm;
+    each mode used once), ``mode_accuracy`` (the fraction of all samples in their code's assigned
+    mode), and ``modes_recovered``: the number of codes whose assigned mode holds at least
+    ``threshold`` of their samples (the issue's ≥ 90%), so distinct modes by construction.
+
+    Example:
+        >>> out = mode_recovery([torch.tensor([0, 0, 0, 1]), torch.tensor([2, 2, 2, 2]), torch.tensor([2, 2, -1, 0])], 3)
+        >>> out["assignment"], out["modes_recovered"], round(out["mode_accuracy"], 3)
+        ([0, 2, 1], 1, 0.583)
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    share = torch.zeros(len(modes_per_code), n_modes, dtype=torch.float64)
+    sizes = []
+    for code, modes in enumerate(modes_per_code):
+        modes = torch.as_tensor(modes).flatten()
+        sizes.append(modes.numel())
+        valid = modes[(modes >= 0) & (modes < n_modes)]
+        share[code] = torch.bincount(valid, minlength=n_modes).double() / max(modes.numel(), 1)
+    codes, matched = linear_sum_assignment(-share.numpy())
+    assignment = [-1] * len(modes_per_code)
+    for code, mode in zip(codes.tolist(), matched.tolist()):
+        assignment[code] = mode
+    matched_share = [share[c, m].item() if m >= 0 else 0.0 for c, m in enumerate(assignment)]
+    total = sum(sizes)
+    return {
+        "mode_share": share.tolist(),
+        "assignment": assignment,
+        "mode_accuracy": sum(s * n for s, n in zip(matched_share, sizes)) / max(total, 1),
+        "modes_recovered": sum(s >= threshold for s in matched_share),
+    }
+
+
+def first_episode_mask(rollout: TensorDict) -> torch.Tensor:
+    """[B, T] True on the steps of each env's first episode of a rollout (one that auto-resets)."""
+    done = rollout[keys.NEXT, keys.DONE].reshape(*rollout.batch_size).long()
+    return (done.cumsum(-1) - done) == 0
+
+
+def doors_door_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
+    """The door (0, 1, 2 for columns 4, 9, 14) each env's first episode passes, -1 if none: the
+    column at its first visit of the wall row."""
+    from ilrl.envs.doors import DOOR_COLUMNS, WALL_ROW
+
+    position = rollout[keys.NEXT, keys.POSITION]  # [B, T, 2]
+    on_wall = (position[..., 0] == WALL_ROW) & mask
+    first = on_wall.float().argmax(-1)
+    column = position[torch.arange(position.shape[0]), first, 1]
+    door = torch.full_like(column, -1)
+    for index, door_column in enumerate(DOOR_COLUMNS):
+        door[column == door_column] = index
+    return torch.where(on_wall.any(-1), door, torch.full_like(door, -1))
+
+
+def _latent_transform(env: EnvBase):
+    from ilrl.envs.transforms import LatentCodeTransform
+
+    transform = env.transform if isinstance(env, TransformedEnv) else None
+    transforms = list(transform) if isinstance(transform, Compose) else [transform]
+    found = [t for t in transforms if isinstance(t, LatentCodeTransform)]
+    if len(found) != 1 or found[0].kind != "categorical":
+        raise ValueError("mode evaluation needs an env with one categorical LatentCodeTransform")
+    return found[0]
+
+
+@torch.no_grad()
+def evaluate_modes(
+    policy: TensorDictModuleBase,
+    env: EnvBase,
+    mode_fn,
+    n_modes: int,
+    *,
+    steps: int | None = None,
+    deterministic: bool = True,
+    threshold: float = 0.9,
+    keep_rollouts: bool = False,
+) -> dict:
+    """Roll ``policy`` out once per categorical code (the env's ``LatentCodeTransform`` pinned to
+    each in turn; one episode per env, first episodes only) and measure which mode each code
+    follows with ``mode_fn(rollout, first_episode_mask) -> mode samples`` (e.g.
+    :func:`doors_door_modes`); returns :func:`mode_recovery`'s dict plus ``return_per_code`` and,
+    with ``keep_rollouts``, the rollouts. On Doors it runs the 15 start columns per code.
+
+    A policy that ignores the code (BC, GAIL) is measured the same way: its codes all follow the
+    same modes, so at most one is recovered (mode collapse, in numbers).
+    """
+    reset = None
+    if isinstance(base_env(env), DoorsEnv):
+        env, reset = doors_eval_env(env)
+        steps = steps or HORIZON
+    if steps is None:
+        raise ValueError("steps is needed outside Doors (the episode length to roll out)")
+    latent = _latent_transform(env)
+    exploration = ExplorationType.DETERMINISTIC if deterministic else ExplorationType.RANDOM
+    modes, returns, rollouts = [], [], []
+    try:
+        for code in range(latent.dim):
+            latent.fixed_code = code
+            with set_exploration_type(exploration):
+                start = env.reset(reset.clone() if reset is not None else None)
+                rollout = env.rollout(steps, policy, tensordict=start, auto_reset=False, break_when_any_done=False)
+            mask = first_episode_mask(rollout)
+            returns.append((rollout[keys.NEXT, keys.REWARD].reshape(mask.shape) * mask).sum(-1).mean().item())
+            modes.append(mode_fn(rollout, mask))
+            if keep_rollouts:
+                rollouts.append(rollout)
+    finally:
+        latent.fixed_code = None
+    out = {**mode_recovery(modes, n_modes, threshold=threshold), "return_per_code": returns}
+    if keep_rollouts:
+        out["rollouts"] = rollouts
+    return out

@@ -1,9 +1,21 @@
 import pytest
 import torch
 from tensordict import TensorDict
+from tensordict.nn import TensorDictModule, TensorDictModuleBase
+from torchrl.envs import TransformedEnv
 
 from ilrl.envs import DoorsEnv, make_env
-from ilrl.evaluation import UniformRandomPolicy, evaluate, normalized_return, rollout_returns
+from ilrl.envs.transforms import LatentCodeTransform
+from ilrl.evaluation import (
+    UniformRandomPolicy,
+    doors_door_modes,
+    evaluate,
+    evaluate_modes,
+    first_episode_mask,
+    mode_recovery,
+    normalized_return,
+    rollout_returns,
+)
 from ilrl.experts import DoorsExpert
 
 
@@ -33,3 +45,56 @@ def test_episode_count_on_generic_env():
     metrics = evaluate(UniformRandomPolicy(env.action_spec_unbatched), env, n_episodes=3)
     assert metrics["n_episodes"] == 3 and metrics["episode_length_mean"] == 20
     assert metrics["normalized_return"] is None
+
+
+# -- mode recovery ---------------------------------------------------------------------------------
+
+
+class CodeToDoorExpert(TensorDictModuleBase):
+    """A policy whose code picks the door: the scripted expert pinned to door k for code k."""
+
+    in_keys = ["observation", "latent_code", "position", "start_column"]
+    out_keys = ["action"]
+
+    def __init__(self, permutation=(0, 1, 2)):
+        super().__init__()
+        self.experts = [DoorsExpert(door=d) for d in permutation]
+
+    def forward(self, td):
+        codes = td["latent_code"].argmax(-1)
+        actions = torch.stack([expert(td.clone())["action"] for expert in self.experts], -1)
+        td["action"] = actions.gather(-1, codes.unsqueeze(-1)).squeeze(-1)
+        return td
+
+
+def _multimodal_env():
+    return TransformedEnv(DoorsEnv(15, multimodal=True), LatentCodeTransform(3, seed=0))
+
+
+def test_mode_recovery_counts_codes_that_follow_distinct_modes():
+    out = mode_recovery([torch.tensor([1] * 9 + [0]), torch.tensor([1] * 10), torch.tensor([2] * 10)], 3)
+    assert out["assignment"][2] == 2 and sorted(out["assignment"]) == [0, 1, 2]
+    assert out["modes_recovered"] == 2  # codes 0 and 1 both follow mode 1: only one of them gets it
+    same = mode_recovery([torch.tensor([0] * 10)] * 3, 3)
+    assert same["modes_recovered"] == 1 and same["mode_accuracy"] == pytest.approx(1 / 3)
+
+
+def test_evaluate_modes_on_doors_code_experts_and_a_collapsed_policy():
+    env = _multimodal_env()
+    permuted = evaluate_modes(CodeToDoorExpert((2, 0, 1)), env, doors_door_modes, 3)
+    assert permuted["modes_recovered"] == 3 and permuted["assignment"] == [2, 0, 1]
+    assert permuted["mode_accuracy"] == 1.0
+    assert permuted["return_per_code"] == pytest.approx([16.33] * 3, abs=0.01)
+    collapsed = evaluate_modes(DoorsExpert(), env, doors_door_modes, 3)  # nearest door, ignores the code
+    assert collapsed["modes_recovered"] == 0 and collapsed["mode_share"][0] == collapsed["mode_share"][1]
+    assert env.transform.fixed_code is None  # evaluation leaves the env sampling codes again
+
+
+def test_doors_door_modes_marks_episodes_that_never_reach_the_wall():
+    env = _multimodal_env()
+    stay = TensorDictModule(lambda obs: torch.zeros(obs.shape[:-1], dtype=torch.long), ["observation"], ["action"])
+    out = evaluate_modes(stay, env, doors_door_modes, 3)
+    assert out["mode_share"] == [[0.0, 0.0, 0.0]] * 3 and out["modes_recovered"] == 0
+    rollout = env.rollout(40, UniformRandomPolicy(env.action_spec), break_when_any_done=False)
+    mask = first_episode_mask(rollout)
+    assert mask[:, :32].all() and not mask[:, 32:].any()

@@ -20,8 +20,14 @@ POSITION = "position"  # int64 [2]: (row, column) of the agent; for metrics and 
 START_COLUMN = "start_column"  # int64 []: the column the episode started in (goal column = 14 - start)
 DOOR = "door"  # int64 []: multi-modal Doors, the door index (0, 1, 2) the episode's expert uses
 
+# Lane keeping (ilrl.envs.lane)
+POSE = "pose"  # float32 [4]: (x, y, heading, speed) of the car; for metrics and pictures, not for policies
+LANE = "lane"  # int64 []: multi-modal lane keeping, the episode's target lane (0 left, 1 right), hidden from policies
+
 # Multi-modal imitation (InfoGAIL)
 LATENT_CODE = "latent_code"  # float32 [code_dim]: the episode's latent code c (one-hot or continuous), fixed within an episode
+POSTERIOR_LOGITS = "posterior_logits"  # float32 [code_dim]: Q(c | s, a) logits over discrete codes
+POSTERIOR_LOC = "posterior_loc"  # float32 [code_dim]: mean of the unit-variance Gaussian Q(c | s, a), continuous codes
 
 # Policy outputs
 LOGITS = "logits"  # float32 [n_actions]: categorical policy logits

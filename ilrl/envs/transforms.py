@@ -1,4 +1,7 @@
-"""Absorbing states (Kostrikov et al. 2019, "Discriminator-Actor-Critic", Sec. 4.2).
+"""Env transforms imitation learning needs and TorchRL lacks: absorbing states (DAC) and
+InfoGAIL's per-episode latent code.
+
+Absorbing states (Kostrikov et al. 2019, "Discriminator-Actor-Critic", Sec. 4.2).
 
 An episode that *terminates* enters an absorbing state that loops on itself forever, so an
 adversarial reward can value termination: a survival bonus (GAIL's positive −log(1 − D)) or a
@@ -18,7 +21,7 @@ from __future__ import annotations
 
 import torch
 from tensordict import TensorDictBase
-from torchrl.data import Unbounded
+from torchrl.data import Bounded, Unbounded
 from torchrl.envs import Transform
 
 from ilrl.data import keys
@@ -100,3 +103,87 @@ class AbsorbingStateTransform(Transform):
         batch.set(TERMINATED, torch.zeros_like(batch.get(TERMINATED)))
         # done marks the end of the stored trajectory (it still ends there); only bootstrapping changes.
         return torch.cat([batch, loops])
+
+
+LATENT_KINDS = ("categorical", "uniform", "normal")
+
+
+class LatentCodeTransform(Transform):
+    """Draws a latent code c per episode and keeps it through the episode under ``latent_code``
+    (InfoGAIL, Li et al. 2017: the policy π(a | s, c) is conditioned on a code drawn once per
+    trajectory from a fixed prior p(c)). TorchRL has no such transform.
+
+    ``kind``: ``"categorical"`` (a one-hot over ``dim`` codes, uniform prior; InfoGAIL's discrete
+    modes), ``"uniform"`` (U(-1, 1)^dim) or ``"normal"`` (N(0, I)). At every reset the envs being
+    reset draw a fresh code and the others keep theirs (partial resets in a collector); each step
+    copies the code into ``("next", "latent_code")``. Set ``fixed_code`` (a code index for
+    categorical, a vector otherwise; ``None`` to sample again) to roll out one code, as mode
+    evaluation does. Its own ``generator`` (seeded by ``seed``) makes the codes reproducible.
+
+    Example:
+        >>> from torchrl.envs import TransformedEnv
+        >>> from ilrl.envs import DoorsEnv
+        >>> env = TransformedEnv(DoorsEnv(4), LatentCodeTransform(3, seed=0))
+        >>> rollout = env.rollout(32, break_when_any_done=False)
+        >>> rollout["latent_code"].shape, bool((rollout["latent_code"] == rollout["latent_code"][:, :1]).all())
+        (torch.Size([4, 32, 3]), True)
+    """
+
+    def __init__(self, dim: int, kind: str = "categorical", *, seed: int | None = None,
+                 out_key: str = keys.LATENT_CODE):
+        if kind not in LATENT_KINDS:
+            raise ValueError(f"kind must be one of {LATENT_KINDS}, got {kind!r}")
+        if dim < 1 or (kind == "categorical" and dim < 2):
+            raise ValueError(f"dim must be >= 1 (>= 2 codes for categorical), got {dim}")
+        super().__init__(in_keys=[], out_keys=[out_key])
+        self.dim = dim
+        self.kind = kind
+        self.out_key = out_key
+        self.generator = torch.Generator()
+        if seed is not None:
+            self.generator.manual_seed(seed)
+        self.fixed_code: int | torch.Tensor | None = None
+
+    def sample(self, n: int) -> torch.Tensor:
+        """n codes [n, dim] from the prior (or ``fixed_code`` repeated)."""
+        if self.kind == "categorical":
+            if self.fixed_code is not None:
+                index = torch.full((n,), int(self.fixed_code), dtype=torch.long)
+            else:
+                index = torch.randint(self.dim, (n,), generator=self.generator)
+            return torch.nn.functional.one_hot(index, self.dim).float()
+        if self.fixed_code is not None:
+            return torch.as_tensor(self.fixed_code, dtype=torch.float32).expand(n, self.dim).clone()
+        if self.kind == "uniform":
+            return torch.rand(n, self.dim, generator=self.generator) * 2 - 1
+        return torch.randn(n, self.dim, generator=self.generator)
+
+    def _reset(self, tensordict: TensorDictBase, tensordict_reset: TensorDictBase) -> TensorDictBase:
+        batch = tensordict_reset.batch_size
+        n = batch.numel()
+        fresh = self.sample(n).reshape(*batch, self.dim)
+        previous = tensordict.get(self.out_key, None) if tensordict is not None else None
+        reset = tensordict.get("_reset", None) if tensordict is not None else None
+        if previous is not None and reset is not None:
+            reset = reset.reshape(*batch, 1)
+            fresh = torch.where(reset, fresh, previous.to(fresh.dtype))
+        tensordict_reset.set(self.out_key, fresh.to(tensordict_reset.device))
+        return tensordict_reset
+
+    def _step(self, tensordict: TensorDictBase, next_tensordict: TensorDictBase) -> TensorDictBase:
+        next_tensordict.set(self.out_key, tensordict.get(self.out_key))
+        return next_tensordict
+
+    def transform_observation_spec(self, observation_spec):
+        shape = (*observation_spec.shape, self.dim)
+        device = observation_spec.device
+        if self.kind == "categorical":
+            observation_spec[self.out_key] = Bounded(0.0, 1.0, shape=shape, dtype=torch.float32, device=device)
+        elif self.kind == "uniform":
+            observation_spec[self.out_key] = Bounded(-1.0, 1.0, shape=shape, dtype=torch.float32, device=device)
+        else:
+            observation_spec[self.out_key] = Unbounded(shape=shape, dtype=torch.float32, device=device)
+        return observation_spec
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(dim={self.dim}, kind={self.kind!r})"

@@ -1,5 +1,5 @@
-"""Networks as TensorDictModules: actor factories and Doors encoders (discriminators and posteriors
-come with their issues)."""
+"""Networks as TensorDictModules: actors and critics (optionally latent-conditioned),
+discriminators, AIRL reward nets, InfoGAIL posteriors and Doors encoders."""
 
 from ilrl.modules.actors import actor_distribution, make_actor, make_deterministic_actor, make_mlp
 from ilrl.modules.critics import make_q_values, make_state_action_value, make_value
@@ -10,6 +10,7 @@ from ilrl.modules.discriminators import (
     make_discriminator,
 )
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
+from ilrl.modules.posteriors import make_posterior
 
 __all__ = [
     "AIRLDiscriminator",
@@ -22,6 +23,7 @@ __all__ = [
     "make_deterministic_actor",
     "make_doors_encoder",
     "make_mlp",
+    "make_posterior",
     "make_q_values",
     "make_state_action_value",
     "make_value",

@@ -40,6 +40,33 @@ def make_mlp(in_features: int, out_features: int, hidden_sizes: Sequence[int], a
     )
 
 
+class ConditionedMLP(nn.Module):
+    """mlp(cat(encoder(observation), *conditions)): a network on the (encoded) observation and
+    extra inputs such as InfoGAIL's latent code c, which bypass the observation encoder."""
+
+    def __init__(self, observation_dim: int, condition_dim: int, out_features: int, hidden_sizes: Sequence[int],
+                 activation: str, encoder: nn.Module | None = None):
+        super().__init__()
+        self.encoder = encoder
+        features = observation_dim if encoder is None else encoder.out_features
+        self.mlp = make_mlp(features + condition_dim, out_features, hidden_sizes, activation)
+
+    def forward(self, observation: torch.Tensor, *conditions: torch.Tensor) -> torch.Tensor:
+        features = observation if self.encoder is None else self.encoder(observation)
+        return self.mlp(torch.cat([features, *(c.to(features.dtype) for c in conditions)], -1))
+
+
+def network_body(observation_dim: int, out_features: int, hidden_sizes: Sequence[int], activation: str,
+                 encoder: nn.Module | None = None, latent_dim: int = 0) -> nn.Module:
+    """The MLP (after an optional encoder) of actors and critics; with ``latent_dim`` > 0 it also
+    reads a latent code (a :class:`ConditionedMLP` called as ``net(observation, code)``)."""
+    if latent_dim:
+        return ConditionedMLP(observation_dim, latent_dim, out_features, hidden_sizes, activation, encoder)
+    if encoder is None:
+        return make_mlp(observation_dim, out_features, hidden_sizes, activation)
+    return nn.Sequential(encoder, make_mlp(encoder.out_features, out_features, hidden_sizes, activation))
+
+
 def make_actor(
     observation_dim: int,
     action_spec: TensorSpec,
@@ -49,27 +76,31 @@ def make_actor(
     distribution: str | None = None,
     in_key: str = keys.OBSERVATION,
     encoder: nn.Module | None = None,
+    latent_dim: int = 0,
+    latent_key: str = keys.LATENT_CODE,
 ) -> ProbabilisticActor:
     """An MLP policy for ``action_spec``: categorical logits for discrete actions, a (tanh-)Gaussian
     with state-dependent scale for continuous ones. ``actor.distribution_name`` tells which, for
     :class:`ilrl.objectives.BCLoss`. An ``encoder`` (an ``nn.Module`` with ``out_features``) is
-    applied to the observation before the MLP.
+    applied to the observation before the MLP. ``latent_dim`` > 0 makes it π(a | s, c), also
+    reading the code under ``latent_key`` (InfoGAIL).
 
     Example:
         >>> from torchrl.data import Categorical
         >>> actor = make_actor(225, Categorical(5))
         >>> actor.distribution_name
         'categorical'
+        >>> make_actor(225, Categorical(5), latent_dim=3).in_keys
+        ['observation', 'latent_code']
     """
     name = actor_distribution(action_spec, distribution)
+    in_keys = [in_key, latent_key] if latent_dim else [in_key]
 
     def body(out_features: int) -> nn.Module:
-        if encoder is None:
-            return make_mlp(observation_dim, out_features, hidden_sizes, activation)
-        return nn.Sequential(encoder, make_mlp(encoder.out_features, out_features, hidden_sizes, activation))
+        return network_body(observation_dim, out_features, hidden_sizes, activation, encoder, latent_dim)
 
     if name == "categorical":
-        net = TensorDictModule(body(action_spec.space.n), [in_key], [keys.LOGITS])
+        net = TensorDictModule(body(action_spec.space.n), in_keys, [keys.LOGITS])
         actor = ProbabilisticActor(
             net,
             in_keys=[keys.LOGITS],
@@ -80,7 +111,10 @@ def make_actor(
     else:
         action_dim = action_spec.shape[-1]
         net = TensorDictModule(
-            nn.Sequential(body(2 * action_dim), NormalParamExtractor()), [in_key], [keys.LOC, keys.SCALE]
+            # nn.Sequential keeps the state_dict layout of the shipped zoo experts.
+            _WithParamExtractor(body(2 * action_dim)) if latent_dim
+            else nn.Sequential(body(2 * action_dim), NormalParamExtractor()),
+            in_keys, [keys.LOC, keys.SCALE],
         )
         if name == "tanh_normal":
             distribution_class = TanhNormal
@@ -97,6 +131,18 @@ def make_actor(
         )
     actor.distribution_name = name
     return actor
+
+
+class _WithParamExtractor(nn.Module):
+    """body(*inputs) -> (loc, scale): ``nn.Sequential`` takes one input, a conditioned body two."""
+
+    def __init__(self, body: nn.Module):
+        super().__init__()
+        self.body = body
+        self.extract = NormalParamExtractor()
+
+    def forward(self, *inputs: torch.Tensor):
+        return self.extract(self.body(*inputs))
 
 
 class _ScaledTanh(nn.Module):

@@ -9,7 +9,7 @@ from torch import nn
 from torchrl.modules import ValueOperator
 
 from ilrl.data import keys
-from ilrl.modules.actors import make_mlp
+from ilrl.modules.actors import make_mlp, network_body
 
 
 def make_value(
@@ -19,8 +19,11 @@ def make_value(
     activation: str = "tanh",
     encoder: nn.Module | None = None,
     in_key: str = keys.OBSERVATION,
+    latent_dim: int = 0,
+    latent_key: str = keys.LATENT_CODE,
 ) -> ValueOperator:
-    """V(s) as a ``ValueOperator`` writing ``state_value`` (PPO's critic).
+    """V(s) as a ``ValueOperator`` writing ``state_value`` (PPO's critic); V(s, c) with
+    ``latent_dim`` > 0 (InfoGAIL: the mutual-information bonus depends on the code).
 
     Example:
         >>> import torch
@@ -29,11 +32,8 @@ def make_value(
         >>> value(TensorDict({"observation": torch.zeros(2, 3)}, [2]))["state_value"].shape
         torch.Size([2, 1])
     """
-    if encoder is None:
-        net = make_mlp(observation_dim, 1, hidden_sizes, activation)
-    else:
-        net = nn.Sequential(encoder, make_mlp(encoder.out_features, 1, hidden_sizes, activation))
-    return ValueOperator(net, in_keys=[in_key])
+    net = network_body(observation_dim, 1, hidden_sizes, activation, encoder, latent_dim)
+    return ValueOperator(net, in_keys=[in_key, latent_key] if latent_dim else [in_key])
 
 
 def make_q_values(
@@ -46,9 +46,7 @@ def make_q_values(
 ) -> nn.Module:
     """Q(s, ·) for discrete actions, an ``nn.Module`` mapping observations to ``n_actions`` values
     (wrap it in ``torchrl.modules.QValueActor`` for DQN)."""
-    if encoder is None:
-        return make_mlp(observation_dim, n_actions, hidden_sizes, activation)
-    return nn.Sequential(encoder, make_mlp(encoder.out_features, n_actions, hidden_sizes, activation))
+    return network_body(observation_dim, n_actions, hidden_sizes, activation, encoder)
 
 
 class _StateActionMLP(nn.Module):

@@ -112,7 +112,8 @@ def one_hot_action(action: torch.Tensor, n: int, reference: torch.Tensor | None 
 
 
 class DiscriminatorNet(nn.Module):
-    """An MLP on the concatenated inputs of one ``input`` kind, returning a logit [..., 1].
+    """An MLP on the concatenated inputs of one ``input`` kind, returning a logit [..., 1] (or
+    ``out_features`` outputs: InfoGAIL's posterior shares the discriminator's structure).
 
     Observations (s and s') go through the optional ``encoder`` first (shared by s and s');
     discrete actions are one-hot encoded. Called positionally with the tensors of
@@ -129,6 +130,7 @@ class DiscriminatorNet(nn.Module):
         hidden_sizes: Sequence[int] = (64, 64),
         activation: str = "tanh",
         encoder: nn.Module | None = None,
+        out_features: int = 1,
     ):
         super().__init__()
         if input not in INPUTS:
@@ -140,7 +142,7 @@ class DiscriminatorNet(nn.Module):
         self.encoder = encoder
         obs_features = observation_dim if encoder is None else encoder.out_features
         in_features = sum(action_dim if role == "action" else obs_features for role in self.roles)
-        self.mlp = make_mlp(in_features, 1, hidden_sizes, activation)
+        self.mlp = make_mlp(in_features, out_features, hidden_sizes, activation)
 
     def forward(self, *inputs: torch.Tensor) -> torch.Tensor:
         if len(inputs) != len(self.roles):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import torch
 from torch import nn
 
@@ -14,7 +16,8 @@ class DoorsEgocentricEncoder(nn.Module):
 
     Why: source 001's flat 225-cell grid gives an MLP no way to transfer "walk through the gap"
     from the start columns it has seen to those it has not; a local, translation-invariant view does.
-    It reads only what the observation holds (the goal is the start cell's mirror).
+    It reads only what the observation holds (the goal is the start cell's mirror). With
+    ``position=True`` it also gives the agent's (row, column) / 14.
 
     Example:
         >>> from ilrl.envs import DoorsEnv
@@ -23,7 +26,7 @@ class DoorsEgocentricEncoder(nn.Module):
         torch.Size([4, 51])
     """
 
-    def __init__(self, radius: int = 3):
+    def __init__(self, radius: int = 3, position: bool = False):
         super().__init__()
         if radius < 1:
             raise ValueError(f"radius must be >= 1, got {radius}")
@@ -33,7 +36,8 @@ class DoorsEgocentricEncoder(nn.Module):
         blocked[radius : radius + SIZE, radius : radius + SIZE] = wall_mask().float()
         self.register_buffer("blocked", blocked, persistent=False)
         self.register_buffer("window", torch.arange(width), persistent=False)
-        self.out_features = width * width + 2
+        self.position = position
+        self.out_features = width * width + 2 + (2 if position else 0)
 
     def forward(self, observation: torch.Tensor) -> torch.Tensor:
         position, start_column = decode(observation)
@@ -42,14 +46,23 @@ class DoorsEgocentricEncoder(nn.Module):
         cols = position[..., 1].reshape(-1, 1, 1) + self.window.view(1, 1, -1)
         view = self.blocked[rows, cols].reshape(*batch, -1)
         goal_offset = torch.stack([-position[..., 0], SIZE - 1 - start_column - position[..., 1]], -1)
-        return torch.cat([view, goal_offset.float() / (SIZE - 1)], -1)
+        features = [view, goal_offset.float() / (SIZE - 1)]
+        if self.position:
+            features.append(position.float() / (SIZE - 1))
+        return torch.cat(features, -1)
 
 
-ENCODERS = {"grid": None, "egocentric": DoorsEgocentricEncoder}
+ENCODERS = {
+    "grid": None,
+    "egocentric": DoorsEgocentricEncoder,
+    "egocentric_position": functools.partial(DoorsEgocentricEncoder, position=True),
+}
 
 
 def make_doors_encoder(encoding: str, **kwargs) -> nn.Module | None:
-    """``"grid"``: the raw 225-cell observation (source 001), ``None``; ``"egocentric"``: the encoder above."""
+    """``"grid"``: the raw 225-cell observation (source 001), ``None``; ``"egocentric"``: the encoder
+    above; ``"egocentric_position"``: it plus the agent's (row, column) / 14, which a policy needs to
+    head for a *particular* door (the multi-modal variant), not just the nearest one."""
     if encoding not in ENCODERS:
         raise ValueError(f"encoding must be one of {sorted(ENCODERS)}, got {encoding!r}")
     return None if ENCODERS[encoding] is None else ENCODERS[encoding](**kwargs)

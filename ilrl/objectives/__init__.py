@@ -3,5 +3,6 @@
 from ilrl.objectives.airl import AIRLLoss
 from ilrl.objectives.bc import BCLoss
 from ilrl.objectives.discriminator import DiscriminatorLoss
+from ilrl.objectives.infogail import InfoGAILPosteriorLoss
 
-__all__ = ["AIRLLoss", "BCLoss", "DiscriminatorLoss"]
+__all__ = ["AIRLLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss"]

@@ -81,6 +81,22 @@ def tanh_normal_entropy_estimate(loc: torch.Tensor, scale: torch.Tensor) -> torc
 # z = ±100 in float32).
 
 
+def posterior_log_prob(output: torch.Tensor, code: torch.Tensor, kind: str) -> torch.Tensor:
+    """log Q(c | s, a) [...] of InfoGAIL's posterior: ``"categorical"``: Σ_k c_k log softmax(output)_k
+    for a one-hot code c (the cross-entropy's negative); ``"continuous"``: the log-density of
+    N(output, I) at c, -½‖c - output‖² - (d/2) log 2π.
+
+    Example:
+        >>> round(posterior_log_prob(torch.tensor([0.0, 0.0]), torch.tensor([1.0, 0.0]), "categorical").item(), 4)
+        -0.6931
+    """
+    if kind == "categorical":
+        return (code * torch.log_softmax(output, -1)).sum(-1)
+    if kind == "continuous":
+        return -0.5 * (code - output).pow(2).sum(-1) - code.shape[-1] * _LOG_SQRT_2PI
+    raise ValueError(f"kind must be 'categorical' or 'continuous', got {kind!r}")
+
+
 def logistic_loss(margin: torch.Tensor) -> torch.Tensor:
     """ℓ(m) = log(1 + e^{-m}) = softplus(-m): GAIL's binary cross-entropy (Ho & Ermon 2016) in
     logit form. Not symmetric: ℓ(m) + ℓ(-m) = |m| + 2 softplus(-|m|) grows with |m|."""

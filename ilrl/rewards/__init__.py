@@ -9,11 +9,12 @@ from ilrl.rewards.functional import (
     log_d_reward,
     reward_function,
 )
-from ilrl.rewards.transforms import DiscriminatorReward
+from ilrl.rewards.transforms import DiscriminatorReward, MutualInformationBonus
 
 __all__ = [
     "REWARDS",
     "DiscriminatorReward",
+    "MutualInformationBonus",
     "airl_reward",
     "fairl_reward",
     "gail_reward",

@@ -13,6 +13,7 @@ from torchrl.envs import Transform
 
 from ilrl.data import keys
 from ilrl.modules.direct import module_output
+from ilrl.objectives.functional import posterior_log_prob
 from ilrl.rewards.functional import Clip, _clip, reward_function
 
 NEXT_REWARD = (keys.NEXT, keys.REWARD)
@@ -30,6 +31,18 @@ def _strip_next(key: NestedKey) -> NestedKey:
         raise ValueError(f"the key must live under 'next', got {key}")
     rest = key[1:]
     return rest[0] if len(rest) == 1 else rest
+
+
+def _transition_getter(tensordict: TensorDictBase, next_tensordict: TensorDictBase) -> Callable:
+    """``get(key)`` over one env step: ("next", ...) keys from the step's output, others from its input."""
+
+    def get(key):
+        key = _as_tuple(key)
+        if key[0] == keys.NEXT:
+            return next_tensordict.get(key[1:] if len(key) > 2 else key[1])
+        return tensordict.get(key if len(key) > 1 else key[0])
+
+    return get
 
 
 class DiscriminatorReward(Transform):
@@ -83,6 +96,9 @@ class DiscriminatorReward(Transform):
             or the buffer already holds normalised observations (DESIGN.md: one normalizer,
             applied once).
         normalize_keys: the input keys the normalizer applies to.
+        env_reward_coef: η of InfoGAIL's reward augmentation (Li et al. 2017, Sec. 5): the reward
+            becomes form(logits) + η · env reward, prior knowledge added to the imitation reward
+            (with η = 0, the default, the env's reward is only kept for logging).
 
     Example:
         >>> import torch
@@ -110,6 +126,7 @@ class DiscriminatorReward(Transform):
         logits_key: NestedKey = keys.LOGITS,
         normalizer: Callable[[torch.Tensor], torch.Tensor] | None = None,
         normalize_keys: Sequence[NestedKey] = (keys.OBSERVATION, (keys.NEXT, keys.OBSERVATION)),
+        env_reward_coef: float = 0.0,
     ):
         disc_keys = list(discriminator.in_keys)
         in_keys = disc_keys if in_keys is None else list(in_keys)
@@ -132,6 +149,9 @@ class DiscriminatorReward(Transform):
         self.__dict__["_normalizer"] = normalizer  # a reference too: the checkpoint saves the one normalizer
         self.normalize_keys = [_as_tuple(k) for k in normalize_keys]
         self._rename = list(zip(in_keys, disc_keys))
+        self.env_reward_coef = float(env_reward_coef)
+        if self.env_reward_coef and self._env_reward_leaf is None:
+            raise ValueError("env_reward_coef needs env_reward_key: the augmentation reads the env's reward")
 
     @property
     def discriminator(self) -> TensorDictModuleBase:
@@ -163,6 +183,8 @@ class DiscriminatorReward(Transform):
         present = tensordict.keys(include_nested=True)
         if self.env_reward_key is not None and self.env_reward_key not in present and self.out_key in present:
             tensordict.set(self.env_reward_key, tensordict.get(self.out_key))
+        if self.env_reward_coef:
+            reward = reward + self.env_reward_coef * tensordict.get(self.env_reward_key).to(reward.dtype)
         tensordict.set(self.out_key, reward.to(self._reward_dtype(tensordict)))
         return tensordict
 
@@ -171,17 +193,13 @@ class DiscriminatorReward(Transform):
         return existing.dtype if existing is not None else torch.float32
 
     def _step(self, tensordict: TensorDictBase, next_tensordict: TensorDictBase) -> TensorDictBase:
-        def get(key):
-            key = _as_tuple(key)
-            if key[0] == keys.NEXT:
-                return next_tensordict.get(key[1:] if len(key) > 2 else key[1])
-            return tensordict.get(key if len(key) > 1 else key[0])
-
-        reward = self.reward(get, next_tensordict.batch_size)
+        reward = self.reward(_transition_getter(tensordict, next_tensordict), next_tensordict.batch_size)
         existing = next_tensordict.get(self._reward_leaf, None)
         if self._env_reward_leaf is not None and existing is not None:
             if self._env_reward_leaf not in next_tensordict.keys(include_nested=True):
                 next_tensordict.set(self._env_reward_leaf, existing)
+        if self.env_reward_coef:
+            reward = reward + self.env_reward_coef * next_tensordict.get(self._env_reward_leaf).to(reward.dtype)
         dtype = existing.dtype if existing is not None else torch.float32
         next_tensordict.set(self._reward_leaf, reward.to(dtype))
         return next_tensordict
@@ -228,3 +246,77 @@ class DiscriminatorReward(Transform):
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(reward={self.reward_name!r}, clip={self.clip}, out_key={self.out_key})"
+
+
+class MutualInformationBonus(Transform):
+    """Adds InfoGAIL's mutual-information bonus λ · log Q(c | s, a) to ``("next", "reward")``
+    (Li et al. 2017, Sec. 4: the policy maximises the variational bound E[log Q(c | s, a)] on the
+    mutual information between its code and its behaviour). TorchRL has no such transform.
+
+    Like :class:`DiscriminatorReward` it holds a reference to the posterior that
+    :class:`~ilrl.objectives.InfoGAILPosteriorLoss` trains, evaluated under ``torch.no_grad``, and
+    works as an env transform (put it after the ``DiscriminatorReward``: it adds to the reward that
+    one wrote) or on a batch (``bonus(batch)`` after ``reward(batch)`` rewrites a collected batch
+    with the updated networks). Sign: the bonus is ≤ 0 for categorical codes and rises to 0 as Q
+    becomes sure of the code the transition was generated with, so the policy is paid for
+    behaving distinguishably per code.
+
+    Args:
+        posterior: the TensorDictModule of :func:`ilrl.modules.make_posterior`.
+        coef: λ, the bonus weight (InfoGAIL's λ₁).
+        latent_key: where the transition's code is (the step's input).
+        out_key: the reward the bonus is added to (under ``"next"``).
+
+    Example:
+        >>> import torch
+        >>> from torchrl.envs import TransformedEnv
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.envs.transforms import LatentCodeTransform
+        >>> from ilrl.modules import make_posterior
+        >>> q = make_posterior(225, DoorsEnv(1).action_spec_unbatched, latent_dim=3)
+        >>> env = TransformedEnv(DoorsEnv(2), LatentCodeTransform(3, seed=0))
+        >>> env.append_transform(MutualInformationBonus(q, coef=0.1))  # doctest: +ELLIPSIS
+        TransformedEnv(...)
+        >>> bool((env.rollout(4)["next", "reward"] < 1.5).all())
+        True
+    """
+
+    def __init__(self, posterior: TensorDictModuleBase, coef: float = 1.0, *,
+                 latent_key: NestedKey = keys.LATENT_CODE, out_key: NestedKey = NEXT_REWARD):
+        if coef < 0:
+            raise ValueError(f"coef must be >= 0, got {coef}")
+        self._reward_leaf = _strip_next(out_key)
+        super().__init__(in_keys=[*posterior.in_keys, latent_key], out_keys=[self._reward_leaf])
+        self.__dict__["_posterior"] = posterior  # a reference, not a submodule (see DiscriminatorReward)
+        self.coef = float(coef)
+        self.latent_key = latent_key
+        self.out_key = _as_tuple(out_key)
+
+    @property
+    def posterior(self) -> TensorDictModuleBase:
+        return self.__dict__["_posterior"]
+
+    def bonus(self, get: Callable[[NestedKey], torch.Tensor], batch_size: torch.Size) -> torch.Tensor:
+        """λ log Q(c | s, a) [..., 1] from the transition entries ``get(key)`` returns."""
+        inputs = TensorDict({key: get(key) for key in self.posterior.in_keys}, batch_size=batch_size)
+        with torch.no_grad():
+            output = module_output(self.posterior, inputs)
+            code = get(self.latent_key).to(output.dtype)
+            return self.coef * posterior_log_prob(output, code, self.posterior.latent_kind).unsqueeze(-1)
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        reward = tensordict.get(self.out_key)
+        tensordict.set(self.out_key, reward + self.bonus(tensordict.get, tensordict.batch_size).to(reward.dtype))
+        return tensordict
+
+    def _step(self, tensordict: TensorDictBase, next_tensordict: TensorDictBase) -> TensorDictBase:
+        reward = next_tensordict.get(self._reward_leaf)
+        bonus = self.bonus(_transition_getter(tensordict, next_tensordict), next_tensordict.batch_size)
+        next_tensordict.set(self._reward_leaf, reward + bonus.to(reward.dtype))
+        return next_tensordict
+
+    def _call(self, next_tensordict: TensorDictBase) -> TensorDictBase:
+        return next_tensordict  # the bonus needs (s, a, c): written in _step
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(coef={self.coef})"

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import torch
 from tensordict import TensorDict, TensorDictBase
-from torchrl.data import TensorDictReplayBuffer
+from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.envs import EnvBase
 
 from ilrl.builders import (
@@ -23,13 +23,14 @@ from ilrl.builders import (
     eval_episodes,
     register_env_state,
 )
-from ilrl.data import ObservationNormalizer
+from ilrl.data import ObservationNormalizer, keys
+from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import optimizer_step
-from ilrl.rewards import DiscriminatorReward
+from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
 from ilrl.rl.ppo import PPOUpdater
-from ilrl.run import Run, episode_returns
+from ilrl.run import GeneratorState, Run, episode_returns
 
 
 def policy_log_prob(actor, batch: TensorDictBase) -> torch.Tensor:
@@ -41,27 +42,53 @@ def policy_log_prob(actor, batch: TensorDictBase) -> torch.Tensor:
 
 
 class DiscriminatorTrainer:
-    """One discriminator step on ``batch_size`` expert and ``batch_size`` policy transitions
-    (uniform samples), with an optional ``prepare`` hook that fills extra keys in both groups
-    (AIRL's current log π)."""
+    """Discriminator steps on ``batch_size`` expert and ``batch_size`` policy transitions (uniform
+    samples), with an optional ``prepare`` hook that fills extra keys in both groups (AIRL's
+    current log π).
+
+    ``observe(batch)`` hands it each new policy batch. By default the policy samples come from
+    that latest batch; with ``policy_buffer_size`` > 0 they come from a replay buffer of the last
+    ``policy_buffer_size`` policy transitions (InfoGAIL's "replay buffer of past policy samples",
+    Li et al. 2017 Sec. 5: the discriminator does not forget earlier policies' mistakes)."""
 
     def __init__(self, loss, optimizer: torch.optim.Optimizer, expert: TensorDictBase, *, batch_size: int,
-                 prepare: Callable[[TensorDictBase], TensorDictBase] | None = None):
+                 prepare: Callable[[TensorDictBase], TensorDictBase] | None = None, policy_buffer_size: int = 0):
         self.loss = loss
         self.optimizer = optimizer
         self.expert = expert
         self.batch_size = batch_size
         self.prepare = prepare
+        self.history = None
+        if policy_buffer_size:
+            self.history = TensorDictReplayBuffer(storage=LazyTensorStorage(policy_buffer_size),
+                                                  batch_size=batch_size)
+        self._latest: TensorDictBase | None = None
 
-    def step(self, policy_batch: TensorDictBase) -> dict[str, float]:
+    def observe(self, policy_batch: TensorDictBase) -> None:
         flat = policy_batch.reshape(-1)
+        if self.history is not None:
+            self.history.extend(flat.select(*self.loss.discriminator.in_keys, strict=False))
+        self._latest = flat
+
+    def step(self, policy_batch: TensorDictBase | None = None) -> dict[str, float]:
+        """One update; ``policy_batch`` (when given) is observed first."""
+        if policy_batch is not None:
+            self.observe(policy_batch)
+        if self.history is not None:
+            policy = self.history.sample()
+        else:
+            policy = self._latest[torch.randint(self._latest.shape[0], (self.batch_size,))]
         pair = TensorDict({
             "expert": self.expert[torch.randint(self.expert.shape[0], (self.batch_size,))],
-            "policy": flat[torch.randint(flat.shape[0], (self.batch_size,))],
+            "policy": policy,
         }, [])
         if self.prepare is not None:
             pair = self.prepare(pair)
         return optimizer_step(self.loss(pair), self.optimizer)
+
+
+# Evaluation entries logged as learning curves (the rest of the dict is constant or a list).
+EVAL_CURVES = ("return_mean", "return_std", "normalized_return", "mode_accuracy", "modes_recovered")
 
 
 def adversarial_ppo_loop(
@@ -69,31 +96,39 @@ def adversarial_ppo_loop(
     *,
     collector,
     ppo: PPOUpdater,
-    reward: DiscriminatorReward,
+    reward: Callable[[TensorDictBase], TensorDictBase],
     discriminator: DiscriminatorTrainer,
     discriminator_updates: int,
     iterations: int,
     evaluation: Callable[[], dict],
     eval_every: int,
+    auxiliary: Callable[[TensorDictBase], dict] | None = None,
 ) -> None:
+    """``reward(batch)`` rewrites a batch's rewards with the networks just updated (a
+    ``DiscriminatorReward``, or it followed by a bonus); ``auxiliary(batch)`` trains any other
+    network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics."""
     batches = iter(collector)
     for iteration in run.steps(iterations):
         batch = next(batches)
         run.counters["env_steps"] += batch.numel()
+        discriminator.observe(batch)
         for _ in range(discriminator_updates):
-            disc_stats = discriminator.step(batch)
-        reward(batch)  # this batch's rewards from the discriminator just updated
+            disc_stats = discriminator.step()
+        extra = auxiliary(batch) if auxiliary is not None else {}
+        reward(batch)  # this batch's rewards from the networks just updated
         stats = ppo.update(batch)
         run.counters["updates"] += 1
         collector.update_policy_weights_()
         finished = episode_returns(batch, reward_key=("next", "env_reward"))
-        metrics = {f"loss/{k}": v for k, v in {**stats, **disc_stats}.items() if k.startswith("loss")}
-        metrics.update({f"train/{k}": disc_stats[k] for k in ("expert_accuracy", "policy_accuracy")})
+        losses = {**stats, **disc_stats, **extra}
+        metrics = {f"loss/{k}": v for k, v in losses.items() if k.startswith("loss")}
+        metrics.update({f"train/{k}": v for k, v in {**disc_stats, **extra}.items() if not k.startswith("loss")})
         if finished.numel():
             metrics["train/env_return_mean"] = finished.mean().item()
         run.log(metrics, iteration + 1)
         if (iteration + 1) % eval_every == 0:
-            run.log({"eval/return_mean": evaluation()["return_mean"]}, iteration + 1)
+            results = evaluation()
+            run.log({f"eval/{k}": v for k, v in results.items() if k in EVAL_CURVES and v is not None}, iteration + 1)
     collector.shutdown()
 
 
@@ -107,6 +142,30 @@ class ImitationSetup:
     expert: TensorDictBase
     env: EnvBase
     eval_env: EnvBase
+    latent: LatentCodeTransform | None = None
+
+    def add_latent(self, dim: int, kind: str = "categorical", *, seed: int) -> LatentCodeTransform:
+        """InfoGAIL: a per-episode code c on the training and the eval env (each its own stream);
+        returns the training env's transform."""
+        self.latent = LatentCodeTransform(dim, kind, seed=seed)
+        self.env.append_transform(self.latent)
+        self.eval_env.append_transform(LatentCodeTransform(dim, kind, seed=seed + 1))
+        return self.latent
+
+    def bc_demonstrations(self) -> TensorDictReplayBuffer:
+        """The demonstrations a BC warm start samples: with a latent code, each trajectory gets
+        one code drawn from the prior (the demonstrations carry none), so π(a | s, c) starts as the
+        demonstrations' mixture for every code and InfoGAIL separates the modes from there."""
+        if self.latent is None:
+            return self.demos
+        data = self.demos[:].clone()  # the storage's view is locked
+        episode = data[keys.EPISODE].reshape(-1)
+        _, index = torch.unique(episode, return_inverse=True)
+        codes = self.latent.sample(int(index.max()) + 1)
+        data.set(keys.LATENT_CODE, codes[index])
+        buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(len(data)))
+        buffer.extend(data)
+        return buffer
 
     @classmethod
     def from_config(cls, cfg) -> ImitationSetup:
@@ -122,6 +181,22 @@ class ImitationSetup:
         return evaluate(actor, self.eval_env, eval_episodes(cfg))
 
 
+class PosteriorTrainer:
+    """InfoGAIL's posterior updates on each fresh policy batch: ``updates`` steps of
+    :class:`~ilrl.objectives.InfoGAILPosteriorLoss` on ``batch_size`` uniform samples."""
+
+    def __init__(self, loss, optimizer: torch.optim.Optimizer, *, batch_size: int, updates: int):
+        self.loss, self.optimizer = loss, optimizer
+        self.batch_size, self.updates = batch_size, updates
+
+    def step(self, policy_batch: TensorDictBase) -> dict[str, float]:
+        flat = policy_batch.reshape(-1)
+        stats: dict[str, float] = {}
+        for _ in range(self.updates):
+            stats = optimizer_step(self.loss(flat[torch.randint(flat.shape[0], (self.batch_size,))]), self.optimizer)
+        return stats
+
+
 def train_adversarial_ppo(
     cfg,
     run: Run,
@@ -130,27 +205,60 @@ def train_adversarial_ppo(
     loss,
     reward_network,
     prepare: Callable[[object, TensorDictBase], TensorDictBase] | None = None,
+    posterior=None,
+    evaluation: Callable[[object], dict] | None = None,
 ):
     """Wire and run adversarial imitation on PPO from a recipe config (``policy``, ``critic``,
     ``ppo``, ``discriminator_optim``, ``reward``, ``bc_warm_start``, ``frames_per_batch``,
     ``total_frames``, ``eval_every``): ``loss`` trains ``reward_network``'s parameters, and
-    ``DiscriminatorReward(reward_network)`` writes the policy's reward after the env's normalizer.
-    ``prepare(actor, pair)`` fills extra keys of each discriminator batch. Returns the actor."""
-    reward = DiscriminatorReward(reward_network, reward=cfg.reward.form, clip=cfg.reward.clip)
+    ``DiscriminatorReward(reward_network)`` writes the policy's reward after the env's normalizer
+    (plus ``reward.env_coef`` times the env's reward: InfoGAIL's reward augmentation).
+    ``prepare(actor, pair)`` fills extra keys of each discriminator batch;
+    ``discriminator_optim.policy_buffer_size`` > 0 trains the discriminator on a replay buffer of
+    past policy samples. InfoGAIL: with ``setup.add_latent(...)`` called, actor and critic read the
+    code, and ``posterior`` (an :class:`~ilrl.objectives.InfoGAILPosteriorLoss`, trained by the
+    ``posterior_optim`` sub-config) adds ``MutualInformationBonus(coef=cfg.infogail.mi_coef)``.
+    ``evaluation(actor)`` (default ``setup.evaluate``) runs every ``eval_every`` iterations. Returns
+    the actor."""
+    reward = DiscriminatorReward(reward_network, reward=cfg.reward.form, clip=cfg.reward.clip,
+                                 env_reward_coef=cfg.reward.get("env_coef", 0.0))
     setup.env.append_transform(reward)  # after the normalizer: it sees what the loss sees
-    actor, critic = build_actor(cfg.policy, setup.env), build_value(cfg.critic, setup.env)
+    latent_dim = setup.latent.dim if setup.latent is not None else 0
+    actor = build_actor(cfg.policy, setup.env, latent_dim=latent_dim)
+    critic = build_value(cfg.critic, setup.env, latent_dim=latent_dim)
     ppo = PPOUpdater.from_config(actor, critic, cfg.ppo)
     optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
     trainer = DiscriminatorTrainer(loss, optimizer, setup.expert, batch_size=cfg.discriminator_optim.batch_size,
-                                   prepare=None if prepare is None else functools.partial(prepare, actor))
-    run.register(actor=actor, critic=critic, ppo=ppo, discriminator=loss, disc_optimizer=optimizer,
-                 **register_env_state(setup.env, setup.normalizer))
+                                   prepare=None if prepare is None else functools.partial(prepare, actor),
+                                   policy_buffer_size=cfg.discriminator_optim.get("policy_buffer_size", 0))
+    components = dict(actor=actor, critic=critic, ppo=ppo, discriminator=loss, disc_optimizer=optimizer,
+                      **register_env_state(setup.env, setup.normalizer))
+    rewrite, auxiliary = reward, None
+    if posterior is not None:
+        if setup.latent is None:
+            raise ValueError("a posterior needs a latent code: call setup.add_latent(...) first")
+        bonus = MutualInformationBonus(posterior.posterior, coef=cfg.infogail.mi_coef)
+        setup.env.append_transform(bonus)
+        posterior_optimizer = torch.optim.Adam(posterior.parameters(), lr=cfg.posterior_optim.lr)
+        auxiliary = PosteriorTrainer(posterior, posterior_optimizer, batch_size=cfg.posterior_optim.batch_size,
+                                     updates=cfg.posterior_optim.updates_per_iteration).step
+
+        def rewrite(batch):
+            return bonus(reward(batch))
+
+        components.update(posterior=posterior, posterior_optimizer=posterior_optimizer)
+    if setup.latent is not None:
+        components["latent_rng"] = GeneratorState(setup.latent.generator)
+    if trainer.history is not None:
+        components["policy_history"] = trainer.history
+    run.register(**components)
     if cfg.bc_warm_start.updates and not cfg.resume:
-        pretrain_bc(actor, setup.demos, updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr,
+        pretrain_bc(actor, setup.bc_demonstrations(), updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr,
                     normalizer=setup.normalizer)
     collector = build_collector(setup.env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1)
-    adversarial_ppo_loop(run, collector=collector, ppo=ppo, reward=reward, discriminator=trainer,
+    evaluation = evaluation or (lambda policy: setup.evaluate(policy, cfg))
+    adversarial_ppo_loop(run, collector=collector, ppo=ppo, reward=rewrite, discriminator=trainer,
                          discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
                          iterations=cfg.total_frames // cfg.frames_per_batch,
-                         evaluation=lambda: setup.evaluate(actor, cfg), eval_every=cfg.eval_every)
+                         evaluation=lambda: evaluation(actor), eval_every=cfg.eval_every, auxiliary=auxiliary)
     return actor

@@ -19,11 +19,14 @@ SMOKE = {
     "airl_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1"],
     "dac_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
                 "batch_size=16", "discriminator_optim.batch_size=16", "demos.n_trajectories=2"],
+    "infogail_ppo": ["total_frames=4096", "frames_per_batch=2048", "num_envs=64", "eval_every=1",
+                     "discriminator_loss.loss=wasserstein", "discriminator_loss.gradient_penalty=10",
+                     "discriminator_optim.policy_buffer_size=3000", "bc_warm_start.updates=5", "reward.env_coef=0.5"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
 
-DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo"}
+DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo"}
 
 
 # Recipes whose output is not one policy's return have smoke tests of their own.
@@ -44,6 +47,8 @@ def test_recipe_smoke(name, tmp_path):
     assert (tmp_path / "config.yaml").exists()
     if name == "airl_ppo":
         assert (tmp_path / "airl_reward.pt").exists()
+    if name == "infogail_ppo":
+        assert len(on_disk["return_per_code"]) == 3 and 0 <= on_disk["modes_recovered"] <= 3
 
 
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):

@@ -1,0 +1,90 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
+# InfoGAIL (Li, Song & Ermon 2017) on PPO: GAIL's discriminator plus a posterior Q(c | s, a) whose
+# log-likelihood of the episode's latent code rewards the policy, so each code imitates one mode
+# of the unlabelled multi-modal demonstrations.
+env: doors-multimodal
+seed: 0
+demos:
+  path: null
+  n_trajectories: null         # doors-multimodal: 45 trajectories, each start through each door
+  n_transitions: null
+normalize: false
+latent:                        # ilrl.envs.transforms.LatentCodeTransform
+  dim: 3                       # number of codes (the Doors grid's 3 doors)
+  kind: categorical
+num_envs: 64
+frames_per_batch: 2048
+total_frames: 800000
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: egocentric_position  # the local view plus where the agent is: a code can name a door
+critic:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: egocentric_position
+ppo:
+  gamma: 0.99
+  lmbda: 0.95
+  clip_epsilon: 0.2
+  entropy_coeff: 0.01
+  critic_coeff: 0.5
+  normalize_advantage: true
+  epochs: 4
+  minibatch_size: 256
+  lr: 0.0003
+  max_grad_norm: 0.5
+discriminator:                 # ilrl.modules.make_discriminator
+  input: state_action
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: egocentric_position
+discriminator_loss:            # ilrl.objectives.DiscriminatorLoss (InfoGAIL's paper: wasserstein + gradient_penalty)
+  loss: logistic
+  gradient_penalty: 0.0
+  gp_target: 1.0
+  gp_mode: interpolate
+  entropy_bonus: 0.0
+  weight_decay: 0.0
+discriminator_optim:
+  lr: 0.0003
+  updates_per_iteration: 4
+  batch_size: 256
+  policy_buffer_size: 0        # > 0: the discriminator samples past policy transitions (InfoGAIL's replay buffer)
+posterior:                     # ilrl.modules.make_posterior: Q(c | s, a), the discriminator's structure
+  input: state_action
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: egocentric_position
+posterior_optim:
+  lr: 0.001
+  updates_per_iteration: 4
+  batch_size: 256
+infogail:
+  mi_coef: 1.0                 # λ: weight of the bonus λ log Q(c | s, a)
+reward:
+  form: gail
+  clip: null
+  env_coef: 0.0                # η: reward augmentation with the env's reward (InfoGAIL Sec. 5)
+bc_warm_start:
+  updates: 0                   # > 0: BC on the demonstrations (a random code per trajectory) first
+  lr: 0.001
+mode_threshold: 0.9            # a code recovers a mode when >= this share of its rollouts follow it
+eval_every: 20
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 20
+progress: true
+key_metric: eval/modes_recovered
+hydra:
+  output_subdir: null
+  run:
+    dir: .
