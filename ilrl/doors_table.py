@@ -67,6 +67,12 @@ ROWS = [
     Row("DQN, env reward (300k steps)", "dqn", [], "DQN (forward RL)", default=False),
     Row("GAIL-PPO, grid", "gail_ppo", [], "GAIL", default=False),
     Row("AIRL-PPO, grid", "airl_ppo", [], "AIRL", default=False),
+    # Multi-modal Doors (45 unlabelled trajectories, each start through each door): the return and
+    # how many of the 3 door modes the codes recover (BC and GAIL ignore the code: mode collapse).
+    Row("BC, multi-modal demos, egocentric+position", "bc",
+        ["env=doors-multimodal", "demos.n_transitions=null", "policy.encoding=egocentric_position"], default=False),
+    Row("InfoGAIL-PPO, multi-modal demos (1.6M steps)", "infogail_ppo",
+        [], "InfoGAIL", default=False),
 ]
 
 
@@ -99,19 +105,23 @@ def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict
         "n_seeds": len(runs),
         "source_001": SOURCE_001.get(row.source_label) if row.source_label else None,
         "overrides": row.overrides,
+        # multi-modal rows: how many of the 3 door modes each seed's codes recovered
+        "modes_recovered": [r["modes_recovered"] for r in runs] if all("modes_recovered" in r for r in runs) else None,
     }
 
 
 def markdown_table(results: list[dict]) -> str:
     lines = [
-        "| method | return (mean over seeds) | std over seeds | episode std | normalised | seeds | source 001 |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| method | return (mean over seeds) | std over seeds | episode std | normalised | seeds | source 001 "
+        "| modes recovered per seed |",
+        "|---|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in results:
         source = f"{r['source_001'][0]:.2f} ± {r['source_001'][1]:.2f}" if r["source_001"] else "—"
+        modes = ", ".join(str(m) for m in r["modes_recovered"]) if r.get("modes_recovered") else "—"
         lines.append(
             f"| {r['label']} | {r['return_mean']:.2f} | {r['return_std_over_seeds']:.2f} | {r['episode_std']:.2f} "
-            f"| {r['normalized_return']:.3f} | {r['n_seeds']} | {source} |"
+            f"| {r['normalized_return']:.3f} | {r['n_seeds']} | {source} | {modes} |"
         )
     return "\n".join(lines) + "\n"
 

@@ -255,14 +255,15 @@ def doors_door_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
 
 
 def _latent_transform(env: EnvBase):
+    """The env's LatentCodeTransform, or None."""
     from ilrl.envs.transforms import LatentCodeTransform
 
     transform = env.transform if isinstance(env, TransformedEnv) else None
     transforms = list(transform) if isinstance(transform, Compose) else [transform]
     found = [t for t in transforms if isinstance(t, LatentCodeTransform)]
-    if len(found) != 1 or found[0].kind != "categorical":
-        raise ValueError("mode evaluation needs an env with one categorical LatentCodeTransform")
-    return found[0]
+    if len(found) > 1 or (found and found[0].kind != "categorical"):
+        raise ValueError("mode evaluation needs at most one LatentCodeTransform, a categorical one")
+    return found[0] if found else None
 
 
 @torch.no_grad()
@@ -276,6 +277,7 @@ def evaluate_modes(
     deterministic: bool = True,
     threshold: float = 0.9,
     keep_rollouts: bool = False,
+    n_codes: int | None = None,
 ) -> dict:
     """Roll ``policy`` out once per categorical code (the env's ``LatentCodeTransform`` pinned to
     each in turn; one episode per env, first episodes only) and measure which mode each code
@@ -283,9 +285,12 @@ def evaluate_modes(
     :func:`doors_door_modes`); returns :func:`mode_recovery`'s dict plus ``return_per_code`` and,
     with ``keep_rollouts``, the rollouts. On Doors it runs the 15 start columns per code.
 
-    A policy that ignores the code (BC, GAIL) is measured the same way: its codes all follow the
-    same modes, so at most one is recovered (mode collapse, in numbers).
+    A policy that ignores the code (BC, GAIL) is measured the same way (on an env without a code,
+    ``n_codes`` codes, default ``n_modes``, are added to a wrapper): its codes all follow the same
+    modes, so at most one is recovered (mode collapse, in numbers).
     """
+    from ilrl.envs.transforms import LatentCodeTransform
+
     reset = None
     if isinstance(base_env(env), DoorsEnv):
         env, reset = doors_eval_env(env)
@@ -293,6 +298,13 @@ def evaluate_modes(
     if steps is None:
         raise ValueError("steps is needed outside Doors (the episode length to roll out)")
     latent = _latent_transform(env)
+    if latent is None:  # a copy of the env's transforms with a code added (the caller's env is left as it is)
+        latent = LatentCodeTransform(n_codes or n_modes)
+        if isinstance(env, TransformedEnv):
+            env = TransformedEnv(env.base_env, env.transform.clone())
+            env.append_transform(latent)
+        else:
+            env = TransformedEnv(env, latent)
     exploration = ExplorationType.DETERMINISTIC if deterministic else ExplorationType.RANDOM
     modes, returns, rollouts = [], [], []
     try:
@@ -312,3 +324,27 @@ def evaluate_modes(
     if keep_rollouts:
         out["rollouts"] = rollouts
     return out
+
+
+def lane_step_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
+    """The lane (0 left, 1 right) of every first-episode step: a code "keeps its lane" when at
+    least the threshold share of its steps are in one lane (source 002's two driving styles)."""
+    from ilrl.envs.lane import lane_index
+
+    return lane_index(rollout[keys.NEXT, keys.POSE])[mask]
+
+
+# Multi-modal env ids: how a rollout's mode is read, and how many modes there are.
+MODES = {"doors-multimodal": (doors_door_modes, 3), "lane-multimodal": (lane_step_modes, 2)}
+
+
+def evaluate_with_modes(policy: TensorDictModuleBase, env: EnvBase, env_id: str, n_episodes: int | None = None, *,
+                        threshold: float = 0.9) -> dict:
+    """:func:`evaluate`, plus :func:`evaluate_modes` on the multi-modal env ids of ``MODES``
+    (any policy: one that ignores codes shows its mode collapse)."""
+    metrics = evaluate(policy, env, n_episodes)
+    if env_id in MODES:
+        mode_fn, n_modes = MODES[env_id]
+        steps = getattr(base_env(env), "horizon", None)
+        metrics.update(evaluate_modes(policy, env, mode_fn, n_modes, steps=steps, threshold=threshold))
+    return metrics

@@ -98,3 +98,33 @@ def test_doors_door_modes_marks_episodes_that_never_reach_the_wall():
     rollout = env.rollout(40, UniformRandomPolicy(env.action_spec), break_when_any_done=False)
     mask = first_episode_mask(rollout)
     assert mask[:, :32].all() and not mask[:, 32:].any()
+
+
+class CodeToLaneExpert(TensorDictModuleBase):
+    """Code k keeps lane k (the scripted lane experts)."""
+
+    in_keys = ["observation", "latent_code"]
+    out_keys = ["action"]
+
+    def __init__(self):
+        super().__init__()
+        from ilrl.experts import LaneExpert
+
+        self.experts = [LaneExpert(lane=0), LaneExpert(lane=1)]
+
+    def forward(self, td):
+        code = td["latent_code"].argmax(-1, keepdim=True)
+        actions = torch.stack([expert(td.clone())["action"] for expert in self.experts], 0)
+        td["action"] = torch.where(code == 0, actions[0], actions[1])
+        return td
+
+
+def test_lane_modes_are_the_share_of_steps_in_each_lane():
+    from ilrl.evaluation import MODES, evaluate_with_modes
+
+    env = make_env("lane-multimodal", num_envs=4, seed=0)
+    env.append_transform(LatentCodeTransform(2, seed=0))
+    styles = evaluate_with_modes(CodeToLaneExpert(), env, "lane-multimodal", 4)
+    assert styles["modes_recovered"] == 2 and styles["assignment"] == [0, 1]
+    assert min(styles["mode_share"][0][0], styles["mode_share"][1][1]) > 0.9
+    assert MODES["lane-multimodal"][1] == 2

@@ -1,7 +1,8 @@
-"""Environments: the batched Doors grid, finite tabular MDPs and the ``make_env`` factory."""
+"""Environments: the batched Doors grid, the two-lane road, finite tabular MDPs and the ``make_env`` factory."""
 
 from ilrl.envs.doors import DoorsEnv
+from ilrl.envs.lane import LaneEnv, lane_index
 from ilrl.envs.make import make_env
 from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, TabularEnv
 
-__all__ = ["DoorsEnv", "FiniteMDP", "ResetCliff", "StandardImitation", "TabularEnv", "make_env"]
+__all__ = ["DoorsEnv", "FiniteMDP", "LaneEnv", "ResetCliff", "StandardImitation", "TabularEnv", "lane_index", "make_env"]

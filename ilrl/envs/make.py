@@ -3,6 +3,9 @@
 Accepted ids:
 
 - ``"doors"``, ``"doors-multimodal"``: the batched Doors grid (:class:`ilrl.envs.DoorsEnv`);
+- ``"lane"``: source 002's lane keeping (:class:`ilrl.envs.LaneEnv`, ``drivable="right"``: keep the
+  right lane); ``"lane-multimodal"``: its two-style task (a target lane drawn per episode under
+  ``"lane"``, both lanes drivable);
 - ``"gym:<id>"``: a gymnasium environment, e.g. ``gym:Hopper-v5``, ``gym:HalfCheetah-v5``;
 - ``"dmc:<domain>-<task>"``: a dm-control suite task, e.g. ``dmc:cheetah-run``, ``dmc:walker-walk``.
 
@@ -17,7 +20,8 @@ Conventions shared by every env it returns:
   dm-control give float64).
 - ``terminated`` and ``truncated`` are kept apart, ``done`` is either. Time limits (gymnasium's
   ``TimeLimit``, dm-control's 1000-step limit, ``max_episode_steps``) are truncations.
-- ``step_count`` counts the steps of the current episode (a ``StepCounter``; Doors counts itself).
+- ``step_count`` counts the steps of the current episode (a ``StepCounter``; Doors and Lane count
+  themselves).
 - An :class:`ilrl.data.ObservationNormalizer` passed as ``normalizer`` is the last transform, so
   policies see normalised ``observation`` and ``("next", "observation")``.
 """
@@ -43,11 +47,14 @@ from torchrl.envs import (
 
 from ilrl.data.normalize import ObservationNormalizer
 from ilrl.envs.doors import HORIZON, DoorsEnv
+from ilrl.envs.lane import LaneEnv
 from ilrl.envs.vector import DMControlGymEnv, sync_vector_env
 
 ACCEPTED_IDS = (
     '"doors"',
     '"doors-multimodal"',
+    '"lane"',
+    '"lane-multimodal"',
     '"gym:<gymnasium id>" (e.g. "gym:Hopper-v5")',
     '"dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")',
 )
@@ -67,17 +74,20 @@ def make_env(
     """Build the environment ``env_id`` with ``num_envs`` simulators behind one TorchRL env.
 
     Args:
-        env_id: ``"doors"``, ``"doors-multimodal"``, ``"gym:<id>"`` or ``"dmc:<domain>-<task>"``.
+        env_id: ``"doors"``, ``"doors-multimodal"``, ``"lane"``, ``"lane-multimodal"``, ``"gym:<id>"``
+            or ``"dmc:<domain>-<task>"``.
         num_envs: simulators stepped together; the env's batch size is ``[num_envs]``.
         seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
         device: device of the env's tensors.
         normalizer: an :class:`~ilrl.data.ObservationNormalizer` appended as the last transform.
         max_episode_steps: truncate episodes after this many steps (``StepCounter``; for gym ids it
-            also replaces gymnasium's own ``TimeLimit``). Doors episodes always last 32 steps.
+            also replaces gymnasium's own ``TimeLimit``). Doors episodes always last 32 steps; on
+            Lane it sets ``horizon`` (150 by default).
         from_pixels: also return rendered frames under ``"pixels"`` (gym and dm-control only). This
             path uses TorchRL's own single envs in a ``SerialEnv``: rendering dominates its cost.
             Needs a headless GL, e.g. ``MUJOCO_GL=egl``.
-        **kwargs: forwarded to the env: ``DoorsEnv`` (``start_column``), ``gymnasium.make``
+        **kwargs: forwarded to the env: ``DoorsEnv`` (``start_column``), ``LaneEnv`` (``drivable``,
+            ``lane``, ``horizon``, the noise options), ``gymnasium.make``
             (e.g. ``forward_reward_weight``) or the dm-control task (e.g. ``time_limit`` in seconds).
 
     Returns:
@@ -106,6 +116,8 @@ def make_env(
         raise ValueError(f"max_episode_steps must be >= 1, got {max_episode_steps}")
     if env_id in ("doors", "doors-multimodal"):
         env = _make_doors(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs)
+    elif env_id in ("lane", "lane-multimodal"):
+        env = _make_lane(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs)
     elif env_id.startswith("gym:") and len(env_id) > len("gym:"):
         base = _make_gym(
             env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, kwargs
@@ -135,6 +147,19 @@ def _make_doors(env_id, num_envs, seed, device, max_episode_steps, from_pixels, 
     return TransformedEnv(
         DoorsEnv(batch_size=num_envs, multimodal=multimodal, device=device, seed=seed, **kwargs)
     )
+
+
+def _make_lane(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
+    if from_pixels:
+        raise ValueError("Lane has no pixel observations; render_lane draws a rollout's poses")
+    if max_episode_steps is not None:
+        if kwargs.get("horizon", max_episode_steps) != max_episode_steps:
+            raise ValueError(f"max_episode_steps={max_episode_steps} and horizon={kwargs['horizon']} disagree")
+        kwargs = {**kwargs, "horizon": max_episode_steps}
+    if env_id == "lane-multimodal":
+        kwargs = {"multimodal": True, "drivable": "road", **kwargs}
+    # No StepCounter: LaneEnv writes step_count and truncates at its horizon itself.
+    return TransformedEnv(LaneEnv(batch_size=num_envs, device=device, seed=seed, **kwargs))
 
 
 def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) -> EnvBase:

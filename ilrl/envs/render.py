@@ -1,4 +1,5 @@
-"""Pictures of Doors episodes: a GIF of every step or a PNG strip of every k-th step."""
+"""Pictures of episodes: Doors as a GIF of every step or a PNG strip of every k-th step; lane
+keeping as a top-down PNG of the cars' paths on the road."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from tensordict import TensorDictBase
 
 from ilrl.data import keys
 from ilrl.envs.doors import SIZE, START_ROW, goal_of, wall_mask
+from ilrl.envs.lane import CAR_WIDTH, LANE_WIDTH
 
 COLORS = {  # RGB, source 001's palette: walls green, start blue
     "empty": (245, 245, 245),
@@ -68,3 +70,141 @@ def render_doors(rollout: TensorDictBase, path: str | Path, *, env_index: int = 
     else:
         raise ValueError(f"render to a .gif or a .png, got {path.suffix!r}")
     return path
+
+
+LANE_COLORS = ("tab:blue", "tab:orange")  # paths of episodes whose target lane is left (0) / right (1)
+
+
+def lane_paths(rollout: TensorDictBase) -> list[tuple[np.ndarray, bool, int | None]]:
+    """Per env of a lane rollout ([B, T] or [T], with ``pose``): the (x, y) path of its first episode
+    (the reset pose, then every step's until the first done), whether it ended in a collision, and its
+    target ``lane`` (None on the single-lane task)."""
+    if rollout.batch_dims == 1:
+        rollout = rollout.unsqueeze(0)
+    poses = torch.cat([rollout[keys.POSE][:, :1], rollout[keys.NEXT, keys.POSE]], 1)
+    done = rollout[keys.NEXT, keys.DONE].reshape(rollout.shape)
+    terminated = rollout[keys.NEXT, keys.TERMINATED].reshape(rollout.shape)
+    paths = []
+    for i in range(rollout.shape[0]):
+        ends = done[i].nonzero().flatten()
+        last = int(ends[0]) if ends.numel() else rollout.shape[1] - 1
+        lane = int(rollout[keys.LANE][i, 0]) if keys.LANE in rollout.keys() else None
+        paths.append((poses[i, : last + 2, :2].numpy(), bool(terminated[i, last]), lane))
+    return paths
+
+
+def render_lane(rollout: TensorDictBase, path: str | Path, *, env_indices=None, title: str | None = None,
+                barrier_offset: float | None = None) -> Path:
+    """A top-down PNG of lane-keeping episodes: the road (grey, its edges solid, the centre line
+    dashed, the barriers dark), each env's first-episode path (x along the road, y across it; the y
+    axis is stretched), a cross where a car hit a barrier. Paths are coloured by the episode's target
+    ``lane`` on the multi-modal task (blue left, orange right), by env otherwise.
+
+    Args:
+        rollout: a [B, T] (or [T]) rollout of :class:`~ilrl.envs.LaneEnv` with ``pose``.
+        path: where to write the ``.png``.
+        env_indices: which envs to draw (all by default).
+        title: the figure's title.
+        barrier_offset: distance of the barriers beyond the road edges (the env's default if None).
+
+    Example:
+        >>> import tempfile
+        >>> from ilrl.envs import LaneEnv
+        >>> from ilrl.experts import LaneExpert
+        >>> rollout = LaneEnv(batch_size=4, multimodal=True, drivable="road").rollout(150, LaneExpert(lane=None))
+        >>> render_lane(rollout, f"{tempfile.mkdtemp()}/lanes.png").suffix
+        '.png'
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    if path.suffix != ".png":
+        raise ValueError(f"render lane rollouts to a .png, got {path.suffix!r}")
+    paths = lane_paths(rollout)
+    if env_indices is not None:
+        paths = [paths[i] for i in env_indices]
+    barrier = LANE_WIDTH + (CAR_WIDTH if barrier_offset is None else barrier_offset)
+    x_max = max(float(xy[:, 0].max()) for xy, _, _ in paths) if paths else 1.0
+    x_min = min(float(xy[:, 0].min()) for xy, _, _ in paths) if paths else 0.0
+    fig, ax = plt.subplots(figsize=(10, 3))
+    ax.axhspan(-LANE_WIDTH, LANE_WIDTH, color="0.8", zorder=0)
+    for edge in (-LANE_WIDTH, LANE_WIDTH):
+        ax.axhline(edge, color="white", linewidth=2, zorder=1)
+    ax.axhline(0.0, color="white", linewidth=1.5, linestyle=(0, (6, 6)), zorder=1)
+    for side in (-barrier, barrier):
+        ax.axhline(side, color="0.2", linewidth=3, zorder=1)
+    for index, (xy, collided, target) in enumerate(paths):
+        color = LANE_COLORS[target] if target is not None else plt.cm.tab10(index % 10)
+        ax.plot(xy[:, 0], xy[:, 1], color=color, linewidth=1.2, alpha=0.9, zorder=2)
+        ax.plot(xy[0, 0], xy[0, 1], "o", color=color, markersize=3, zorder=3)
+        if collided:
+            ax.plot(xy[-1, 0], xy[-1, 1], "x", color="red", markersize=8, markeredgewidth=2, zorder=3)
+    ax.set_xlim(x_min, x_max)
+    ax.set_ylim(-barrier - 0.5, barrier + 0.5)
+    ax.set_xlabel("x along the road (m)")
+    ax.set_ylabel("y (m)")
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def render_doors_paths(rollout: TensorDictBase, path: str | Path, *, title: str | None = None) -> Path:
+    """A PNG of every env's first-episode path on the Doors grid overlaid (a [B, T] rollout with
+    ``position`` and ``start_column``): walls green, starts blue, goals yellow, one colour per env.
+    The picture of one latent code's rollouts over the 15 start columns (InfoGAIL's modes).
+
+    Example:
+        >>> import tempfile
+        >>> from ilrl.envs import DoorsEnv
+        >>> from ilrl.experts import DoorsExpert
+        >>> rollout = DoorsEnv(batch_size=3).rollout(32, DoorsExpert())
+        >>> render_doors_paths(rollout, f"{tempfile.mkdtemp()}/paths.png").suffix
+        '.png'
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    done = rollout[keys.NEXT, keys.DONE].reshape(*rollout.batch_size).long()
+    first = (done.cumsum(-1) - done) == 0
+    grid = np.array(wall_mask(), dtype=float)
+    fig, ax = plt.subplots(figsize=(4.2, 4.4))
+    ax.imshow(grid, cmap=matplotlib.colors.ListedColormap(["#f5f5f5", "#3c963c"]), vmin=0, vmax=1)
+    for env in range(rollout.batch_size[0]):
+        steps = first[env]
+        positions = torch.cat([rollout[keys.POSITION][env, :1], rollout[keys.NEXT, keys.POSITION][env][steps]]).float()
+        start = int(rollout[keys.START_COLUMN][env, 0])
+        jitter = (env - rollout.batch_size[0] / 2) * 0.012
+        color = plt.cm.viridis(start / (SIZE - 1))
+        ax.plot(positions[:, 1] + jitter, positions[:, 0] + jitter, color=color, linewidth=1.3, alpha=0.85)
+        ax.plot(start, START_ROW, "s", color="#466edc", markersize=4)
+        goal_row, goal_column = goal_of(torch.tensor(start)).tolist()
+        ax.plot(goal_column, goal_row, "*", color="#f0be28", markersize=7)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    if title:
+        ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def render_code_rollouts(rollouts: list[TensorDictBase], folder: str | Path, *, prefix: str = "code") -> list[Path]:
+    """One PNG per latent code (``rollouts[k]``: code k's rollout, as
+    :func:`ilrl.evaluation.evaluate_modes` keeps them): Doors paths or lane paths, by what the
+    rollout holds."""
+    folder = Path(folder)
+    draw = render_doors_paths if keys.POSITION in rollouts[0].keys() else render_lane
+    return [draw(rollout, folder / f"{prefix}{code}.png", title=f"latent code {code}")
+            for code, rollout in enumerate(rollouts)]

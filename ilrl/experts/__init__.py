@@ -1,6 +1,7 @@
-"""Experts: scripted (Doors) and the zoo of shipped ones."""
+"""Experts: scripted (Doors, lane keeping) and the zoo of shipped ones."""
 
-from ilrl.experts.scripted import DoorsExpert, doors_expert_action
+from ilrl.experts.scripted import DoorsExpert, LaneExpert, doors_expert_action, lane_expert_action
 from ilrl.experts.zoo import expert_demonstrations, load_expert, shipped_envs, zoo_metadata
 
-__all__ = ["DoorsExpert", "doors_expert_action", "expert_demonstrations", "load_expert", "shipped_envs", "zoo_metadata"]
+__all__ = ["DoorsExpert", "LaneExpert", "doors_expert_action", "expert_demonstrations", "lane_expert_action",
+           "load_expert", "shipped_envs", "zoo_metadata"]

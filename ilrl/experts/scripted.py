@@ -1,4 +1,4 @@
-"""Scripted experts (source 001's Doors expert)."""
+"""Scripted experts: source 001's Doors expert and source 002's lane-keeping drivers."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ from tensordict.nn import TensorDictModuleBase
 
 from ilrl.data import keys
 from ilrl.envs import doors
+from ilrl.envs import lane as lane_env
 
 _DOORS = torch.tensor([[doors.WALL_ROW, c] for c in doors.DOOR_COLUMNS], dtype=torch.float32)
 
@@ -77,4 +78,63 @@ class DoorsExpert(TensorDictModuleBase):
         elif door is not None:
             door = torch.full_like(start_column, door)
         tensordict.set(keys.ACTION, doors_expert_action(position, start_column, door))
+        return tensordict
+
+
+def lane_expert_action(observation: torch.Tensor, target_lane: torch.Tensor | int = lane_env.RIGHT, *,
+                       frequency: float = 2.5, damping: float = 1.0, speed_gain: float = 0.5,
+                       target_speed: float = lane_env.TARGET_SPEED) -> torch.Tensor:
+    """A lane-keeping driver's action, float32 [..., 2], from raw :class:`~ilrl.envs.LaneEnv`
+    observations ``[..., 8]`` and the target lane (0 left, 1 right; an int or a tensor [...]).
+
+    Steering is a PD law on the lateral error e (to the lane centre) and the heading error psi,
+    ``delta = -(k_e e + k_psi psi)``, with the gains scheduled on the speed v so that the linearised
+    closed loop ``e'' = v^2 / L (delta + b)`` has natural ``frequency`` (rad/s) and ``damping``:
+    ``k_e = frequency^2 L / v^2``, ``k_psi = 2 damping frequency L / v``. The episode's steering bias
+    b and drift kappa leave a steady offset of (b + k_psi kappa) / k_e (at most 0.36 m with the
+    defaults, at 10 m/s: the car stays 0.5 m inside its lane). Throttle holds
+    ``target_speed`` (P control plus the drag feed-forward). Both are clipped to [-1, 1].
+    """
+    y = observation[..., lane_env.OBS_LATERAL]
+    heading = observation[..., lane_env.OBS_HEADING]
+    speed = observation[..., lane_env.OBS_SPEED]
+    centres = torch.tensor(lane_env.LANE_CENTRES, dtype=observation.dtype, device=observation.device)
+    target_lane = torch.as_tensor(target_lane, device=observation.device).long()
+    error = y - centres[target_lane]
+    v = speed.clamp_min(1.0)
+    k_e = frequency**2 * lane_env.WHEELBASE / v**2
+    k_psi = 2 * damping * frequency * lane_env.WHEELBASE / v
+    steer = -(k_e * error + k_psi * heading) / lane_env.MAX_STEER
+    throttle = (speed_gain * (target_speed - speed) + lane_env.DRAG * speed) / lane_env.MAX_ACCEL
+    return torch.stack([steer, throttle], -1).clamp(-1.0, 1.0)
+
+
+class LaneExpert(TensorDictModuleBase):
+    """Source 002's lane-keeping driver for :class:`~ilrl.envs.LaneEnv`, batched: a speed-scheduled
+    PD steering law on the lateral and heading errors plus speed control
+    (:func:`lane_expert_action`). Reads the raw ``observation`` and writes ``action``.
+
+    With ``lane=0`` (left) or ``lane=1`` (right, the default: source 002's lane keeping) it keeps that
+    lane; with ``lane=None`` it reads the multi-modal env's ``"lane"`` key (InfoGAIL's two styles).
+
+    Example:
+        >>> from ilrl.envs import LaneEnv
+        >>> from ilrl.evaluation import evaluate
+        >>> evaluate(LaneExpert(), LaneEnv(batch_size=10), 10)["return_mean"]  # 1.5 x 150 steps
+        225.0
+    """
+
+    out_keys = [keys.ACTION]
+
+    def __init__(self, lane: int | None = lane_env.RIGHT, **gains):
+        super().__init__()
+        if lane is not None and lane not in (0, 1):
+            raise ValueError(f"lane must be None (read the env's 'lane'), 0 (left) or 1 (right), got {lane!r}")
+        self.lane = lane
+        self.gains = gains
+        self.in_keys = [keys.OBSERVATION] if lane is not None else [keys.OBSERVATION, keys.LANE]
+
+    def forward(self, tensordict):
+        target = self.lane if self.lane is not None else tensordict[keys.LANE]
+        tensordict.set(keys.ACTION, lane_expert_action(tensordict[keys.OBSERVATION], target, **self.gains))
         return tensordict

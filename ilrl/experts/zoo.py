@@ -1,7 +1,8 @@
 """The expert zoo: experts and demonstrations that need no training and no network.
 
-Doors' expert is scripted (source 001); trained experts for gym and dm-control ids are shipped
-under ``ilrl/experts/zoo/<env>/`` by the expert-training issue. Until an env has a shipped expert,
+Doors' expert is scripted (source 001), and so are the lane-keeping drivers (source 002); trained
+experts for gym and dm-control ids are shipped under ``ilrl/experts/zoo/<env>/`` by the
+expert-training issue. Until an env has a shipped expert,
 :func:`load_expert` says so and how to pass your own demonstrations (``demos.path=...``).
 """
 
@@ -16,10 +17,17 @@ from tensordict.nn import TensorDictModuleBase
 
 from ilrl.data import keys
 from ilrl.envs.doors import SIZE, DoorsEnv
-from ilrl.experts.scripted import DoorsExpert
+from ilrl.experts.scripted import DoorsExpert, LaneExpert
 
 ZOO_DIR = Path(__file__).parent / "zoo"
-SCRIPTED = {"doors": DoorsExpert, "doors-multimodal": lambda: DoorsExpert(door="from_env")}
+SCRIPTED = {
+    "doors": DoorsExpert,
+    "doors-multimodal": lambda: DoorsExpert(door="from_env"),
+    "lane": LaneExpert,  # the right-lane driver (source 002's lane keeping)
+    "lane-multimodal": lambda: LaneExpert(lane=None),  # follows the episode's "lane"
+}
+LANE_DEMOS = 50  # trajectories in the scripted lane-keeping demonstration sets
+LANE_DEMO_SEED = 1000  # the env seed of those sets, apart from the seeds that runs use (0, 1, ...)
 
 
 def shipped_envs() -> list[str]:
@@ -81,6 +89,9 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
     On Doors: one trajectory per start column, ordered by column (source 001's set, 15 x 32
     transitions); on ``doors-multimodal``, each start is demonstrated through each of the three
     doors (``3 * 15`` trajectories, door-major), unlabelled for the learner but with ``door`` kept.
+    On ``lane``: 50 (or ``n_trajectories``) episodes of the right-lane driver, 150 steps each (env
+    seed 1000); on ``lane-multimodal`` the target lane alternates left, right, ... by episode, so any
+    prefix holds both styles (``lane`` kept for metrics, hidden from the learner).
 
     Example:
         >>> demos = expert_demonstrations("doors")
@@ -99,6 +110,15 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
         door = torch.arange(width) // (SIZE * multimodal_doors_per_start)
         start = TensorDict({keys.START_COLUMN: torch.arange(width) % SIZE, keys.DOOR: door}, [width])
         buffer = collect_demonstrations(env, DoorsExpert(door="from_env"), width, reset_tensordict=start, env_name=env_id)
+    elif env_id in ("lane", "lane-multimodal"):
+        from ilrl.envs import make_env
+
+        width = max(n_trajectories or 0, LANE_DEMOS)
+        env = make_env(env_id, num_envs=width, seed=LANE_DEMO_SEED)
+        reset = None
+        if env_id == "lane-multimodal":
+            reset = TensorDict({keys.LANE: torch.arange(width) % 2}, [width])
+        buffer = collect_demonstrations(env, SCRIPTED[env_id](), width, reset_tensordict=reset, env_name=env_id)
     else:
         from ilrl.data import load_demonstrations
 

@@ -25,7 +25,7 @@ from ilrl.builders import (
 )
 from ilrl.data import ObservationNormalizer, keys
 from ilrl.envs.transforms import LatentCodeTransform
-from ilrl.evaluation import evaluate
+from ilrl.evaluation import evaluate_with_modes
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
@@ -178,7 +178,9 @@ class ImitationSetup:
         return cls(demos, normalizer, expert, env, eval_env)
 
     def evaluate(self, actor, cfg) -> dict:
-        return evaluate(actor, self.eval_env, eval_episodes(cfg))
+        """Returns (and, on a multi-modal env, mode recovery: ``cfg.mode_threshold``, default 0.9)."""
+        return evaluate_with_modes(actor, self.eval_env, cfg.env, eval_episodes(cfg),
+                                   threshold=cfg.get("mode_threshold", 0.9))
 
 
 class PosteriorTrainer:

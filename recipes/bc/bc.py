@@ -21,7 +21,7 @@ from ilrl.builders import (
     eval_episodes,
     register_env_state,
 )
-from ilrl.evaluation import evaluate
+from ilrl.evaluation import evaluate_with_modes
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -39,7 +39,7 @@ def train(cfg: DictConfig) -> dict:
     run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
 
     def evaluation() -> dict:
-        return evaluate(actor, eval_env, eval_episodes(cfg))
+        return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))
 
     for step in run.steps(cfg.updates):
         batch = demos.sample(cfg.batch_size)

@@ -16,7 +16,7 @@ latent:                        # ilrl.envs.transforms.LatentCodeTransform
   kind: categorical
 num_envs: 64
 frames_per_batch: 2048
-total_frames: 800000
+total_frames: 1600000
 policy:
   hidden_sizes: [64, 64]
   activation: tanh
@@ -54,8 +54,8 @@ discriminator_optim:
   updates_per_iteration: 4
   batch_size: 256
   policy_buffer_size: 0        # > 0: the discriminator samples past policy transitions (InfoGAIL's replay buffer)
-posterior:                     # ilrl.modules.make_posterior: Q(c | s, a), the discriminator's structure
-  input: state_action
+posterior:                     # ilrl.modules.make_posterior: the discriminator's structure
+  input: state                 # Q(c | s): codes must differ in the states they reach (state_action: Q(c | s, a), the paper's)
   hidden_sizes: [64, 64]
   activation: tanh
   encoding: egocentric_position
@@ -64,13 +64,13 @@ posterior_optim:
   updates_per_iteration: 4
   batch_size: 256
 infogail:
-  mi_coef: 1.0                 # λ: weight of the bonus λ log Q(c | s, a)
+  mi_coef: 0.3                 # λ: weight of the bonus λ log Q(c | s, a)
 reward:
   form: gail
   clip: null
   env_coef: 0.0                # η: reward augmentation with the env's reward (InfoGAIL Sec. 5)
 bc_warm_start:
-  updates: 0                   # > 0: BC on the demonstrations (a random code per trajectory) first
+  updates: 2000                # > 0: BC on the demonstrations (a random code per trajectory) first
   lr: 0.001
 mode_threshold: 0.9            # a code recovers a mode when >= this share of its rollouts follow it
 eval_every: 20

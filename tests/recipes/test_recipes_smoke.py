@@ -49,6 +49,7 @@ def test_recipe_smoke(name, tmp_path):
         assert (tmp_path / "airl_reward.pt").exists()
     if name == "infogail_ppo":
         assert len(on_disk["return_per_code"]) == 3 and 0 <= on_disk["modes_recovered"] <= 3
+        assert (tmp_path / "modes" / "code2.png").exists()
 
 
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):

@@ -1,0 +1,77 @@
+"""The adversarial loop's pieces: the discriminator's policy replay buffer, reward augmentation,
+the posterior trainer and BC warm-start codes."""
+
+import pytest
+import torch
+from tensordict import TensorDict
+from tensordict.nn import TensorDictModule
+
+from ilrl.modules import make_discriminator, make_posterior
+from ilrl.objectives import DiscriminatorLoss, InfoGAILPosteriorLoss
+from ilrl.rewards import DiscriminatorReward
+from ilrl.rl.adversarial import DiscriminatorTrainer, PosteriorTrainer
+
+
+def transitions(n, offset=0.0):
+    return TensorDict({"observation": torch.full((n, 2), offset), "action": torch.zeros(n, 1)}, [n])
+
+
+def test_policy_buffer_keeps_past_batches_for_the_discriminator():
+    disc = make_discriminator(2, 1)
+    loss = DiscriminatorLoss(disc)
+    trainer = DiscriminatorTrainer(loss, torch.optim.SGD(loss.parameters(), lr=0.0), transitions(8), batch_size=64,
+                                   policy_buffer_size=100)
+    trainer.observe(transitions(50, offset=1.0))
+    trainer.observe(transitions(30, offset=2.0))
+    sampled = trainer.history.sample()["observation"][:, 0]
+    assert len(trainer.history) == 80 and set(sampled.unique().tolist()) <= {1.0, 2.0}
+    assert (sampled == 1.0).any()  # the older batch is still sampled
+    trainer.observe(transitions(40, offset=3.0))  # over capacity: the oldest rows go first
+    assert len(trainer.history) == 100
+    assert (trainer.history[:]["observation"][:, 0] == 1.0).sum() == 30
+    assert "loss_discriminator" in trainer.step()
+
+
+def test_without_buffer_the_latest_batch_is_used():
+    disc = make_discriminator(2, 1)
+    loss = DiscriminatorLoss(disc)
+    trainer = DiscriminatorTrainer(loss, torch.optim.SGD(loss.parameters(), lr=0.0), transitions(8), batch_size=16)
+    trainer.step(transitions(10, offset=5.0).reshape(2, 5))
+    assert trainer.history is None and (trainer._latest["observation"] == 5.0).all()
+
+
+def test_reward_augmentation_adds_eta_times_the_env_reward():
+    disc = TensorDictModule(lambda obs: torch.zeros(obs.shape[0], 1), ["observation"], ["logits"])
+    batch = TensorDict({"observation": torch.zeros(3, 2), "next": {"reward": torch.tensor([[1.0], [2.0], [-1.0]])}}, [3])
+    out = DiscriminatorReward(disc, reward="airl", env_reward_coef=0.5)(batch)
+    assert torch.allclose(out["next", "reward"], torch.tensor([[0.5], [1.0], [-0.5]]))
+    assert torch.equal(out["next", "env_reward"], torch.tensor([[1.0], [2.0], [-1.0]]))
+    with pytest.raises(ValueError, match="env_reward_key"):
+        DiscriminatorReward(disc, env_reward_coef=0.5, env_reward_key=None)
+
+
+def test_posterior_trainer_steps_on_the_fresh_batch():
+    torch.manual_seed(0)
+    q = make_posterior(2, 3, latent_dim=2)
+    loss = InfoGAILPosteriorLoss(q)
+    trainer = PosteriorTrainer(loss, torch.optim.Adam(loss.parameters(), lr=1e-2), batch_size=32, updates=50)
+    code = torch.eye(2)[torch.randint(2, (4, 16))]
+    batch = TensorDict({"observation": code * 3.0, "action": torch.randn(4, 16, 3), "latent_code": code}, [4, 16])
+    assert trainer.step(batch)["posterior_accuracy"] == 1.0
+
+
+def test_bc_warm_start_codes_are_constant_per_demonstration():
+    from ilrl.envs import make_env
+    from ilrl.experts import expert_demonstrations
+    from ilrl.rl.adversarial import ImitationSetup
+
+    demos = expert_demonstrations("doors-multimodal")
+    setup = ImitationSetup(demos, None, demos[:], make_env("doors-multimodal", num_envs=2),
+                           make_env("doors-multimodal", num_envs=2))
+    assert setup.bc_demonstrations() is demos  # no code: the demonstrations as they are
+    setup.add_latent(3, seed=0)
+    coded = setup.bc_demonstrations()[:]
+    codes = coded["latent_code"].argmax(-1)
+    for episode in coded["episode"].unique():
+        assert codes[coded["episode"] == episode].unique().numel() == 1
+    assert codes.unique().numel() == 3 and "latent_code" not in demos[:].keys()
