@@ -21,11 +21,12 @@ def recipes_root() -> Path:
 
 
 def available_recipes() -> dict[str, Path]:
-    """Recipe name -> script: every ``recipes/<algo>/<name>.py`` beside a ``config.yaml``."""
+    """Recipe name -> script: every ``recipes/<algo>/<name>.py`` beside a ``config.yaml`` that
+    defines ``train(cfg)`` (sweeps and tables over a recipe, such as ``rilco/compare.py``, do not)."""
     found = {}
     for config in sorted(recipes_root().glob("*/config.yaml")):
         for script in sorted(config.parent.glob("*.py")):
-            if not script.name.startswith("_"):
+            if "\ndef train(" in script.read_text():
                 found[script.stem] = script
     return found
 

@@ -9,19 +9,31 @@ from ilrl.data.demos import (
 )
 from ilrl.data.hdf5 import export_hdf5, import_hdf5
 from ilrl.data.minari import export_minari, import_minari
+from ilrl.data.noisy import (
+    build_noisy_demonstrations,
+    gaussian_action_noise,
+    mix_demonstrations,
+    noise_count,
+    noisy_demonstrations,
+)
 from ilrl.data.normalize import ObservationNormalizer
 from ilrl.data.validate import DemonstrationError, validate_demonstrations
 
 __all__ = [
     "DemonstrationError",
     "ObservationNormalizer",
+    "build_noisy_demonstrations",
     "collect_demonstrations",
     "demonstration_buffer",
     "export_hdf5",
     "export_minari",
+    "gaussian_action_noise",
     "import_hdf5",
     "import_minari",
     "load_demonstrations",
+    "mix_demonstrations",
+    "noise_count",
+    "noisy_demonstrations",
     "save_demonstrations",
     "subset_trajectories",
     "validate_demonstrations",

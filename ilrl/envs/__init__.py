@@ -4,5 +4,7 @@ from ilrl.envs.doors import DoorsEnv
 from ilrl.envs.lane import LaneEnv, lane_index
 from ilrl.envs.make import make_env
 from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, TabularEnv
+from ilrl.envs.transforms import AbsorbingStateTransform, LatentCodeTransform
 
-__all__ = ["DoorsEnv", "FiniteMDP", "LaneEnv", "ResetCliff", "StandardImitation", "TabularEnv", "lane_index", "make_env"]
+__all__ = ["AbsorbingStateTransform", "DoorsEnv", "FiniteMDP", "LaneEnv", "LatentCodeTransform", "ResetCliff",
+           "StandardImitation", "TabularEnv", "lane_index", "make_env"]

@@ -52,17 +52,38 @@ class DoorsEgocentricEncoder(nn.Module):
         return torch.cat(features, -1)
 
 
+class DoorsPositionEncoder(nn.Module):
+    """The agent's (row, column) / 14 alone. Why: InfoGAIL's posterior reading only where the agent
+    is can name a door mode only when each code uses its door from every start column (the paths
+    to a door overlap near it); one that also sees the start (the goal offset, the start cell) is
+    as sure of a code whose door changes with the start, so it does not favour consistent modes.
+
+    Example:
+        >>> from ilrl.envs import DoorsEnv
+        >>> DoorsPositionEncoder()(DoorsEnv(2).reset()["observation"]).shape
+        torch.Size([2, 2])
+    """
+
+    out_features = 2
+
+    def forward(self, observation: torch.Tensor) -> torch.Tensor:
+        position, _ = decode(observation)
+        return position.float() / (SIZE - 1)
+
+
 ENCODERS = {
     "grid": None,
     "egocentric": DoorsEgocentricEncoder,
     "egocentric_position": functools.partial(DoorsEgocentricEncoder, position=True),
+    "position": DoorsPositionEncoder,
 }
 
 
 def make_doors_encoder(encoding: str, **kwargs) -> nn.Module | None:
     """``"grid"``: the raw 225-cell observation (source 001), ``None``; ``"egocentric"``: the encoder
     above; ``"egocentric_position"``: it plus the agent's (row, column) / 14, which a policy needs to
-    head for a *particular* door (the multi-modal variant), not just the nearest one."""
+    head for a *particular* door (the multi-modal variant), not just the nearest one; ``"position"``:
+    the (row, column) alone (:class:`DoorsPositionEncoder`)."""
     if encoding not in ENCODERS:
         raise ValueError(f"encoding must be one of {sorted(ENCODERS)}, got {encoding!r}")
     return None if ENCODERS[encoding] is None else ENCODERS[encoding](**kwargs)

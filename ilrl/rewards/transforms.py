@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 
 import torch
@@ -261,9 +262,16 @@ class MutualInformationBonus(Transform):
     becomes sure of the code the transition was generated with, so the policy is paid for
     behaving distinguishably per code.
 
+    With ``centered=True`` (categorical codes, uniform prior) the bonus is λ (log Q(c | s, a) + log K)
+    = λ (log Q − log p(c)), the variational bound's per-step term with the prior's entropy: 0 while
+    Q knows nothing. Why: an always-negative bonus pays a policy for ending its episodes early
+    wherever episodes can *terminate* (a car hitting the barrier), the termination bias of negative
+    per-step rewards; on fixed-length episodes the shift changes nothing.
+
     Args:
         posterior: the TensorDictModule of :func:`ilrl.modules.make_posterior`.
         coef: λ, the bonus weight (InfoGAIL's λ₁).
+        centered: add log K (see above); categorical codes only.
         latent_key: where the transition's code is (the step's input).
         out_key: the reward the bonus is added to (under ``"next"``).
 
@@ -281,10 +289,13 @@ class MutualInformationBonus(Transform):
         True
     """
 
-    def __init__(self, posterior: TensorDictModuleBase, coef: float = 1.0, *,
+    def __init__(self, posterior: TensorDictModuleBase, coef: float = 1.0, *, centered: bool = False,
                  latent_key: NestedKey = keys.LATENT_CODE, out_key: NestedKey = NEXT_REWARD):
         if coef < 0:
             raise ValueError(f"coef must be >= 0, got {coef}")
+        if centered and getattr(posterior, "latent_kind", None) != "categorical":
+            raise ValueError("centered=True needs a categorical posterior (a uniform prior over K codes)")
+        self.centered = centered
         self._reward_leaf = _strip_next(out_key)
         super().__init__(in_keys=[*posterior.in_keys, latent_key], out_keys=[self._reward_leaf])
         self.__dict__["_posterior"] = posterior  # a reference, not a submodule (see DiscriminatorReward)
@@ -302,7 +313,10 @@ class MutualInformationBonus(Transform):
         with torch.no_grad():
             output = module_output(self.posterior, inputs)
             code = get(self.latent_key).to(output.dtype)
-            return self.coef * posterior_log_prob(output, code, self.posterior.latent_kind).unsqueeze(-1)
+            log_q = posterior_log_prob(output, code, self.posterior.latent_kind)
+            if self.centered:
+                log_q = log_q + math.log(code.shape[-1])
+            return self.coef * log_q.unsqueeze(-1)
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
         reward = tensordict.get(self.out_key)

@@ -52,13 +52,16 @@ class DiscriminatorTrainer:
     Li et al. 2017 Sec. 5: the discriminator does not forget earlier policies' mistakes)."""
 
     def __init__(self, loss, optimizer: torch.optim.Optimizer, expert: TensorDictBase, *, batch_size: int,
-                 prepare: Callable[[TensorDictBase], TensorDictBase] | None = None, policy_buffer_size: int = 0):
+                 prepare: Callable[[TensorDictBase], TensorDictBase] | None = None, policy_buffer_size: int = 0,
+                 policy_keys: list | None = None):
         self.loss = loss
         self.optimizer = optimizer
         self.expert = expert
         self.batch_size = batch_size
         self.prepare = prepare
         self.history = None
+        # What the buffer keeps of each transition: the keys the discriminator reads.
+        self.policy_keys = list(policy_keys if policy_keys is not None else loss.discriminator.in_keys)
         if policy_buffer_size:
             self.history = TensorDictReplayBuffer(storage=LazyTensorStorage(policy_buffer_size),
                                                   batch_size=batch_size)
@@ -67,7 +70,7 @@ class DiscriminatorTrainer:
     def observe(self, policy_batch: TensorDictBase) -> None:
         flat = policy_batch.reshape(-1)
         if self.history is not None:
-            self.history.extend(flat.select(*self.loss.discriminator.in_keys, strict=False))
+            self.history.extend(flat.select(*self.policy_keys, strict=False))
         self._latest = flat
 
     def step(self, policy_batch: TensorDictBase | None = None) -> dict[str, float]:
@@ -232,14 +235,16 @@ def train_adversarial_ppo(
     optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
     trainer = DiscriminatorTrainer(loss, optimizer, setup.expert, batch_size=cfg.discriminator_optim.batch_size,
                                    prepare=None if prepare is None else functools.partial(prepare, actor),
-                                   policy_buffer_size=cfg.discriminator_optim.get("policy_buffer_size", 0))
+                                   policy_buffer_size=cfg.discriminator_optim.get("policy_buffer_size", 0),
+                                   policy_keys=list(reward_network.in_keys))
     components = dict(actor=actor, critic=critic, ppo=ppo, discriminator=loss, disc_optimizer=optimizer,
                       **register_env_state(setup.env, setup.normalizer))
     rewrite, auxiliary = reward, None
     if posterior is not None:
         if setup.latent is None:
             raise ValueError("a posterior needs a latent code: call setup.add_latent(...) first")
-        bonus = MutualInformationBonus(posterior.posterior, coef=cfg.infogail.mi_coef)
+        bonus = MutualInformationBonus(posterior.posterior, coef=cfg.infogail.mi_coef,
+                                       centered=cfg.infogail.get("centered", False))
         setup.env.append_transform(bonus)
         posterior_optimizer = torch.optim.Adam(posterior.parameters(), lr=cfg.posterior_optim.lr)
         auxiliary = PosteriorTrainer(posterior, posterior_optimizer, batch_size=cfg.posterior_optim.batch_size,

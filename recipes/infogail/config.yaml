@@ -65,6 +65,7 @@ posterior_optim:
   batch_size: 256
 infogail:
   mi_coef: 0.3                 # λ: weight of the bonus λ log Q(c | s, a)
+  centered: false              # true: λ (log Q + log K), 0 while Q knows nothing (envs that can terminate)
 reward:
   form: gail
   clip: null

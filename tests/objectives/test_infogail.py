@@ -106,3 +106,12 @@ def test_posterior_learns_to_identify_codes_when_codes_determine_actions():
         stats = optimizer_step(loss(batch), optimizer)
     assert stats["posterior_accuracy"] > 0.98
     assert stats["mutual_information"] > 0.9 * math.log(4)
+
+
+def test_centered_bonus_is_zero_when_the_posterior_knows_nothing():
+    batch = TensorDict({"observation": torch.zeros(2, 4), "action": torch.zeros(2, 1),
+                        "latent_code": torch.eye(4)[[0, 3]], "next": {"reward": torch.ones(2, 1)}}, [2])
+    assert torch.allclose(MutualInformationBonus(fixed(), coef=0.7, centered=True)(batch)["next", "reward"],
+                          torch.ones(2, 1))
+    with pytest.raises(ValueError, match="categorical"):
+        MutualInformationBonus(fixed("continuous"), centered=True)

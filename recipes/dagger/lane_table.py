@@ -1,15 +1,15 @@
 """Source 002's BC-vs-DAgger table on ``lane`` (keep the right lane): mean score against the number of
 trajectories, expert demonstrations for BC, one expert demonstration plus relabelled ones for DAgger.
 
-    python recipes/dagger/_lane_table.py                      # seeds 0 1 2, k = 1 2 3 5 10 20
-    python recipes/dagger/_lane_table.py --methods bc --bc-updates 2000
+    python recipes/dagger/lane_table.py                      # seeds 0 1 2, k = 1 2 3 5 10 20
+    python recipes/dagger/lane_table.py --methods bc --bc-updates 2000
 
 Every number comes from the DAgger recipe's ``train``: BC from k trajectories is its round 0
 (``dagger.rounds=0``: ``--bc-updates`` updates of BC on the first k expert trajectories); DAgger is
 one run of ``max(k) - 1`` rounds of 150 relabelled env steps (one trajectory's worth, ``--updates``
 more updates each) from BC on one trajectory, read after each round from the run's own
-``eval/return_mean`` log. (The leading underscore keeps this script
-out of ``ilrl.recipes.available_recipes``: it is a sweep over the recipe, not a recipe.)
+``eval/return_mean`` log. (It defines no ``train``, so
+``ilrl.recipes.available_recipes`` does not list it: a sweep over the recipe, not a recipe.)
 """
 
 from __future__ import annotations

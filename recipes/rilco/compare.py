@@ -1,0 +1,177 @@
+"""Source 004's comparison: final return against the noise rate, one line per method, one panel
+per env. Sweeps method x noise rate x seed, every method on the same noisy set (built once per
+env, noise rate and seed, saved under ``<out>/data``), through ``ilrl.recipes.run_recipe``; the
+adversarial methods are ``rilco_ppo`` configs, BC is the ``bc`` recipe on the same set.
+
+    python recipes/rilco/compare.py --quick                          # smoke: tiny budgets
+    python recipes/rilco/compare.py --envs gym:Hopper-v5 --seeds 0 1 2 -- normalize=true total_frames=2000000
+    python recipes/rilco/compare.py --gather-only                    # CSV and figure from the runs so far
+
+Resumable: a run with ``metrics.json`` is skipped, a run folder without one resumes from its last
+checkpoint (``resume=true``). Writes ``<out>/results.csv`` and ``<out>/noise_rate.png``.
+Overrides after ``--`` go to every rilco_ppo run (and choose the data: ``demos.*``); BC's go with
+``--bc-overrides``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+from pathlib import Path
+
+# name -> (label, recipe, overrides)
+METHODS = {
+    "rilco_ap": ("RIL-Co (AP)", "rilco_ppo", ["method=rilco", "loss=ap"]),
+    "rilco_logistic": ("RIL-Co (logistic)", "rilco_ppo", ["method=rilco", "loss=logistic"]),
+    "gail_logistic": ("GAIL (logistic)", "rilco_ppo", ["method=gail", "loss=logistic"]),
+    "gail_unhinged": ("GAIL (unhinged)", "rilco_ppo", ["method=gail", "loss=unhinged", "reward.form=airl"]),
+    "gail_ap": ("GAIL (AP)", "rilco_ppo", ["method=gail", "loss=ap"]),
+    "fairl": ("FAIRL", "rilco_ppo", ["method=gail", "loss=logistic", "reward.form=fairl"]),
+    "bc": ("BC", "bc", ["demos.n_transitions=null"]),
+}
+DEFAULT_METHODS = ["rilco_ap", "gail_logistic", "gail_unhinged", "gail_ap", "fairl", "bc"]
+QUICK_RILCO = ["total_frames=4096", "eval_every=1", "eval_episodes=2", "eval_num_envs=2", "demos.n_expert_samples=2000"]
+QUICK_BC = ["updates=20", "eval_every=10", "eval_episodes=2", "eval_num_envs=2"]
+FIELDS = ["env", "method", "label", "noise_rate", "seed", "return_mean", "return_std", "normalized_return",
+          "expert_return", "random_return", "demo_expert_auc", "env_steps", "updates", "wall_time_s", "run_dir"]
+
+
+def slug(env: str) -> str:
+    return env.replace(":", "_")
+
+
+def build_data(env: str, noise_rate: float, seed: int, overrides: list[str], out: Path) -> Path:
+    """The noisy set of (env, noise rate, seed), from rilco_ppo's ``demos`` config, built once."""
+    from ilrl.data import build_noisy_demonstrations, save_demonstrations
+    from ilrl.recipes import compose_config
+
+    path = out / "data" / slug(env) / f"noise{noise_rate:g}" / f"seed{seed}"
+    if not (path / "metadata.json").exists():
+        cfg = compose_config("rilco_ppo", [*overrides, f"env={env}", f"demos.noise_rate={noise_rate}", "demos.path=null"])
+        save_demonstrations(build_noisy_demonstrations(env, cfg.demos, seed=seed), path)
+    return path
+
+
+def sweep(envs, methods, noise_rates, seeds, out: Path, rilco_overrides, bc_overrides) -> None:
+    from ilrl.recipes import run_recipe
+
+    for env in envs:
+        for noise_rate in noise_rates:
+            for seed in seeds:
+                data = build_data(env, noise_rate, seed, rilco_overrides, out)
+                for name in methods:
+                    label, recipe, overrides = METHODS[name]
+                    run_dir = out / "runs" / slug(env) / name / f"noise{noise_rate:g}" / f"seed{seed}"
+                    if (run_dir / "metrics.json").exists():
+                        continue
+                    extra = bc_overrides if recipe == "bc" else rilco_overrides
+                    resume = ["resume=true"] if (run_dir / "checkpoints").exists() else []
+                    metrics = run_recipe(recipe, [*overrides, *extra, f"env={env}", f"seed={seed}",
+                                                  f"demos.path={data.resolve()}", f"run_dir={run_dir}",
+                                                  "progress=false", *resume])
+                    print(f"{env} {label:18s} noise {noise_rate:g} seed {seed}: return {metrics['return_mean']:.1f}",
+                          flush=True)
+
+
+def reference_returns(env: str) -> dict:
+    """The zoo's expert-demonstration and random returns of ``env`` (for runs that lack them: BC)."""
+    from ilrl.experts import shipped_envs, zoo_metadata
+
+    if env not in shipped_envs() or env.startswith("doors"):
+        return {}
+    meta = zoo_metadata(env)
+    return {"expert_return": meta["expert"]["demo_return_mean"], "random_return": meta["random_return"]}
+
+
+def gather(out: Path) -> list[dict]:
+    """One row per finished run under ``<out>/runs`` (its metrics.json), written to results.csv;
+    the normalised return is filled in from the zoo where a recipe did not write it."""
+    rows = []
+    for path in sorted((out / "runs").glob("*/*/noise*/seed*/metrics.json")):
+        metrics = json.loads(path.read_text())
+        env_slug, name, noise, seed = path.parts[-5:-1]
+        rows.append({
+            **{k: metrics.get(k) for k in FIELDS},
+            "env": env_slug.replace("_", ":", 1), "method": name, "label": METHODS.get(name, (name,))[0],
+            "noise_rate": float(noise.removeprefix("noise")), "seed": int(seed.removeprefix("seed")),
+            "run_dir": str(path.parent),
+        })
+        row = rows[-1]
+        if row["normalized_return"] is None:
+            reference = reference_returns(row["env"])
+            if reference:
+                row.update(reference)
+                span = reference["expert_return"] - reference["random_return"]
+                row["normalized_return"] = (row["return_mean"] - reference["random_return"]) / span
+    with open(out / "results.csv", "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=FIELDS)
+        writer.writeheader()
+        writer.writerows(rows)
+    return rows
+
+
+def plot(rows: list[dict], path: Path) -> Path | None:
+    """Final return (mean ± std over seeds) against the noise rate, a line per method, a panel per env."""
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    envs = sorted({r["env"] for r in rows})
+    fig, axes = plt.subplots(1, len(envs), figsize=(4.5 * len(envs), 3.6), squeeze=False)
+    for ax, env in zip(axes[0], envs):
+        mine = [r for r in rows if r["env"] == env]
+        for name in [m for m in METHODS if any(r["method"] == m for r in mine)]:
+            rates = sorted({r["noise_rate"] for r in mine if r["method"] == name})
+            values = [[r["return_mean"] for r in mine if r["method"] == name and r["noise_rate"] == x] for x in rates]
+            means = [sum(v) / len(v) for v in values]
+            stds = [math.sqrt(sum((x - m) ** 2 for x in v) / len(v)) for v, m in zip(values, means)]
+            ax.errorbar(rates, means, yerr=stds, marker="o", capsize=3, label=METHODS[name][0])
+        expert = next((r["expert_return"] for r in mine if r.get("expert_return") is not None), None)
+        if expert is not None:
+            ax.axhline(expert, color="grey", linestyle="--", linewidth=1, label="expert demos")
+        ax.set_title(env)
+        ax.set_xlabel("noise rate")
+        ax.set_ylabel("final return")
+        ax.grid(alpha=0.3)
+    axes[0][-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--envs", nargs="+", default=["gym:InvertedPendulum-v5"])
+    parser.add_argument("--methods", nargs="+", default=None, choices=sorted(METHODS))
+    parser.add_argument("--noise-rates", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4])
+    parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    parser.add_argument("--out", default=None, help="sweep folder (default runs/rilco_compare, or ..._quick)")
+    parser.add_argument("--bc-overrides", nargs="*", default=[])
+    parser.add_argument("--quick", action="store_true", help="smoke: 2 noise rates, 1 seed, tiny budgets")
+    parser.add_argument("--gather-only", action="store_true")
+    parser.add_argument("overrides", nargs="*", help="rilco_ppo overrides (after --)")
+    args = parser.parse_args(argv)
+    methods, rates, seeds = args.methods or DEFAULT_METHODS, args.noise_rates, args.seeds
+    rilco_overrides, bc_overrides = list(args.overrides), list(args.bc_overrides)
+    if args.quick:
+        methods = args.methods or ["rilco_ap", "gail_logistic", "bc"]
+        rates, seeds = [0.0, 0.4], [0]
+        rilco_overrides, bc_overrides = QUICK_RILCO + rilco_overrides, QUICK_BC + bc_overrides
+    out = Path(args.out or ("runs/rilco_compare_quick" if args.quick else "runs/rilco_compare"))
+    out.mkdir(parents=True, exist_ok=True)
+    if not args.gather_only:
+        sweep(args.envs, methods, rates, seeds, out, rilco_overrides, bc_overrides)
+    rows = gather(out)
+    figure = plot(rows, out / "noise_rate.png")
+    print(f"{len(rows)} runs -> {out / 'results.csv'}" + (f", {figure}" if figure else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

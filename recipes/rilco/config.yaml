@@ -1,0 +1,86 @@
+defaults:
+  - _self_
+  - override hydra/job_logging: stdout
+# RIL-Co (Tangkaratt et al. 2021, source 004) on PPO, and the paper's adversarial baselines on the
+# same noisy demonstrations: method=gail with loss=logistic | unhinged | ap, FAIRL by reward.form.
+env: gym:InvertedPendulum-v5
+seed: 0
+method: rilco                  # rilco | gail (BC: the bc recipe on demos.path, see compare.py)
+loss: ap                       # margin loss of the classifier(s): ap | unhinged | sigmoid | ramp | normalized_logistic | logistic
+demos:                         # ilrl.data.build_noisy_demonstrations
+  path: null                   # a saved set (a sweep's shared data): the keys below are then ignored
+  noise_rate: 0.4              # fraction of non-expert samples (counts: fraction | ril_co)
+  n_expert_samples: 10000      # source 004: 10,000 expert samples
+  noise: snapshots             # snapshots (the zoo's weaker policies) | gaussian (action noise)
+  snapshots: null              # null: all of the zoo's snapshots
+  action_noise_std: [0.1, 0.25, 0.5, 1.0]   # noise=gaussian: one source per std (action units)
+  unit: segment                # segment | trajectory | transition (how non-expert samples are drawn)
+  segment_length: 50           # RIL-Co's code: 50-pair sub-trajectories
+  counts: fraction
+  seed: null                   # null: the run's seed
+normalize: false               # fit the one observation normalizer on the (noisy) demonstrations
+num_envs: 8
+frames_per_batch: 2048
+total_frames: 200000
+policy:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  distribution: null
+  encoding: grid
+critic:
+  hidden_sizes: [64, 64]
+  activation: tanh
+  encoding: grid
+ppo:
+  gamma: 0.99
+  lmbda: 0.95
+  clip_epsilon: 0.2
+  entropy_coeff: 0.0
+  critic_coeff: 0.5
+  normalize_advantage: true
+  epochs: 10
+  minibatch_size: 256
+  lr: 0.0003
+  max_grad_norm: 0.5
+discriminator:                 # ilrl.modules.make_discriminator (method=rilco builds two)
+  input: state_action
+  hidden_sizes: [64, 64]       # source 004: 2 x 64 tanh for every network
+  activation: tanh
+  encoding: grid
+discriminator_loss:            # shared by DiscriminatorLoss and RILCoLoss
+  gradient_penalty: 10.0       # source 004: gradient penalty 10
+  gp_target: 1.0
+  gp_mode: interpolate
+rilco:                         # ilrl.objectives.RILCoLoss
+  mixture: 0.5                 # λ of ρ_π^λ = λ ρ_N + (1 - λ) ρ_π
+  mixture_warmup_updates: 0    # > 0: λ rises linearly from 0 (GAIL) over this many classifier updates
+  pseudo_label_size: null      # null: discriminator_optim.batch_size (the code's batch size)
+  pseudo_label_threshold: 0.0
+co_training:
+  candidate_ratio: 5           # candidates per expert sample in each half (the code's b_size_multiplier)
+discriminator_optim:
+  lr: 0.001                    # RIL-Co's code: 1e-3
+  updates_per_iteration: 8     # classifier steps per PPO iteration
+  batch_size: 128              # RIL-Co's code: 128 (expert, policy and pseudo-label samples per step)
+reward:
+  form: gail                   # gail | airl | log_d | fairl (of the policy's logit)
+  clip: null
+  combine: mean                # rilco: the policy's logit from the two classifiers: mean | min | first
+bc_warm_start:
+  updates: 0
+  lr: 0.001
+eval_every: 10
+eval_episodes: 10
+eval_num_envs: 10
+run_dir: null
+runs_root: runs
+resume: false
+logger: csv
+wandb_mode: offline
+checkpoint_every: 20
+progress: true
+key_metric: eval/return_mean
+hydra:
+  output_subdir: null
+  run:
+    dir: .

@@ -1,0 +1,51 @@
+"""The RIL-Co recipe (tiny budgets): RIL-Co and the GAIL baseline on one saved noisy set, and the
+comparison sweep's quick mode (CSV, figure, resume by skipping finished runs)."""
+
+import importlib.util
+import json
+
+import pytest
+
+from ilrl.recipes import available_recipes, run_recipe
+
+SMOKE = ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1", "eval_num_envs=1",
+         "demos.n_expert_samples=2000"]
+
+
+def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
+    rilco = run_recipe("rilco_ppo", [*SMOKE, f"run_dir={tmp_path / 'rilco'}", "progress=false"])
+    on_disk = json.loads((tmp_path / "rilco" / "metrics.json").read_text())
+    assert on_disk["return_mean"] == rilco["return_mean"] and on_disk["n_episodes"] == 1 and on_disk["updates"] == 2
+    assert on_disk["method"] == "rilco" and on_disk["noise_rate"] == 0.4
+    assert on_disk["n_demo_transitions"] == 2000 + 1333 and 0.0 <= on_disk["demo_expert_auc"] <= 1.0
+    assert on_disk["expert_return"] == 1000.0 and on_disk["normalized_return"] is not None  # the zoo's references
+    saved = json.loads((tmp_path / "rilco" / "demos" / "metadata.json").read_text())
+    assert saved["noise"]["counts"]["expert"] == 2000  # the run's exact data, its mix in the metadata
+    gail = run_recipe("rilco_ppo", [*SMOKE, "method=gail", "loss=logistic", f"demos.path={tmp_path / 'rilco' / 'demos'}",
+                                    f"run_dir={tmp_path / 'gail'}", "progress=false"])
+    assert gail["method"] == "gail" and gail["n_demo_transitions"] == rilco["n_demo_transitions"]
+    assert not (tmp_path / "gail" / "demos").exists()  # a given set is read, not copied
+    with pytest.raises(ValueError, match="method must be one of"):
+        run_recipe("rilco_ppo", [*SMOKE, "method=bc", f"run_dir={tmp_path / 'bc'}", "progress=false"])
+
+
+def test_compare_quick_writes_csv_and_figure_and_skips_finished_runs(tmp_path):
+    spec = importlib.util.spec_from_file_location("rilco_compare", available_recipes()["rilco_ppo"].parent / "compare.py")
+    compare = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(compare)
+    args = ["--quick", "--out", str(tmp_path), "--methods", "rilco_ap", "bc"]
+    assert compare.main(args) == 0
+    rows = list((tmp_path / "results.csv").read_text().splitlines())
+    assert len(rows) == 1 + 4 and (tmp_path / "noise_rate.png").stat().st_size > 0
+    metrics = sorted(tmp_path.glob("runs/*/*/noise*/seed*/metrics.json"))
+    assert len(metrics) == 4
+    # both methods of one (noise rate, seed) read the same saved set
+    data = tmp_path / "data" / "gym_InvertedPendulum-v5" / "noise0.4" / "seed0"
+    for name in ("rilco_ap", "bc"):
+        config = (tmp_path / "runs" / "gym_InvertedPendulum-v5" / name / "noise0.4" / "seed0" / "config.yaml").read_text()
+        assert str(data.resolve()) in config
+    stamps = [p.stat().st_mtime_ns for p in metrics]
+    assert compare.main(args) == 0  # resumable: nothing is run again
+    assert [p.stat().st_mtime_ns for p in metrics] == stamps
+    bc_row = next(r for r in rows if ",bc," in r)
+    assert ",1000.0," in bc_row  # BC's normalised return filled in from the zoo's references
