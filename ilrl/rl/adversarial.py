@@ -231,7 +231,7 @@ def train_adversarial_ppo(
     latent_dim = setup.latent.dim if setup.latent is not None else 0
     actor = build_actor(cfg.policy, setup.env, latent_dim=latent_dim)
     critic = build_value(cfg.critic, setup.env, latent_dim=latent_dim)
-    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo)
+    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo, total_updates=cfg.total_frames // cfg.frames_per_batch)
     optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
     trainer = DiscriminatorTrainer(loss, optimizer, setup.expert, batch_size=cfg.discriminator_optim.batch_size,
                                    prepare=None if prepare is None else functools.partial(prepare, actor),

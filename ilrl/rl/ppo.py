@@ -47,6 +47,8 @@ class PPOUpdater:
         minibatch_size: int = 256,
         lr: float = 3e-4,
         max_grad_norm: float | None = 0.5,
+        anneal_lr: bool = False,
+        total_updates: int | None = None,
     ):
         self.actor = actor
         self.critic = critic
@@ -61,20 +63,33 @@ class PPOUpdater:
         )
         self.advantage = GAE(gamma=gamma, lmbda=lmbda, value_network=critic, average_gae=False)
         self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=lr)
+        # anneal_lr: lr falls linearly to 0 over the run's total_updates update() calls (PPO's usual
+        # schedule), so that the last policy is not one of the oscillations of adversarial training.
+        self.scheduler = None
+        if anneal_lr:
+            if not total_updates:
+                raise ValueError("anneal_lr needs total_updates (the number of update() calls of the run)")
+            self.scheduler = torch.optim.lr_scheduler.LambdaLR(
+                self.optimizer, lambda done: max(0.0, 1.0 - done / total_updates))
         self.epochs = epochs
         self.minibatch_size = minibatch_size
         self.max_grad_norm = max_grad_norm
 
     @classmethod
-    def from_config(cls, actor, critic, config: Mapping) -> PPOUpdater:
-        return cls(actor, critic, **dict(config))
+    def from_config(cls, actor, critic, config: Mapping, *, total_updates: int | None = None) -> PPOUpdater:
+        return cls(actor, critic, total_updates=total_updates, **dict(config))
 
     def state_dict(self) -> dict:
-        return {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict()}
+        state = {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict()}
+        if self.scheduler is not None:
+            state["scheduler"] = self.scheduler.state_dict()
+        return state
 
     def load_state_dict(self, state: Mapping) -> None:
         self.loss.load_state_dict(state["loss"])
         self.optimizer.load_state_dict(state["optimizer"])
+        if self.scheduler is not None:
+            self.scheduler.load_state_dict(state["scheduler"])
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         """GAE on the [B, T] batch, then ``epochs`` passes of shuffled minibatches; mean stats."""
@@ -91,4 +106,6 @@ class PPOUpdater:
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
                 count += 1
+        if self.scheduler is not None:
+            self.scheduler.step()
         return {name: value / count for name, value in totals.items()}

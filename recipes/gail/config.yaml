@@ -33,6 +33,7 @@ ppo:
   minibatch_size: 256
   lr: 0.0003
   max_grad_norm: 0.5
+  anneal_lr: false             # true: lr falls linearly to 0 over the run
 discriminator:                 # ilrl.modules.make_discriminator
   input: state_action
   hidden_sizes: [64, 64]
@@ -49,9 +50,11 @@ discriminator_optim:
   lr: 0.0003
   updates_per_iteration: 4     # discriminator steps per PPO iteration
   batch_size: 256              # expert and policy samples per discriminator step (each)
+  policy_buffer_size: 0        # > 0: policy samples from a replay buffer of past batches
 reward:
   form: gail                   # gail | airl | log_d | fairl
   clip: null
+  env_coef: 0.0                # reward augmentation: + env_coef * env reward
 bc_warm_start:
   updates: 0                   # > 0: BC on the demonstrations before adversarial training
   lr: 0.001

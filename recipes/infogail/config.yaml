@@ -37,6 +37,7 @@ ppo:
   minibatch_size: 256
   lr: 0.0003
   max_grad_norm: 0.5
+  anneal_lr: false             # true: lr falls linearly to 0 over the run
 discriminator:                 # ilrl.modules.make_discriminator
   input: state_action
   hidden_sizes: [64, 64]
@@ -58,7 +59,7 @@ posterior:                     # ilrl.modules.make_posterior: the discriminator'
   input: state                 # Q(c | s): codes must differ in the states they reach (state_action: Q(c | s, a), the paper's)
   hidden_sizes: [64, 64]
   activation: tanh
-  encoding: egocentric_position
+  encoding: egocentric_position  # position: Q reads only where the agent is (measured: no better, see README)
 posterior_optim:
   lr: 0.001
   updates_per_iteration: 4

@@ -28,6 +28,7 @@ ppo:                         # ilrl.rl.PPOUpdater kwargs
   minibatch_size: 256
   lr: 0.0003
   max_grad_norm: 0.5
+  anneal_lr: false             # true: lr falls linearly to 0 over the run
 eval_every: 20               # PPO iterations
 eval_episodes: 10
 eval_num_envs: 10

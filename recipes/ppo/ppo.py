@@ -30,9 +30,9 @@ def train(cfg: DictConfig) -> dict:
     env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed)
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1)
     actor, critic = build_actor(cfg.policy, env), build_value(cfg.critic, env)
-    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo)
-    run.register(actor=actor, critic=critic, ppo=ppo, **register_env_state(env))
     iterations = cfg.total_frames // cfg.frames_per_batch
+    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo, total_updates=iterations)
+    run.register(actor=actor, critic=critic, ppo=ppo, **register_env_state(env))
 
     def evaluation() -> dict:
         return evaluate(actor, eval_env, eval_episodes(cfg))

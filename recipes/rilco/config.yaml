@@ -42,6 +42,7 @@ ppo:
   minibatch_size: 256
   lr: 0.0003
   max_grad_norm: 0.5
+  anneal_lr: false             # true: lr falls linearly to 0 over the run
 discriminator:                 # ilrl.modules.make_discriminator (method=rilco builds two)
   input: state_action
   hidden_sizes: [64, 64]       # source 004: 2 x 64 tanh for every network

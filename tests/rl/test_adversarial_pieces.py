@@ -75,3 +75,26 @@ def test_bc_warm_start_codes_are_constant_per_demonstration():
     for episode in coded["episode"].unique():
         assert codes[coded["episode"] == episode].unique().numel() == 1
     assert codes.unique().numel() == 3 and "latent_code" not in demos[:].keys()
+
+
+def test_ppo_anneal_lr_falls_linearly_to_zero_and_resumes():
+    from torchrl.collectors import Collector
+
+    from ilrl.envs import DoorsEnv
+    from ilrl.modules import make_actor, make_value
+    from ilrl.rl.ppo import PPOUpdater
+
+    env = DoorsEnv(4)
+    actor, critic = make_actor(225, env.action_spec_unbatched), make_value(225)
+    ppo = PPOUpdater(actor, critic, epochs=1, minibatch_size=64, lr=1e-3, anneal_lr=True, total_updates=4)
+    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1)))
+    lrs = []
+    for _ in range(4):
+        ppo.update(batch.clone())
+        lrs.append(ppo.optimizer.param_groups[0]["lr"])
+    assert lrs == pytest.approx([7.5e-4, 5e-4, 2.5e-4, 0.0])
+    again = PPOUpdater(actor, critic, lr=1e-3, anneal_lr=True, total_updates=4)
+    again.load_state_dict(ppo.state_dict())
+    assert again.optimizer.param_groups[0]["lr"] == 0.0
+    with pytest.raises(ValueError, match="total_updates"):
+        PPOUpdater(actor, critic, anneal_lr=True)
