@@ -339,12 +339,14 @@ MODES = {"doors-multimodal": (doors_door_modes, 3), "lane-multimodal": (lane_ste
 
 
 def evaluate_with_modes(policy: TensorDictModuleBase, env: EnvBase, env_id: str, n_episodes: int | None = None, *,
-                        threshold: float = 0.9) -> dict:
+                        threshold: float = 0.9, keep_rollouts: bool = False) -> dict:
     """:func:`evaluate`, plus :func:`evaluate_modes` on the multi-modal env ids of ``MODES``
-    (any policy: one that ignores codes shows its mode collapse)."""
+    (any policy: one that ignores codes shows its mode collapse); ``keep_rollouts`` adds the
+    per-code rollouts under ``"rollouts"`` (for pictures; not JSON)."""
     metrics = evaluate(policy, env, n_episodes)
     if env_id in MODES:
         mode_fn, n_modes = MODES[env_id]
         steps = getattr(base_env(env), "horizon", None)
-        metrics.update(evaluate_modes(policy, env, mode_fn, n_modes, steps=steps, threshold=threshold))
+        metrics.update(evaluate_modes(policy, env, mode_fn, n_modes, steps=steps, threshold=threshold,
+                                      keep_rollouts=keep_rollouts))
     return metrics

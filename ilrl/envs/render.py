@@ -173,9 +173,10 @@ def render_doors_paths(rollout: TensorDictBase, path: str | Path, *, title: str 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from ilrl.evaluation import first_episode_mask
+
     path = Path(path)
-    done = rollout[keys.NEXT, keys.DONE].reshape(*rollout.batch_size).long()
-    first = (done.cumsum(-1) - done) == 0
+    first = first_episode_mask(rollout)
     grid = np.array(wall_mask(), dtype=float)
     fig, ax = plt.subplots(figsize=(4.2, 4.4))
     ax.imshow(grid, cmap=matplotlib.colors.ListedColormap(["#f5f5f5", "#3c963c"]), vmin=0, vmax=1)

@@ -180,10 +180,11 @@ class ImitationSetup:
         eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
         return cls(demos, normalizer, expert, env, eval_env)
 
-    def evaluate(self, actor, cfg) -> dict:
-        """Returns (and, on a multi-modal env, mode recovery: ``cfg.mode_threshold``, default 0.9)."""
+    def evaluate(self, actor, cfg, *, keep_rollouts: bool = False) -> dict:
+        """Returns (and, on a multi-modal env, mode recovery: ``cfg.mode_threshold``, default 0.9;
+        with ``keep_rollouts`` its per-code rollouts too)."""
         return evaluate_with_modes(actor, self.eval_env, cfg.env, eval_episodes(cfg),
-                                   threshold=cfg.get("mode_threshold", 0.9))
+                                   threshold=cfg.get("mode_threshold", 0.9), keep_rollouts=keep_rollouts)
 
 
 class PosteriorTrainer:

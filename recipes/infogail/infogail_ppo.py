@@ -16,7 +16,6 @@ from omegaconf import DictConfig
 
 from ilrl.builders import build_discriminator, build_posterior
 from ilrl.envs.render import render_code_rollouts
-from ilrl.evaluation import MODES, base_env, evaluate_modes
 from ilrl.objectives import DiscriminatorLoss, InfoGAILPosteriorLoss
 from ilrl.recipes import print_result
 from ilrl.rl.adversarial import ImitationSetup, train_adversarial_ppo
@@ -33,13 +32,11 @@ def train(cfg: DictConfig) -> dict:
     posterior = InfoGAILPosteriorLoss(build_posterior(cfg.posterior, setup.env, cfg.latent.dim, kind=cfg.latent.kind))
     # setup.evaluate measures the modes per code on multi-modal envs (ilrl.evaluation.MODES).
     actor = train_adversarial_ppo(cfg, run, setup, loss=loss, reward_network=discriminator, posterior=posterior)
-    if cfg.env in MODES:  # a picture of each code's rollouts
-        mode_fn, n_modes = MODES[cfg.env]
-        with torch.no_grad():
-            rollouts = evaluate_modes(actor, setup.eval_env, mode_fn, n_modes, keep_rollouts=True,
-                                      steps=getattr(base_env(setup.eval_env), "horizon", None))["rollouts"]
+    final = setup.evaluate(actor, cfg, keep_rollouts=True)
+    rollouts = final.pop("rollouts", None)  # present on multi-modal envs: a picture of each code's rollouts
+    if rollouts is not None:
         render_code_rollouts(rollouts, run.dir / "modes")
-    return run.finish(setup.evaluate(actor, cfg), n_demo_transitions=len(setup.demos))
+    return run.finish(final, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
