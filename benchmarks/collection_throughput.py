@@ -98,9 +98,10 @@ def make_policy(env):
     return build_actor(POLICY, env)
 
 
-def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool):
+def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True):
     env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
-    return build_collector(env, make_policy(env) if mlp else None, frames_per_batch=frames, seed=seed)
+    return build_collector(env, make_policy(env) if mlp else None, frames_per_batch=frames, seed=seed,
+                           direct_sampler=direct_sampler)
 
 
 def torchrl_collector(frames: int, seed: int):
@@ -137,6 +138,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--repeats", type=int, default=7, help="chunks per row, interleaved across rows")
     parser.add_argument("--no-random-policy", action="store_true", help="skip the ilrl random-policy rows")
     parser.add_argument("--no-torchrl", action="store_true", help="skip the TorchRL GymEnv + Collector row")
+    parser.add_argument("--no-actor-rows", action="store_true",
+                        help="skip the ilrl MLP rows that sample through the ProbabilisticActor (direct_sampler=False)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--profile", type=int, default=0, metavar="N",
                         help="after the table, cProfile the ilrl MLP collector at N envs (0: no profile)")
@@ -163,6 +166,12 @@ def main(argv: list[str] | None = None) -> dict:
         collector = ilrl_collector(n, frames, seed=0, mlp=True)
         collectors.append(collector)
         rows.append(("ilrl make_env + build_collector, MLP policy", "ilrl_mlp", n, collector_chunk(collector)))
+    if not args.no_actor_rows:
+        for n in args.num_envs:
+            collector = ilrl_collector(n, frames, seed=0, mlp=True, direct_sampler=False)
+            collectors.append(collector)
+            rows.append(("ilrl make_env + build_collector, MLP policy through ProbabilisticActor", "ilrl_mlp_actor", n,
+                         collector_chunk(collector)))
     if not args.no_random_policy:
         for n in args.num_envs:
             collector = ilrl_collector(n, frames, seed=0, mlp=False)
@@ -221,8 +230,15 @@ def main(argv: list[str] | None = None) -> dict:
                           "policy_us": total - env_path, "total_us": total})
     met_wall = [r["num_envs"] for r in results if r["kind"] == "ilrl_mlp" and r["ratio"] >= TARGET]
     met_cpu = [r["num_envs"] for r in results if r["kind"] == "ilrl_mlp" and r["ratio_cpu"] >= TARGET]
+    sampler_speedup = {}  # DirectSampler (the default) against the ProbabilisticActor, same run
+    for n in args.num_envs:
+        fast, actor = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_actor", n))
+        if actor is not None:
+            sampler_speedup[n] = {"wall": fast["env_steps_per_s"] / actor["env_steps_per_s"],
+                                  "cpu": fast["env_steps_per_cpu_s"] / actor["env_steps_per_cpu_s"]}
     summary = {
         "target": TARGET,
+        "direct_sampler_speedup": sampler_speedup,
         "smallest_num_envs_meeting_target_wall": min(met_wall) if met_wall else None,
         "smallest_num_envs_meeting_target_cpu": min(met_cpu) if met_cpu else None,
     }
@@ -245,6 +261,9 @@ def main(argv: list[str] | None = None) -> dict:
             f"{r['env_steps_per_s_max']:,.0f} | {r['ratio']:.2f}x | {r['ratio_cpu']:.2f}x | "
             f"{'-' if same is None else f'{same:.2f}x'} | {r['us_per_env_step_cpu']:.0f} |"
         )
+    if sampler_speedup:
+        print("\nilrl MLP collector, DirectSampler / ProbabilisticActor (wall / CPU time): " + ", ".join(
+            f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in sampler_speedup.items()))
     if breakdown:
         print("\nCPU time per env step of the ilrl MLP collector, split by the rows above (us):\n")
         print("| num_envs | simulators (SyncVectorEnv) | TorchRL env + collector | policy (64x64 MLP) | total |")

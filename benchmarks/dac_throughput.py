@@ -123,7 +123,8 @@ def random_transitions(n: int, obs_dim: int, act_dim: int, absorbing: bool, seed
         batch_size=[n],
     )
     if absorbing:
-        batch = AbsorbingStateTransform.absorb(AbsorbingStateTransform.add_indicator(batch))
+        transform = AbsorbingStateTransform()
+        batch = transform.absorb(transform.add_indicator(batch))
     return batch
 
 

@@ -18,15 +18,18 @@ config's own 64 is sized for Doors). Rows:
   the clipped surrogate, the one-sample entropy estimate ``ClipPPOLoss`` uses for a tanh-Gaussian,
   the smooth-L1 critic loss, one Adam over both networks, ``clip_grad_norm_``. The baseline.
 - ilrl PPO: ``make_env`` (``build_env``), ``build_actor`` / ``build_value`` from the config's
-  ``policy`` / ``critic``, ``PPOUpdater.from_config(cfg.ppo)`` (TorchRL's ``ClipPPOLoss`` + ``GAE``
-  and ilrl's ``optimizer_step``), ``build_collector`` (the direct backend) iterated with ``batches``;
-  one iteration is the recipe's ``next(batch)``, ``ppo.update(batch)``, ``sync_weights(collector)``
-  (the recipe's logging and evaluation are left out of both rows).
+  ``policy`` / ``critic``, ``PPOUpdater.from_config(cfg.ppo)`` (TorchRL's ``GAE``, ``ClipPPOLoss``'s
+  terms through ilrl's direct path ``DirectPPOLoss``, and ilrl's ``optimizer_step``),
+  ``build_collector`` (the direct backend) iterated with ``batches``; one iteration is the recipe's
+  ``next(batch)``, ``ppo.update(batch)``, ``sync_weights(collector)`` (the recipe's logging and
+  evaluation are left out of both rows).
+- with ``--clipppoloss-row``, also ilrl PPO with ``direct=False``: the same, with torchrl's
+  ``ClipPPOLoss`` itself called on every minibatch (what the direct path replaces).
 
 A consistency check runs first: with ilrl's weights copied into the plain networks, on one batch
 collected by ilrl, the plain loop's advantages and value targets, and its objective, entropy and
-critic terms on one minibatch (same random seed for the entropy draw), must equal ilrl's (printed as
-the largest difference).
+critic terms on one minibatch (same random seed for the entropy draw), must equal ilrl's
+(``PPOUpdater.losses``, the path the ilrl row times; printed as the largest difference).
 
 Every row is timed in chunks of ``--iterations`` PPO iterations; the repeats interleave the rows (the
 order alternates each repeat), the table reports medians and each chunk's split into collection
@@ -39,6 +42,7 @@ ilrl at >= 0.9x the plain loop.
     python benchmarks/ppo_throughput.py --num-envs 8 64   # also the config's num_envs
     python benchmarks/ppo_throughput.py --quick           # smoke test, a few seconds
     python benchmarks/ppo_throughput.py --profile         # also cProfile two ilrl iterations
+    python benchmarks/ppo_throughput.py --clipppoloss-row # also ilrl with direct=False
 """
 
 from __future__ import annotations
@@ -74,6 +78,7 @@ TANH_LIMIT = 1.0 - torch.finfo(torch.float32).resolution  # TorchRL's safe tanh 
 ADV_EPS = torch.finfo(torch.float32).resolution  # TorchRL's advantage standardisation floor
 ROW_PLAIN = "plain PyTorch PPO (SyncVectorEnv)"
 ROW_ILRL = "ilrl PPO (build_collector + PPOUpdater)"
+ROW_ILRL_CLIPPPOLOSS = "ilrl PPO, direct=False (ClipPPOLoss per minibatch)"
 TARGET = 0.9
 
 
@@ -226,11 +231,13 @@ class IlrlPPO:
     """The recipe's objects and loop body: build_env, build_actor/build_value, PPOUpdater,
     build_collector; an iteration is next(batch), ppo.update(batch), sync_weights(collector)."""
 
-    def __init__(self, cfg, num_envs: int, frames_per_batch: int, seed: int, iterations: int):
+    def __init__(self, cfg, num_envs: int, frames_per_batch: int, seed: int, iterations: int,
+                 direct: bool = True):
         torch.manual_seed(seed)
         self.env = build_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
         self.actor, self.critic = build_actor(cfg.policy, self.env), build_value(cfg.critic, self.env)
-        self.ppo = PPOUpdater.from_config(self.actor, self.critic, cfg.ppo, total_updates=iterations)
+        ppo_config = cfg.ppo if direct else {**cfg.ppo, "direct": False}
+        self.ppo = PPOUpdater.from_config(self.actor, self.critic, ppo_config, total_updates=iterations)
         self.collector = build_collector(self.env, self.actor, frames_per_batch=frames_per_batch,
                                          options=cfg.get("collector"), seed=seed)
         self.collected = batches(self.collector)
@@ -283,7 +290,7 @@ def check_same_work(cfg, num_envs: int, frames: int, seed: int) -> dict[str, flo
     minibatch = batch.reshape(-1)[: plain.minibatch_size]
     with torch.no_grad():
         torch.manual_seed(123)
-        ours = ilrl.ppo.loss(minibatch)
+        ours = ilrl.ppo.losses(minibatch)
         loc = plain.dist_params(minibatch["observation"])[0]
         torch.manual_seed(123)
         noise = torch.randn((1, *loc.shape)).squeeze(0)  # the entropy draw ClipPPOLoss makes: shape (1, B, A)
@@ -325,6 +332,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--config", default=str(RECIPE_CONFIG))
     parser.add_argument("--profile", action="store_true", help="after the table, cProfile ilrl iterations")
+    parser.add_argument("--clipppoloss-row", action="store_true",
+                        help="also time ilrl with PPOUpdater(direct=False): torchrl's ClipPPOLoss per minibatch")
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "ppo_throughput.json"))
     args = parser.parse_args(argv)
     # TorchRL's MC entropy warning (a tanh-Gaussian has no closed form) and the collector's v0.15 note
@@ -347,6 +356,8 @@ def main(argv: list[str] | None = None) -> dict:
     for n in args.num_envs:
         rows.append((ROW_PLAIN, n, PlainPPO(cfg, n, frames, seed=0)))
         rows.append((ROW_ILRL, n, IlrlPPO(cfg, n, frames, seed=0, iterations=total)))
+        if args.clipppoloss_row:
+            rows.append((ROW_ILRL_CLIPPPOLOSS, n, IlrlPPO(cfg, n, frames, seed=0, iterations=total, direct=False)))
 
     def chunk(runner) -> tuple[float, float, float, float]:
         parts = [runner.iteration() for _ in range(args.iterations)]

@@ -94,9 +94,11 @@ def build_q_values(critic: Mapping, env: EnvBase):
     return make_q_values(observation_dim(env), env.action_spec_unbatched.space.n, encoder=encoder, **critic)
 
 
-def build_state_action_value(critic: Mapping, env: EnvBase):
-    """Q(s, a) for a continuous-action env from a ``critic`` sub-config."""
-    return make_state_action_value(observation_dim(env), env.action_spec_unbatched.shape[-1], **dict(critic))
+def build_state_action_value(critic: Mapping, env: EnvBase, *, absorbing: bool = False):
+    """Q(s, a) for a continuous-action env from a ``critic`` sub-config (``absorbing``: the
+    observations end with DAC's absorbing indicator, see ``make_state_action_value``)."""
+    return make_state_action_value(observation_dim(env), env.action_spec_unbatched.shape[-1], absorbing=absorbing,
+                                   **dict(critic))
 
 
 def build_discriminator(discriminator: Mapping, env: EnvBase):

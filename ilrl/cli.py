@@ -26,7 +26,8 @@ def main(argv: list[str] | None = None) -> int:
     zoo.add_argument("action", choices=["list", "train"])
     zoo.add_argument("env_id", nargs="?")
     zoo.add_argument("--seed", type=int, default=0)
-    zoo.add_argument("--n-demos", type=int, default=25)
+    zoo.add_argument("--n-demos", type=int, default=25, help="expert trajectories recorded")
+    zoo.add_argument("--n-snapshot-demos", type=int, default=10, help="trajectories recorded from each weaker snapshot")
     zoo.add_argument("--out", default=None, help="zoo root (default: the package's ilrl/experts/zoo)")
     zoo.add_argument("overrides", nargs="*", help="key=value overrides for the RL recipe")
     run = sub.add_parser("run", help="run a recipe: ilrl run <name> key=value ...")
@@ -63,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("ilrl zoo train needs an env id, e.g. gym:Pendulum-v1")
         else:
             meta = train_expert(args.env_id, out_root=args.out, seed=args.seed, n_demos=args.n_demos,
-                                overrides=args.overrides)
+                                n_snapshot_demos=args.n_snapshot_demos, overrides=args.overrides)
             print(f"expert {meta['expert']['demo_return_mean']:.1f}; snapshots "
                   f"{[round(s['demo_return_mean'], 1) for s in meta['snapshots']]}")
     elif args.command == "gather":

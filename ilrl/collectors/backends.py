@@ -27,6 +27,7 @@ from tensordict.nn import TensorDictModuleBase
 from torchrl.collectors import Collector
 from torchrl.envs import EnvBase, TransformedEnv
 
+from ilrl.modules.direct import DirectSampler
 from ilrl.rewards.transforms import SharedNetworkTransform
 
 BACKENDS = ("direct", "process", "ray")
@@ -104,7 +105,8 @@ def collector_options(options: Mapping | None) -> dict:
 
 
 def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames: int = -1,
-                    options: Mapping | None = None, seed: int | None = None, **kwargs):
+                    options: Mapping | None = None, seed: int | None = None, direct_sampler: bool = True,
+                    **kwargs):
     """A TorchRL collector over ``env`` by ``options`` (a recipe's ``collector`` config):
 
     * ``backend``: ``direct`` (TorchRL's single-process ``Collector``, the default), ``process``
@@ -119,6 +121,10 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     copy of ``env`` (its transforms, ``num_envs`` simulators) seeded ``seed + 1000 * (i + 1)``.
     The env's reward transforms (:func:`reward_transforms`) get their networks' weights with the
     policy's on every :func:`sync_weights`. Iterate with :func:`batches`.
+
+    ``direct_sampler``: a ``make_actor`` policy is collected through
+    :class:`~ilrl.modules.direct.DirectSampler` (the same draws, without the actor's per-step
+    dispatch); ``False`` collects with the policy as given.
     """
     options = collector_options(options)
     width = env.batch_size[0] if env.batch_size else 1
@@ -128,6 +134,8 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
         raise ValueError(f"frames_per_batch={frames_per_batch} must be a multiple of num_envs={width}"
                          + (f" x collector.num_workers={workers}" if workers > 1 else ""))
     kwargs.setdefault("auto_register_policy_transforms", False)
+    if direct_sampler and policy is not None:
+        policy = DirectSampler.wrap(policy)
     if backend == "direct":
         return Collector(env, policy, frames_per_batch=frames_per_batch, total_frames=total_frames, **kwargs)
     networks = [transform.shared_network for transform in reward_transforms(env)]

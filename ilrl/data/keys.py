@@ -12,6 +12,7 @@ DONE = "done"  # bool [1]: terminated or truncated
 TERMINATED = "terminated"  # bool [1]: the MDP ended (no bootstrap, absorbing state follows)
 TRUNCATED = "truncated"  # bool [1]: a time limit cut the episode (values bootstrap through it)
 NEXT = "next"
+ABSORBING = "absorbing"  # bool [1]: stored under ("next", ABSORBING) by AbsorbingStateTransform.absorb: the next state is the absorbing one
 STEP_COUNT = "step_count"  # int64 [1]: steps taken in the current episode
 EPISODE = "episode"  # int64 []: episode id inside a demonstration set (TED layout)
 

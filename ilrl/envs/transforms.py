@@ -9,12 +9,21 @@ termination incentive (log D, negative) no longer leaks into the policy through 
 length. Truncation (a time limit) is not an MDP event and gets no absorbing state (DESIGN.md:
 terminated ≠ truncated).
 
-Observations gain one last feature, the absorbing indicator: 0 for every real state, 1 for the
-absorbing state (all other features 0). :class:`AbsorbingStateTransform` adds the 0 column to an
+Observations gain one last feature, the absorbing indicator: 0 for every real state, ``indicator``
+(1 in the paper) for the absorbing state (all other features 0). With observations standardised
+by the expert's statistics, "all other features 0" is the expert's mean state, and a
+discriminator held near 1-Lipschitz by its gradient penalty can then rate the absorbing state at
+most about ``indicator`` below the expert: on Hopper-v5 (whose expert never falls) it rated it
+above the agent's own states, so falling became the best policy. A larger ``indicator`` (the DAC
+recipe uses 10) puts the absorbing state far enough away to be rated below them (recipes/dac/README.md). :class:`AbsorbingStateTransform` adds the 0 column to an
 env's observations; :meth:`AbsorbingStateTransform.absorb` rewrites a batch of transitions (expert
 demonstrations and agent data alike) the way the paper does: a terminated transition now leads to
 the absorbing state and is no longer terminal (its value bootstraps through the absorbing state's),
-and one absorbing → absorbing transition is added after it.
+and one absorbing → absorbing transition is added after it. Every transition it returns carries
+``("next", "absorbing")``, true where the next state is the absorbing one: a max-entropy learner
+(SAC) must not credit its entropy bonus there (``SACUpdater(no_entropy_key=...)``): actions do
+not matter in the absorbing state, so the policy can be maximally random in it, and
+α · H / (1 − γ) would pay for falling over.
 """
 
 from __future__ import annotations
@@ -28,6 +37,7 @@ from ilrl.data import keys
 
 NEXT_OBSERVATION = (keys.NEXT, keys.OBSERVATION)
 TERMINATED = (keys.NEXT, keys.TERMINATED)
+NEXT_ABSORBING = (keys.NEXT, keys.ABSORBING)
 TRANSITION_KEYS = (keys.OBSERVATION, keys.ACTION, NEXT_OBSERVATION, (keys.NEXT, keys.REWARD),
                    (keys.NEXT, keys.DONE), TERMINATED, (keys.NEXT, keys.TRUNCATED))
 
@@ -56,8 +66,11 @@ class AbsorbingStateTransform(Transform):
         False
     """
 
-    def __init__(self, in_keys=(keys.OBSERVATION,)):
+    def __init__(self, in_keys=(keys.OBSERVATION,), indicator: float = 1.0):
+        if not indicator > 0:
+            raise ValueError(f"indicator must be > 0 (the absorbing state's last feature), got {indicator}")
         super().__init__(in_keys=list(in_keys), out_keys=list(in_keys))
+        self.indicator = float(indicator)
 
     def _apply_transform(self, observation: torch.Tensor) -> torch.Tensor:
         return with_indicator(observation)
@@ -80,17 +93,18 @@ class AbsorbingStateTransform(Transform):
             batch.set(key, with_indicator(batch.get(key)))
         return batch
 
-    @staticmethod
-    def absorb(batch: TensorDictBase) -> TensorDictBase:
+    def absorb(self, batch: TensorDictBase) -> TensorDictBase:
         """Transitions (with indicators) [N] -> [N + n_terminated]: each terminated transition's next
         state becomes the absorbing state and stops being terminal, and an absorbing self-loop
-        (zero action, zero reward, not done) follows it. Truncated transitions are left as they are."""
+        (zero action, zero reward, not done) follows it. Truncated transitions are left as they are.
+        ``("next", "absorbing")`` marks the transitions into the absorbing state and its loops."""
         batch = batch.select(*TRANSITION_KEYS, strict=False).clone()
+        batch.set(NEXT_ABSORBING, batch.get(TERMINATED).clone())
         terminated = batch.get(TERMINATED).reshape(batch.shape[0])
         if not terminated.any():
             return batch
         absorbing = torch.zeros_like(batch.get(keys.OBSERVATION)[0])
-        absorbing[-1] = 1.0
+        absorbing[-1] = self.indicator
         next_observation = batch.get(NEXT_OBSERVATION)
         next_observation[terminated] = absorbing
         loops = batch[terminated].clone()
@@ -98,7 +112,7 @@ class AbsorbingStateTransform(Transform):
         loops.set(NEXT_OBSERVATION, absorbing.expand_as(loops.get(keys.OBSERVATION)).clone())
         loops.set(keys.ACTION, torch.zeros_like(loops.get(keys.ACTION)))
         for key in loops.keys(True, True):
-            if key[0] == keys.NEXT and key not in (NEXT_OBSERVATION,):
+            if key[0] == keys.NEXT and key not in (NEXT_OBSERVATION, NEXT_ABSORBING):
                 loops.set(key, torch.zeros_like(loops.get(key)))
         batch.set(TERMINATED, torch.zeros_like(batch.get(TERMINATED)))
         # done marks the end of the stored trajectory (it still ends there); only bootstrapping changes.

@@ -50,10 +50,12 @@ def pick_snapshots(index: list[dict], random_return: float, n_snapshots: int) ->
 
 
 def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int = 0, n_demos: int = 25,
-                 n_snapshots: int = 4, overrides: list[str] | tuple = (), run_dir: str | Path | None = None,
+                 n_snapshot_demos: int = 10, n_snapshots: int = 4, overrides: list[str] | tuple = (), run_dir: str | Path | None = None,
                  retrain: bool = False) -> dict:
     """Train, select, record and write the zoo entry for ``env_id``; returns its metadata. A
-    finished run already in ``run_dir`` is reused unless ``retrain``."""
+    finished run already in ``run_dir`` is reused unless ``retrain``. ``n_demos`` trajectories are
+    recorded from the expert, ``n_snapshot_demos`` from each weaker snapshot (10 x 1000 steps is
+    source 004's non-expert share many times over, and keeps a MuJoCo entry near 10 MB)."""
     from ilrl.data import ObservationNormalizer, collect_demonstrations, save_demonstrations
     from ilrl.envs import make_env
     from ilrl.evaluation import UniformRandomPolicy, evaluate
@@ -92,7 +94,8 @@ def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int =
     for quality, weights in qualities.items():
         actor = build_zoo_actor(policy, env)
         actor.load_state_dict(torch.load(weights, weights_only=True))
-        demos = collect_demonstrations(env, actor, n_demos, env_name=env_id, metadata={"quality": quality})
+        count = n_demos if quality == "expert" else n_snapshot_demos
+        demos = collect_demonstrations(env, actor, count, env_name=env_id, metadata={"quality": quality})
         save_demonstrations(demos, staging / "demos" / quality)
         recorded[quality] = {"return_mean": demos.metadata["return_mean"], "return_std": demos.metadata["return_std"]}
         if quality == "expert":
@@ -116,6 +119,7 @@ def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int =
                      "final_return_mean": final["return_mean"]},
         "normalizer": normalizer.to_dict(),
         "n_demos": n_demos,
+        "n_snapshot_demos": n_snapshot_demos,
     }
     atomic_write_json(staging / "metadata.json", metadata)
     if target.exists():

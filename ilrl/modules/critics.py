@@ -50,12 +50,20 @@ def make_q_values(
 
 
 class _StateActionMLP(nn.Module):
-    def __init__(self, net: nn.Module):
+    def __init__(self, net: nn.Module, absorbing: bool = False):
         super().__init__()
         self.net = net
+        self.absorbing = absorbing
 
     def forward(self, observation, action):
+        if self.absorbing:
+            action = ignore_action_when_absorbing(observation, action)
         return self.net(torch.cat([observation, action], -1))
+
+
+def ignore_action_when_absorbing(observation: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+    """``action`` zeroed where the observation's last feature (DAC's absorbing indicator) is set."""
+    return action * (observation[..., -1:] == 0)
 
 
 def make_state_action_value(
@@ -64,9 +72,17 @@ def make_state_action_value(
     *,
     hidden_sizes: Sequence[int] = (256, 256),
     activation: str = "relu",
+    absorbing: bool = False,
 ) -> ValueOperator:
     """Q(s, a) for continuous actions as a ``ValueOperator`` writing ``state_action_value``
     (SAC's and TD3's critic).
+
+    ``absorbing``: the observation's last feature is DAC's absorbing indicator
+    (:class:`~ilrl.envs.transforms.AbsorbingStateTransform`), and in the absorbing state the
+    action is zeroed before the MLP, so Q(absorbing, ·) is one value. Actions do not matter there,
+    and the stored absorbing loops carry the zero action only: without this, a TD target's next
+    action drawn by the actor at the absorbing state reads the critic where it was never trained
+    (on Hopper-v5 it rated the absorbing state above the agent's states, and the policy fell).
 
     Example:
         >>> from tensordict import TensorDict
@@ -74,6 +90,6 @@ def make_state_action_value(
         >>> q(TensorDict({"observation": torch.zeros(4, 3), "action": torch.zeros(4, 2)}, [4]))["state_action_value"].shape
         torch.Size([4, 1])
     """
-    net = _StateActionMLP(make_mlp(observation_dim + action_dim, 1, hidden_sizes, activation))
+    net = _StateActionMLP(make_mlp(observation_dim + action_dim, 1, hidden_sizes, activation), absorbing=absorbing)
     return ValueOperator(net, in_keys=[in_key for in_key in (keys.OBSERVATION, keys.ACTION)],
                          out_keys=["state_action_value"])

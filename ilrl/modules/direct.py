@@ -7,10 +7,20 @@ a 2x256 BC update); the losses and reward transforms skip that round trip on the
 
 from __future__ import annotations
 
+import math
+
+import torch
 from tensordict import TensorDictBase
-from tensordict.nn import TensorDictModule, TensorDictModuleBase
+from tensordict.nn import InteractionType, TensorDictModule, TensorDictModuleBase
+from tensordict.nn.probabilistic import interaction_type
 from tensordict.utils import NestedKey
 from torch import nn
+from torch.nn import functional as F
+from torchrl.modules.distributions.continuous import TanhNormal, safetanh_noeps
+
+from ilrl.data import keys
+
+_LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob writes it
 
 
 def direct_network(module: TensorDictModuleBase, out_key: NestedKey | None = None) -> nn.Module | None:
@@ -67,3 +77,115 @@ def parameter_module(actor: TensorDictModuleBase) -> TensorDictModuleBase | None
     if isinstance(parts, nn.ModuleList) and len(parts) == 2 and hasattr(actor, "get_dist_params"):
         return parts[0]
     return None
+
+
+def is_unit_tanh_normal(dist_module) -> bool:
+    """A TorchRL ``TanhNormal`` on the box [-1, 1] with its default options (``tanh_loc=False``,
+    ``safe_tanh=True``), parameterised by ``loc`` and ``scale``: what :func:`unit_tanh_normal_rsample`
+    reproduces."""
+    kwargs = dict(dist_module.distribution_kwargs)
+    if dist_module.distribution_class is not TanhNormal or set(kwargs) - {"low", "high"}:
+        return False
+    if sorted(dist_module.dist_keys) != ["loc", "scale"]:
+        return False
+    low, high = torch.as_tensor(kwargs.get("low", -1.0)), torch.as_tensor(kwargs.get("high", 1.0))
+    return bool((low == -1.0).all() and (high == 1.0).all())
+
+
+def unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """``TanhNormal(loc, scale).rsample_and_log_prob()`` (torchrl 0.14.1, box [-1, 1]) written out:
+    the same random draw (``Normal.rsample``'s ``normal_``), TorchRL's safe tanh, ``Normal.log_prob``
+    and ``TanhTransform.log_abs_det_jacobian``, summed over the action dimension, op for op, so the
+    results are bitwise equal. It skips the distribution objects and their argument validation
+    (a non-finite ``loc`` then surfaces as a non-finite loss, which ``optimizer_step`` reports)."""
+    noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
+    preimage = loc + noise * scale
+    action = safetanh_noeps(preimage)
+    log_prob = (-((preimage - loc) ** 2) / (2 * scale**2) - scale.log() - _LOG_SQRT_2PI).sum(-1)
+    log_det = 2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))
+    return action, log_prob - log_det.sum(-1)
+
+
+def categorical_sample(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """``Categorical(logits=logits)``'s ``sample()`` and the sample's ``log_prob`` (torch 2.13),
+    op for op: the same ``multinomial`` draw, so bitwise equal, without the distribution object."""
+    normalized = logits - logits.logsumexp(dim=-1, keepdim=True)
+    probs = F.softmax(normalized, dim=-1)
+    action = torch.multinomial(probs.reshape(-1, probs.shape[-1]), 1, True).T.reshape(probs.shape[:-1])
+    return action, normalized.gather(-1, action.unsqueeze(-1)).squeeze(-1)
+
+
+class DirectSampler(TensorDictModuleBase):
+    """A :func:`~ilrl.modules.make_actor` policy for collectors: under
+    ``InteractionType.RANDOM`` (what a TorchRL collector sets) it writes what the
+    ``ProbabilisticActor`` writes (distribution parameters, ``action``, ``action_log_prob``), with
+    the same random draws, from its parameter network called on tensors and the sampling written
+    out (:func:`categorical_sample`, :func:`unit_tanh_normal_rsample`). Any other interaction type
+    (evaluation's deterministic one) runs the actor itself. It holds the actor, so it shares its
+    parameters. Per collected step the actor's dispatch, distribution objects and
+    ``TensorDict.from_any`` cost more than its small MLP (BENCHMARKS.md, collection section).
+
+    Example:
+        >>> from torchrl.data import Categorical
+        >>> from ilrl.modules import make_actor
+        >>> from tensordict import TensorDict
+        >>> from tensordict.nn import InteractionType, set_interaction_type
+        >>> actor = make_actor(4, Categorical(3))
+        >>> policy = DirectSampler.wrap(actor)
+        >>> td = TensorDict({"observation": torch.randn(5, 4)}, [5])
+        >>> with set_interaction_type(InteractionType.RANDOM):
+        ...     _ = torch.manual_seed(0); fast = policy(td.clone())
+        ...     _ = torch.manual_seed(0); slow = actor(td.clone())
+        >>> all(torch.equal(fast[k], slow[k]) for k in ("action", "action_log_prob", "logits"))
+        True
+    """
+
+    def __init__(self, actor: TensorDictModuleBase, kind: str):
+        super().__init__()
+        # The actor's own ModuleList is this module's only child, so parameter names and state_dict
+        # keys are the actor's (a collector's checkpoint of either loads into the other); the
+        # actor and its parts are held outside nn.Module's registry.
+        self.module = actor.module
+        object.__setattr__(self, "actor", actor)
+        params = parameter_module(actor)
+        object.__setattr__(self, "network", direct_network(params))
+        self.kind = kind
+        self.in_keys = list(actor.in_keys)
+        self.out_keys = list(actor.out_keys)
+        self.param_keys = list(params.out_keys)
+
+    @classmethod
+    def wrap(cls, policy: TensorDictModuleBase) -> TensorDictModuleBase:
+        """``policy`` wrapped where the fast path reproduces it (a ``make_actor`` categorical or
+        [-1, 1] tanh-Gaussian actor writing ``action`` and ``action_log_prob``); else ``policy``."""
+        params = parameter_module(policy)
+        if params is None or direct_network(params) is None:
+            return policy
+        dist_module = policy.module[1]
+        if (list(getattr(dist_module, "in_keys", [])) != list(params.out_keys)
+                or not getattr(dist_module, "return_log_prob", False)
+                or list(getattr(dist_module, "out_keys", [])) != [keys.ACTION, keys.SAMPLE_LOG_PROB]
+                or policy._forward_hooks or policy._forward_pre_hooks):
+            return policy
+        if dist_module.distribution_class is torch.distributions.Categorical and list(dist_module.dist_keys) == ["logits"] \
+                and not dict(dist_module.distribution_kwargs):
+            return cls(policy, "categorical")
+        if is_unit_tanh_normal(dist_module):
+            return cls(policy, "unit_tanh_normal")
+        return policy
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        if interaction_type() is not InteractionType.RANDOM:
+            return self.actor(tensordict)
+        outputs = self.network(*(tensordict.get(key) for key in self.in_keys))
+        if not isinstance(outputs, tuple):
+            outputs = (outputs,)
+        for key, value in zip(self.param_keys, outputs):
+            tensordict.set(key, value)
+        if self.kind == "categorical":
+            action, log_prob = categorical_sample(outputs[0])
+        else:
+            action, log_prob = unit_tanh_normal_rsample(*outputs)
+        tensordict.set(keys.ACTION, action)
+        tensordict.set(keys.SAMPLE_LOG_PROB, log_prob)
+        return tensordict

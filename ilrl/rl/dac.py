@@ -167,7 +167,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
         build_state_action_value,
         register_env_state,
     )
-    from ilrl.envs.transforms import AbsorbingStateTransform
+    from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
     from ilrl.evaluation import evaluate
     from ilrl.experts import zoo_metadata
     from ilrl.experts.zoo import SCRIPTED
@@ -182,13 +182,14 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     method = cfg.get("method", "gail")
     demos = build_demonstrations(cfg.env, cfg.demos)
     normalizer = build_normalizer(demos, cfg.normalize)
-    absorbing = AbsorbingStateTransform() if cfg.absorbing else None
+    indicator = float(cfg.get("absorbing_indicator", 1.0))
+    absorbing = AbsorbingStateTransform(indicator=indicator) if cfg.absorbing else None
 
     def make(num_envs, seed):
         env = build_env(cfg.env, num_envs=num_envs, seed=seed, normalizer=normalizer,
                         max_episode_steps=cfg.max_episode_steps)
         if absorbing is not None:
-            env.append_transform(AbsorbingStateTransform())
+            env.append_transform(AbsorbingStateTransform(indicator=indicator))
         return env
 
     eval_seed = cfg.seed + 1000
@@ -218,13 +219,16 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
         actor = build_actor(cfg.policy, env)
     else:
         actor = build_deterministic_actor({k: v for k, v in cfg.policy.items() if k != "distribution"}, env)
-    qvalue = build_state_action_value(cfg.critic, env)
+    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
     warm = cfg.get("bc_warm_start") or {}
     if warm.get("updates", 0) and not run.will_resume():  # before the updater: TD3's target actor copies it
         bc_warm_start(actor, observed, env, updates=int(warm["updates"]), lr=float(warm.get("lr", 1e-3)),
                       batch_size=int(warm.get("batch_size", 256)))
     if generator == "sac":
-        updater = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched)
+        # No entropy bonus in the absorbing state (ilrl.envs.transforms): absorbing_entropy=true is plain SAC.
+        no_entropy_key = NEXT_ABSORBING if absorbing is not None and not cfg.get("absorbing_entropy", False) else None
+        updater = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched,
+                                         no_entropy_key=no_entropy_key)
         behaviour = actor
     else:
         updater = TD3Updater.from_config(actor, qvalue, cfg.td3, action_spec=env.action_spec_unbatched)

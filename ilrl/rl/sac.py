@@ -14,25 +14,27 @@ SACLoss (tests/rl/test_sac.py checks losses, gradients and updates against ``SAC
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torch import nn
 from torch.nn import functional as F
-from torchrl.modules.distributions.continuous import TanhNormal, safetanh_noeps
 from torchrl.objectives import SACLoss, SoftUpdate, TD3Loss
 from torchrl.objectives.sac import compute_rsample_log_prob
 from torchrl.objectives.value import TD0Estimator
 
 from ilrl.modules.actors import ACTIVATIONS
-from ilrl.modules.critics import _StateActionMLP
-from ilrl.modules.direct import direct_network, parameter_module
+from ilrl.modules.critics import _StateActionMLP, ignore_action_when_absorbing
+from ilrl.modules.direct import (
+    direct_network,
+    is_unit_tanh_normal,
+    parameter_module,
+    unit_tanh_normal_rsample,
+)
 from ilrl.objectives.training import optimizer_step
 
 _ELEMENTWISE = tuple(ACTIVATIONS.values())  # parameter-free layers the stacked critic applies as they are
-_LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob writes it
 
 
 class _OffPolicyUpdater:
@@ -125,19 +127,28 @@ class SACUpdater(_OffPolicyUpdater):
 
     def __init__(self, actor, qvalue, *, action_spec=None, gamma: float = 0.99, tau: float = 0.005, lr: float = 3e-4,
                  alpha_init: float = 1.0, target_entropy: str | float = "auto", max_grad_norm: float | None = None,
-                 direct: bool = True):
+                 direct: bool = True, no_entropy_key=None):
         loss = SACLoss(actor, qvalue, num_qvalue_nets=2, alpha_init=alpha_init, target_entropy=target_entropy,
                        action_spec=action_spec, loss_function="l2")
         super().__init__(loss, gamma=gamma, tau=tau, lr=lr, max_grad_norm=max_grad_norm)
         self.optimizers["alpha"] = torch.optim.Adam([loss.log_alpha], lr=lr)  # the temperature's own
         # SACLoss's forward on the networks directly (module notes); None: SACLoss itself runs.
-        self.direct = DirectSACLoss.build(loss) if direct else None
+        self.direct = DirectSACLoss.build(loss, no_entropy_key=no_entropy_key) if direct else None
+        # no_entropy_key: a bool [..., 1] entry true where the next state earns no entropy bonus in
+        # the critic's target (DAC's absorbing state: ilrl.envs.transforms). SACLoss has no such option.
+        self.no_entropy_key = no_entropy_key
+        if no_entropy_key is not None and self.direct is None:
+            raise ValueError("no_entropy_key needs SACUpdater's direct path (direct=True, make_actor / "
+                             "make_state_action_value networks): torchrl's SACLoss cannot mask the entropy bonus")
 
     def losses(self, batch: TensorDictBase) -> TensorDictBase:
         """SACLoss's output on ``batch`` (``loss_actor``, ``loss_qvalue``, ``loss_alpha``, ``alpha``,
         ``entropy``), through the direct path when it applies to the batch."""
         if self.direct is not None and self.direct.applies_to(batch):
             return self.direct(batch)
+        if self.no_entropy_key is not None:
+            raise ValueError("no_entropy_key is set but this batch needs torchrl's SACLoss (priority weights, "
+                             "loss masks or multi-step keys), which cannot mask the entropy bonus")
         return self.loss(batch)
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
@@ -158,14 +169,17 @@ class DirectSACLoss:
     ``applies_to`` is false for batches SACLoss would treat specially (priority weights, loss masks,
     multi-step ``steps_to_next_obs``): :class:`SACUpdater` then runs SACLoss itself."""
 
-    def __init__(self, loss: SACLoss, params_network: nn.Module, critic_layers: list[nn.Module]):
+    def __init__(self, loss: SACLoss, params_network: nn.Module, critic_layers: list[nn.Module],
+                 no_entropy_key=None):
         self.loss = loss
+        self.no_entropy_key = no_entropy_key
         actor = loss.actor_network
         self.params_module = parameter_module(actor)
         self.params_network = params_network
         self.dist_module = actor.module[1]
         self.critic_layers = critic_layers
-        self.unit_tanh_normal = _is_unit_tanh_normal(self.dist_module)
+        self.absorbing_critic = loss.qvalue_network.module.absorbing
+        self.unit_tanh_normal = is_unit_tanh_normal(self.dist_module)
         self.critic_in_keys = list(loss.qvalue_network.in_keys)
         keys = loss.tensor_keys
         estimator_keys = loss.value_estimator.tensor_keys
@@ -179,7 +193,7 @@ class DirectSACLoss:
         self._leaves: dict[str, tuple] = {}
 
     @classmethod
-    def build(cls, loss: SACLoss) -> DirectSACLoss | None:
+    def build(cls, loss: SACLoss, no_entropy_key=None) -> DirectSACLoss | None:
         """The direct path for ``loss``, or ``None`` where it does not reproduce SACLoss exactly."""
         estimator = loss.value_estimator
         if (
@@ -230,7 +244,7 @@ class DirectSACLoss:
         for params in (loss.qvalue_network_params, loss.target_qvalue_network_params):
             if set(params.keys(True, True)) != expected:  # Linear layers without bias, buffers, ...
                 return None
-        return cls(loss, params_network, layers)
+        return cls(loss, params_network, layers, no_entropy_key=no_entropy_key)
 
     def applies_to(self, batch: TensorDictBase) -> bool:
         estimator = self.loss.value_estimator  # (a value estimator set after build: SACLoss's own path)
@@ -257,6 +271,8 @@ class DirectSACLoss:
     def _critic(self, name: str, observation: torch.Tensor, action: torch.Tensor, detach: bool = False):
         """Q-values [n_nets, B, 1] of the stacked critics (SACLoss's vmapped output), one batched
         matrix product per layer for all nets (on CPU its backward beat a loop of ``F.linear``)."""
+        if self.absorbing_critic:
+            action = ignore_action_when_absorbing(observation, action)
         x = torch.cat([observation, action], -1)
         leaves = self._critic_leaves(name)
         n = next(leaf for leaf in leaves if leaf is not None)[0].shape[0]
@@ -282,7 +298,7 @@ class DirectSACLoss:
         for dist_key, key in zip(dist_module.dist_keys, dist_module.in_keys):
             kwargs[dist_key[-1] if isinstance(dist_key, tuple) else dist_key] = by_key[key]
         if self.unit_tanh_normal:
-            return _unit_tanh_normal_rsample(kwargs["loc"], kwargs["scale"])
+            return unit_tanh_normal_rsample(kwargs["loc"], kwargs["scale"])
         dist = dist_module.distribution_class(**kwargs, **dict(dist_module.distribution_kwargs))
         return compute_rsample_log_prob(dist)
 
@@ -299,7 +315,14 @@ class DirectSACLoss:
             next_q = self._critic("target_qvalue_network_params", next_td.get(observation_key), next_action)
             if next_q.shape[-len(next_log_prob.shape):] != next_log_prob.shape:
                 next_log_prob = next_log_prob.unsqueeze(-1)
-            next_value = (next_q - alpha * next_log_prob).min(0)[0]
+            entropy_bonus = -alpha * next_log_prob
+            if self.no_entropy_key is not None:
+                no_bonus = tensordict.get(self.no_entropy_key, None)
+                if no_bonus is None:
+                    raise KeyError(f"no_entropy_key {self.no_entropy_key!r} is missing from the batch "
+                                   f"(AbsorbingStateTransform.absorb writes it)")
+                entropy_bonus = entropy_bonus.masked_fill(no_bonus.reshape(entropy_bonus.shape), 0.0)
+            next_value = (next_q + entropy_bonus).min(0)[0]
             reward = tensordict.get(self.reward_key)
             done = tensordict.get(self.done_key)
             terminated = tensordict.get(self.terminated_key, default=done)
@@ -357,30 +380,3 @@ class TD3Updater(_OffPolicyUpdater):
         groups = ("critic", "actor") if self.updates % self.policy_delay == 0 else ("critic",)
         losses = self.loss(batch)
         return self._step(losses, groups)
-
-
-def _is_unit_tanh_normal(dist_module) -> bool:
-    """A TorchRL ``TanhNormal`` on the box [-1, 1] with its default options (``tanh_loc=False``,
-    ``safe_tanh=True``), parameterised by ``loc`` and ``scale``: what :func:`_unit_tanh_normal_rsample`
-    reproduces."""
-    kwargs = dict(dist_module.distribution_kwargs)
-    if dist_module.distribution_class is not TanhNormal or set(kwargs) - {"low", "high"}:
-        return False
-    if sorted(dist_module.dist_keys) != ["loc", "scale"]:
-        return False
-    low, high = torch.as_tensor(kwargs.get("low", -1.0)), torch.as_tensor(kwargs.get("high", 1.0))
-    return bool((low == -1.0).all() and (high == 1.0).all())
-
-
-def _unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """``TanhNormal(loc, scale).rsample_and_log_prob()`` (torchrl 0.14.1, box [-1, 1]) written out:
-    the same random draw (``Normal.rsample``'s ``normal_``), TorchRL's safe tanh, ``Normal.log_prob``
-    and ``TanhTransform.log_abs_det_jacobian``, summed over the action dimension, op for op, so the
-    results are bitwise equal. It skips the distribution objects and their argument validation
-    (a non-finite ``loc`` then surfaces as a non-finite loss, which ``optimizer_step`` reports)."""
-    noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
-    preimage = loc + noise * scale
-    action = safetanh_noeps(preimage)
-    log_prob = (-((preimage - loc) ** 2) / (2 * scale**2) - scale.log() - _LOG_SQRT_2PI).sum(-1)
-    log_det = 2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))
-    return action, log_prob - log_det.sum(-1)

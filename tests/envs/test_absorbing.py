@@ -1,5 +1,6 @@
 """Absorbing states: added after termination only, never after truncation; sample-time rewards."""
 
+import pytest
 import torch
 from tensordict import TensorDict
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
@@ -32,6 +33,17 @@ def test_terminated_gets_an_absorbing_state_truncated_does_not():
     assert not out["next", "terminated"].any()  # bootstraps through the absorbing state
     assert out["next", "truncated"][2].item() and out["next", "done"][2].item()
     assert out["observation"][:3, -1].eq(0).all()
+    # Into the absorbing state, and its loop: where SAC's target drops the entropy bonus.
+    assert out["next", "absorbing"].squeeze(-1).tolist() == [False, True, False, True]
+
+
+def test_indicator_value_marks_the_absorbing_state_and_must_be_positive():
+    absorbing = AbsorbingStateTransform(indicator=10.0)
+    out = absorbing.absorb(absorbing.add_indicator(transitions([True, False], [False, False])))
+    assert out["next", "observation"][0].tolist() == [0.0, 0.0, 10.0] == out["observation"][2].tolist()
+    assert out["observation"][:2, -1].eq(0).all()  # real states keep the 0 indicator
+    with pytest.raises(ValueError, match="indicator"):
+        AbsorbingStateTransform(indicator=0.0)
 
 
 def test_no_termination_leaves_the_batch_alone():

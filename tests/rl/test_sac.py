@@ -171,7 +171,7 @@ def test_actor_with_a_wrapped_parameter_module_falls_back():
 def test_unit_tanh_normal_rsample_is_torchrl_tanh_normal_bitwise():
     from torchrl.modules import TanhNormal
 
-    from ilrl.rl.sac import _unit_tanh_normal_rsample
+    from ilrl.modules.direct import unit_tanh_normal_rsample
 
     loc = (3 * torch.randn(50, ACT)).requires_grad_(True)
     scale = (torch.rand(50, ACT) + 0.05).requires_grad_(True)
@@ -179,7 +179,7 @@ def test_unit_tanh_normal_rsample_is_torchrl_tanh_normal_bitwise():
     a, lp = TanhNormal(loc, scale, low=-torch.ones(ACT), high=torch.ones(ACT)).rsample_and_log_prob()
     grads = torch.autograd.grad((a.sum() + lp.sum()), [loc, scale])
     torch.manual_seed(5)
-    b, lq = _unit_tanh_normal_rsample(loc, scale)
+    b, lq = unit_tanh_normal_rsample(loc, scale)
     ours = torch.autograd.grad((b.sum() + lq.sum()), [loc, scale])
     assert torch.equal(a, b) and torch.equal(lp, lq)
     assert all(torch.equal(g, h) for g, h in zip(grads, ours))
@@ -221,3 +221,66 @@ def test_a_value_estimator_set_later_falls_back_to_sacloss():
     assert sac.direct.applies_to(batch())
     sac.loss.make_value_estimator(ValueEstimators.TDLambda, gamma=0.9, lmbda=0.5)
     assert not sac.direct.applies_to(batch())
+
+
+def critic_loss(sac: SACUpdater, data: TensorDict, log_alpha: float) -> float:
+    with torch.no_grad():
+        sac.loss.log_alpha.fill_(log_alpha)
+    torch.manual_seed(1)  # the target's next actions: the same draw for every temperature
+    return sac.losses(data.clone())["loss_qvalue"].item()
+
+
+def test_no_entropy_key_drops_the_bonus_where_the_next_state_is_absorbing():
+    sac = updater(True, no_entropy_key=("next", "absorbing"))
+    data = batch()
+    data["next", "absorbing"] = torch.ones(N, 1, dtype=torch.bool)
+    # Every next state absorbing: the target is r + γ min Q', whatever the temperature.
+    assert critic_loss(sac, data, 0.0) == pytest.approx(critic_loss(sac, data, 3.0), abs=1e-6)
+    data["next", "absorbing"] = torch.zeros(N, 1, dtype=torch.bool)
+    # None absorbing: the usual soft target, which the temperature moves, and exactly SACLoss's.
+    assert critic_loss(sac, data, 0.0) != pytest.approx(critic_loss(sac, data, 3.0), abs=1e-3)
+    plain = updater(True)
+    assert critic_loss(sac, data, 0.5) == pytest.approx(critic_loss(plain, data, 0.5), abs=1e-6)
+
+
+def test_no_entropy_key_needs_the_key_and_the_direct_path():
+    with pytest.raises(ValueError, match="direct path"):
+        updater(False, no_entropy_key=("next", "absorbing"))
+    with pytest.raises(KeyError, match="absorbing"):
+        updater(True, no_entropy_key=("next", "absorbing")).losses(batch())
+
+
+def absorbing_batch() -> TensorDict:
+    data = batch()
+    for key in ("observation", ("next", "observation")):
+        data[key][:, -1] = 0.0
+    data["next", "observation"][::4, -1] = 10.0  # a quarter of the transitions lead into it
+    data["observation"][::8, -1] = 10.0
+    return data
+
+
+def test_direct_path_equals_sacloss_with_an_absorbing_critic():
+    def make(direct):
+        torch.manual_seed(0)
+        spec = Bounded(-1.0, 1.0, shape=(ACT,))
+        actor = make_actor(OBS, spec, hidden_sizes=(32, 32), activation="relu")
+        qvalue = make_state_action_value(OBS, ACT, hidden_sizes=(32, 32), absorbing=True)
+        return SACUpdater(actor, qvalue, action_spec=spec, direct=direct)
+    direct, reference = make(True), make(False)
+    assert direct.direct is not None and direct.direct.absorbing_critic
+    data = absorbing_batch()
+    torch.manual_seed(7)
+    ours = direct.losses(data.clone())
+    torch.manual_seed(7)
+    theirs = reference.loss(data.clone())
+    for key in ("loss_actor", "loss_qvalue", "loss_alpha"):
+        torch.testing.assert_close(ours[key], theirs[key], rtol=1e-5, atol=1e-6)
+
+
+def test_absorbing_critic_ignores_the_action_in_the_absorbing_state_only():
+    q = make_state_action_value(OBS, ACT, hidden_sizes=(16,), absorbing=True)
+    obs = torch.randn(2, OBS)
+    obs[0, -1], obs[1, -1] = 10.0, 0.0  # row 0 absorbing, row 1 a real state
+    out = [q(TensorDict({"observation": obs, "action": a}, [2]))["state_action_value"]
+           for a in (torch.zeros(2, ACT), torch.ones(2, ACT))]
+    assert out[0][0] == out[1][0] and out[0][1] != out[1][1]
