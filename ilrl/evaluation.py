@@ -344,11 +344,12 @@ MODES = {"doors-multimodal": (doors_door_modes, 3), "lane-multimodal": (lane_ste
 
 
 def evaluate_with_modes(policy: TensorDictModuleBase, env: EnvBase, env_id: str, n_episodes: int | None = None, *,
-                        threshold: float = 0.9, keep_rollouts: bool = False) -> dict:
-    """:func:`evaluate`, plus :func:`evaluate_modes` on the multi-modal env ids of ``MODES``
-    (any policy: one that ignores codes shows its mode collapse); ``keep_rollouts`` adds the
-    per-code rollouts under ``"rollouts"`` (for pictures; not JSON)."""
-    metrics = evaluate(policy, env, n_episodes)
+                        threshold: float = 0.9, keep_rollouts: bool = False, **reference) -> dict:
+    """:func:`evaluate` (``reference``: its ``expert_return`` / ``random_return``), plus
+    :func:`evaluate_modes` on the multi-modal env ids of ``MODES`` (any policy: one that ignores
+    codes shows its mode collapse); ``keep_rollouts`` adds the per-code rollouts under
+    ``"rollouts"`` (for pictures; not JSON)."""
+    metrics = evaluate(policy, env, n_episodes, **reference)
     if env_id in MODES:
         mode_fn, n_modes = MODES[env_id]
         steps = getattr(base_env(env), "horizon", None)

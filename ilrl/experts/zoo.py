@@ -51,6 +51,16 @@ def zoo_metadata(env_id: str) -> dict:
     return json.loads((zoo_folder(env_id) / "metadata.json").read_text())
 
 
+def reference_returns(env_id: str) -> dict:
+    """``{"expert_return", "random_return"}`` of a shipped (non-Doors) zoo env: its expert
+    demonstrations' mean return and a uniform random policy's, the two ends of
+    ``normalized_return``; ``{}`` for any other env (Doors' ``evaluate`` knows its own)."""
+    if env_id.startswith("doors") or env_id not in shipped_envs():
+        return {}
+    meta = zoo_metadata(env_id)
+    return {"expert_return": meta["expert"]["demo_return_mean"], "random_return": meta["random_return"]}
+
+
 def build_zoo_actor(policy: dict, env):
     """Rebuild a zoo actor from its ``policy.json`` (recipe name and policy sub-config)."""
     from ilrl.builders import build_actor, build_deterministic_actor

@@ -28,6 +28,7 @@ from ilrl.collectors.backends import batches, collector_options, sync_weights
 from ilrl.data import ObservationNormalizer, keys
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
+from ilrl.experts import reference_returns
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
@@ -187,8 +188,10 @@ class ImitationSetup:
     def evaluate(self, actor, cfg, *, keep_rollouts: bool = False) -> dict:
         """Returns (and, on a multi-modal env, mode recovery: ``cfg.mode_threshold``, default 0.9;
         with ``keep_rollouts`` its per-code rollouts too)."""
+        # The zoo's expert and random returns (normalized_return) when the demonstrations are the zoo's.
+        reference = {} if cfg.demos.get("path") else reference_returns(cfg.env)
         return evaluate_with_modes(actor, self.eval_env, cfg.env, eval_episodes(cfg),
-                                   threshold=cfg.get("mode_threshold", 0.9), keep_rollouts=keep_rollouts)
+                                   threshold=cfg.get("mode_threshold", 0.9), keep_rollouts=keep_rollouts, **reference)
 
 
 class PosteriorTrainer:

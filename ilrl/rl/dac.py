@@ -169,8 +169,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     )
     from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
     from ilrl.evaluation import evaluate
-    from ilrl.experts import zoo_metadata
-    from ilrl.experts.zoo import SCRIPTED
+    from ilrl.experts import reference_returns
     from ilrl.objectives import DiscriminatorLoss
     from ilrl.objectives.training import optimizer_step
     from ilrl.rewards import DiscriminatorReward
@@ -268,7 +267,5 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     if method == "airl":  # the recovered rewards, as recipes/airl/airl_ppo.py saves them
         torch.save({"g": disc_loss.reward_module("g").state_dict(), "f": disc_loss.reward_module("f").state_dict()},
                    run.dir / "airl_reward.pt")
-    reference = zoo_metadata(cfg.env) if cfg.demos.path is None and cfg.env not in SCRIPTED else {}
-    metrics = evaluation(expert_return=reference.get("expert", {}).get("demo_return_mean"),
-                         random_return=reference.get("random_return"))
+    metrics = evaluation(**({} if cfg.demos.path else reference_returns(cfg.env)))
     return run.finish(metrics, n_demo_transitions=len(demos))

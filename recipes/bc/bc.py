@@ -25,7 +25,7 @@ from ilrl.builders import (
 from ilrl.data import build_noisy_demonstrations, save_demonstrations
 from ilrl.data.noisy import NOISY_OPTIONS
 from ilrl.evaluation import evaluate_with_modes, normalized_return
-from ilrl.experts import shipped_envs, zoo_metadata
+from ilrl.experts import reference_returns
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -50,11 +50,9 @@ def with_reference(metrics: dict, cfg: DictConfig) -> dict:
     """With the zoo's own demonstrations (clean or noisy; not a ``demos.path`` of the user's),
     fill in its expert-demonstration and random returns, and so ``normalized_return``, on the
     zoo's non-Doors envs, where ``evaluate`` does not know them."""
-    env_id = cfg.env
-    if (metrics.get("normalized_return") is None and not cfg.demos.path and env_id in shipped_envs()
-            and not env_id.startswith("doors")):
-        meta = zoo_metadata(env_id)
-        expert, random = meta["expert"]["demo_return_mean"], meta["random_return"]
+    reference = {} if cfg.demos.path else reference_returns(cfg.env)
+    if metrics.get("normalized_return") is None and reference:
+        expert, random = reference["expert_return"], reference["random_return"]
         metrics = {**metrics, "expert_return": expert, "random_return": random,
                    "imitation_gap": expert - metrics["return_mean"],
                    "normalized_return": normalized_return(metrics["return_mean"], expert, random)}

@@ -75,19 +75,11 @@ def sweep(envs, methods, noise_rates, seeds, out: Path, rilco_overrides, bc_over
                           flush=True)
 
 
-def reference_returns(env: str) -> dict:
-    """The zoo's expert-demonstration and random returns of ``env`` (for runs that lack them: BC)."""
-    from ilrl.experts import shipped_envs, zoo_metadata
-
-    if env not in shipped_envs() or env.startswith("doors"):
-        return {}
-    meta = zoo_metadata(env)
-    return {"expert_return": meta["expert"]["demo_return_mean"], "random_return": meta["random_return"]}
-
-
 def gather(out: Path) -> list[dict]:
     """One row per finished run under ``<out>/runs`` (its metrics.json), written to results.csv;
     the normalised return is filled in from the zoo where a recipe did not write it."""
+    from ilrl.experts import reference_returns
+
     rows = []
     for path in sorted((out / "runs").glob("*/*/noise*/seed*/metrics.json")):
         metrics = json.loads(path.read_text())

@@ -20,7 +20,7 @@ from ilrl.builders import build_discriminator, eval_episodes
 from ilrl.data import build_noisy_demonstrations, save_demonstrations
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import evaluate
-from ilrl.experts import shipped_envs, zoo_metadata
+from ilrl.experts import reference_returns
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
 from ilrl.objectives.rilco import CoTrainingBatches
@@ -76,10 +76,7 @@ def train(cfg: DictConfig) -> dict:
         def prepare(actor, pair):  # the expert [2, n] and candidates [2, 5n] groups from the two halves
             return batches.fill(pair)
 
-    reference = {}  # the zoo expert's demonstrations and a random policy: normalized_return in eval/ and metrics
-    if cfg.env in shipped_envs() and not cfg.env.startswith("doors"):
-        meta = zoo_metadata(cfg.env)
-        reference = {"expert_return": meta["expert"]["demo_return_mean"], "random_return": meta["random_return"]}
+    reference = reference_returns(cfg.env)  # normalized_return in eval/ and metrics (the noisy sets are the zoo's)
 
     def evaluation(policy) -> dict:
         return evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference)

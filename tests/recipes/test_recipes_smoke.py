@@ -75,3 +75,17 @@ def test_bc_on_a_gym_env_from_saved_demonstrations(tmp_path):
                                 "eval_num_envs=2", f"run_dir={tmp_path / 'run'}", "progress=false"])
     assert metrics["n_episodes"] == 2 and metrics["n_demo_transitions"] == 4 * 50
     assert metrics["normalized_return"] is None  # no expert return known for a user's own demonstrations
+
+
+def test_gail_on_a_zoo_env_reports_the_normalized_return(tmp_path):
+    """With the zoo's demonstrations, metrics.json carries the zoo's expert and random returns."""
+    from ilrl.experts import reference_returns
+
+    metrics = run_recipe("gail_ppo", ["env=gym:Pendulum-v1", "demos.n_transitions=null", "demos.n_trajectories=2",
+                                      "normalize=true", "num_envs=4", "frames_per_batch=400", "total_frames=400",
+                                      "eval_every=1", "eval_episodes=2", "eval_num_envs=2",
+                                      f"run_dir={tmp_path}", "progress=false"])
+    reference = reference_returns("gym:Pendulum-v1")
+    assert metrics["expert_return"] == reference["expert_return"] and metrics["random_return"] == reference["random_return"]
+    expected = (metrics["return_mean"] - reference["random_return"]) / (reference["expert_return"] - reference["random_return"])
+    assert metrics["normalized_return"] == pytest.approx(expected)
