@@ -46,6 +46,16 @@ def main(argv: list[str] | None = None) -> int:
     gather.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
     gather.add_argument("--stratify", nargs="*", default=None,
                         help="config keys to resample within (e.g. env, when a group spans envs)")
+    curves = sub.add_parser("curves", help="learning curves of runs, grouped: ilrl curves OUT.png "
+                            "--group LABEL ENV_STEPS_PER_STEP RUN_DIR [RUN_DIR ...] [--group ...]")
+    curves.add_argument("out", help="the picture to write (PNG)")
+    curves.add_argument("--group", nargs="+", action="append", required=True, metavar="ARG",
+                        help="a label, the env steps per logged step (on-policy recipes: frames_per_batch; "
+                             "off-policy: 1), then the run folders")
+    curves.add_argument("--metric", default="eval/return_mean")
+    curves.add_argument("--hline", nargs=2, action="append", default=[], metavar=("NAME", "LEVEL"),
+                        help="a labelled reference level, e.g. --hline expert 3314.3")
+    curves.add_argument("--title", default="")
     args = parser.parse_args(argv)
 
     if args.command == "main":
@@ -77,6 +87,23 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(str(error))
         print(result["table"], end="")
         print(f"-> {result['csv']}, {result['markdown']}, {result['plot']}")
+    elif args.command == "curves":
+        from ilrl.sweep import SweepError, plot_curves
+
+        groups = {}
+        for group in args.group:
+            if len(group) < 3:
+                parser.error(f"--group needs a label, env steps per step and run folders, got {group}")
+            try:
+                groups[group[0]] = (float(group[1]), group[2:])
+            except ValueError:
+                parser.error(f"--group {group[0]}: env steps per step must be a number, got {group[1]!r}")
+        try:
+            path = plot_curves(groups, args.out, metric=args.metric, title=args.title,
+                               hlines={name: float(level) for name, level in args.hline})
+        except SweepError as error:
+            parser.error(str(error))
+        print(f"-> {path}")
     elif args.command == "list":
         from ilrl.recipes import available_recipes
 

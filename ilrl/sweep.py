@@ -426,9 +426,17 @@ def plot_sweep(rows: Sequence[Mapping], by: Sequence[str], metric: str, path: st
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
+    return _save_figure(fig, path, dpi=100)
+
+
+def _save_figure(fig, path: str | os.PathLike, *, dpi: int) -> Path:
+    """Write ``fig`` atomically (a temporary file renamed over ``path``) and close it."""
+    import matplotlib.pyplot as plt
+
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=100)
+    fig.savefig(tmp, dpi=dpi)
     plt.close(fig)
     os.replace(tmp, path)
     return path
@@ -466,3 +474,50 @@ def report(
     png_path = plot_sweep(rows, by, metric, out / "sweep.png", x=x, title=f"{runs_root.name}: {n_runs} runs")
     return {"rows": rows, "by": list(by), "table": table, "csv": csv_path, "markdown": Path(md_path),
             "plot": png_path}
+
+
+# --- learning curves -----------------------------------------------------------------------------
+def read_curve(run_dir: str | os.PathLike, metric: str = "eval/return_mean") -> tuple[np.ndarray, np.ndarray]:
+    """A run's logged ``metric`` (the CSV logger's ``logs/scalars/<metric>.csv``: step, value)."""
+    path = Path(run_dir) / "logs" / "scalars" / f"{metric}.csv"
+    if not path.exists():
+        raise SweepError(f"{path} not found: was {run_dir} run with logger=csv?")
+    rows = [line.split(",") for line in path.read_text().splitlines() if line.strip()]
+    return np.array([float(r[0]) for r in rows]), np.array([float(r[1]) for r in rows])
+
+
+def plot_curves(groups: Mapping[str, tuple[float, Sequence[str | os.PathLike]]], path: str | os.PathLike, *,
+                metric: str = "eval/return_mean", hlines: Mapping[str, float] | None = None,
+                title: str = "") -> Path:
+    """Learning curves, one colour per group: ``groups`` maps a label to (env steps per logged
+    step, run folders); each run is a thin line, the groups' mean over the steps all its runs
+    logged a thick one. Recipes log on-policy evaluations per iteration (``frames_per_batch`` env
+    steps each) and off-policy ones per env step (1). ``hlines``: labelled reference levels
+    (expert, 0.9 of expert)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    for label, (scale, run_dirs) in groups.items():
+        curves = [read_curve(run_dir, metric) for run_dir in run_dirs]
+        color = None
+        for steps, values in curves:
+            (line,) = ax.plot(steps * scale, values, linewidth=0.8, alpha=0.45, color=color)
+            color = line.get_color()
+        common = sorted(set.intersection(*(set(steps.tolist()) for steps, _ in curves)))
+        if common:
+            mean = [np.mean([values[list(steps).index(s)] for steps, values in curves]) for s in common]
+            ax.plot(np.array(common) * scale, mean, linewidth=2.2, color=color, label=f"{label} ({len(curves)} runs)")
+    for name, level in (hlines or {}).items():
+        ax.axhline(level, linestyle="--", linewidth=0.9, color="grey")
+        ax.annotate(name, (ax.get_xlim()[0], level), fontsize=7, va="bottom", color="grey")
+    ax.set_xlabel("env steps")
+    ax.set_ylabel(metric)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return _save_figure(fig, path, dpi=110)

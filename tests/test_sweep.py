@@ -222,3 +222,25 @@ def test_hydra_multirun_jobs_land_in_distinct_folders(tmp_path, n_jobs):
     assert (sweep / "multirun.yaml").exists() and not (tmp_path / "runs").exists()
     rows = gather(sweep, by=["seed"])
     assert [(r["seed"], r["n"]) for r in rows] == [(0, 1), (1, 1)]
+
+
+def fake_curve(folder, steps, values):
+    path = folder / "logs" / "scalars" / "eval"
+    path.mkdir(parents=True)
+    (path / "return_mean.csv").write_text("".join(f"{s},{v}\n" for s, v in zip(steps, values)))
+    return folder
+
+
+def test_curves_are_read_scaled_and_plotted(tmp_path):
+    from ilrl.cli import main
+    from ilrl.sweep import plot_curves, read_curve
+
+    on_policy = [fake_curve(tmp_path / f"ppo{i}", [1, 2, 3], [1.0 + i, 2.0, 3.0]) for i in range(2)]
+    off_policy = fake_curve(tmp_path / "dac", [1000, 2000], [5.0, 6.0])
+    steps, values = read_curve(on_policy[0])
+    assert steps.tolist() == [1, 2, 3] and values.tolist() == [1.0, 2.0, 3.0]
+    out = plot_curves({"ppo": (2048, on_policy), "dac": (1, [off_policy])}, tmp_path / "c.png", hlines={"expert": 6})
+    assert out.exists() and out.stat().st_size > 0
+    assert main(["curves", str(tmp_path / "d.png"), "--group", "dac", "1", str(off_policy)]) == 0
+    with pytest.raises(SweepError, match="logger=csv"):
+        read_curve(tmp_path / "missing")
