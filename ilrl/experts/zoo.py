@@ -54,8 +54,9 @@ def zoo_metadata(env_id: str) -> dict:
 def reference_returns(env_id: str) -> dict:
     """``{"expert_return", "random_return"}`` of a shipped (non-Doors) zoo env: its expert
     demonstrations' mean return and a uniform random policy's, the two ends of
-    ``normalized_return``; ``{}`` for any other env (Doors' ``evaluate`` knows its own)."""
-    if env_id.startswith("doors") or env_id not in shipped_envs():
+    ``normalized_return``; ``{}`` for any other env, scripted ones included (Doors' ``evaluate``
+    knows its own)."""
+    if env_id in SCRIPTED or env_id not in shipped_envs():
         return {}
     meta = zoo_metadata(env_id)
     return {"expert_return": meta["expert"]["demo_return_mean"], "random_return": meta["random_return"]}

@@ -43,3 +43,14 @@ def test_tiny_zoo_round_trip(tmp_path, monkeypatch):
     for snapshot in on_disk["snapshots"]:
         assert expert_demonstrations("gym:Pendulum-v1", quality=snapshot["name"]).metadata["n_episodes"] == 2
     assert "gym:Pendulum-v1" in zoo.shipped_envs()
+
+
+def test_reference_returns_for_trained_experts_only():
+    from ilrl.experts import reference_returns, zoo_metadata
+
+    meta = zoo_metadata("gym:Pendulum-v1")
+    assert reference_returns("gym:Pendulum-v1") == {"expert_return": meta["expert"]["demo_return_mean"],
+                                                   "random_return": meta["random_return"]}
+    for scripted in ("doors", "goal-chain", "lane"):
+        assert reference_returns(scripted) == {}
+    assert reference_returns("gym:Walker2d-v5") == {}
