@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds benchmarks/.venv-imitation: HumanCompatibleAI/imitation 1.0.1 next to (not inside) ilrl's
-# venv, for the BC comparison in benchmarks/bc_throughput.py. torch is pinned to 2.13.0 first so
+# venv, for the BC and GAIL comparisons in benchmarks/bc_throughput.py and gail_throughput.py
+# (mujoco for its HalfCheetah-v4, imageio for gymnasium's MuJoCo envs). torch is pinned to 2.13.0 first so
 # pip takes this machine's local CPU build instead of resolving another one.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -16,9 +17,12 @@ if ! python -m pip install imitation==1.0.1 "torch==2.13.0"; then
     "numpy<2.3" tqdm "sacred>=0.8.4" "huggingface_sb3" "datasets" "rich" "tensorboard" \
     "seals" "scikit-learn" "matplotlib" "optuna" "wandb" "pandas" "cloudpickle"
 fi
+python -m pip install mujoco==4.0.1 imageio
 python - <<'PY'
 import imitation, torch, stable_baselines3, gymnasium
 from imitation.algorithms import bc  # noqa: F401
+from imitation.algorithms.adversarial import gail  # noqa: F401
+gymnasium.make("HalfCheetah-v4")
 print("imitation", imitation.__version__, "torch", torch.__version__,
       "sb3", stable_baselines3.__version__, "gymnasium", gymnasium.__version__)
 PY

@@ -109,3 +109,19 @@ def test_collector_backends_quick(tmp_path):
     for runs in report["rows"].values():
         assert runs[0]["env_steps"] == 8192 and runs[0]["steps_per_s"] > 0
     assert "| process |" in proc.stdout
+
+
+def test_gail_throughput_quick(tmp_path):
+    stdout, report = run_script("gail_throughput", tmp_path, "--no-imitation")
+    rows = table_rows(stdout)
+    names = {r["row"] for r in report["rows"]}
+    assert {"ilrl GAIL-PPO (recipe's objects)", "ilrl PPO (no discriminator)", "plain PyTorch discriminator step",
+            "ilrl DiscriminatorLoss + optimizer_step"} <= names
+    assert any(row.startswith("| ilrl GAIL-PPO (recipe's objects) |") for row in rows)
+    assert any(row.startswith("| ilrl DiscriminatorLoss + optimizer_step |") for row in rows)
+    assert all(r["per_s"] > 0 and r["per_cpu_s"] > 0 and r["ratio"] > 0 and r["ratio_cpu"] > 0 for r in report["rows"])
+    for key in ("gail_vs_ppo", "disc_ilrl_vs_plain"):
+        assert report["ratios"][key]["wall"] > 0 and report["ratios"][key]["cpu"] > 0
+    assert report["loss_gap_plain_vs_ilrl"] < 1e-4  # the plain loop computes ilrl's discriminator loss
+    assert report["recipe"]["n_demo_transitions"] == 10_000  # the zoo expert's first 10 trajectories
+    assert "imitation" in " ".join(report["notes"])
