@@ -61,16 +61,6 @@ def check_dac_config(cfg: Mapping, generator: str) -> None:
         raise ValueError(f"expert_mix must be in [0, 1], got {mix}")
 
 
-def absorbing_indicator(cfg: Mapping) -> float:
-    """The absorbing state's indicator value: ``absorbing_indicator``, or by default 10 on
-    standardised observations (where the paper's 1 leaves the absorbing state next to the expert's
-    mean state) and 1 on raw ones (recipes/dac/README.md has both measurements)."""
-    value = cfg.get("absorbing_indicator")
-    if value is None:
-        return 10.0 if cfg.get("normalize", False) else 1.0
-    return float(value)
-
-
 def mix_transitions(agent: TensorDictBase | None, expert: TensorDictBase) -> TensorDictBase:
     """``agent`` rows then ``expert`` rows in one batch, on the entries both hold (the expert's
     episode ids or the collector's log-probabilities are dropped); raises if an entry an
@@ -191,7 +181,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     method = cfg.get("method", "gail")
     demos = build_demonstrations(cfg.env, cfg.demos)
     normalizer = build_normalizer(demos, cfg.normalize)
-    indicator = absorbing_indicator(cfg)
+    indicator = float(cfg.get("absorbing_indicator", 1.0))
     absorbing = AbsorbingStateTransform(indicator=indicator) if cfg.absorbing else None
 
     def make(num_envs, seed):

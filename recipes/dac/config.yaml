@@ -14,7 +14,7 @@ demos:
 normalize: false             # true standardises by the expert's statistics: on InvertedPendulum one expert feature has std 0.014, so the learner's falling states become inputs of ~70 (see README)
 absorbing: true               # absorbing states on termination (never on truncation)
 absorbing_entropy: false      # dac_sac.py: credit SAC's entropy bonus in the absorbing state too (true = plain SAC; it pays the policy for falling over, see README)
-absorbing_indicator: null     # the absorbing state's indicator feature; null: 10 with normalize=true (at the paper's 1 a gradient-penalised D rated Hopper's absorbing state, the expert's mean state, above the agent's states), else 1 (10 made goal-chain's agent jump into the pit): README
+absorbing_indicator: 10.0     # the absorbing state's indicator feature (1 in the paper; at 1 a gradient-penalised D rated Hopper's absorbing state above the agent's states, see README)
 num_envs: 1
 frames_per_batch: 8
 total_frames: 20000

@@ -120,11 +120,3 @@ def test_config_checks():
         check_dac_config(config(method="airl", airl={"reward": "logits"}), "sac")
     with pytest.raises(ValueError, match="expert_mix"):
         check_dac_config(config(expert_mix=-0.1), "sac")
-
-
-def test_absorbing_indicator_defaults_by_normalisation():
-    from ilrl.rl.dac import absorbing_indicator
-
-    assert absorbing_indicator({"normalize": True}) == 10.0
-    assert absorbing_indicator({"normalize": False, "absorbing_indicator": None}) == 1.0
-    assert absorbing_indicator({"normalize": True, "absorbing_indicator": 3}) == 3.0
