@@ -23,14 +23,18 @@ from ilrl.data import keys
 _LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob writes it
 
 
-def direct_network(module: TensorDictModuleBase, out_key: NestedKey | None = None) -> nn.Module | None:
+def direct_network(module: TensorDictModuleBase, out_key: NestedKey | None = None, *,
+                   subclasses: tuple[type, ...] = ()) -> nn.Module | None:
     """The ``nn.Module`` inside a plain :class:`~tensordict.nn.TensorDictModule` (called
     positionally on its in_keys' tensors, it computes exactly what the TensorDictModule writes), or
     ``None`` for any other module (hooks, kwargs, methods, a subclass such as ``SafeModule``).
-    With ``out_key``, the module must write that key alone."""
+    With ``out_key``, the module must write that key alone. ``subclasses``: TensorDictModule
+    subclasses accepted as well where they keep its ``forward`` (torchrl 0.14.1's ``ValueOperator``
+    only picks default keys in ``__init__``)."""
     out_keys = module.out_keys
+    kind = type(module)
     if (
-        type(module) is TensorDictModule
+        (kind is TensorDictModule or (kind in subclasses and kind.forward is TensorDictModule.forward))
         and (out_key is None or list(out_keys) == [out_key])
         and module._kwargs is None
         and module.method is None

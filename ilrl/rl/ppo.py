@@ -19,7 +19,7 @@ from collections.abc import Mapping
 
 import torch
 from tensordict import TensorDict, TensorDictBase
-from tensordict.nn import ProbabilisticTensorDictModule, TensorDictModule, TensorDictModuleBase
+from tensordict.nn import ProbabilisticTensorDictModule, TensorDictModuleBase
 from torch import nn
 from torch.nn import functional as F
 from torchrl._utils import _standardize
@@ -170,19 +170,7 @@ def _critic_network(critic: TensorDictModuleBase, out_key) -> nn.Module | None:
     critic writes under ``out_key``: a plain ``TensorDictModule``
     (:func:`~ilrl.modules.direct.direct_network`) or a ``ValueOperator`` (``make_value``'s; in
     torchrl 0.14.1 it only picks default keys in ``__init__``) without hooks or kwargs; else ``None``."""
-    if type(critic) is TensorDictModule:
-        return direct_network(critic, out_key)
-    if (
-        type(critic) is ValueOperator
-        and ValueOperator.forward is TensorDictModule.forward
-        and list(critic.out_keys) == [out_key]
-        and critic._kwargs is None
-        and critic.method is None
-        and not critic._forward_hooks
-        and not critic._forward_pre_hooks
-    ):
-        return critic.module
-    return None
+    return direct_network(critic, out_key, subclasses=(ValueOperator,))
 
 
 def _computes_with_own_tensors(functional: TensorDictBase, module: nn.Module) -> bool:
