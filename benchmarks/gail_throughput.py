@@ -77,6 +77,7 @@ import numpy as np
 import torch
 from bc_throughput import ImitationWorker
 from dac_throughput import PlainDiscriminator
+from gym_worker_common import raw_step_cpu_us
 from omegaconf import OmegaConf
 from ppo_throughput import IlrlPPO
 from reporting import command_line, cprofile, machine_note, timed, write_report
@@ -239,20 +240,6 @@ def write_demos_npz(cfg, path: Path) -> int:
     np.savez(path, obs=demos["observation"].numpy(), acts=demos["action"].numpy(),
              next_obs=demos["next", "observation"].numpy(), dones=demos["next", "done"].reshape(-1).numpy())
     return demos.shape[0]
-
-
-def raw_step_cpu_us(steps: int = 1000) -> float:
-    """CPU microseconds per raw gymnasium HalfCheetah-v5 ``env.step`` (as imitation_gail.py measures v4's)."""
-    env = gym.make(ENV.removeprefix("gym:"))
-    env.reset(seed=0)
-    action = env.action_space.sample()
-    cpu = time.process_time()
-    for _ in range(steps):
-        _, _, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset()
-    env.close()
-    return 1e6 * (time.process_time() - cpu) / steps
 
 
 # -- the discriminator update --------------------------------------------------------------------
@@ -422,7 +409,7 @@ def main(argv: list[str] | None = None) -> dict:
         if worker is not None:
             worker.close()
     machine["loadavg_end"] = os.getloadavg()
-    env_step_us = raw_step_cpu_us()
+    env_step_us = raw_step_cpu_us(ENV.removeprefix("gym:"))  # as imitation_gail.py measures v4's
 
     results = []
     for name, kind, _ in rows:

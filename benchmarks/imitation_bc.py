@@ -35,26 +35,13 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
+from gym_worker_common import versions  # noqa: E402
 from imitation.algorithms import bc  # noqa: E402
 from imitation.data import types  # noqa: E402
 from imitation.util import logger as imit_logger  # noqa: E402
 from stable_baselines3.common.policies import ActorCriticPolicy  # noqa: E402
 
 OBS_DIM, ACT_DIM = 17, 6
-
-
-def versions() -> dict:
-    import imitation
-    import stable_baselines3
-
-    return {
-        "imitation": imitation.__version__,
-        "stable_baselines3": stable_baselines3.__version__,
-        "gymnasium": gym.__version__,
-        "torch": torch.__version__,
-        "numpy": np.__version__,
-        "python": sys.version.split()[0],
-    }
 
 
 def make_trainer(n_data: int, batch_size: int, value_net: bool, seed: int = 0) -> bc.BC:

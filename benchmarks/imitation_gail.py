@@ -52,6 +52,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
+from gym_worker_common import raw_step_cpu_us, versions  # noqa: E402
 from imitation.algorithms.adversarial.gail import GAIL  # noqa: E402
 from imitation.data import types  # noqa: E402
 from imitation.rewards.reward_nets import BasicRewardNet  # noqa: E402
@@ -61,20 +62,6 @@ from stable_baselines3 import PPO  # noqa: E402
 from stable_baselines3.common.vec_env import DummyVecEnv  # noqa: E402
 
 OBS_DIM, ACT_DIM = 17, 6
-
-
-def versions() -> dict:
-    import imitation
-    import stable_baselines3
-
-    return {
-        "imitation": imitation.__version__,
-        "stable_baselines3": stable_baselines3.__version__,
-        "gymnasium": gym.__version__,
-        "torch": torch.__version__,
-        "numpy": np.__version__,
-        "python": sys.version.split()[0],
-    }
 
 
 def pick_env(candidates: list[str]) -> tuple[str, list[str]]:
@@ -87,20 +74,6 @@ def pick_env(candidates: list[str]) -> tuple[str, list[str]]:
         except Exception as err:  # noqa: BLE001 (any failure: unregistered, mujoco missing, ...)
             failures.append(f"{env_id}: {type(err).__name__}: {str(err).splitlines()[0][:200]}")
     raise RuntimeError("no HalfCheetah gymnasium could make: " + "; ".join(failures))
-
-
-def raw_step_cpu_us(env_id: str, steps: int = 1000) -> float:
-    """CPU microseconds per raw ``env.step`` (one fixed random action; the resets included)."""
-    env = gym.make(env_id)
-    env.reset(seed=0)
-    action = env.action_space.sample()
-    cpu = time.process_time()
-    for _ in range(steps):
-        _, _, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset()
-    env.close()
-    return 1e6 * (time.process_time() - cpu) / steps
 
 
 def load_transitions(path: str | None, n_random: int, seed: int) -> types.Transitions:

@@ -1,0 +1,40 @@
+"""Pieces the benchmark scripts share across both venvs (ilrl's and benchmarks/.venv-imitation):
+only gymnasium, numpy and torch are imported here, which both have."""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import gymnasium as gym
+import numpy as np
+import torch
+
+
+def versions() -> dict:
+    """Versions of the imitation worker's stack (imitation and SB3 are imported only here, in its venv)."""
+    import imitation
+    import stable_baselines3
+
+    return {
+        "imitation": imitation.__version__,
+        "stable_baselines3": stable_baselines3.__version__,
+        "gymnasium": gym.__version__,
+        "torch": torch.__version__,
+        "numpy": np.__version__,
+        "python": sys.version.split()[0],
+    }
+
+
+def raw_step_cpu_us(env_id: str, steps: int = 1000) -> float:
+    """CPU microseconds per raw ``env.step`` (one fixed random action; the resets included)."""
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    action = env.action_space.sample()
+    cpu = time.process_time()
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            env.reset()
+    env.close()
+    return 1e6 * (time.process_time() - cpu) / steps
