@@ -7,7 +7,9 @@ torch thread. Rows:
 
 - plain: ``nn.Sequential`` MLP -> loc, softplus scale (``softplus(x + b) + 0.01``, the mapping of
   ``make_actor``'s ``NormalParamExtractor``); the tanh-Gaussian NLL written inline (atanh of the
-  action, Gaussian log-density, log-det of tanh); batches by indexing two tensors. The baseline.
+  action, Gaussian log-density, log-det of tanh); batches by indexing two tensors; PyTorch's default
+  Adam (foreach). The baseline. A second plain row steps a fused Adam (``fused=True``), the optimizer
+  ilrl builds (``ilrl.objectives.training.adam``), so the optimizer's share can be read apart.
 - ilrl: ``ilrl.modules.make_actor`` + ``ilrl.objectives.BCLoss(distribution="tanh_normal")``, batches
   from a ``TensorDictReplayBuffer`` over ``LazyTensorStorage``, or by indexing an in-memory
   TensorDict, or one pre-sampled batch (update only). Three "sampling only" rows time the samplers alone.
@@ -56,6 +58,7 @@ from torchrl.modules import MLP
 
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
+from ilrl.objectives.training import adam
 
 OBS_DIM, ACT_DIM, HIDDEN = 17, 6, (256, 256)
 LR = 3e-4
@@ -90,7 +93,7 @@ def make_ilrl_update(loss_cls=BCLoss) -> tuple[Callable, BCLoss]:
         distribution="tanh_normal",
     )
     loss = loss_cls(actor, distribution="tanh_normal")
-    optim = torch.optim.Adam(loss.parameters(), lr=LR)
+    optim = adam(loss.parameters(), lr=LR)  # the optimizer every ilrl recipe builds (fused Adam)
 
     def update(batch):
         loss_bc = loss(batch)["loss_bc"]
@@ -127,10 +130,11 @@ class PlainPolicy(nn.Module):
         return -log_prob.mean()
 
 
-def make_plain_update() -> tuple[Callable, PlainPolicy]:
+def make_plain_update(fused: bool = False) -> tuple[Callable, PlainPolicy]:
     torch.manual_seed(0)
     policy = PlainPolicy()
-    optim = torch.optim.Adam(policy.parameters(), lr=LR)
+    # fused=False: PyTorch's default Adam (foreach), what a plain loop and imitation's BC use.
+    optim = torch.optim.Adam(policy.parameters(), lr=LR, fused=fused or None)
 
     def update(obs, action):
         loss = policy.loss(obs, action)
@@ -306,6 +310,7 @@ def main(argv: list[str] | None = None) -> dict:
         return torch.randint(n, (batch_size,))
 
     plain_update, _ = make_plain_update()
+    plain_fused_update, _ = make_plain_update(fused=True)
     ilrl_update, _ = make_ilrl_update()
     # (name, what is timed, baseline for its ratio, chunk function)
     rows: list[tuple[str, str, str | None, Callable[[int], tuple[float, float]]]] = [
@@ -320,6 +325,12 @@ def main(argv: list[str] | None = None) -> dict:
             "pre-sampled batch",
             "plain_update",
             timed(lambda: plain_update(fixed_obs, fixed_act)),
+        ),
+        (
+            "plain PyTorch loop, fused Adam",
+            "whole update, tensor indexing",
+            "plain",
+            timed(lambda: plain_fused_update(*(lambda i: (obs[i], act[i]))(randidx()))),
         ),
         (
             "ilrl BCLoss + TensorDictReplayBuffer",
@@ -439,6 +450,9 @@ def main(argv: list[str] | None = None) -> dict:
         "ilrl_tdindex_vs_imitation": ("ilrl BCLoss + TensorDict indexing", IMITATION_ROW),
         "ilrl_rb_vs_imitation_no_value_net": ("ilrl BCLoss + TensorDictReplayBuffer", IMITATION_NO_VF_ROW),
         "plain_vs_imitation": ("plain PyTorch loop", IMITATION_ROW),
+        "ilrl_rb_vs_plain_fused": ("ilrl BCLoss + TensorDictReplayBuffer", "plain PyTorch loop, fused Adam"),
+        "ilrl_tdindex_vs_plain_fused": ("ilrl BCLoss + TensorDict indexing", "plain PyTorch loop, fused Adam"),
+        "plain_fused_vs_imitation": ("plain PyTorch loop, fused Adam", IMITATION_ROW),
     }
     for path in args.candidate_bcloss:
         label, key = f"candidate {Path(path).stem}", Path(path).stem

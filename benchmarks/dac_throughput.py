@@ -19,9 +19,11 @@ update, GAIL reward -log(1 - D) = softplus(logit). Rows:
 - ilrl DAC: ``ilrl.builders`` (actor, critic, discriminator on the recipe's env spec),
   ``SACUpdater.from_config``, the agent ``TensorDictReplayBuffer`` with ``DiscriminatorReward`` as its
   sample-time transform, an expert buffer, ``DiscriminatorLoss`` and ``optimizer_step``; one update
-  is the recipe's ``update()`` (a discriminator step on an expert and an agent sample, then
-  ``sac.update(buffer.sample())``).
-- plain PyTorch SAC / ilrl SAC: the same two without the discriminator (a buffer of stored rewards).
+  is the recipe's ``update()`` (a discriminator step on an expert and an agent sample drawn by
+  ``stored_sample``, without the reward transform, then ``sac.update(MixedBatches.sample())``, the
+  agent sample rewarded by the transform). Its Adams are ilrl's (fused).
+- plain PyTorch SAC / ilrl SAC: the same two without the discriminator (a buffer of stored rewards;
+  ilrl samples it by ``stored_sample``, as the SAC and TD3 recipes do).
 - ilrl DAC / SAC with ``SACUpdater(direct=False)``: the SAC update through torchrl's
   ``SACLoss.forward`` (what ``SACUpdater`` ran before its direct path), for a before/after in the
   same run; ``--no-before`` skips them.
@@ -64,9 +66,11 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from ilrl.builders import build_actor, build_discriminator, build_env, build_state_action_value
 from ilrl.envs.transforms import AbsorbingStateTransform
 from ilrl.objectives import DiscriminatorLoss
-from ilrl.objectives.training import optimizer_step
+from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward
 from ilrl.rl import SACUpdater
+from ilrl.rl.dac import MixedBatches
+from ilrl.rl.offpolicy import stored_sample
 
 REPO = Path(__file__).resolve().parents[1]
 RECIPE_CONFIG = REPO / "recipes" / "dac" / "config.yaml"
@@ -135,8 +139,8 @@ class IlrlDAC:
     """The recipe's objects and its ``update()``, on pre-filled buffers: the recipe builds them
     inside its training function (``recipes/dac/dac_sac.py``, whose wiring is moving to
     ``ilrl.rl.dac.train_dac``), next to the env and collector; this repeats the minimal calls of
-    its ``method=gail``, ``expert_mix=0`` path (a discriminator step on an expert sample and a
-    transformed agent sample, then the actor-critic update on a transformed agent sample)."""
+    its ``method=gail`` path (a discriminator step on an expert sample and an agent sample, then
+    the actor-critic update on a rewarded agent sample)."""
 
     def __init__(self, cfg, env, agent: TensorDict, expert: TensorDict, discriminator: bool = True, seed: int = 0,
                  direct: bool = True):
@@ -150,11 +154,15 @@ class IlrlDAC:
             self.expert_buffer.extend(expert)
             self.discriminator = build_discriminator(cfg.discriminator, env)
             self.disc_loss = DiscriminatorLoss(self.discriminator, **cfg.discriminator_loss)
-            self.disc_optimizer = torch.optim.Adam(self.discriminator.parameters(), lr=cfg.discriminator_optim.lr)
+            self.disc_optimizer = adam(self.discriminator.parameters(), lr=cfg.discriminator_optim.lr)
             transform = DiscriminatorReward(self.discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
         self.buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(agent.shape[0]), batch_size=cfg.batch_size,
                                              transform=transform)
         self.buffer.extend(agent)
+        # The recipes' actor-critic batches: MixedBatches (DAC) and stored_sample (plain SAC).
+        self.batches = (MixedBatches(self.buffer, self.expert_buffer, transform, batch_size=cfg.batch_size,
+                                     expert_mix=float(cfg.get("expert_mix", 0.0)))
+                        if discriminator else None)
         self.actor = build_actor(cfg.policy, env)
         self.qvalue = build_state_action_value(cfg.critic, env)
         # (``direct`` only when False, so that the script also times an ilrl without that option)
@@ -167,10 +175,11 @@ class IlrlDAC:
     def update(self) -> dict:
         stats = {}
         if self.with_discriminator and self.updates % self.cfg.discriminator_optim.every == 0:
-            pair = TensorDict({"expert": self.expert_buffer.sample(), "policy": self.buffer.sample()}, [])
+            pair = TensorDict({"expert": stored_sample(self.expert_buffer), "policy": stored_sample(self.buffer)}, [])
             stats = optimizer_step(self.disc_loss(pair), self.disc_optimizer)
         self.updates += 1
-        return {**self.sac.update(self.buffer.sample()), **stats}
+        batch = self.batches.sample() if self.batches is not None else stored_sample(self.buffer)
+        return {**self.sac.update(batch), **stats}
 
 
 # -- the plain single-file PyTorch loop -------------------------------------------------------
@@ -182,6 +191,11 @@ def mlp(in_features: int, out_features: int, hidden: list[int], activation: str)
         layers += [nn.Linear(width, size), ACTIVATIONS[activation]()]
         width = size
     return nn.Sequential(*layers, nn.Linear(width, out_features))
+
+
+# The plain loop's Adam: PyTorch's default (foreach), or fused with --plain-fused-adam (the kernel
+# ilrl.objectives.training.adam picks), to read the optimizer's share of a gap apart.
+PLAIN_ADAM: dict = {}
 
 
 class PlainSAC:
@@ -201,9 +215,9 @@ class PlainSAC:
         self.log_alpha = nn.Parameter(torch.tensor(math.log(sac.alpha_init)))
         self.target_entropy = -float(act_dim)
         self.gamma, self.tau = sac.gamma, sac.tau
-        self.actor_optim = torch.optim.Adam(self.actor.parameters(), lr=sac.lr)
-        self.critic_optim = torch.optim.Adam(self.q_params, lr=sac.lr)
-        self.alpha_optim = torch.optim.Adam([self.log_alpha], lr=sac.lr)
+        self.actor_optim = torch.optim.Adam(self.actor.parameters(), lr=sac.lr, **PLAIN_ADAM)
+        self.critic_optim = torch.optim.Adam(self.q_params, lr=sac.lr, **PLAIN_ADAM)
+        self.alpha_optim = torch.optim.Adam([self.log_alpha], lr=sac.lr, **PLAIN_ADAM)
 
     def sample(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """A reparameterised tanh-Gaussian action and its log-probability."""
@@ -255,7 +269,7 @@ class PlainDiscriminator:
     def __init__(self, obs_dim: int, act_dim: int, cfg, seed: int = 0):
         torch.manual_seed(seed)
         self.net = mlp(obs_dim + act_dim, 1, list(cfg.discriminator.hidden_sizes), cfg.discriminator.activation)
-        self.optim = torch.optim.Adam(self.net.parameters(), lr=cfg.discriminator_optim.lr)
+        self.optim = torch.optim.Adam(self.net.parameters(), lr=cfg.discriminator_optim.lr, **PLAIN_ADAM)
         self.penalty = cfg.discriminator_loss.gradient_penalty
         self.gp_target = cfg.discriminator_loss.gp_target
 
@@ -405,9 +419,10 @@ def time_pieces(cfg, env, obs_dim: int, act_dim: int, agent: TensorDict, expert:
         "SAC update on a fixed batch, plain": lambda: plain_sac.update(*tensors),
         "discriminator step on a fixed pair, ilrl": lambda: optimizer_step(ilrl.disc_loss(pair), ilrl.disc_optimizer),
         "discriminator step on a fixed pair, plain": lambda: disc.step(*groups),
-        "agent sample + sample-time reward, ilrl": ilrl.buffer.sample,
-        "agent sample, no transform, ilrl": sacloss.buffer.sample,
-        "expert sample, ilrl": ilrl.expert_buffer.sample,
+        "agent sample + sample-time reward, ilrl (MixedBatches)": ilrl.batches.sample,
+        "agent sample, no transform, ilrl (stored_sample)": lambda: stored_sample(sacloss.buffer),
+        "expert sample, ilrl (stored_sample)": lambda: stored_sample(ilrl.expert_buffer),
+        "agent sample + sample-time reward, TensorDictReplayBuffer.sample()": ilrl.buffer.sample,
         "agent indexing + reward, plain": plain_agent_sample,
         "expert indexing, plain": plain_expert_sample,
     }
@@ -508,6 +523,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--updates", type=int, default=20, help="updates per timed chunk")
     parser.add_argument("--repeats", type=int, default=15, help="chunks per row, interleaved across rows")
     parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--plain-fused-adam", action="store_true",
+                        help="the plain loop steps fused Adams (ilrl's default) instead of PyTorch's default")
     parser.add_argument("--no-before", action="store_true",
                         help="skip the SACUpdater(direct=False) rows (torchrl's SACLoss.forward, the path before)")
     parser.add_argument("--pieces", action="store_true",
@@ -515,6 +532,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--config", default=str(RECIPE_CONFIG), help="the DAC recipe config to read sizes from")
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "dac_throughput.json"))
     args = parser.parse_args(argv)
+    PLAIN_ADAM.clear()
+    PLAIN_ADAM.update({"fused": True} if args.plain_fused_adam else {})
     # torchrl's LossModule warns about attributes its SACLoss never declares; not ours to fix.
     warnings.filterwarnings("ignore", message="The name target_")
     logging.getLogger("torchrl").setLevel(logging.WARNING)  # one "Initialized LazyTensorStorage" line per buffer
@@ -537,7 +556,8 @@ def main(argv: list[str] | None = None) -> dict:
         f"{machine['torchrl']}, tensordict {machine['tensordict']}, {args.threads} torch thread(s); load average "
         f"{machine['loadavg_start'][0]:.2f} at start, {machine['loadavg_end'][0]:.2f} at end; {args.repeats} "
         f"interleaved chunks of {args.updates} updates per row, medians; buffers of {args.n_agent} agent and "
-        f"{args.n_expert} expert random transitions"
+        f"{args.n_expert} expert random transitions; ilrl's Adams fused, the plain loop's "
+        f"{'fused' if args.plain_fused_adam else 'PyTorch default (foreach)'}"
     )
     for block in blocks:
         print(

@@ -178,12 +178,17 @@ def action_bounds(actor, env: EnvBase) -> dict:
 
 
 def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:
-    """``optim``: ``name`` (adam, adamw, sgd) plus the optimizer's kwargs (``lr``, ``weight_decay``...)."""
+    """``optim``: ``name`` (adam, adamw, sgd) plus the optimizer's kwargs (``lr``, ``weight_decay``...).
+    Adam and AdamW are fused unless ``fused: false`` (``ilrl.objectives.training.adam``)."""
+    from ilrl.objectives.training import adam
+
     optim = dict(optim)
     name = optim.pop("name", "adam")
     classes = {"adam": torch.optim.Adam, "adamw": torch.optim.AdamW, "sgd": torch.optim.SGD}
     if name not in classes:
         raise ValueError(f"optim.name must be one of {sorted(classes)}, got {name!r}")
+    if name in ("adam", "adamw"):
+        return adam(parameters, optimizer_class=classes[name], **optim)
     return classes[name](parameters, **optim)
 
 

@@ -138,11 +138,11 @@ def pretrain_bc(actor, demonstrations, *, updates: int, batch_size: int = 64, lr
     """BC warm start of ``actor`` on a demonstration buffer (the adversarial recipes' option);
     ``action_low``/``action_high``: the env's action box, for a tanh-Gaussian actor. Returns the
     last update's statistics."""
-    from ilrl.objectives.training import optimizer_step
+    from ilrl.objectives.training import adam, optimizer_step
 
     loss = BCLoss(actor, distribution=actor.distribution_name, entropy_coef=entropy_coef,
                   action_low=action_low, action_high=action_high)
-    optimizer = torch.optim.Adam(loss.parameters(), lr=lr)
+    optimizer = adam(loss.parameters(), lr=lr)
     stats: dict[str, float] = {}
     for step in range(updates):
         batch = demonstrations.sample(batch_size)

@@ -8,6 +8,27 @@ from tensordict import TensorDictBase
 from ilrl.run import check_finite
 
 
+def fused_default(parameters) -> tuple[list, bool]:
+    """The parameters as a list, and whether PyTorch's fused Adam kernel can take them (floating
+    point, CPU or CUDA; ``parameters`` may be tensors or param-group dicts)."""
+    parameters = list(parameters)
+    tensors = [p for item in parameters for p in (item["params"] if isinstance(item, dict) else [item])]
+    fusable = bool(tensors) and all(p.is_floating_point() and p.device.type in ("cpu", "cuda") for p in tensors)
+    return parameters, fusable
+
+
+def adam(parameters, *, optimizer_class: type = torch.optim.Adam, **kwargs) -> torch.optim.Optimizer:
+    """``torch.optim.Adam`` (or ``AdamW`` by ``optimizer_class``), fused unless ``fused=False``
+    is passed: the same update rule as the default (foreach) implementation in one kernel over
+    every parameter, 1.1-1.15x faster for a BC update of a 2x256 MLP on this CPU, where an
+    update of these small networks is dominated by per-tensor dispatch (BENCHMARKS.md, BC).
+    Every ilrl optimizer is built here."""
+    parameters, fusable = fused_default(parameters)
+    if "fused" not in kwargs and "foreach" not in kwargs and not kwargs.get("differentiable", False):
+        kwargs["fused"] = fusable or None
+    return optimizer_class(parameters, **kwargs)
+
+
 def total_loss(losses: TensorDictBase) -> torch.Tensor:
     """The sum of the ``loss_*`` entries (TorchRL's convention: only these are backpropagated; some
     TorchRL losses, e.g. ``DQNLoss``, name their single term ``loss``)."""

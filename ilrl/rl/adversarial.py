@@ -30,7 +30,7 @@ from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
 from ilrl.experts import reference_returns
 from ilrl.objectives.bc import pretrain_bc
-from ilrl.objectives.training import optimizer_step
+from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import GeneratorState, Run, episode_returns
@@ -248,7 +248,7 @@ def train_adversarial_ppo(
     actor = build_actor(cfg.policy, setup.env, latent_dim=latent_dim)
     critic = build_value(cfg.critic, setup.env, latent_dim=latent_dim)
     ppo = PPOUpdater.from_config(actor, critic, cfg.ppo, total_updates=cfg.total_frames // cfg.frames_per_batch)
-    optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
+    optimizer = adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
     trainer = DiscriminatorTrainer(loss, optimizer, setup.expert, batch_size=cfg.discriminator_optim.batch_size,
                                    prepare=None if prepare is None else functools.partial(prepare, actor),
                                    policy_buffer_size=cfg.discriminator_optim.get("policy_buffer_size", 0),
@@ -263,7 +263,7 @@ def train_adversarial_ppo(
                                        centered=cfg.infogail.get("centered", False))
         if on_workers:
             setup.env.append_transform(bonus)
-        posterior_optimizer = torch.optim.Adam(posterior.parameters(), lr=cfg.posterior_optim.lr)
+        posterior_optimizer = adam(posterior.parameters(), lr=cfg.posterior_optim.lr)
         auxiliary = PosteriorTrainer(posterior, posterior_optimizer, batch_size=cfg.posterior_optim.batch_size,
                                      updates=cfg.posterior_optim.updates_per_iteration).step
 

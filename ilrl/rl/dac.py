@@ -25,7 +25,6 @@ discriminator reward at sample time, absorbing states and the expert-mixed batch
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Callable, Mapping
 
 import torch
@@ -33,6 +32,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.data import keys
+from ilrl.rl.offpolicy import stored_sample
 
 GENERATORS = ("sac", "td3")
 METHODS = ("gail", "airl")
@@ -79,9 +79,9 @@ class MixedBatches:
     """Actor-critic batches of ``batch_size`` rows: ``batch_size - n`` sampled from the agent's
     replay buffer (rewarded by its sample-time transform) and ``n = round(expert_mix *
     batch_size)`` sampled from ``expert`` (a buffer of the expert's transitions, absorbing ones
-    included when the run uses absorbing states), rewarded by ``reward`` (the same transform,
-    so both parts see the discriminator as it is now). With ``expert_mix = 0`` it is the agent
-    buffer's own ``sample()``.
+    included when the run uses absorbing states), both rewarded by ``reward`` (the agent buffer's
+    sample-time transform). With ``expert_mix = 0`` it is what the agent buffer's own
+    ``sample()`` returns.
 
     Example:
         >>> from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
@@ -106,14 +106,13 @@ class MixedBatches:
         self.n_expert = round(expert_mix * self.batch_size)
 
     def sample(self) -> TensorDictBase:
-        if self.n_expert == 0:
-            return self.buffer.sample()
+        # The rows buffer.sample() would draw, rewarded by the same transform, without the buffer's
+        # per-sample bookkeeping (stored_sample); both parts see the discriminator as it is now.
         n_agent = self.batch_size - self.n_expert
-        with warnings.catch_warnings():  # torchrl warns when sample's batch size is not the buffer's
-            warnings.filterwarnings("ignore", message="Got conflicting batch_sizes")
-            agent = self.buffer.sample(batch_size=n_agent) if n_agent > 0 else None
-            expert = self.reward(self.expert.sample(batch_size=self.n_expert))
-        return mix_transitions(agent, expert)
+        agent = self.reward(stored_sample(self.buffer, n_agent)) if n_agent > 0 else None
+        if self.n_expert == 0:
+            return agent
+        return mix_transitions(agent, self.reward(stored_sample(self.expert, self.n_expert)))
 
 
 def bc_warm_start(actor, demonstrations: TensorDictBase, env, *, updates: int, lr: float,
@@ -124,11 +123,11 @@ def bc_warm_start(actor, demonstrations: TensorDictBase, env, *, updates: int, l
     action bounds for a tanh-Gaussian) for a stochastic actor, mean squared error on the action for
     a deterministic (TD3) one. Returns the last step's statistics."""
     from ilrl.builders import build_bc_loss
-    from ilrl.objectives.training import optimizer_step
+    from ilrl.objectives.training import adam, optimizer_step
 
     stochastic = hasattr(actor, "distribution_name")
     bc = build_bc_loss({}, actor, env) if stochastic else None
-    optimizer = torch.optim.Adam(actor.parameters(), lr=lr)
+    optimizer = adam(actor.parameters(), lr=lr)
     n = demonstrations.shape[0]
     stats: dict[str, float] = {}
     for step in range(updates):
@@ -171,7 +170,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     from ilrl.evaluation import evaluate
     from ilrl.experts import reference_returns
     from ilrl.objectives import DiscriminatorLoss
-    from ilrl.objectives.training import optimizer_step
+    from ilrl.objectives.training import adam, optimizer_step
     from ilrl.rewards import DiscriminatorReward
     from ilrl.rl.adversarial import policy_log_prob
     from ilrl.rl.offpolicy import off_policy_loop
@@ -209,7 +208,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
     else:
         discriminator = build_discriminator(cfg.discriminator, env)
         disc_loss = DiscriminatorLoss(discriminator, **cfg.discriminator_loss)
-    disc_optimizer = torch.optim.Adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
+    disc_optimizer = adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
     # Rewards at sample time, from the discriminator as it is now (DAC): the stored ones are ignored.
     reward = DiscriminatorReward(discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size,
@@ -241,7 +240,7 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
                            expert_mix=float(cfg.get("expert_mix", 0.0)))
 
     def discriminator_pair() -> TensorDictBase:
-        pair = TensorDict({"expert": expert_buffer.sample(), "policy": buffer.sample()}, [])
+        pair = TensorDict({"expert": stored_sample(expert_buffer), "policy": stored_sample(buffer)}, [])
         if method == "airl":  # the current policy's log π(a|s) of the stored actions, on both groups
             for group in (keys.EXPERT, keys.POLICY):
                 pair[group, keys.SAMPLE_LOG_PROB] = policy_log_prob(actor, pair[group])

@@ -6,11 +6,32 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+from tensordict import TensorDictBase
 from torchrl.collectors import Collector
 from torchrl.data import LazyTensorStorage, ReplayBuffer, TensorDictReplayBuffer
 
 from ilrl.collectors.backends import batches, sync_weights
 from ilrl.run import Run, UpdateBudget
+
+
+def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None) -> TensorDictBase:
+    """``batch_size`` rows (default: the buffer's) drawn by the buffer's own sampler and read from
+    its storage, without its transform: a batch that needs no sample-time reward (DAC's
+    discriminator batch) or a buffer with none, without the buffer's per-sample bookkeeping,
+    which costs a quarter of a millisecond per update (BENCHMARKS.md, DAC). It draws the same
+    indices ``buffer.sample()`` would.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+        >>> buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(4), batch_size=3)
+        >>> _ = buffer.extend(TensorDict({"x": torch.arange(4.0)}, [4]))
+        >>> stored_sample(buffer).shape
+        torch.Size([3])
+    """
+    index, _ = buffer.sampler.sample(buffer.storage, buffer.batch_size if batch_size is None else batch_size)
+    return buffer.storage[index]
 
 
 def off_policy_loop(
@@ -91,7 +112,7 @@ def train_off_policy(cfg, run: Run, *, env, eval_env, actor, behaviour, updater)
     def evaluation() -> dict:  # the same start states every time (the eval env's seed)
         return evaluate(actor, eval_env, cfg.eval_episodes, seed=cfg.seed + 1000)
 
-    off_policy_loop(run, collector=collector, buffer=buffer, update=lambda: updater.update(buffer.sample()),
+    off_policy_loop(run, collector=collector, buffer=buffer, update=lambda: updater.update(stored_sample(buffer)),
                     evaluation=evaluation, total_frames=cfg.total_frames,
                     frames_per_batch=cfg.frames_per_batch, init_random_frames=cfg.init_random_frames,
                     utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every,

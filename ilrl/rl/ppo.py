@@ -36,7 +36,7 @@ from ilrl.modules.direct import (
     parameter_module,
     unit_tanh_normal_rsample,
 )
-from ilrl.objectives.training import optimizer_step
+from ilrl.objectives.training import adam, optimizer_step
 
 
 class PPOUpdater:
@@ -93,7 +93,7 @@ class PPOUpdater:
         # ClipPPOLoss's forward on the networks directly (module notes); None: ClipPPOLoss itself runs.
         self.direct = DirectPPOLoss.build(self.loss) if direct else None
         self.advantage = GAE(gamma=gamma, lmbda=lmbda, value_network=critic, average_gae=False)
-        self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=lr)
+        self.optimizer = adam(self.loss.parameters(), lr=lr)
         # anneal_lr: lr falls linearly to 0 over the run's total_updates update() calls (PPO's usual
         # schedule), so that the last policy is not one of the oscillations of adversarial training.
         self.scheduler = None

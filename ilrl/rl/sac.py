@@ -32,7 +32,7 @@ from ilrl.modules.direct import (
     parameter_module,
     unit_tanh_normal_rsample,
 )
-from ilrl.objectives.training import optimizer_step
+from ilrl.objectives.training import adam, optimizer_step
 
 _ELEMENTWISE = tuple(ACTIVATIONS.values())  # parameter-free layers the stacked critic applies as they are
 
@@ -47,7 +47,7 @@ class _OffPolicyUpdater:
         self.loss.make_value_estimator(gamma=gamma)
         self.target = SoftUpdate(self.loss, tau=tau)
         self.optimizers = {
-            name: torch.optim.Adam([p for attr in attrs for p in getattr(self.loss, attr).parameters()], lr=lr)
+            name: adam([p for attr in attrs for p in getattr(self.loss, attr).parameters()], lr=lr)
             for name, attrs in self.groups.items()
         }
         self.max_grad_norm = max_grad_norm
@@ -131,7 +131,7 @@ class SACUpdater(_OffPolicyUpdater):
         loss = SACLoss(actor, qvalue, num_qvalue_nets=2, alpha_init=alpha_init, target_entropy=target_entropy,
                        action_spec=action_spec, loss_function="l2")
         super().__init__(loss, gamma=gamma, tau=tau, lr=lr, max_grad_norm=max_grad_norm)
-        self.optimizers["alpha"] = torch.optim.Adam([loss.log_alpha], lr=lr)  # the temperature's own
+        self.optimizers["alpha"] = adam([loss.log_alpha], lr=lr)  # the temperature's own
         # SACLoss's forward on the networks directly (module notes); None: SACLoss itself runs.
         self.direct = DirectSACLoss.build(loss, no_entropy_key=no_entropy_key) if direct else None
         # no_entropy_key: a bool [..., 1] entry true where the next state earns no entropy bonus in

@@ -17,7 +17,7 @@ from ilrl.builders import build_collector, build_env, build_q_values, eval_episo
 from ilrl.collectors.backends import batches, sync_weights
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
-from ilrl.objectives.training import optimizer_step
+from ilrl.objectives.training import adam, optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
 
@@ -42,7 +42,7 @@ def train(cfg: DictConfig) -> dict:
     )
     loss.make_value_estimator(gamma=cfg.dqn.gamma)
     target = SoftUpdate(loss, tau=cfg.dqn.target_update_tau)
-    optimizer = torch.optim.Adam(loss.parameters(), lr=cfg.dqn.lr)
+    optimizer = adam(loss.parameters(), lr=cfg.dqn.lr)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
     run.register(loss=loss, optimizer=optimizer, greedy=greedy, buffer=buffer, **register_env_state(env))
     collector = build_collector(

@@ -9,6 +9,7 @@ from torchrl.data import Bounded, LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.modules import make_actor, make_deterministic_actor
 from ilrl.rl.dac import MixedBatches, bc_warm_start, check_dac_config, mix_transitions
+from ilrl.rl.offpolicy import stored_sample
 
 
 def transitions(n, value, **extra):
@@ -61,6 +62,24 @@ def test_expert_mix_zero_is_the_plain_buffer_sample_and_one_is_all_expert():
     assert only.shape == (20,) and bool((only["observation"] == 1.0).all())
     with pytest.raises(ValueError, match="expert_mix"):
         MixedBatches(agent, expert, reward, batch_size=20, expert_mix=1.5)
+
+
+def test_stored_sample_draws_the_rows_buffer_sample_draws_without_the_transform():
+    reward = ObservationReward()
+    agent = TensorDictReplayBuffer(storage=LazyTensorStorage(50), batch_size=20, transform=reward)
+    data = transitions(50, 0.0)
+    data["observation"] = torch.arange(150.0).reshape(50, 3)  # every row distinct
+    agent.extend(data)
+    torch.manual_seed(3)
+    sampled = agent.sample()
+    torch.manual_seed(3)
+    stored = stored_sample(agent)
+    assert torch.equal(stored["observation"], sampled["observation"])
+    assert bool((stored["next", "reward"] == -7.0).all())  # the stored reward: no transform ran
+    assert torch.equal(stored["index"], sampled["index"]) and stored_sample(agent, 5).shape == (5,)
+    torch.manual_seed(3)
+    batch = MixedBatches(agent, agent, reward, batch_size=20, expert_mix=0.0).sample()
+    assert (batch == sampled).all()  # what buffer.sample() returns
 
 
 def test_mix_transitions_names_a_missing_entry():
