@@ -96,6 +96,14 @@ def is_unit_tanh_normal(dist_module) -> bool:
     return bool((low == -1.0).all() and (high == 1.0).all())
 
 
+def _safe_tanh_forward(x: torch.Tensor) -> torch.Tensor:
+    """The forward of TorchRL's ``safetanh_noeps`` (``_SafeTanhNoEps.forward``), op for op, for
+    tensors that need no gradient: calling the autograd ``Function`` costs about 0.28 ms a call
+    here, a tenth of a collected 8-env HalfCheetah step."""
+    lim = 1.0 - torch.finfo(x.dtype).resolution
+    return x.tanh().clamp(-lim, lim)
+
+
 def unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """``TanhNormal(loc, scale).rsample_and_log_prob()`` (torchrl 0.14.1, box [-1, 1]) written out:
     the same random draw (``Normal.rsample``'s ``normal_``), TorchRL's safe tanh, ``Normal.log_prob``
@@ -104,7 +112,7 @@ def unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[to
     (a non-finite ``loc`` then surfaces as a non-finite loss, which ``optimizer_step`` reports)."""
     noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
     preimage = loc + noise * scale
-    action = safetanh_noeps(preimage)
+    action = safetanh_noeps(preimage) if preimage.requires_grad else _safe_tanh_forward(preimage)
     log_prob = (-((preimage - loc) ** 2) / (2 * scale**2) - scale.log() - _LOG_SQRT_2PI).sum(-1)
     log_det = 2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))
     return action, log_prob - log_det.sum(-1)

@@ -20,26 +20,28 @@ def observations(n: int = 32) -> TensorDict:
     return TensorDict({"observation": torch.randn(n, OBS, generator=torch.Generator().manual_seed(0))}, [n])
 
 
-def draw(policy, data: TensorDict, seed: int = 3) -> TensorDict:
+def draw(policy, data: TensorDict, seed: int = 3, grad: bool = True) -> TensorDict:
     torch.manual_seed(seed)
-    with set_interaction_type(InteractionType.RANDOM):
+    with set_interaction_type(InteractionType.RANDOM), torch.set_grad_enabled(grad):
         return policy(data.clone())
 
 
+@pytest.mark.parametrize("grad", [True, False])  # a collector samples under no_grad (no autograd Function)
 @pytest.mark.parametrize("spec, distribution, latent", [
     (Categorical(4), None, 0),
     (Bounded(-1.0, 1.0, shape=(3,)), "tanh_normal", 0),
     (Bounded(-1.0, 1.0, shape=(3,)), "tanh_normal", 2),
 ])
-def test_random_draws_equal_the_actor_bitwise(spec, distribution, latent):
+def test_random_draws_equal_the_actor_bitwise(spec, distribution, latent, grad):
     torch.manual_seed(0)
     actor = make_actor(OBS, spec, distribution=distribution, latent_dim=latent)
     policy = DirectSampler.wrap(actor)
     assert isinstance(policy, DirectSampler)
     data = observations()
+    data["observation"][:4] *= 1e3  # saturated tanh: the safe tanh's clamp decides these actions
     if latent:
         data["latent_code"] = torch.eye(latent)[torch.arange(32) % latent]
-    fast, slow = draw(policy, data), draw(actor, data)
+    fast, slow = draw(policy, data, grad=grad), draw(actor, data, grad=grad)
     assert set(fast.keys(True, True)) == set(slow.keys(True, True))
     for key in slow.keys(True, True):
         assert torch.equal(fast[key], slow[key]), key
