@@ -3,8 +3,10 @@ only gymnasium, numpy and torch are imported here, which both have."""
 
 from __future__ import annotations
 
+import json
 import sys
 import time
+from collections.abc import Callable
 
 import gymnasium as gym
 import numpy as np
@@ -38,3 +40,17 @@ def raw_step_cpu_us(env_id: str, steps: int = 1000) -> float:
             env.reset()
     env.close()
     return 1e6 * (time.process_time() - cpu) / steps
+
+
+def serve(info: dict, run: Callable[[int], dict]) -> None:
+    """A worker's request loop (``--serve``): print ``info`` as the ready line, then answer each
+    ``run N`` line on stdin with ``run(N)`` as one JSON line, until ``quit`` or end of input."""
+    print(json.dumps({"ready": True, **info}), flush=True)
+    for line in sys.stdin:
+        words = line.split()
+        if not words or words[0] == "quit":
+            break
+        if words[0] != "run" or len(words) != 2:
+            print(json.dumps({"error": f"unknown request {line.strip()!r}"}), flush=True)
+            continue
+        print(json.dumps(run(int(words[1]))), flush=True)

@@ -25,7 +25,6 @@ import argparse
 import json
 import os
 import statistics
-import sys
 import tempfile
 import time
 import warnings
@@ -35,7 +34,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
-from gym_worker_common import versions  # noqa: E402
+from gym_worker_common import serve, versions  # noqa: E402
 from imitation.algorithms import bc  # noqa: E402
 from imitation.data import types  # noqa: E402
 from imitation.util import logger as imit_logger  # noqa: E402
@@ -116,18 +115,12 @@ def main() -> None:
         "batch_size": args.batch_size,
     }
     if args.serve:
-        print(json.dumps({"ready": True, **info}), flush=True)
-        for line in sys.stdin:
-            words = line.split()
-            if not words or words[0] == "quit":
-                break
-            if words[0] != "run" or len(words) != 2:
-                print(json.dumps({"error": f"unknown request {line.strip()!r}"}), flush=True)
-                continue
-            n_batches = int(words[1])
+
+        def run(n_batches: int) -> dict:
             seconds, cpu_seconds = timed_chunk(trainer, n_batches)
-            reply = {"seconds": seconds, "cpu_seconds": cpu_seconds, "samples": n_batches * args.batch_size}
-            print(json.dumps(reply), flush=True)
+            return {"seconds": seconds, "cpu_seconds": cpu_seconds, "samples": n_batches * args.batch_size}
+
+        serve(info, run)
         return
     rates = [
         args.updates * args.batch_size / timed_chunk(trainer, args.updates)[0] for _ in range(args.repeats)

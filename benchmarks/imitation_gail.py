@@ -52,7 +52,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
-from gym_worker_common import raw_step_cpu_us, versions  # noqa: E402
+from gym_worker_common import raw_step_cpu_us, serve, versions  # noqa: E402
 from imitation.algorithms.adversarial.gail import GAIL  # noqa: E402
 from imitation.data import types  # noqa: E402
 from imitation.rewards.reward_nets import BasicRewardNet  # noqa: E402
@@ -218,15 +218,7 @@ def main() -> None:
         "reward_net": repr(trainer._reward_net.mlp).replace("\n", " "),
     }
     if args.serve:
-        print(json.dumps({"ready": True, **info}), flush=True)
-        for line in sys.stdin:
-            words = line.split()
-            if not words or words[0] == "quit":
-                break
-            if words[0] != "run" or len(words) != 2:
-                print(json.dumps({"error": f"unknown request {line.strip()!r}"}), flush=True)
-                continue
-            print(json.dumps(timed_rounds(trainer, timer, int(words[1]))), flush=True)
+        serve(info, lambda n_rounds: timed_rounds(trainer, timer, n_rounds))
         return
     timed_rounds(trainer, timer, 1)  # warm-up
     rates = []
