@@ -106,8 +106,8 @@ class MixedBatches:
         self.n_expert = round(expert_mix * self.batch_size)
 
     def sample(self) -> TensorDictBase:
-        # The rows buffer.sample() would draw, rewarded by the same transform, without the buffer's
-        # per-sample bookkeeping (stored_sample); both parts see the discriminator as it is now.
+        # The rows buffer.sample() would draw (stored_sample), rewarded by the same transform, so the
+        # agent and expert parts take one path; both see the discriminator as it is now.
         n_agent = self.batch_size - self.n_expert
         agent = self.reward(stored_sample(self.buffer, n_agent)) if n_agent > 0 else None
         if self.n_expert == 0:

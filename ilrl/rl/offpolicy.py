@@ -17,9 +17,8 @@ from ilrl.run import Run, UpdateBudget
 def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None) -> TensorDictBase:
     """``batch_size`` rows (default: the buffer's) drawn by the buffer's own sampler and read from
     its storage, without its transform: a batch that needs no sample-time reward (DAC's
-    discriminator batch) or a buffer with none, without the buffer's per-sample bookkeeping
-    (about 50 us of ``sample()``'s 140 us on a 100k-row storage here; skipping DAC's unused reward
-    saves another 0.3 ms, BENCHMARKS.md, DAC). It draws the same
+    discriminator batch) or a buffer with none: DAC's discriminator batch then skips a reward it
+    never reads (0.21 against 0.48 ms per sample, BENCHMARKS.md, DAC). It draws the same
     indices ``buffer.sample()`` would.
 
     Example:
