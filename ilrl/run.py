@@ -114,8 +114,9 @@ class Run:
         self._started = time.time()
         self._elapsed_before = 0.0
         self.counters = {"env_steps": 0, "updates": 0}
-        # Called with the step after each periodic checkpoint (and by a loop at its start step):
-        # what a loop must put in a reproducible state there (e.g. restart in-flight episodes).
+        # Called with the step after each periodic checkpoint, and at the start step of a resumed
+        # run: what a loop must put in a reproducible state there (restart in-flight episodes,
+        # ilrl.collectors.backends.restart_episodes_at_checkpoints), the same in both runs.
         self.at_checkpoint: list = []
 
     # --- set-up -------------------------------------------------------------------------------
@@ -201,6 +202,9 @@ class Run:
         """Yield step indices from the restored step to ``total``; checkpoint every
         ``checkpoint_every`` steps and at the end; on Ctrl-C/SIGTERM checkpoint and exit(130)."""
         start = self.restore()
+        if start > 0:
+            for hook in self.at_checkpoint:
+                hook(start)
         handlers = {}
         if threading_is_main():
             handlers = {sig: signal.signal(sig, self._on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}

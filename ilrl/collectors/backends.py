@@ -176,6 +176,25 @@ def _local_ray_on_loopback() -> None:
     ray_constants.ENABLE_RAY_CLUSTER = False
 
 
+def restart_episodes_at_checkpoints(run, collector, seed: int | None) -> None:
+    """Exact resume of a collecting loop: a checkpoint cannot hold a simulator's in-flight
+    episode, so with ``seed`` given (and the single-process collector) every periodic checkpoint
+    of ``run`` restarts the episodes, the env seeded ``seed + step``, and a resumed run restarts
+    them at its start step the same way. A run resumed from a periodic checkpoint (after a kill or
+    a crash) then ends where an uninterrupted run does; one resumed from a Ctrl-C checkpoint
+    restarts its in-flight episodes there. Also checkpoints the collector (its frame count).
+    Multi-process and Ray collectors resume, but not to the same result."""
+    if seed is None or not isinstance(collector, Collector):
+        return
+
+    def restart(step: int) -> None:
+        collector.env.set_seed(seed + step)
+        collector.reset()
+
+    run.register(collector=collector)
+    run.at_checkpoint.append(restart)
+
+
 def sync_weights(collector) -> None:
     """Send the learner's policy weights (with the reward networks a :class:`PolicyWithRewards`
     carries) to the collector's workers; on the direct backend the collector runs the learner's

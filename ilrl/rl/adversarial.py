@@ -24,7 +24,7 @@ from ilrl.builders import (
     eval_episodes,
     register_env_state,
 )
-from ilrl.collectors.backends import batches, collector_options, sync_weights
+from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.data import ObservationNormalizer, keys
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
@@ -32,6 +32,7 @@ from ilrl.experts import reference_returns
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
+from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import GeneratorState, Run, episode_returns
 
@@ -106,14 +107,20 @@ def adversarial_ppo_loop(
     discriminator: DiscriminatorTrainer,
     discriminator_updates: int,
     iterations: int,
-    evaluation: Callable[[], dict],
+    evaluation: Callable[[object], dict],
     eval_every: int,
     auxiliary: Callable[[TensorDictBase], dict] | None = None,
+    average: PolicyAverage | None = None,
+    seed: int | None = None,
 ) -> None:
     """``reward(batch)`` rewrites a batch's rewards with the networks just updated (a
     ``DiscriminatorReward``, or it followed by a bonus); ``reward=None`` keeps the rewards the
     collector's env wrote (rewards computed on the workers); ``auxiliary(batch)`` trains any other
-    network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics."""
+    network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics.
+    ``evaluation(policy)`` evaluates the policy; with ``average`` (updated after every PPO update)
+    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. Exact resume
+    with ``seed`` given: :func:`~ilrl.collectors.backends.restart_episodes_at_checkpoints`."""
+    restart_episodes_at_checkpoints(run, collector, seed)
     collected = batches(collector)
     for iteration in run.steps(iterations):
         batch = next(collected)
@@ -126,6 +133,8 @@ def adversarial_ppo_loop(
             reward(batch)  # this batch's rewards from the networks just updated
         stats = ppo.update(batch)
         run.counters["updates"] += 1
+        if average is not None:
+            average.update(ppo.actor)
         sync_weights(collector)
         finished = episode_returns(batch, reward_key=("next", "env_reward"))
         losses = {**stats, **disc_stats, **extra}
@@ -135,8 +144,11 @@ def adversarial_ppo_loop(
             metrics["train/env_return_mean"] = finished.mean().item()
         run.log(metrics, iteration + 1)
         if (iteration + 1) % eval_every == 0:
-            results = evaluation()
-            run.log({f"eval/{k}": v for k, v in results.items() if k in EVAL_CURVES and v is not None}, iteration + 1)
+            evaluated = {"": ppo.actor} if average is None else {"": ppo.actor, "averaged_": average.policy}
+            for prefix, policy in evaluated.items():
+                results = evaluation(policy)
+                run.log({f"eval/{prefix}{k}": v for k, v in results.items() if k in EVAL_CURVES and v is not None},
+                        iteration + 1)
     collector.shutdown()
 
 
@@ -232,13 +244,16 @@ def train_adversarial_ppo(
     code, and ``posterior`` (an :class:`~ilrl.objectives.InfoGAILPosteriorLoss`, trained by the
     ``posterior_optim`` sub-config) adds ``MutualInformationBonus(coef=cfg.infogail.mi_coef)``.
     ``evaluation(actor)`` (default ``setup.evaluate``) runs every ``eval_every`` iterations.
+    ``policy_average_decay`` (optional, e.g. 0.98): keep an exponential moving average of the
+    policy's weights (:class:`~ilrl.rl.averaging.PolicyAverage`), evaluate it beside the policy,
+    and return it, so the recipe's final evaluation is the averaged policy's.
 
     Where rewards are computed (``collector.rewards_on``): ``learner`` (the default) rewrites each
     batch's rewards after the discriminator update, so PPO trains on the current reward and only
     the policy's weights travel to collector workers; ``workers`` puts the reward transforms on
     the collector's env (each worker's copy), syncs their networks with the policy's on every
     update, and trains on the rewards as collected (the discriminator of the previous iteration,
-    as in Ho & Ermon's GAIL). Returns the actor."""
+    as in Ho & Ermon's GAIL). Returns the actor (the averaged one with ``policy_average_decay``)."""
     reward = DiscriminatorReward(reward_network, reward=cfg.reward.form, clip=cfg.reward.clip,
                                  env_reward_coef=cfg.reward.get("env_coef", 0.0))
     on_workers = collector_options(cfg.get("collector")).get("rewards_on") == "workers"
@@ -275,6 +290,10 @@ def train_adversarial_ppo(
         components["latent_rng"] = GeneratorState(setup.latent.generator)
     if trainer.history is not None:
         components["policy_history"] = trainer.history
+    decay = cfg.get("policy_average_decay")
+    average = PolicyAverage(actor, decay) if decay is not None else None
+    if average is not None:
+        components["policy_average"] = average.averaged
     run.register(**components)
     if cfg.bc_warm_start.updates and not run.will_resume():
         pretrain_bc(actor, setup.bc_demonstrations(), updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr,
@@ -287,5 +306,6 @@ def train_adversarial_ppo(
                          discriminator=trainer,
                          discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
                          iterations=cfg.total_frames // cfg.frames_per_batch,
-                         evaluation=lambda: evaluation(actor), eval_every=cfg.eval_every, auxiliary=auxiliary)
-    return actor
+                         evaluation=evaluation, eval_every=cfg.eval_every, auxiliary=auxiliary, average=average,
+                         seed=cfg.seed)
+    return actor if average is None else average.policy

@@ -7,10 +7,9 @@ import math
 from collections.abc import Callable
 
 from tensordict import TensorDictBase
-from torchrl.collectors import Collector
 from torchrl.data import LazyTensorStorage, ReplayBuffer, TensorDictReplayBuffer
 
-from ilrl.collectors.backends import batches, sync_weights
+from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.run import Run, UpdateBudget
 
 
@@ -55,27 +54,14 @@ def off_policy_loop(
     runs after each periodic evaluation (the expert zoo keeps snapshots there); ``preprocess`` maps
     each collected (flattened) batch to the transitions stored (DAC's absorbing states).
 
-    Exact resume: a checkpoint cannot hold a simulator's in-flight episode, so with ``seed`` given
-    (and the single-process collector) every periodic checkpoint restarts the episodes, the env
-    seeded ``seed + step``, in the uninterrupted run and in the resumed one alike. A run resumed
-    from a periodic checkpoint (after a kill or a crash) then ends where an uninterrupted run does;
-    one resumed from a Ctrl-C checkpoint restarts its in-flight episodes there."""
+    Exact resume with ``seed`` given: :func:`~ilrl.collectors.backends.restart_episodes_at_checkpoints`."""
     budget = UpdateBudget(utd_ratio)
     run.register(budget=budget)
     eval_period = max(1, eval_every // frames_per_batch)
-    restart_episodes = None
-    if seed is not None and isinstance(collector, Collector):
-        def restart_episodes(step: int) -> None:
-            collector.env.set_seed(seed + step)
-            collector.reset()
-
-        run.register(collector=collector)  # its frame count: init_random_frames resumes where it was
-        run.at_checkpoint.append(restart_episodes)
+    restart_episodes_at_checkpoints(run, collector, seed)  # its frame count: init_random_frames resumes too
     collected = batches(collector)
     stats: dict = {}
     for iteration in run.steps(math.ceil(total_frames / frames_per_batch)):
-        if restart_episodes is not None and iteration == run.start_step > 0:
-            restart_episodes(iteration)  # resumed: the episodes the checkpoint's run restarted here
         batch = next(collected)
         transitions = batch.reshape(-1)
         buffer.extend(preprocess(transitions) if preprocess is not None else transitions)

@@ -56,6 +56,7 @@ reward:
   form: airl                   # the AIRL logit f - log π (entropy-regularised RL)
   clip: null
   env_coef: 0.0                # reward augmentation: + env_coef * env reward
+policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
 bc_warm_start:
   updates: 0                   # > 0: BC on the demonstrations before adversarial training
   lr: 0.001

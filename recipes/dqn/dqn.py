@@ -14,7 +14,7 @@ from torchrl.modules import EGreedyModule, QValueActor
 from torchrl.objectives import DQNLoss, SoftUpdate
 
 from ilrl.builders import build_collector, build_env, build_q_values, eval_episodes, register_env_state
-from ilrl.collectors.backends import batches, sync_weights
+from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.objectives.training import adam, optimizer_step
@@ -53,6 +53,7 @@ def train(cfg: DictConfig) -> dict:
         options=cfg.get("collector"),
         seed=cfg.seed,
     )
+    restart_episodes_at_checkpoints(run, collector, cfg.seed)  # exact resume
     collected = batches(collector)
 
     def evaluation() -> dict:

@@ -55,6 +55,7 @@ reward:
   form: gail                   # gail | airl | log_d | fairl
   clip: null
   env_coef: 0.0                # reward augmentation: + env_coef * env reward
+policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
 bc_warm_start:
   updates: 0                   # > 0: BC on the demonstrations before adversarial training
   lr: 0.001

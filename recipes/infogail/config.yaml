@@ -71,6 +71,7 @@ reward:
   form: gail
   clip: null
   env_coef: 0.0                # η: reward augmentation with the env's reward (InfoGAIL Sec. 5)
+policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
 bc_warm_start:
   updates: 2000                # > 0: BC on the demonstrations (a random code per trajectory) first
   lr: 0.001

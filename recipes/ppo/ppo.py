@@ -21,7 +21,7 @@ from ilrl.builders import (
     eval_episodes,
     register_env_state,
 )
-from ilrl.collectors.backends import batches, sync_weights
+from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.evaluation import evaluate
 from ilrl.recipes import print_result
 from ilrl.rewards import DiscriminatorReward
@@ -49,6 +49,7 @@ def train(cfg: DictConfig) -> dict:
 
     collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, options=cfg.get("collector"),
                                 seed=cfg.seed)
+    restart_episodes_at_checkpoints(run, collector, cfg.seed)  # exact resume
     collected = batches(collector)
     for iteration in run.steps(iterations):
         batch = next(collected)

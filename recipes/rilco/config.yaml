@@ -67,6 +67,7 @@ reward:
   form: gail                   # gail | airl | log_d | fairl (of the policy's logit)
   clip: null
   combine: mean                # rilco: the policy's logit from the two classifiers: mean | min | first
+policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
 bc_warm_start:
   updates: 0
   lr: 0.001
