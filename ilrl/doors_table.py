@@ -78,7 +78,7 @@ ROWS = [
     # how many of the 3 door modes the codes recover (BC and GAIL ignore the code: mode collapse).
     Row("BC, multi-modal demos, egocentric+position", "bc",
         ["env=doors-multimodal", "demos.n_transitions=null", "policy.encoding=egocentric_position"], default=False),
-    Row("InfoGAIL-PPO, multi-modal demos (1.6M steps)", "infogail_ppo",
+    Row("InfoGAIL-PPO, multi-modal demos (1.6M steps, averaged policy)", "infogail_ppo",
         [], "InfoGAIL", default=False),
 ]
 

@@ -59,7 +59,7 @@ posterior:                     # ilrl.modules.make_posterior: the discriminator'
   input: state                 # Q(c | s): codes must differ in the states they reach (state_action: Q(c | s, a), the paper's)
   hidden_sizes: [64, 64]
   activation: tanh
-  encoding: egocentric_position  # position: Q reads only where the agent is (measured: no better, see README)
+  encoding: position           # Q reads only where the agent is, so a code must name the same door from every start (egocentric_position: also the local view, see README)
 posterior_optim:
   lr: 0.001
   updates_per_iteration: 4
@@ -71,7 +71,7 @@ reward:
   form: gail
   clip: null
   env_coef: 0.0                # η: reward augmentation with the env's reward (InfoGAIL Sec. 5)
-policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
+policy_average_decay: 0.98      # also evaluate an exponential moving average of the policy's weights and report it at the end (ilrl.rl.averaging; null: the policy itself)
 bc_warm_start:
   updates: 2000                # > 0: BC on the demonstrations (a random code per trajectory) first
   lr: 0.001
