@@ -39,7 +39,6 @@ class PolicyAverage:
     def __init__(self, policy: nn.Module, decay: float):
         if not 0.0 <= decay < 1.0:
             raise ValueError(f"policy_average_decay must be in [0, 1), got {decay}")
-        self.decay = decay
         self.averaged = AveragedModel(policy, multi_avg_fn=get_ema_multi_avg_fn(decay))
         self.averaged.requires_grad_(False)
 
