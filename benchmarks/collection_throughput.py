@@ -9,10 +9,13 @@
 - gymnasium ``SyncVectorEnv``, N envs: random actions from the vector action space, gymnasium's
   ``SAME_STEP`` autoreset (so every call steps every simulator).
 - ilrl, MLP policy, N envs: ``make_env("gym:HalfCheetah-v5", num_envs=N)`` (N simulators in one
-  ``SyncVectorEnv`` behind one TorchRL env, ``DoubleToFloat`` + ``StepCounter``) and
+  ``SyncVectorEnv`` behind one ``ilrl.envs.vector.VectorGymEnv``, no declared device) and
   ``ilrl.builders.build_collector`` (TorchRL's ``Collector``, the recipes' direct backend) with
   ``build_actor``'s 64x64 tanh tanh-Gaussian policy (``recipes/ppo/config.yaml``'s ``policy``),
   sampling actions; one chunk is one collector batch of ``--frames`` frames (2048 in the recipe).
+- ilrl over TorchRL's wrapper, N envs: the same collector and policy over ``GymWrapper`` +
+  ``DoubleToFloat`` + ``StepCounter`` (``ilrl.envs.vector.torchrl_vector_env``, make_env's path before
+  ``VectorGymEnv``; the same TensorDicts, ``tests/envs/test_vector.py``).
 - ilrl, random policy, N envs: the same collector with ``policy=None`` (TorchRL's random policy): the
   env path without the network, so that the MLP rows split into simulators + TorchRL plumbing + policy.
 - TorchRL ``GymEnv`` + ``Collector``, 1 env: ``TransformedEnv(GymEnv("HalfCheetah-v5"), DoubleToFloat())``
@@ -48,6 +51,7 @@ from torchrl.envs import DoubleToFloat, GymEnv, TransformedEnv
 
 from ilrl.builders import build_actor, build_collector
 from ilrl.envs import make_env
+from ilrl.envs.vector import sync_vector_env, torchrl_vector_env
 
 ENV = "HalfCheetah-v5"
 POLICY = {"hidden_sizes": [64, 64], "activation": "tanh", "distribution": None}  # recipes/ppo/config.yaml
@@ -98,8 +102,13 @@ def make_policy(env):
     return build_actor(POLICY, env)
 
 
-def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True):
-    env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
+def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True,
+                   torchrl_wrapper: bool = False):
+    if torchrl_wrapper:  # make_env's gym path before session 7: GymWrapper + DoubleToFloat + StepCounter
+        env = torchrl_vector_env(sync_vector_env(functools.partial(gym.make, ENV), num_envs))
+        env.set_seed(seed)
+    else:
+        env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
     return build_collector(env, make_policy(env) if mlp else None, frames_per_batch=frames, seed=seed,
                            direct_sampler=direct_sampler)
 
@@ -140,6 +149,9 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--no-torchrl", action="store_true", help="skip the TorchRL GymEnv + Collector row")
     parser.add_argument("--no-actor-rows", action="store_true",
                         help="skip the ilrl MLP rows that sample through the ProbabilisticActor (direct_sampler=False)")
+    parser.add_argument("--no-wrapper-rows", action="store_true",
+                        help="skip the ilrl MLP rows over TorchRL's GymWrapper + DoubleToFloat + StepCounter "
+                             "(make_env's path before VectorGymEnv)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--profile", type=int, default=0, metavar="N",
                         help="after the table, cProfile the ilrl MLP collector at N envs (0: no profile)")
@@ -172,6 +184,12 @@ def main(argv: list[str] | None = None) -> dict:
             collectors.append(collector)
             rows.append(("ilrl make_env + build_collector, MLP policy through ProbabilisticActor", "ilrl_mlp_actor", n,
                          collector_chunk(collector)))
+    if not args.no_wrapper_rows:
+        for n in args.num_envs:
+            collector = ilrl_collector(n, frames, seed=0, mlp=True, torchrl_wrapper=True)
+            collectors.append(collector)
+            rows.append(("ilrl collector, MLP policy, over TorchRL's GymWrapper + DoubleToFloat + StepCounter",
+                         "ilrl_mlp_gymwrapper", n, collector_chunk(collector)))
     if not args.no_random_policy:
         for n in args.num_envs:
             collector = ilrl_collector(n, frames, seed=0, mlp=False)
@@ -236,9 +254,16 @@ def main(argv: list[str] | None = None) -> dict:
         if actor is not None:
             sampler_speedup[n] = {"wall": fast["env_steps_per_s"] / actor["env_steps_per_s"],
                                   "cpu": fast["env_steps_per_cpu_s"] / actor["env_steps_per_cpu_s"]}
+    env_speedup = {}  # VectorGymEnv (make_env's default) against TorchRL's wrapper path, same run
+    for n in args.num_envs:
+        fast, wrapped = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_gymwrapper", n))
+        if wrapped is not None:
+            env_speedup[n] = {"wall": fast["env_steps_per_s"] / wrapped["env_steps_per_s"],
+                              "cpu": fast["env_steps_per_cpu_s"] / wrapped["env_steps_per_cpu_s"]}
     summary = {
         "target": TARGET,
         "direct_sampler_speedup": sampler_speedup,
+        "vector_gym_env_speedup": env_speedup,
         "smallest_num_envs_meeting_target_wall": min(met_wall) if met_wall else None,
         "smallest_num_envs_meeting_target_cpu": min(met_cpu) if met_cpu else None,
     }
@@ -264,6 +289,9 @@ def main(argv: list[str] | None = None) -> dict:
     if sampler_speedup:
         print("\nilrl MLP collector, DirectSampler / ProbabilisticActor (wall / CPU time): " + ", ".join(
             f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in sampler_speedup.items()))
+    if env_speedup:
+        print("\nilrl MLP collector, make_env's VectorGymEnv / TorchRL's GymWrapper path (wall / CPU time): "
+              + ", ".join(f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in env_speedup.items()))
     if breakdown:
         print("\nCPU time per env step of the ilrl MLP collector, split by the rows above (us):\n")
         print("| num_envs | simulators (SyncVectorEnv) | TorchRL env + collector | policy (64x64 MLP) | total |")

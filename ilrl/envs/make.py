@@ -16,14 +16,15 @@ Conventions shared by every env it returns:
 - **Batch size ``[num_envs]``, also for ``num_envs=1``**, so code downstream never branches on an
   empty batch (Doors is batched natively and cannot be unbatched anyway).
 - One TorchRL step moves all ``num_envs`` simulators: gym and dm-control envs are gymnasium
-  ``SyncVectorEnv`` s behind one TorchRL ``GymWrapper`` (see :mod:`ilrl.envs.vector` for why, and
-  why not TorchRL's ``GymEnv(num_envs=N)``, which spawns gymnasium's subprocess ``AsyncVectorEnv``).
-- ``observation`` is one float32 vector; rewards are float32 (``DoubleToFloat``: MuJoCo and
-  dm-control give float64).
+  ``SyncVectorEnv`` s behind one :class:`ilrl.envs.vector.VectorGymEnv` (see :mod:`ilrl.envs.vector`
+  for why, and why not TorchRL's ``GymEnv(num_envs=N)``, which spawns gymnasium's subprocess
+  ``AsyncVectorEnv``).
+- ``observation`` is one float32 vector; rewards are float32 (MuJoCo and dm-control give float64:
+  ``VectorGymEnv`` casts them, the pixel path adds ``DoubleToFloat``).
 - ``terminated`` and ``truncated`` are kept apart, ``done`` is either. Time limits (gymnasium's
   ``TimeLimit``, dm-control's 1000-step limit, ``max_episode_steps``) are truncations.
-- ``step_count`` counts the steps of the current episode (a ``StepCounter``; Doors and Lane count
-  themselves).
+- ``step_count`` counts the steps of the current episode (every env writes it itself; the pixel
+  path adds a ``StepCounter``).
 - An :class:`ilrl.data.ObservationNormalizer` passed as ``normalizer`` is the last transform, so
   policies see normalised ``observation`` and ``("next", "observation")``.
 """
@@ -36,12 +37,10 @@ import gymnasium as gym
 import torch
 from torchrl.envs import (
     CatTensors,
-    Compose,
     DMControlEnv,
     DoubleToFloat,
     EnvBase,
     GymEnv,
-    GymWrapper,
     SerialEnv,
     StepCounter,
     TransformedEnv,
@@ -51,7 +50,7 @@ from ilrl.data.normalize import ObservationNormalizer
 from ilrl.envs.doors import HORIZON, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainEnv
 from ilrl.envs.lane import LaneEnv
-from ilrl.envs.vector import DMControlGymEnv, sync_vector_env
+from ilrl.envs.vector import DMControlGymEnv, VectorGymEnv, sync_vector_env
 
 ACCEPTED_IDS = (
     '"doors"',
@@ -69,7 +68,7 @@ def make_env(
     *,
     num_envs: int = 1,
     seed: int | None = None,
-    device: str | torch.device = "cpu",
+    device: str | torch.device | None = None,
     normalizer: ObservationNormalizer | None = None,
     max_episode_steps: int | None = None,
     from_pixels: bool = False,
@@ -82,7 +81,10 @@ def make_env(
             or ``"dmc:<domain>-<task>"``.
         num_envs: simulators stepped together; the env's batch size is ``[num_envs]``.
         seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
-        device: device of the env's tensors.
+        device: device of the env's tensors. ``None`` (the default): CPU tensors in TensorDicts that
+            declare no device; for gym and dm-control ids that spares the collector a device cast of
+            every step's TensorDict (about 10% of an 8-env step, BENCHMARKS.md); Doors, Lane and the
+            goal chain then run on the CPU.
         normalizer: an :class:`~ilrl.data.ObservationNormalizer` appended as the last transform.
         max_episode_steps: truncate episodes after this many steps (``StepCounter``; for gym ids it
             also replaces gymnasium's own ``TimeLimit``). Doors episodes always last 32 steps; on
@@ -118,27 +120,23 @@ def make_env(
         raise ValueError(f"num_envs must be >= 1, got {num_envs}")
     if max_episode_steps is not None and max_episode_steps < 1:
         raise ValueError(f"max_episode_steps must be >= 1, got {max_episode_steps}")
+    grid_device = "cpu" if device is None else device  # the batched tensor envs keep one declared device
     if env_id in ("doors", "doors-multimodal"):
-        env = _make_doors(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs)
+        env = _make_doors(env_id, num_envs, seed, grid_device, max_episode_steps, from_pixels, kwargs)
     elif env_id in ("lane", "lane-multimodal"):
-        env = _make_lane(env_id, num_envs, seed, device, max_episode_steps, from_pixels, kwargs)
+        env = _make_lane(env_id, num_envs, seed, grid_device, max_episode_steps, from_pixels, kwargs)
     elif env_id == "goal-chain":
         if from_pixels:
             raise ValueError("the goal chain has no pixel observations")
         if max_episode_steps is not None:
             kwargs = {**kwargs, "horizon": max_episode_steps}
         # No StepCounter: GoalChainEnv writes step_count and truncates at its horizon itself.
-        env = TransformedEnv(GoalChainEnv(batch_size=num_envs, device=device, seed=seed, **kwargs))
+        env = TransformedEnv(GoalChainEnv(batch_size=num_envs, device=grid_device, seed=seed, **kwargs))
     elif env_id.startswith("gym:") and len(env_id) > len("gym:"):
-        base = _make_gym(
-            env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, kwargs
-        )
-        env = TransformedEnv(base, Compose(DoubleToFloat(), StepCounter(max_episode_steps)))
+        env = _make_gym(env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, kwargs)
     elif env_id.startswith("dmc:") and "-" in env_id:
         domain, task = env_id.removeprefix("dmc:").split("-", 1)
-        env = _make_dmc(domain, task, num_envs, device, from_pixels, kwargs)
-        env.append_transform(DoubleToFloat())
-        env.append_transform(StepCounter(max_episode_steps))
+        env = _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kwargs)
     else:
         raise ValueError(f"unknown env id {env_id!r}; accepted forms: {', '.join(ACCEPTED_IDS)}")
     if normalizer is not None:
@@ -173,24 +171,33 @@ def _make_lane(env_id, num_envs, seed, device, max_episode_steps, from_pixels, k
     return TransformedEnv(LaneEnv(batch_size=num_envs, device=device, seed=seed, **kwargs))
 
 
-def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) -> EnvBase:
+def _pixel_env(base: EnvBase, max_episode_steps) -> TransformedEnv:
+    """TorchRL's rendering envs with the casts and the step counter that VectorGymEnv writes itself."""
+    env = base if isinstance(base, TransformedEnv) else TransformedEnv(base)
+    env.append_transform(DoubleToFloat())
+    env.append_transform(StepCounter(max_episode_steps))
+    return env
+
+
+def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
     if max_episode_steps is not None:
         # Match gymnasium's TimeLimit to ours, so that neither cuts an episode before the other.
         kwargs = {**kwargs, "max_episode_steps": max_episode_steps}
     if from_pixels:
-        make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device, **kwargs)
-        return SerialEnv(num_envs, make_one)
-    return GymWrapper(sync_vector_env(partial(gym.make, name, **kwargs), num_envs), device=device)
+        make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs)
+        return _pixel_env(SerialEnv(num_envs, make_one), max_episode_steps)
+    vector = sync_vector_env(partial(gym.make, name, **kwargs), num_envs)
+    return TransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
 
 
-def _make_dmc(domain, task, num_envs, device, from_pixels, kwargs) -> TransformedEnv:
+def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
     if from_pixels:
         make_one = partial(
-            DMControlEnv, domain, task, from_pixels=True, pixels_only=False, device=device, **kwargs
+            DMControlEnv, domain, task, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs
         )
         env = SerialEnv(num_envs, make_one)
         # The same order as DMControlGymEnv: the task's observation_spec order.
         state_keys = [key for key in env.observation_spec.keys() if key != "pixels"]
-        return TransformedEnv(env, CatTensors(state_keys, "observation", sort=False))
-    make_one = partial(DMControlGymEnv, domain, task, **kwargs)
-    return TransformedEnv(GymWrapper(sync_vector_env(make_one, num_envs), device=device))
+        return _pixel_env(TransformedEnv(env, CatTensors(state_keys, "observation", sort=False)), max_episode_steps)
+    vector = sync_vector_env(partial(DMControlGymEnv, domain, task, **kwargs), num_envs)
+    return TransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))

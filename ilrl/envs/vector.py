@@ -1,4 +1,12 @@
-"""dm-control tasks as gymnasium environments, so that many of them can share one TorchRL step.
+"""Many gymnasium or dm-control simulators behind one TorchRL step.
+
+- :func:`sync_vector_env`: N copies of a gymnasium env in one ``SyncVectorEnv``, autoreset off.
+- :class:`VectorGymEnv`: that vector env as one TorchRL ``EnvBase`` of batch size ``[N]``, with
+  float32 observations and rewards and its own step counter (what ``make_env`` builds for ``gym:`` and
+  ``dmc:`` ids).
+- :class:`DMControlGymEnv`: a dm-control task as a gymnasium env, so that it can be vectorised too.
+
+dm-control tasks as gymnasium environments:
 
 Why this exists (DESIGN.md: write an ilrl part only where TorchRL lacks something): TorchRL's
 ``DMControlEnv`` is a single simulator, and its vectorised forms do not amortise TorchRL's per-step
@@ -19,6 +27,12 @@ from collections.abc import Callable
 
 import gymnasium as gym
 import numpy as np
+import torch
+from tensordict import TensorDict, TensorDictBase
+from torchrl.data import Bounded, Categorical, Composite, Unbounded
+from torchrl.envs import Compose, DoubleToFloat, EnvBase, GymWrapper, StepCounter, TransformedEnv
+
+from ilrl.data import keys
 
 
 class DMControlGymEnv(gym.Env):
@@ -95,8 +109,8 @@ class DMControlGymEnv(gym.Env):
 def sync_vector_env(make_one: Callable[[], gym.Env], num_envs: int) -> gym.vector.SyncVectorEnv:
     """``num_envs`` copies of ``make_one()`` stepped in this process, without gymnasium's autoreset.
 
-    Wrap the result with TorchRL's ``GymWrapper`` to get one env of batch size ``[num_envs]``;
-    TorchRL then resets finished sub-envs through the ``reset_mask`` option.
+    Wrap the result with :class:`VectorGymEnv` (or TorchRL's ``GymWrapper``) to get one env of batch
+    size ``[num_envs]``; TorchRL then resets finished sub-envs through the ``reset_mask`` option.
 
     Example:
         >>> vector = sync_vector_env(lambda: gym.make("Pendulum-v1"), 3)
@@ -104,3 +118,109 @@ def sync_vector_env(make_one: Callable[[], gym.Env], num_envs: int) -> gym.vecto
         (3, 3)
     """
     return gym.vector.SyncVectorEnv([make_one] * num_envs, autoreset_mode=gym.vector.AutoresetMode.DISABLED)
+
+
+class VectorGymEnv(EnvBase):
+    """A gymnasium vector env (autoreset off, e.g. :func:`sync_vector_env`) as one TorchRL env.
+
+    Why not TorchRL's ``GymWrapper`` + ``DoubleToFloat`` + ``StepCounter``, which give the same
+    TensorDicts (``tests/envs/test_vector.py`` compares them step by step): those three pay
+    TorchRL's per-step bookkeeping three times (spec checks, info reading, the casts as transforms)
+    around simulators that take a fraction of the step. This env writes everything in one
+    ``_step``: float32 ``observation`` and ``reward`` (gymnasium's float64 rounded to nearest, as
+    ``DoubleToFloat`` does), ``terminated`` and ``truncated`` apart (``done`` = either), and
+    ``step_count``, with ``truncated`` also set when it reaches ``max_episode_steps``.
+
+    Sub-env ``i`` is seeded ``seed + i`` by :meth:`set_seed` (gymnasium's vector rule); finished
+    sub-envs are reset through ``reset(options={"reset_mask": ...})``, so the last observation of
+    an episode is never replaced by the first of the next.
+
+    Args:
+        vector_env: a gymnasium ``VectorEnv`` with ``AutoresetMode.DISABLED``, Box observations and
+            Box actions.
+        max_episode_steps: truncate after this many steps (``None``: only the env's own limits).
+        device: device of the TensorDicts (the simulators run on the CPU); ``None``: CPU tensors in
+            TensorDicts without a declared device, which a collector then never casts.
+
+    Example:
+        >>> env = VectorGymEnv(sync_vector_env(lambda: gym.make("Pendulum-v1"), 3), max_episode_steps=5)
+        >>> _ = env.set_seed(0)
+        >>> rollout = env.rollout(5)
+        >>> rollout["next", "observation"].dtype, rollout["next", "truncated"][:, -1].all().item()
+        (torch.float32, True)
+    """
+
+    def __init__(self, vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,
+                 device: str | torch.device | None = None):
+        if getattr(vector_env, "autoreset_mode", None) != gym.vector.AutoresetMode.DISABLED:
+            raise ValueError("VectorGymEnv needs a vector env with autoreset_mode=AutoresetMode.DISABLED "
+                             "(sync_vector_env builds one): TorchRL resets finished sub-envs itself")
+        for name in ("single_observation_space", "single_action_space"):
+            if not isinstance(getattr(vector_env, name), gym.spaces.Box):
+                raise ValueError(f"VectorGymEnv needs Box spaces; {name} is {getattr(vector_env, name)}")
+        n = vector_env.num_envs
+        super().__init__(batch_size=torch.Size([n]), device=device)
+        self.vector_env, self.max_episode_steps = vector_env, max_episode_steps
+        obs_shape = (n, *vector_env.single_observation_space.shape)
+        action_space = vector_env.single_action_space
+        limit = torch.iinfo(torch.int64).max if max_episode_steps is None else max_episode_steps
+        self.observation_spec = Composite(
+            {keys.OBSERVATION: Unbounded(shape=obs_shape, dtype=torch.float32, device=device),
+             keys.STEP_COUNT: Bounded(0, limit, shape=(n, 1), dtype=torch.int64, device=device)},
+            shape=(n,), device=device)
+        low = torch.as_tensor(action_space.low, dtype=torch.float32).expand(n, *action_space.shape)
+        high = torch.as_tensor(action_space.high, dtype=torch.float32).expand(n, *action_space.shape)
+        self.action_spec = Bounded(low, high, shape=(n, *action_space.shape), dtype=torch.float32, device=device)
+        self.reward_spec = Unbounded(shape=(n, 1), dtype=torch.float32, device=device)
+        flag = Categorical(2, shape=(n, 1), dtype=torch.bool, device=device)
+        self.done_spec = Composite({keys.DONE: flag, keys.TERMINATED: flag.clone(), keys.TRUNCATED: flag.clone()},
+                                   shape=(n,), device=device)
+        self._seed: int | None = None
+
+    def _tensor(self, array, dtype) -> torch.Tensor:
+        return torch.as_tensor(np.asarray(array), dtype=dtype, device=self.device)
+
+    def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
+        mask = None if tensordict is None else tensordict.get("_reset", None)
+        options = {} if mask is None else {"options": {"reset_mask": mask.reshape(-1).cpu().numpy()}}
+        seed, self._seed = self._seed, None
+        observation, _ = self.vector_env.reset(seed=seed, **options)
+        step_count = torch.zeros(*self.batch_size, 1, dtype=torch.int64, device=self.device)
+        if mask is not None and tensordict.get(keys.STEP_COUNT, None) is not None:
+            step_count = torch.where(mask.reshape(-1, 1), step_count, tensordict.get(keys.STEP_COUNT))
+        false = torch.zeros(*self.batch_size, 1, dtype=torch.bool, device=self.device)
+        return TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32), keys.STEP_COUNT: step_count,
+                           keys.DONE: false, keys.TERMINATED: false.clone(), keys.TRUNCATED: false.clone()},
+                          batch_size=self.batch_size, device=self.device)
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        action = tensordict.get(keys.ACTION).cpu().numpy()
+        observation, reward, terminated, truncated, _ = self.vector_env.step(action)
+        step_count = tensordict.get(keys.STEP_COUNT) + 1
+        terminated = self._tensor(terminated, torch.bool).reshape(-1, 1)
+        truncated = self._tensor(truncated, torch.bool).reshape(-1, 1)
+        if self.max_episode_steps is not None:
+            truncated = truncated | (step_count >= self.max_episode_steps)
+        return TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32),
+                           keys.REWARD: self._tensor(reward, torch.float32).reshape(-1, 1),
+                           keys.STEP_COUNT: step_count, keys.DONE: terminated | truncated,
+                           keys.TERMINATED: terminated, keys.TRUNCATED: truncated},
+                          batch_size=self.batch_size, device=self.device)
+
+    def _set_seed(self, seed: int | None) -> None:
+        # As GymWrapper: the seed reaches gymnasium with the next reset, which restarts every sub-env.
+        self._seed = seed
+        self.reset()
+
+    def close(self, *, raise_if_closed: bool = True) -> None:
+        self.vector_env.close()
+        super().close(raise_if_closed=raise_if_closed)
+
+
+def torchrl_vector_env(vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,
+                       device: str | torch.device = "cpu") -> TransformedEnv:
+    """The same env through TorchRL's ``GymWrapper`` + ``DoubleToFloat`` + ``StepCounter``: what
+    ``make_env`` built before :class:`VectorGymEnv`, kept so that tests and benchmarks can compare
+    the two (same TensorDicts, different cost)."""
+    return TransformedEnv(GymWrapper(vector_env, device=device),
+                          Compose(DoubleToFloat(), StepCounter(max_episode_steps)))
