@@ -59,6 +59,7 @@ from torchrl.modules import MLP
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
 from ilrl.objectives.training import adam
+from ilrl.rl.offpolicy import stored_sample
 
 OBS_DIM, ACT_DIM, HIDDEN = 17, 6, (256, 256)
 LR = 3e-4
@@ -339,6 +340,12 @@ def main(argv: list[str] | None = None) -> dict:
             timed(lambda: ilrl_update(buffer.sample())),
         ),
         (
+            "ilrl BCLoss + stored_sample (the recipe's sampling)",
+            "whole update, stored_sample(buffer)",
+            "plain",
+            timed(lambda: ilrl_update(stored_sample(buffer))),
+        ),
+        (
             "ilrl BCLoss + TensorDict indexing",
             "whole update, data[idx]",
             "plain",
@@ -347,6 +354,7 @@ def main(argv: list[str] | None = None) -> dict:
         ("ilrl BCLoss (update only)", "pre-sampled batch", "plain_update", timed(lambda: ilrl_update(fixed))),
         # Where the sampling time goes: the three samplers alone, no update (no ratio).
         ("sampling only: TensorDictReplayBuffer.sample()", "no update", None, timed(buffer.sample)),
+        ("sampling only: stored_sample(buffer)", "no update", None, timed(lambda: stored_sample(buffer))),
         ("sampling only: TensorDict indexing", "no update", None, timed(lambda: data[randidx()])),
         (
             "sampling only: tensor indexing",
@@ -442,6 +450,8 @@ def main(argv: list[str] | None = None) -> dict:
     pairs = {
         "ilrl_rb_vs_plain": ("ilrl BCLoss + TensorDictReplayBuffer", "plain PyTorch loop"),
         "ilrl_tdindex_vs_plain": ("ilrl BCLoss + TensorDict indexing", "plain PyTorch loop"),
+        "ilrl_stored_vs_plain": ("ilrl BCLoss + stored_sample (the recipe's sampling)", "plain PyTorch loop"),
+        "ilrl_stored_vs_imitation": ("ilrl BCLoss + stored_sample (the recipe's sampling)", IMITATION_ROW),
         "ilrl_update_only_vs_plain_update_only": (
             "ilrl BCLoss (update only)",
             "plain PyTorch loop (update only)",

@@ -28,6 +28,7 @@ from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import reference_returns
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
+from ilrl.rl.offpolicy import stored_sample
 from ilrl.run import Run
 
 
@@ -74,7 +75,8 @@ def train(cfg: DictConfig) -> dict:
         return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))
 
     for step in run.steps(cfg.updates):
-        batch = demos.sample(cfg.batch_size)
+        # The buffer's own indices without its per-sample bookkeeping (BENCHMARKS.md, BC).
+        batch = stored_sample(demos, cfg.batch_size)
         if normalizer is not None:
             batch = normalizer.apply_to(batch)
         stats = optimizer_step(loss(batch), optimizer, step=step)
