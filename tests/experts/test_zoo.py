@@ -53,4 +53,4 @@ def test_reference_returns_for_trained_experts_only():
                                                    "random_return": meta["random_return"]}
     for scripted in ("doors", "goal-chain", "lane"):
         assert reference_returns(scripted) == {}
-    assert reference_returns("gym:Walker2d-v5") == {}
+    assert reference_returns("gym:Ant-v5") == {}  # not in the zoo
