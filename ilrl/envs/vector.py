@@ -196,7 +196,9 @@ class VectorGymEnv(EnvBase):
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get(keys.ACTION).cpu().numpy()
         observation, reward, terminated, truncated, _ = self.vector_env.step(action)
-        step_count = tensordict.get(keys.STEP_COUNT) + 1
+        previous = tensordict.get(keys.STEP_COUNT, None)  # absent in a hand-built TensorDict: a fresh episode
+        step_count = (torch.zeros(*self.batch_size, 1, dtype=torch.int64, device=self.device)
+                      if previous is None else previous) + 1
         terminated = self._tensor(terminated, torch.bool).reshape(-1, 1)
         truncated = self._tensor(truncated, torch.bool).reshape(-1, 1)
         if self.max_episode_steps is not None:

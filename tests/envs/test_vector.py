@@ -70,3 +70,12 @@ def test_partial_reset_keeps_running_sub_envs():
     after = env.reset(state)
     assert torch.equal(after["observation"][1:], before[1:])
     assert after["step_count"].flatten().tolist() == [0, 1, 1]
+
+
+def test_step_without_step_count_starts_counting():
+    from tensordict import TensorDict
+
+    env = make_env("gym:Pendulum-v1", num_envs=2, seed=0)
+    state = env.reset()
+    hand_built = TensorDict({"observation": state["observation"], "action": torch.zeros(2, 1)}, [2])
+    assert env.step(hand_built)["next", "step_count"].flatten().tolist() == [1, 1]
