@@ -39,7 +39,6 @@ from torchrl.envs import (
     CatTensors,
     DMControlEnv,
     DoubleToFloat,
-    EnvBase,
     GymEnv,
     SerialEnv,
     StepCounter,
@@ -171,9 +170,8 @@ def _make_lane(env_id, num_envs, seed, device, max_episode_steps, from_pixels, k
     return TransformedEnv(LaneEnv(batch_size=num_envs, device=device, seed=seed, **kwargs))
 
 
-def _pixel_env(base: EnvBase, max_episode_steps) -> TransformedEnv:
+def _pixel_env(env: TransformedEnv, max_episode_steps) -> TransformedEnv:
     """TorchRL's rendering envs with the casts and the step counter that VectorGymEnv writes itself."""
-    env = base if isinstance(base, TransformedEnv) else TransformedEnv(base)
     env.append_transform(DoubleToFloat())
     env.append_transform(StepCounter(max_episode_steps))
     return env
@@ -185,7 +183,7 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) ->
         kwargs = {**kwargs, "max_episode_steps": max_episode_steps}
     if from_pixels:
         make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs)
-        return _pixel_env(SerialEnv(num_envs, make_one), max_episode_steps)
+        return _pixel_env(TransformedEnv(SerialEnv(num_envs, make_one)), max_episode_steps)
     vector = sync_vector_env(partial(gym.make, name, **kwargs), num_envs)
     return TransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
 

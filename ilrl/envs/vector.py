@@ -180,15 +180,19 @@ class VectorGymEnv(EnvBase):
     def _tensor(self, array, dtype) -> torch.Tensor:
         return torch.as_tensor(np.asarray(array), dtype=dtype, device=self.device)
 
+    def _zeros(self, dtype) -> torch.Tensor:
+        """One [N, 1] entry per sub-env: a fresh episode's step count, or a false flag."""
+        return torch.zeros(*self.batch_size, 1, dtype=dtype, device=self.device)
+
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
         mask = None if tensordict is None else tensordict.get("_reset", None)
         options = {} if mask is None else {"options": {"reset_mask": mask.reshape(-1).cpu().numpy()}}
         seed, self._seed = self._seed, None
         observation, _ = self.vector_env.reset(seed=seed, **options)
-        step_count = torch.zeros(*self.batch_size, 1, dtype=torch.int64, device=self.device)
+        step_count = self._zeros(torch.int64)
         if mask is not None and tensordict.get(keys.STEP_COUNT, None) is not None:
             step_count = torch.where(mask.reshape(-1, 1), step_count, tensordict.get(keys.STEP_COUNT))
-        false = torch.zeros(*self.batch_size, 1, dtype=torch.bool, device=self.device)
+        false = self._zeros(torch.bool)
         return TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32), keys.STEP_COUNT: step_count,
                            keys.DONE: false, keys.TERMINATED: false.clone(), keys.TRUNCATED: false.clone()},
                           batch_size=self.batch_size, device=self.device)
@@ -197,8 +201,7 @@ class VectorGymEnv(EnvBase):
         action = tensordict.get(keys.ACTION).cpu().numpy()
         observation, reward, terminated, truncated, _ = self.vector_env.step(action)
         previous = tensordict.get(keys.STEP_COUNT, None)  # absent in a hand-built TensorDict: a fresh episode
-        step_count = (torch.zeros(*self.batch_size, 1, dtype=torch.int64, device=self.device)
-                      if previous is None else previous) + 1
+        step_count = (self._zeros(torch.int64) if previous is None else previous) + 1
         terminated = self._tensor(terminated, torch.bool).reshape(-1, 1)
         truncated = self._tensor(truncated, torch.bool).reshape(-1, 1)
         if self.max_episode_steps is not None:
