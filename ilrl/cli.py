@@ -56,7 +56,17 @@ def main(argv: list[str] | None = None) -> int:
     curves.add_argument("--hline", nargs=2, action="append", default=[], metavar=("NAME", "LEVEL"),
                         help="a labelled reference level, e.g. --hline expert 3314.3")
     curves.add_argument("--title", default="")
-    args = parser.parse_args(argv)
+    # argparse gives up on positionals that follow an option (`zoo train --seed 1 ENV k=v`), so
+    # what it leaves over is read here: a missing env id first, then key=value overrides.
+    args, leftover = parser.parse_known_args(argv)
+    if leftover and hasattr(args, "overrides"):
+        if getattr(args, "env_id", "") is None:
+            args.env_id = leftover.pop(0)
+        if bad := [arg for arg in leftover if "=" not in arg or arg.startswith("-")]:
+            parser.error(f"unrecognized arguments: {' '.join(bad)}")
+        args.overrides = [*args.overrides, *leftover]
+    elif leftover:
+        parser.error(f"unrecognized arguments: {' '.join(leftover)}")
 
     if args.command == "main":
         from ilrl.doors_table import main as doors_table
