@@ -3,8 +3,10 @@
 A demonstration set is a TorchRL ``TensorDictReplayBuffer`` over a ``LazyMemmapStorage`` sized
 exactly to its transitions, one TED row per transition (schema in :mod:`ilrl.data.validate`). The
 buffer carries a plain ``dict`` as ``buffer.metadata`` (env, shapes, counts, episode returns and
-whatever the caller adds, e.g. a noise mix); :func:`save_demonstrations` writes it beside the
-buffer's own ``dumps`` as ``metadata.json`` and :func:`load_demonstrations` puts it back.
+whatever the caller adds, e.g. a noise mix); :func:`save_demonstrations` writes it beside
+replay-buffer ``dumps`` as ``metadata.json`` and :func:`load_demonstrations` puts it back. On
+disk (format 2) a set is packed losslessly to about half its size: a next observation is stored
+only where it is not the next row's observation, and int64 fields that fit are stored as int32.
 
 What TorchRL lacks here: a rollout that stops once each env has finished one episode (``rollout``
 either stops on the first done or runs a fixed length), episode ids in collection order, an
@@ -22,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from tensordict import TensorDictBase
+from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Categorical, LazyMemmapStorage, OneHot, ReplayBuffer, TensorDictReplayBuffer
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
@@ -30,6 +32,7 @@ from ilrl.data import keys
 from ilrl.data.validate import (
     BUFFER_INDEX,
     NEXT_DONE,
+    NEXT_OBSERVATION,
     NEXT_REWARD,
     ROOT_DONE_FLAGS,
     DemonstrationError,
@@ -40,9 +43,12 @@ from ilrl.data.validate import (
 )
 
 FORMAT = "ilrl-demonstrations"
-FORMAT_VERSION = 1
+# Version 2 stores ("next", "observation") only where it is not the following row's
+# observation (the ends of episodes): inside an episode it repeats, and it was half of a set's bytes.
+FORMAT_VERSION = 2
 METADATA_FILE = "metadata.json"
 BUFFER_DIR = "buffer"
+EPISODE_ENDS_DIR = "next_observations"  # version 2: ("next", "observation") at the rows in "row"
 # Outputs of stochastic policy heads: they describe the policy, not the demonstration.
 POLICY_INTERNAL_KEYS = (keys.LOGITS, keys.LOC, keys.SCALE, keys.SAMPLE_LOG_PROB)
 
@@ -211,10 +217,13 @@ def save_demonstrations(
 ) -> Path:
     """Save a demonstration buffer (or TED TensorDict) to the folder ``path``, atomically; returns ``path``.
 
-    The folder holds the buffer's own ``dumps`` (``buffer/``) and ``metadata.json`` (the buffer's
-    ``metadata`` updated with ``metadata``). The set is validated first, then written into a
-    temporary folder beside ``path`` and moved into place, so an interrupted or failed save leaves
-    either the old set or the new one, never half of one.
+    The folder holds a buffer's own ``dumps`` (``buffer/``: every field but ``("next",
+    "observation")``), the next observations that are not the following row's observation
+    (``next_observations/``: the ends of episodes, with their ``row``), and ``metadata.json`` (the
+    buffer's ``metadata`` updated with ``metadata``). :func:`load_demonstrations` puts the set back
+    bit for bit. The set is validated first, then written into a temporary folder beside ``path``
+    and moved into place, so an interrupted or failed save leaves either the old set or the new
+    one, never half of one.
 
     Example:
         >>> import tempfile
@@ -224,30 +233,90 @@ def save_demonstrations(
         >>> folder = tempfile.mkdtemp()
         >>> path = save_demonstrations(demos, f"{folder}/doors", metadata={"noise": 0.0})
         >>> sorted(p.name for p in path.iterdir())
-        ['buffer', 'metadata.json']
+        ['buffer', 'metadata.json', 'next_observations']
     """
     if not isinstance(buffer, ReplayBuffer):
         buffer = demonstration_buffer(buffer)
     validate_demonstrations(buffer)
     path = Path(path)
+    transitions, episode_ends, narrowed = _compact(as_tensordict(buffer).exclude(BUFFER_INDEX))
     stored_metadata = {
-        "format": FORMAT,
-        "format_version": FORMAT_VERSION,
         **getattr(buffer, "metadata", {}),
         **(metadata or {}),
         **describe(buffer),
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "n_stored_next_observations": len(episode_ends),
+        "int64_stored_as_int32": narrowed,
     }
     text = metadata_json(stored_metadata)
     path.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
     try:
-        buffer.dumps(staging / BUFFER_DIR)
+        _as_buffer(transitions).dumps(staging / BUFFER_DIR)
+        _as_buffer(episode_ends).dumps(staging / EPISODE_ENDS_DIR)
         (staging / METADATA_FILE).write_text(text)
         replace_path(staging, path)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return path
+
+
+def _as_buffer(td: TensorDictBase) -> ReplayBuffer:
+    # A plain ReplayBuffer: a TensorDictReplayBuffer would write its "index" into every row.
+    buffer = ReplayBuffer(storage=LazyMemmapStorage(td.shape[0]))
+    buffer.extend(td)
+    return buffer
+
+
+def _load_buffer(folder: Path, size: int, scratch_dir) -> ReplayBuffer:
+    buffer = ReplayBuffer(storage=LazyMemmapStorage(size, scratch_dir=scratch_dir))
+    buffer.loads(folder)
+    return buffer
+
+
+def _compact(td: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase, list[str]]:
+    """Format 2's lossless packing: ``td`` without ``("next", "observation")`` and with its int64
+    fields as int32 where the values fit; that next observation only at the rows where it is not
+    the following row's observation (bitwise: the ends of episodes), with their ``row``; and the
+    names of the narrowed fields."""
+    observation, next_observation = td.get(keys.OBSERVATION), td.get(NEXT_OBSERVATION)
+    as_bytes = lambda x: x.reshape(len(x), -1).contiguous().view(torch.uint8)  # noqa: E731
+    kept = torch.ones(len(td), dtype=torch.bool)
+    kept[:-1] = (as_bytes(next_observation[:-1]) != as_bytes(observation[1:])).any(-1)
+    rows = kept.nonzero().squeeze(-1)
+    ends = TensorDict({"row": rows, keys.OBSERVATION: next_observation[rows]}, batch_size=[len(rows)])
+    transitions = td.exclude(NEXT_OBSERVATION).clone()
+    narrowed = []
+    int32 = torch.iinfo(torch.int32)
+    for key in transitions.keys(include_nested=True, leaves_only=True):
+        value = transitions.get(key)
+        if value.dtype == torch.int64 and value.numel() and int32.min <= value.min() and value.max() <= int32.max:
+            transitions.set(key, value.to(torch.int32))
+            narrowed.append(field_path(key))
+    return transitions, ends, narrowed
+
+
+def _expand(transitions: TensorDictBase, episode_ends: TensorDictBase, narrowed: list[str]) -> TensorDictBase:
+    """The inverse of :func:`_compact`."""
+    for name in narrowed:
+        key = tuple(name.split("."))
+        transitions.set(key, transitions.get(key).to(torch.int64))
+    observation = transitions.get(keys.OBSERVATION)
+    next_observation = torch.empty_like(observation)
+    next_observation[:-1] = observation[1:]
+    rows = episode_ends.get("row")
+    if len(rows) == 0 or rows.min() < 0 or rows.max() >= len(observation):
+        raise DemonstrationError(f"{EPISODE_ENDS_DIR}/row has indices outside the {len(observation)} transitions")
+    next_observation[rows] = episode_ends.get(keys.OBSERVATION)
+    transitions.set(NEXT_OBSERVATION, next_observation)
+    return transitions
+
+
+def field_path(key) -> str:
+    """A TensorDict key as a dotted name (``("next", "step_count")`` -> ``"next.step_count"``)."""
+    return ".".join(key) if isinstance(key, tuple) else key
 
 
 def replace_path(source: Path, target: Path) -> None:
@@ -307,8 +376,21 @@ def load_demonstrations(
     n_transitions = metadata.get("n_transitions")
     if not isinstance(n_transitions, int) or n_transitions < 1:
         raise DemonstrationError(f"{metadata_file} has no positive 'n_transitions' (got {n_transitions!r})")
-    buffer = TensorDictReplayBuffer(storage=LazyMemmapStorage(n_transitions, scratch_dir=scratch_dir))
-    buffer.loads(path / BUFFER_DIR)
+    version = metadata.get("format_version", 1)
+    if version == 1:  # the whole TED buffer in buffer/
+        buffer = TensorDictReplayBuffer(storage=LazyMemmapStorage(n_transitions, scratch_dir=scratch_dir))
+        buffer.loads(path / BUFFER_DIR)
+    elif version == FORMAT_VERSION:
+        n_ends = metadata.get("n_stored_next_observations")
+        if not (path / EPISODE_ENDS_DIR).is_dir() or not isinstance(n_ends, int) or n_ends < 1:
+            raise DemonstrationError(f"{path} has format_version 2 but no {EPISODE_ENDS_DIR}/ or no positive "
+                                     f"'n_stored_next_observations' in {METADATA_FILE} (got {n_ends!r})")
+        transitions = _load_buffer(path / BUFFER_DIR, n_transitions, scratch_dir)[:].to_tensordict()
+        episode_ends = _load_buffer(path / EPISODE_ENDS_DIR, n_ends, scratch_dir)[:]
+        narrowed = metadata.get("int64_stored_as_int32", [])
+        buffer = demonstration_buffer(_expand(transitions, episode_ends, narrowed), scratch_dir=scratch_dir)
+    else:
+        raise DemonstrationError(f"{metadata_file} has format_version {version!r}; this ilrl reads 1 and 2")
     if len(buffer) != n_transitions:
         raise DemonstrationError(
             f"{metadata_file} says n_transitions={n_transitions}, the buffer holds {len(buffer)}"

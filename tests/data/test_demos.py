@@ -6,7 +6,7 @@ import os
 import pytest
 import torch
 from tensordict import TensorDict
-from torchrl.data import LazyMemmapStorage, TensorDictReplayBuffer
+from torchrl.data import LazyMemmapStorage, ReplayBuffer, TensorDictReplayBuffer
 from torchrl.envs import GymEnv
 
 from ilrl.data import demos as demos_module
@@ -146,7 +146,7 @@ def test_failed_save_leaves_the_old_set_intact(tmp_path, monkeypatch, doors_demo
         (target / "half_written.memmap").write_bytes(b"\0" * 16)
         raise OSError("disk full")
 
-    monkeypatch.setattr(TensorDictReplayBuffer, "dumps", dumps_then_crash)
+    monkeypatch.setattr(ReplayBuffer, "dumps", dumps_then_crash)
     with pytest.raises(OSError, match="disk full"):
         save_demonstrations(doors_demos, path)
     monkeypatch.undo()
@@ -223,3 +223,53 @@ def test_a_transition_cut_set_cannot_be_saved(tmp_path, doors_demos):
     with pytest.raises(DemonstrationError, match="does not end with"):
         save_demonstrations(subset_trajectories(doors_demos, n_transitions=240), tmp_path / "cut")
     assert not (tmp_path / "cut").exists()
+
+
+def test_saved_set_stores_next_observations_only_at_episode_ends(tmp_path, doors_demos, assert_same):
+    path = save_demonstrations(doors_demos, tmp_path / "set")
+    metadata = json.loads((path / "metadata.json").read_text())
+    assert metadata["format_version"] == 2
+    assert metadata["n_stored_next_observations"] == 15  # one per episode
+    assert not list((path / "buffer").rglob("next/observation*"))
+    assert_same(load_demonstrations(path), doors_demos)
+
+
+def test_round_trip_with_early_terminations_is_bitwise(tmp_path, assert_same):
+    from ilrl.envs import make_env
+    from ilrl.experts.zoo import load_expert
+
+    demos = collect_demonstrations(make_env("goal-chain", num_envs=3), load_expert("goal-chain"), 4)
+    assert demos[:].get(("next", "terminated")).any()
+    assert_same(load_demonstrations(save_demonstrations(demos, tmp_path / "chain")), demos)
+
+
+def test_version_1_sets_still_load(tmp_path, small_demos, assert_same):
+    path = tmp_path / "v1"
+    path.mkdir()
+    small_demos.dumps(path / "buffer")  # version 1: the whole TED buffer, next observations included
+    metadata = {**small_demos.metadata, "format": "ilrl-demonstrations", "format_version": 1}
+    (path / "metadata.json").write_text(json.dumps(metadata))
+    assert_same(load_demonstrations(path), small_demos)
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"format_version": 7}, "format_version 7"),
+    ({"n_stored_next_observations": 0}, "n_stored_next_observations"),
+])
+def test_load_rejects_a_bad_format_field(tmp_path, small_demos, change, message):
+    path = save_demonstrations(small_demos, tmp_path / "set")
+    metadata = json.loads((path / "metadata.json").read_text())
+    (path / "metadata.json").write_text(json.dumps({**metadata, **change}))
+    with pytest.raises(DemonstrationError, match=message):
+        load_demonstrations(path)
+
+
+def test_int64_fields_are_narrowed_only_when_lossless(tmp_path, small_demos, assert_same):
+    td = small_demos[:].exclude("index")
+    td.set("episode", td.get("episode") + 2**40)  # ids that do not fit in int32 stay int64
+    path = save_demonstrations(td, tmp_path / "set")
+    narrowed = json.loads((path / "metadata.json").read_text())["int64_stored_as_int32"]
+    assert "episode" not in narrowed and "step_count" in narrowed
+    loaded = load_demonstrations(path)
+    assert loaded[:].get("step_count").dtype == torch.int64
+    assert_same(loaded, td)
