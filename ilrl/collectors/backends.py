@@ -137,7 +137,10 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     if direct_sampler and policy is not None:
         policy = DirectSampler.wrap(policy)
     if backend == "direct":
-        return Collector(env, policy, frames_per_batch=frames_per_batch, total_frames=total_frames, **kwargs)
+        # ("collector", "traj_ids") is read by nothing in ilrl (episodes end at the done flags) and
+        # costs about 0.17 ms per collected step, 13% of an 8-env HalfCheetah step (BENCHMARKS.md).
+        return Collector(env, policy, frames_per_batch=frames_per_batch, total_frames=total_frames,
+                         **{"track_traj_ids": False, **kwargs})
     networks = [transform.shared_network for transform in reward_transforms(env)]
     carried = PolicyWithRewards(policy, networks) if networks else policy
     factories = [ReseededEnv(env, None if seed is None else seed + 1000 * (i + 1)) for i in range(workers)]

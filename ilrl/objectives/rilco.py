@@ -12,6 +12,7 @@ from torch import nn
 from torchrl.objectives import LossModule
 
 from ilrl.data import keys
+from ilrl.data.rows import gather_rows
 from ilrl.modules.direct import module_output
 from ilrl.modules.discriminators import NEXT_OBSERVATION
 from ilrl.objectives import functional as Fn
@@ -299,7 +300,7 @@ class CoTrainingBatches:
             index = torch.randperm(n, generator=self.generator)[:size]
         else:
             index = torch.randint(n, (size,), generator=self.generator)
-        return half[index]
+        return gather_rows(half, index)
 
     def sample(self) -> TensorDict:
         rows = torch.stack([self._draw(half) for half in self.halves])

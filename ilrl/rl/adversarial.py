@@ -26,6 +26,7 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.data import ObservationNormalizer, keys
+from ilrl.data.rows import gather_rows
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
 from ilrl.experts import reference_returns
@@ -84,9 +85,9 @@ class DiscriminatorTrainer:
         if self.history is not None:
             policy = self.history.sample()
         else:
-            policy = self._latest[torch.randint(self._latest.shape[0], (self.batch_size,))]
+            policy = gather_rows(self._latest, torch.randint(self._latest.shape[0], (self.batch_size,)))
         pair = TensorDict({
-            "expert": self.expert[torch.randint(self.expert.shape[0], (self.batch_size,))],
+            "expert": gather_rows(self.expert, torch.randint(self.expert.shape[0], (self.batch_size,))),
             "policy": policy,
         }, [])
         if self.prepare is not None:
@@ -218,7 +219,7 @@ class PosteriorTrainer:
         flat = policy_batch.reshape(-1)
         stats: dict[str, float] = {}
         for _ in range(self.updates):
-            stats = optimizer_step(self.loss(flat[torch.randint(flat.shape[0], (self.batch_size,))]), self.optimizer)
+            stats = optimizer_step(self.loss(gather_rows(flat, torch.randint(flat.shape[0], (self.batch_size,)))), self.optimizer)
         return stats
 
 

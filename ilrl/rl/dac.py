@@ -32,6 +32,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.data import keys
+from ilrl.data.rows import gather_rows
 from ilrl.rl.offpolicy import stored_sample
 
 GENERATORS = ("sac", "td3")
@@ -131,7 +132,7 @@ def bc_warm_start(actor, demonstrations: TensorDictBase, env, *, updates: int, l
     n = demonstrations.shape[0]
     stats: dict[str, float] = {}
     for step in range(updates):
-        batch = demonstrations[torch.randint(n, (min(batch_size, n),))]
+        batch = gather_rows(demonstrations, torch.randint(n, (min(batch_size, n),)))
         if stochastic:
             losses = bc(batch)
         else:

@@ -7,10 +7,11 @@ import math
 from collections.abc import Callable
 
 import torch
-from tensordict import TensorDict, TensorDictBase
+from tensordict import TensorDictBase
 from torchrl.data import LazyTensorStorage, ReplayBuffer, TensorDictReplayBuffer
 
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.data.rows import gather_rows
 from ilrl.run import Run, UpdateBudget
 
 
@@ -32,22 +33,9 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None)
     """
     index, _ = buffer.sampler.sample(buffer.storage, buffer.batch_size if batch_size is None else batch_size)
     stored = getattr(buffer.storage, "_storage", None)
-    if isinstance(index, torch.Tensor) and index.ndim == 1 and _plain_tensors(stored):
-        return _gather(stored, index)
+    if isinstance(stored, TensorDictBase) and isinstance(index, torch.Tensor):
+        return gather_rows(stored, index)  # the rows storage[index] returns, without its indexing cost
     return buffer.storage[index]
-
-
-def _plain_tensors(td) -> bool:
-    return type(td) is TensorDict and all(
-        type(value) is TensorDict and _plain_tensors(value) or isinstance(value, torch.Tensor)
-        for value in td.values())
-
-
-def _gather(td: TensorDict, index: torch.Tensor) -> TensorDict:
-    """``td[index]`` for a TensorDict of plain tensors, by one ``index_select`` per leaf: a third of
-    TensorDict indexing's time on a replay batch (it was a tenth of a DAC update, BENCHMARKS.md)."""
-    return TensorDict({key: _gather(value, index) if type(value) is TensorDict else value.index_select(0, index)
-                       for key, value in td.items()}, batch_size=index.shape)
 
 
 def off_policy_loop(

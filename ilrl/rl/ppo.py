@@ -29,6 +29,7 @@ from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.utils import distance_loss
 from torchrl.objectives.value import GAE
 
+from ilrl.data.rows import gather_rows
 from ilrl.modules.direct import (
     _LOG_SQRT_2PI,
     direct_network,
@@ -142,7 +143,7 @@ class PPOUpdater:
         for _ in range(self.epochs):
             order = torch.randperm(flat.shape[0])
             for start in range(0, flat.shape[0], self.minibatch_size):
-                stats = optimizer_step(self.losses(flat[order[start : start + self.minibatch_size]]),
+                stats = optimizer_step(self.losses(gather_rows(flat, order[start : start + self.minibatch_size])),
                                        self.optimizer, max_grad_norm=self.max_grad_norm)
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
