@@ -59,7 +59,7 @@ def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int =
     from ilrl.data import ObservationNormalizer, collect_demonstrations, save_demonstrations
     from ilrl.envs import make_env
     from ilrl.evaluation import UniformRandomPolicy, evaluate
-    from ilrl.experts.zoo import ZOO_DIR, build_zoo_actor
+    from ilrl.experts.zoo import ZOO_DIR, build_zoo_actor, write_manifest
     from ilrl.recipes import compose_config, run_recipe
 
     if env_id not in ZOO_RECIPES:
@@ -122,6 +122,7 @@ def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int =
         "n_snapshot_demos": n_snapshot_demos,
     }
     atomic_write_json(staging / "metadata.json", metadata)
+    write_manifest(staging)
     if target.exists():
         shutil.rmtree(target)
     staging.rename(target)

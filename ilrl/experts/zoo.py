@@ -8,6 +8,7 @@ expert-training issue. Until an env has a shipped expert,
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -32,6 +33,69 @@ LANE_DEMOS = 50  # trajectories in the scripted lane-keeping demonstration sets
 LANE_DEMO_SEED = 1000  # the env seed of those sets, apart from the seeds that runs use (0, 1, ...)
 
 
+MANIFEST = "manifest.json"  # every file of a zoo entry: its size and SHA-256, checked when it is read
+_verified: set = set()  # (file, size, mtime) already checked in this process
+
+
+class ZooIntegrityError(RuntimeError):
+    """A zoo file is missing, truncated or corrupted (its size or SHA-256 is not the manifest's)."""
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as file:
+        for block in iter(lambda: file.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def write_manifest(folder: str | Path) -> dict:
+    """Record every file under a zoo entry's ``folder`` (size and SHA-256) in its ``manifest.json``."""
+    from ilrl.io import atomic_write_json
+
+    folder = Path(folder)
+    files = {p.relative_to(folder).as_posix(): {"bytes": p.stat().st_size, "sha256": _sha256(p)}
+             for p in sorted(folder.rglob("*")) if p.is_file() and p.name != MANIFEST}
+    manifest = {"files": files}
+    atomic_write_json(folder / MANIFEST, manifest)
+    return manifest
+
+
+def verify_files(folder: str | Path, prefix: str = "") -> None:
+    """Check the files of the zoo entry ``folder`` whose path starts with ``prefix`` against its
+    manifest: each must exist with the recorded size and SHA-256 (files already checked in this
+    process, unchanged since, are not hashed again).
+
+    Raises:
+        ZooIntegrityError: naming the file and what is wrong with it.
+    """
+    folder = Path(folder)
+    how_to_fix = (f"reinstall ilrl, or retrain the entry with `ilrl zoo train "
+                  f"{folder.name.replace('_', ':', 1)}`")
+    manifest_path = folder / MANIFEST
+    if not manifest_path.is_file():
+        raise ZooIntegrityError(f"{folder} has no {MANIFEST}, so its files cannot be checked; {how_to_fix}")
+    try:
+        files = json.loads(manifest_path.read_text())["files"]
+    except (ValueError, KeyError) as error:
+        raise ZooIntegrityError(f"{manifest_path} is not a zoo manifest ({error}); {how_to_fix}") from None
+    for name, expected in files.items():
+        if not name.startswith(prefix):
+            continue
+        path = folder / name
+        if not path.is_file():
+            raise ZooIntegrityError(f"{path} is missing; {how_to_fix}")
+        stat = path.stat()
+        if stat.st_size != expected["bytes"]:
+            raise ZooIntegrityError(f"{path} is truncated or damaged: {stat.st_size} bytes, the manifest says "
+                                    f"{expected['bytes']}; {how_to_fix}")
+        key = (str(path), stat.st_size, stat.st_mtime_ns)
+        if key not in _verified:
+            if _sha256(path) != expected["sha256"]:
+                raise ZooIntegrityError(f"{path} is corrupted: its SHA-256 is not the manifest's; {how_to_fix}")
+            _verified.add(key)
+
+
 def shipped_envs() -> list[str]:
     """Env ids with an expert: the scripted ones and those with a folder in the zoo."""
     shipped = sorted(p.name.replace("_", ":", 1) for p in ZOO_DIR.glob("*") if p.is_dir()) if ZOO_DIR.exists() else []
@@ -48,7 +112,9 @@ def zoo_folder(env_id: str) -> Path:
 
 def zoo_metadata(env_id: str) -> dict:
     """The zoo entry's metadata: expert and snapshot returns, env steps, normalizer statistics."""
-    return json.loads((zoo_folder(env_id) / "metadata.json").read_text())
+    folder = zoo_folder(env_id)
+    verify_files(folder, "metadata.json")
+    return json.loads((folder / "metadata.json").read_text())
 
 
 def reference_returns(env_id: str) -> dict:
@@ -85,11 +151,13 @@ def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
     from ilrl.envs import make_env
 
     folder = zoo_folder(env_id)
-    policy = json.loads((folder / "policy.json").read_text())
     weights = folder / "expert.pt" if quality == "expert" else folder / "snapshots" / f"{quality}.pt"
     if not weights.exists():
         names = ["expert"] + sorted(p.stem for p in (folder / "snapshots").glob("*.pt"))
         raise KeyError(f"{env_id} has no {quality!r} in the zoo; available: {names}")
+    verify_files(folder, "policy.json")
+    verify_files(folder, weights.relative_to(folder).as_posix())
+    policy = json.loads((folder / "policy.json").read_text())
     actor = build_zoo_actor(policy, make_env(env_id))
     actor.load_state_dict(torch.load(weights, weights_only=True))
     return actor
@@ -137,9 +205,11 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
     else:
         from ilrl.data import load_demonstrations
 
-        path = zoo_folder(env_id) / "demos" / quality
+        folder = zoo_folder(env_id)
+        path = folder / "demos" / quality
         if not path.exists():
             raise KeyError(f"{env_id} has no {quality!r} demonstrations; available: "
                            f"{sorted(p.name for p in path.parent.iterdir())}")
+        verify_files(folder, f"demos/{quality}/")
         buffer = load_demonstrations(path)
     return subset_trajectories(buffer, n_trajectories=n_trajectories)

@@ -54,3 +54,42 @@ def test_reference_returns_for_trained_experts_only():
     for scripted in ("doors", "goal-chain", "lane"):
         assert reference_returns(scripted) == {}
     assert reference_returns("gym:Ant-v5") == {}  # not in the zoo
+
+
+def test_every_shipped_entry_matches_its_manifest():
+    for folder in sorted(p for p in zoo.ZOO_DIR.iterdir() if p.is_dir()):
+        zoo.verify_files(folder)  # raises on any missing, truncated or corrupted file
+        listed = set(json.loads((folder / zoo.MANIFEST).read_text())["files"])
+        on_disk = {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()} - {zoo.MANIFEST}
+        assert listed == on_disk, folder.name
+
+
+@pytest.fixture
+def zoo_copy(tmp_path, monkeypatch):
+    """The shipped Pendulum entry, copied where a test may damage it."""
+    import shutil
+
+    shutil.copytree(zoo.ZOO_DIR / "gym_Pendulum-v1", tmp_path / "zoo" / "gym_Pendulum-v1")
+    monkeypatch.setattr(zoo, "ZOO_DIR", tmp_path / "zoo")
+    return tmp_path / "zoo" / "gym_Pendulum-v1"
+
+
+def test_damaged_zoo_files_give_a_clear_error(zoo_copy):
+    load_expert("gym:Pendulum-v1")
+    expert_demonstrations("gym:Pendulum-v1", n_trajectories=1)
+    weights = (zoo_copy / "expert.pt").read_bytes()
+    (zoo_copy / "expert.pt").write_bytes(weights[: len(weights) // 2])
+    with pytest.raises(zoo.ZooIntegrityError, match=r"expert.pt is truncated.*zoo train gym:Pendulum-v1"):
+        load_expert("gym:Pendulum-v1")
+    observations = zoo_copy / "demos" / "expert" / "buffer" / "storage" / "observation.memmap"
+    data = bytearray(observations.read_bytes())
+    data[100] ^= 0xFF  # same size, one byte changed
+    observations.write_bytes(bytes(data))
+    with pytest.raises(zoo.ZooIntegrityError, match="observation.memmap is corrupted"):
+        expert_demonstrations("gym:Pendulum-v1")
+    (zoo_copy / "demos" / "snapshot1" / "metadata.json").unlink()
+    with pytest.raises(zoo.ZooIntegrityError, match="metadata.json is missing"):
+        expert_demonstrations("gym:Pendulum-v1", quality="snapshot1")
+    (zoo_copy / zoo.MANIFEST).unlink()
+    with pytest.raises(zoo.ZooIntegrityError, match="no manifest.json"):
+        load_expert("gym:Pendulum-v1", quality="snapshot2")
