@@ -17,6 +17,7 @@ from ilrl.data.noisy import (
     noisy_demonstrations,
 )
 from ilrl.data.normalize import ObservationNormalizer
+from ilrl.data.rows import gather_rows
 from ilrl.data.validate import DemonstrationError, validate_demonstrations
 
 __all__ = [
@@ -27,6 +28,7 @@ __all__ = [
     "demonstration_buffer",
     "export_hdf5",
     "export_minari",
+    "gather_rows",
     "gaussian_action_noise",
     "import_hdf5",
     "import_minari",
