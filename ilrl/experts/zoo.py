@@ -61,9 +61,9 @@ def write_manifest(folder: str | Path) -> dict:
     return manifest
 
 
-def verify_files(folder: str | Path, prefix: str = "") -> None:
-    """Check the files of the zoo entry ``folder`` whose path starts with ``prefix`` against its
-    manifest: each must exist with the recorded size and SHA-256 (files already checked in this
+def verify_files(folder: str | Path, *prefixes: str) -> None:
+    """Check the files of the zoo entry ``folder`` whose path starts with one of ``prefixes`` (every
+    file when none is given) against its manifest: each must exist with the recorded size and SHA-256 (files already checked in this
     process, unchanged since, are not hashed again).
 
     Raises:
@@ -80,7 +80,7 @@ def verify_files(folder: str | Path, prefix: str = "") -> None:
     except (ValueError, KeyError) as error:
         raise ZooIntegrityError(f"{manifest_path} is not a zoo manifest ({error}); {how_to_fix}") from None
     for name, expected in files.items():
-        if not name.startswith(prefix):
+        if prefixes and not name.startswith(prefixes):
             continue
         path = folder / name
         if not path.is_file():
@@ -155,8 +155,7 @@ def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
     if not weights.exists():
         names = ["expert"] + sorted(p.stem for p in (folder / "snapshots").glob("*.pt"))
         raise KeyError(f"{env_id} has no {quality!r} in the zoo; available: {names}")
-    verify_files(folder, "policy.json")
-    verify_files(folder, weights.relative_to(folder).as_posix())
+    verify_files(folder, "policy.json", weights.relative_to(folder).as_posix())
     policy = json.loads((folder / "policy.json").read_text())
     actor = build_zoo_actor(policy, make_env(env_id))
     actor.load_state_dict(torch.load(weights, weights_only=True))
