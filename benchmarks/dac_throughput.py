@@ -69,7 +69,7 @@ from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward
 from ilrl.rl import SACUpdater
-from ilrl.rl.dac import MixedBatches
+from ilrl.rl.dac import MixedBatches, discriminator_batch
 from ilrl.rl.offpolicy import stored_sample
 
 REPO = Path(__file__).resolve().parents[1]
@@ -175,7 +175,7 @@ class IlrlDAC:
     def update(self) -> dict:
         stats = {}
         if self.with_discriminator and self.updates % self.cfg.discriminator_optim.every == 0:
-            pair = TensorDict({"expert": stored_sample(self.expert_buffer), "policy": stored_sample(self.buffer)}, [])
+            pair = discriminator_batch(self.expert_buffer, self.buffer, self.discriminator.in_keys)
             stats = optimizer_step(self.disc_loss(pair), self.disc_optimizer)
         self.updates += 1
         batch = self.batches.sample() if self.batches is not None else stored_sample(self.buffer)

@@ -39,3 +39,8 @@ SAMPLE_LOG_PROB = "action_log_prob"  # float32 []: log-probability of the sample
 # Imitation data groups (DESIGN.md: expert and policy data as nested groups of one TensorDict)
 EXPERT = "expert"
 POLICY = "policy"
+
+
+def as_tuple(key) -> tuple:
+    """A nested key as a tuple (``"action"`` -> ``("action",)``), so keys join: ``(*as_tuple(group), *as_tuple(key))``."""
+    return key if isinstance(key, tuple) else (key,)

@@ -153,6 +153,12 @@ class DiscriminatorLoss(LossModule):
 
     # -- keys ---------------------------------------------------------------------------------
 
+    @property
+    def in_keys(self) -> list:
+        """The nested keys the loss reads: each group's copy of the discriminator's in_keys."""
+        groups = (self.tensor_keys.expert, self.tensor_keys.policy)
+        return [(*keys.as_tuple(group), *keys.as_tuple(key)) for group in groups for key in self.discriminator.in_keys]
+
     def _no_gradient_keys(self) -> set:
         """Float inputs that are data, not features: excluded from the gradient penalty."""
         return set()

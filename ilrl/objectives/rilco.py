@@ -171,7 +171,7 @@ class RILCoLoss(LossModule):
     @property
     def in_keys(self) -> list:
         groups = (self.tensor_keys.expert, self.tensor_keys.candidates, self.tensor_keys.policy)
-        return [(*_tuple(group), *_tuple(key)) for group in groups for key in self.classifiers[0].in_keys]
+        return [(*keys.as_tuple(group), *keys.as_tuple(key)) for group in groups for key in self.classifiers[0].in_keys]
 
     @property
     def out_keys(self) -> list[str]:
@@ -313,10 +313,6 @@ class CoTrainingBatches:
         for key, group in self.sample().items():
             pair.set(key, group)  # replaces a group of another batch size
         return pair
-
-
-def _tuple(key: NestedKey) -> tuple:
-    return key if isinstance(key, tuple) else (key,)
 
 
 class CoClassifierLogits(TensorDictModuleBase):

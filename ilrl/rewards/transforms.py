@@ -21,13 +21,9 @@ NEXT_REWARD = (keys.NEXT, keys.REWARD)
 NEXT_ENV_REWARD = (keys.NEXT, "env_reward")
 
 
-def _as_tuple(key: NestedKey) -> tuple:
-    return key if isinstance(key, tuple) else (key,)
-
-
 def _strip_next(key: NestedKey) -> NestedKey:
     """("next", *rest) -> rest (a str when one name is left); raises for keys outside "next"."""
-    key = _as_tuple(key)
+    key = keys.as_tuple(key)
     if len(key) < 2 or key[0] != keys.NEXT:
         raise ValueError(f"the key must live under 'next', got {key}")
     rest = key[1:]
@@ -38,7 +34,7 @@ def _transition_getter(tensordict: TensorDictBase, next_tensordict: TensorDictBa
     """``get(key)`` over one env step: ("next", ...) keys from the step's output, others from its input."""
 
     def get(key):
-        key = _as_tuple(key)
+        key = keys.as_tuple(key)
         if key[0] == keys.NEXT:
             return next_tensordict.get(key[1:] if len(key) > 2 else key[1])
         return tensordict.get(key if len(key) > 1 else key[0])
@@ -160,11 +156,11 @@ class DiscriminatorReward(SharedNetworkTransform):
         self.reward_fn = reward_function(reward)
         self.reward_name = reward if isinstance(reward, str) else getattr(reward, "__name__", "custom")
         self.clip = clip
-        self.out_key = _as_tuple(out_key)
-        self.env_reward_key = None if env_reward_key is None else _as_tuple(env_reward_key)
+        self.out_key = keys.as_tuple(out_key)
+        self.env_reward_key = None if env_reward_key is None else keys.as_tuple(env_reward_key)
         self.logits_key = logits_key
         self.__dict__["_normalizer"] = normalizer  # a reference too: the checkpoint saves the one normalizer
-        self.normalize_keys = [_as_tuple(k) for k in normalize_keys]
+        self.normalize_keys = [keys.as_tuple(k) for k in normalize_keys]
         self._rename = list(zip(in_keys, disc_keys))
         self.env_reward_coef = float(env_reward_coef)
         if self.env_reward_coef and self._env_reward_leaf is None:
@@ -192,7 +188,7 @@ class DiscriminatorReward(SharedNetworkTransform):
         inputs = TensorDict({}, batch_size=batch_size)
         for source, target in self._rename:
             value = get(source)
-            if self.normalizer is not None and _as_tuple(source) in self.normalize_keys:
+            if self.normalizer is not None and keys.as_tuple(source) in self.normalize_keys:
                 value = self.normalizer(value)
             inputs.set(target, value)
         with torch.no_grad():
@@ -322,7 +318,7 @@ class MutualInformationBonus(SharedNetworkTransform):
         self.share(posterior)  # a reference, not a submodule (see DiscriminatorReward)
         self.coef = float(coef)
         self.latent_key = latent_key
-        self.out_key = _as_tuple(out_key)
+        self.out_key = keys.as_tuple(out_key)
 
     @property
     def posterior(self) -> TensorDictModuleBase:

@@ -113,13 +113,16 @@ def adversarial_ppo_loop(
     auxiliary: Callable[[TensorDictBase], dict] | None = None,
     average: PolicyAverage | None = None,
     seed: int | None = None,
+    critic_warmup: int = 0,
 ) -> None:
     """``reward(batch)`` rewrites a batch's rewards with the networks just updated (a
     ``DiscriminatorReward``, or it followed by a bonus); ``reward=None`` keeps the rewards the
     collector's env wrote (rewards computed on the workers); ``auxiliary(batch)`` trains any other
     network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics.
     ``evaluation(policy)`` evaluates the policy; with ``average`` (updated after every PPO update)
-    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. Exact resume
+    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. The first
+    ``critic_warmup`` iterations train PPO's critic alone (:meth:`PPOUpdater.update`'s
+    ``critic_only``; the discriminator trains as usual). Exact resume
     with ``seed`` given: :func:`~ilrl.collectors.backends.restart_episodes_at_checkpoints`."""
     restart_episodes_at_checkpoints(run, collector, seed)
     collected = batches(collector)
@@ -132,7 +135,7 @@ def adversarial_ppo_loop(
         extra = auxiliary(batch) if auxiliary is not None else {}
         if reward is not None:
             reward(batch)  # this batch's rewards from the networks just updated
-        stats = ppo.update(batch)
+        stats = ppo.update(batch, critic_only=iteration < critic_warmup)
         run.counters["updates"] += 1
         if average is not None:
             average.update(ppo.actor)
@@ -308,5 +311,5 @@ def train_adversarial_ppo(
                          discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
                          iterations=cfg.total_frames // cfg.frames_per_batch,
                          evaluation=evaluation, eval_every=cfg.eval_every, auxiliary=auxiliary, average=average,
-                         seed=cfg.seed)
+                         seed=cfg.seed, critic_warmup=int(cfg.bc_warm_start.get("critic_iterations", 0)))
     return actor if average is None else average.policy

@@ -25,10 +25,10 @@ discriminator reward at sample time, absorbing states and the expert-mixed batch
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 import torch
-from tensordict import TensorDict, TensorDictBase
+from tensordict import NestedKey, TensorDict, TensorDictBase
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.data import keys
@@ -114,6 +114,16 @@ class MixedBatches:
         if self.n_expert == 0:
             return agent
         return mix_transitions(agent, self.reward(stored_sample(self.expert, self.n_expert)))
+
+
+def discriminator_batch(expert: TensorDictReplayBuffer, agent: TensorDictReplayBuffer,
+                        row_keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
+    """A discriminator step's input: ``{"expert": ..., "policy": ...}``, a batch from each buffer
+    drawn by :func:`~ilrl.rl.offpolicy.stored_sample` (no sample-time reward: the discriminator
+    never reads one), holding only ``row_keys`` of each row when given (the discriminator's in_keys:
+    the other fields would be random reads of a large buffer for nothing, BENCHMARKS.md, DAC)."""
+    return TensorDict({"expert": stored_sample(expert, keys=row_keys), "policy": stored_sample(agent, keys=row_keys)},
+                      [])
 
 
 def bc_warm_start(actor, demonstrations: TensorDictBase, env, *, updates: int, lr: float,
@@ -241,7 +251,8 @@ def train_dac(cfg, run, generator: str = "sac") -> dict:
                            expert_mix=float(cfg.get("expert_mix", 0.0)))
 
     def discriminator_pair() -> TensorDictBase:
-        pair = TensorDict({"expert": stored_sample(expert_buffer), "policy": stored_sample(buffer)}, [])
+        # GAIL's D reads its in_keys alone; AIRL's pair also feeds the policy's log π below.
+        pair = discriminator_batch(expert_buffer, buffer, None if method == "airl" else discriminator.in_keys)
         if method == "airl":  # the current policy's log π(a|s) of the stored actions, on both groups
             for group in (keys.EXPERT, keys.POLICY):
                 pair[group, keys.SAMPLE_LOG_PROB] = policy_log_prob(actor, pair[group])

@@ -4,10 +4,10 @@ buffer, run the updates owed at the update-to-data ratio, evaluate periodically.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import torch
-from tensordict import TensorDictBase
+from tensordict import NestedKey, TensorDictBase
 from torchrl.data import LazyTensorStorage, ReplayBuffer, TensorDictReplayBuffer
 
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
@@ -15,7 +15,8 @@ from ilrl.data.rows import gather_rows
 from ilrl.run import Run, UpdateBudget
 
 
-def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None) -> TensorDictBase:
+def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
+                  keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
     """``batch_size`` rows (default: the buffer's) drawn by the buffer's own sampler and read from
     its storage, without its transform: a batch that needs no sample-time reward (DAC's
     discriminator batch) or a buffer with none: DAC's discriminator batch then skips a reward it
@@ -34,8 +35,9 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None)
     index, _ = buffer.sampler.sample(buffer.storage, buffer.batch_size if batch_size is None else batch_size)
     stored = getattr(buffer.storage, "_storage", None)
     if isinstance(stored, TensorDictBase) and isinstance(index, torch.Tensor):
-        return gather_rows(stored, index)  # the rows storage[index] returns, without its indexing cost
-    return buffer.storage[index]
+        return gather_rows(stored, index, keys)  # the rows storage[index] returns, without its indexing cost
+    rows = buffer.storage[index]
+    return rows if keys is None else rows.select(*keys)
 
 
 def off_policy_loop(

@@ -130,8 +130,11 @@ class PPOUpdater:
             return self.direct(batch)
         return self.loss(batch)
 
-    def update(self, batch: TensorDictBase) -> dict[str, float]:
-        """GAE on the [B, T] batch, then ``epochs`` passes of shuffled minibatches; mean stats."""
+    def update(self, batch: TensorDictBase, critic_only: bool = False) -> dict[str, float]:
+        """GAE on the [B, T] batch, then ``epochs`` passes of shuffled minibatches; mean stats.
+        ``critic_only``: step on ``loss_critic`` alone, the policy untouched (a critic warm-up: after a
+        BC warm start the value net is still random, and its first advantages would push the cloned
+        policy off the demonstrations before the critic has fitted the imitation reward)."""
         with torch.no_grad():
             self.advantage(batch)
         flat = batch.reshape(-1)
@@ -143,8 +146,10 @@ class PPOUpdater:
         for _ in range(self.epochs):
             order = torch.randperm(flat.shape[0])
             for start in range(0, flat.shape[0], self.minibatch_size):
-                stats = optimizer_step(self.losses(gather_rows(flat, order[start : start + self.minibatch_size])),
-                                       self.optimizer, max_grad_norm=self.max_grad_norm)
+                losses = self.losses(gather_rows(flat, order[start : start + self.minibatch_size]))
+                if critic_only:
+                    losses = losses.exclude("loss_objective", "loss_entropy")
+                stats = optimizer_step(losses, self.optimizer, max_grad_norm=self.max_grad_norm)
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
                 count += 1

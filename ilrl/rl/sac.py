@@ -161,7 +161,7 @@ class DirectSACLoss:
     critic loss, mean reduction) computed on the networks' tensors, for the layouts ilrl's factories
     build: a ``make_actor`` actor (a plain parameter ``TensorDictModule`` + its distribution) and a
     ``make_state_action_value`` critic (``cat(s, a)`` into an MLP of ``Linear`` and activation
-    layers), whose stacked parameter sets are evaluated at once with batched matrix products.
+    layers), each of whose stacked parameter sets is applied by ``F.linear``.
 
     Same terms as SACLoss, in the same order (the target's next action is drawn before the actor's),
     so equal losses and gradients up to float rounding; it also writes SACLoss's ``td_error``
@@ -269,23 +269,27 @@ class DirectSACLoss:
         return cached[1]
 
     def _critic(self, name: str, observation: torch.Tensor, action: torch.Tensor, detach: bool = False):
-        """Q-values [n_nets, B, 1] of the stacked critics (SACLoss's vmapped output), one batched
-        matrix product per layer for all nets (on CPU its backward beat a loop of ``F.linear``)."""
+        """Q-values [n_nets, B, 1] of the stacked critics (SACLoss's vmapped output), each net's
+        layers applied by ``F.linear`` on its slice of the stacked parameters. (One ``baddbmm`` per
+        layer for all nets was 3% slower over a SAC update on this CPU: its bias gradient is a
+        strided sum over the batch, BENCHMARKS.md, DAC.)"""
         if self.absorbing_critic:
             action = ignore_action_when_absorbing(observation, action)
-        x = torch.cat([observation, action], -1)
-        leaves = self._critic_leaves(name)
-        n = next(leaf for leaf in leaves if leaf is not None)[0].shape[0]
-        x = x.expand(n, *x.shape)
-        for layer, leaf in zip(self.critic_layers, leaves):
-            if leaf is None:
-                x = layer(x)
-            else:
-                weight, bias = leaf
-                if detach:
-                    weight, bias = weight.detach(), bias.detach()
-                x = torch.baddbmm(bias.unsqueeze(-2), x, weight.transpose(-1, -2))
-        return x
+        x0 = torch.cat([observation, action], -1)
+        per_net = []
+        for leaf in self._critic_leaves(name):
+            if leaf is not None:
+                weight, bias = (t.detach() for t in leaf) if detach else leaf
+                leaf = list(zip(weight.unbind(0), bias.unbind(0)))
+            per_net.append(leaf)
+        n = len(next(leaf for leaf in per_net if leaf is not None))
+        outputs = []
+        for k in range(n):
+            x = x0
+            for layer, leaf in zip(self.critic_layers, per_net):
+                x = layer(x) if leaf is None else F.linear(x, *leaf[k])
+            outputs.append(x)
+        return torch.stack(outputs)
 
     def _sample(self, tensordict: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor]:
         """A reparameterised action and its log-probability from the actor's distribution."""

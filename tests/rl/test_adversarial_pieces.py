@@ -98,3 +98,24 @@ def test_ppo_anneal_lr_falls_linearly_to_zero_and_resumes():
     assert again.optimizer.param_groups[0]["lr"] == 0.0
     with pytest.raises(ValueError, match="total_updates"):
         PPOUpdater(actor, critic, anneal_lr=True)
+
+
+def test_ppo_critic_only_update_leaves_the_policy_and_trains_the_critic():
+    from torchrl.collectors import Collector
+
+    from ilrl.envs import DoorsEnv
+    from ilrl.modules import make_actor, make_value
+    from ilrl.rl.ppo import PPOUpdater
+
+    env = DoorsEnv(4)
+    actor, critic = make_actor(225, env.action_spec_unbatched), make_value(225)
+    ppo = PPOUpdater(actor, critic, epochs=2, minibatch_size=32, lr=1e-2)
+    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1)))
+    policy_before = [p.detach().clone() for p in actor.parameters()]
+    critic_before = [p.detach().clone() for p in critic.parameters()]
+    stats = ppo.update(batch.clone(), critic_only=True)
+    assert all(torch.equal(a, b) for a, b in zip(policy_before, actor.parameters()))
+    assert any(not torch.equal(a, b) for a, b in zip(critic_before, critic.parameters()))
+    assert "loss_critic" in stats and "loss_objective" not in stats
+    ppo.update(batch.clone())  # then both train
+    assert any(not torch.equal(a, b) for a, b in zip(policy_before, actor.parameters()))
