@@ -430,3 +430,11 @@ def test_concatenated_inputs_path_matches_per_key_columns(mode, grad, input):
     if grad:
         for p, q in zip(disc.parameters(), hooked.parameters()):
             torch.testing.assert_close(p.grad, q.grad, rtol=1e-5, atol=1e-6)
+
+
+def test_in_keys_name_each_group_copy_of_the_discriminator_inputs():
+    loss = DiscriminatorLoss(make_discriminator(3, 2, input="state_action_next"))
+    reads = [("observation",), ("action",), ("next", "observation")]
+    assert loss.in_keys == [("expert", *k) for k in reads] + [("policy", *k) for k in reads]
+    loss.set_keys(expert="demo")
+    assert loss.in_keys[0] == ("demo", "observation")

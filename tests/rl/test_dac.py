@@ -8,7 +8,7 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, LazyMemmapStorage, LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.modules import make_actor, make_deterministic_actor
-from ilrl.rl.dac import MixedBatches, bc_warm_start, check_dac_config, mix_transitions
+from ilrl.rl.dac import MixedBatches, bc_warm_start, check_dac_config, discriminator_batch, mix_transitions
 from ilrl.rl.offpolicy import stored_sample
 
 
@@ -156,3 +156,20 @@ def test_stored_sample_equals_storage_indexing(storage):
     for key in expected.keys(True, True):
         assert gathered[key].dtype == expected[key].dtype and torch.equal(gathered[key], expected[key]), key
     assert gathered.batch_size == expected.batch_size
+
+
+def test_discriminator_batch_holds_the_same_rows_with_only_the_keys_asked_for():
+    agent = TensorDictReplayBuffer(storage=LazyTensorStorage(50), batch_size=20, transform=ObservationReward())
+    expert = TensorDictReplayBuffer(storage=LazyTensorStorage(30), batch_size=20)
+    data = transitions(50, 0.0)
+    data["observation"] = torch.arange(150.0).reshape(50, 3)
+    agent.extend(data)
+    expert.extend(transitions(30, 1.0))
+    torch.manual_seed(4)
+    full = discriminator_batch(expert, agent)
+    torch.manual_seed(4)
+    lean = discriminator_batch(expert, agent, ["observation", "action"])
+    for group in ("expert", "policy"):
+        assert sorted(lean[group].keys()) == ["action", "observation"]
+        assert (lean[group] == full[group].select("observation", "action")).all()
+    assert "next" in full["policy"].keys() and bool((full["policy", "next", "reward"] == -7.0).all())
