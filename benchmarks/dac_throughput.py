@@ -20,7 +20,8 @@ update, GAIL reward -log(1 - D) = softplus(logit). Rows:
   ``SACUpdater.from_config``, the agent ``TensorDictReplayBuffer`` with ``DiscriminatorReward`` as its
   sample-time transform, an expert buffer, ``DiscriminatorLoss`` and ``optimizer_step``; one update
   is the recipe's ``update()`` (a discriminator step on an expert and an agent sample drawn by
-  ``stored_sample``, without the reward transform, then ``sac.update(MixedBatches.sample())``, the
+  ``discriminator_batch``: ``stored_sample`` of the discriminator's input fields, without the reward
+  transform; then ``sac.update(MixedBatches.sample())``, the
   agent sample rewarded by the transform). Its Adams are ilrl's (fused).
 - plain PyTorch SAC / ilrl SAC: the same two without the discriminator (a buffer of stored rewards;
   ilrl samples it by ``stored_sample``, as the SAC and TD3 recipes do).

@@ -21,7 +21,8 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
     its storage, without its transform: a batch that needs no sample-time reward (DAC's
     discriminator batch) or a buffer with none: DAC's discriminator batch then skips a reward it
     never reads (0.21 against 0.48 ms per sample, BENCHMARKS.md, DAC). It draws the same
-    indices ``buffer.sample()`` would.
+    indices ``buffer.sample()`` would. ``keys``: only these entries of the rows
+    (:func:`~ilrl.data.rows.gather_rows`).
 
     Example:
         >>> import torch
