@@ -16,6 +16,9 @@
 - ilrl over TorchRL's wrapper, N envs: the same collector and policy over ``GymWrapper`` +
   ``DoubleToFloat`` + ``StepCounter`` (``ilrl.envs.vector.torchrl_vector_env``, make_env's path before
   ``VectorGymEnv``; the same TensorDicts, ``tests/envs/test_vector.py``).
+- ilrl through ``SyncVectorEnv.step``, N envs (``--vector-step-rows``): make_env's env with
+  ``VectorGymEnv(step_sub_envs=False)``, its path before session 10 (gymnasium's vector step, which
+  also merges the sub-envs' info dicts); the same TensorDicts.
 - ilrl, random policy, N envs: the same collector with ``policy=None`` (TorchRL's random policy): the
   env path without the network, so that the MLP rows split into simulators + TorchRL plumbing + policy.
 - TorchRL ``GymEnv`` + ``Collector``, 1 env: ``TransformedEnv(GymEnv("HalfCheetah-v5"), DoubleToFloat())``
@@ -51,7 +54,7 @@ from torchrl.envs import DoubleToFloat, GymEnv, TransformedEnv
 
 from ilrl.builders import build_actor, build_collector
 from ilrl.envs import make_env
-from ilrl.envs.vector import sync_vector_env, torchrl_vector_env
+from ilrl.envs.vector import VectorGymEnv, sync_vector_env, torchrl_vector_env
 
 ENV = "HalfCheetah-v5"
 POLICY = {"hidden_sizes": [64, 64], "activation": "tanh", "distribution": None}  # recipes/ppo/config.yaml
@@ -103,9 +106,13 @@ def make_policy(env):
 
 
 def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True,
-                   torchrl_wrapper: bool = False):
+                   torchrl_wrapper: bool = False, vector_step: bool = False):
     if torchrl_wrapper:  # make_env's gym path before session 7: GymWrapper + DoubleToFloat + StepCounter
         env = torchrl_vector_env(sync_vector_env(functools.partial(gym.make, ENV), num_envs))
+        env.set_seed(seed)
+    elif vector_step:  # make_env's gym path before session 10: VectorGymEnv through SyncVectorEnv.step
+        env = TransformedEnv(VectorGymEnv(sync_vector_env(functools.partial(gym.make, ENV), num_envs),
+                                          step_sub_envs=False))
         env.set_seed(seed)
     else:
         env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
@@ -152,6 +159,9 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--no-wrapper-rows", action="store_true",
                         help="skip the ilrl MLP rows over TorchRL's GymWrapper + DoubleToFloat + StepCounter "
                              "(make_env's path before VectorGymEnv)")
+    parser.add_argument("--vector-step-rows", action="store_true",
+                        help="add ilrl MLP rows whose VectorGymEnv steps through SyncVectorEnv.step "
+                             "(step_sub_envs=False, make_env's path before session 10)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--profile", type=int, default=0, metavar="N",
                         help="after the table, cProfile the ilrl MLP collector at N envs (0: no profile)")
@@ -190,6 +200,12 @@ def main(argv: list[str] | None = None) -> dict:
             collectors.append(collector)
             rows.append(("ilrl collector, MLP policy, over TorchRL's GymWrapper + DoubleToFloat + StepCounter",
                          "ilrl_mlp_gymwrapper", n, collector_chunk(collector)))
+    if args.vector_step_rows:
+        for n in args.num_envs:
+            collector = ilrl_collector(n, frames, seed=0, mlp=True, vector_step=True)
+            collectors.append(collector)
+            rows.append(("ilrl collector, MLP policy, VectorGymEnv through SyncVectorEnv.step", "ilrl_mlp_vectorstep", n,
+                         collector_chunk(collector)))
     if not args.no_random_policy:
         for n in args.num_envs:
             collector = ilrl_collector(n, frames, seed=0, mlp=False)
@@ -260,8 +276,15 @@ def main(argv: list[str] | None = None) -> dict:
         if wrapped is not None:
             env_speedup[n] = {"wall": fast["env_steps_per_s"] / wrapped["env_steps_per_s"],
                               "cpu": fast["env_steps_per_cpu_s"] / wrapped["env_steps_per_cpu_s"]}
+    sub_env_speedup = {}  # VectorGymEnv stepping the sub-envs itself against SyncVectorEnv.step, same run
+    for n in args.num_envs:
+        fast, vector_step = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_vectorstep", n))
+        if vector_step is not None:
+            sub_env_speedup[n] = {"wall": fast["env_steps_per_s"] / vector_step["env_steps_per_s"],
+                                  "cpu": fast["env_steps_per_cpu_s"] / vector_step["env_steps_per_cpu_s"]}
     summary = {
         "target": TARGET,
+        "sub_env_step_speedup": sub_env_speedup,
         "direct_sampler_speedup": sampler_speedup,
         "vector_gym_env_speedup": env_speedup,
         "smallest_num_envs_meeting_target_wall": min(met_wall) if met_wall else None,
@@ -292,6 +315,9 @@ def main(argv: list[str] | None = None) -> dict:
     if env_speedup:
         print("\nilrl MLP collector, make_env's VectorGymEnv / TorchRL's GymWrapper path (wall / CPU time): "
               + ", ".join(f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in env_speedup.items()))
+    if sub_env_speedup:
+        print("\nilrl MLP collector, sub-env steps / SyncVectorEnv.step (wall / CPU time): " + ", ".join(
+            f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in sub_env_speedup.items()))
     if breakdown:
         print("\nCPU time per env step of the ilrl MLP collector, split by the rows above (us):\n")
         print("| num_envs | simulators (SyncVectorEnv) | TorchRL env + collector | policy (64x64 MLP) | total |")

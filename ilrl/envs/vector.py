@@ -141,6 +141,9 @@ class VectorGymEnv(EnvBase):
         max_episode_steps: truncate after this many steps (``None``: only the env's own limits).
         device: device of the TensorDicts (the simulators run on the CPU); ``None``: CPU tensors in
             TensorDicts without a declared device, which a collector then never casts.
+        step_sub_envs: for a ``SyncVectorEnv``, call its sub-envs' ``step`` directly (the same calls
+            in the same order, without merging their info dicts, which ``_step`` drops); ``False``
+            goes through ``SyncVectorEnv.step``, for comparison (``benchmarks/collection_throughput.py``).
 
     Example:
         >>> env = VectorGymEnv(sync_vector_env(lambda: gym.make("Pendulum-v1"), 3), max_episode_steps=5)
@@ -151,7 +154,7 @@ class VectorGymEnv(EnvBase):
     """
 
     def __init__(self, vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,
-                 device: str | torch.device | None = None):
+                 device: str | torch.device | None = None, step_sub_envs: bool = True):
         if getattr(vector_env, "autoreset_mode", None) != gym.vector.AutoresetMode.DISABLED:
             raise ValueError("VectorGymEnv needs a vector env with autoreset_mode=AutoresetMode.DISABLED "
                              "(sync_vector_env builds one): TorchRL resets finished sub-envs itself")
@@ -176,6 +179,12 @@ class VectorGymEnv(EnvBase):
         self.done_spec = Composite({keys.DONE: flag, keys.TERMINATED: flag.clone(), keys.TRUNCATED: flag.clone()},
                                    shape=(n,), device=device)
         self._seed: int | None = None
+        # gymnasium's SyncVectorEnv.step also merges each sub-env's info dict and copies the batch
+        # through its space helpers, about 0.1 ms of an 8-env HalfCheetah step (BENCHMARKS.md).
+        direct = step_sub_envs and type(vector_env) is gym.vector.SyncVectorEnv
+        self._sub_envs = list(vector_env.envs) if direct else None
+        self._observation_shape = vector_env.single_observation_space.shape
+        self._observation_dtype = vector_env.single_observation_space.dtype
 
     def _tensor(self, array, dtype) -> torch.Tensor:
         return torch.as_tensor(np.asarray(array), dtype=dtype, device=self.device)
@@ -199,7 +208,10 @@ class VectorGymEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get(keys.ACTION).cpu().numpy()
-        observation, reward, terminated, truncated, _ = self.vector_env.step(action)
+        if self._sub_envs is None:
+            observation, reward, terminated, truncated, _ = self.vector_env.step(action)
+        else:
+            observation, reward, terminated, truncated = self._step_sub_envs(action)
         previous = tensordict.get(keys.STEP_COUNT, None)  # absent in a hand-built TensorDict: a fresh episode
         step_count = (self._zeros(torch.int64) if previous is None else previous) + 1
         terminated = self._tensor(terminated, torch.bool).reshape(-1, 1)
@@ -211,6 +223,16 @@ class VectorGymEnv(EnvBase):
                            keys.STEP_COUNT: step_count, keys.DONE: terminated | truncated,
                            keys.TERMINATED: terminated, keys.TRUNCATED: truncated},
                           batch_size=self.batch_size, device=self.device)
+
+    def _step_sub_envs(self, action: np.ndarray) -> tuple[np.ndarray, ...]:
+        """``SyncVectorEnv.step`` without the infos: fresh arrays each step, since the tensors
+        made from them may share their memory."""
+        n = len(self._sub_envs)
+        observation = np.empty((n, *self._observation_shape), dtype=self._observation_dtype)
+        reward, terminated, truncated = np.empty(n), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+        for i, env in enumerate(self._sub_envs):
+            observation[i], reward[i], terminated[i], truncated[i], _ = env.step(action[i])
+        return observation, reward, terminated, truncated
 
     def _set_seed(self, seed: int | None) -> None:
         # As GymWrapper: the seed reaches gymnasium with the next reset, which restarts every sub-env.

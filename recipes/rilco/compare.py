@@ -8,7 +8,11 @@ adversarial methods are ``rilco_ppo`` configs, BC is the ``bc`` recipe on the sa
     python recipes/rilco/compare.py --gather-only                    # CSV and figure from the runs so far
 
 Resumable: a run with ``metrics.json`` is skipped, a run folder without one resumes from its last
-checkpoint (``resume=true``). Writes ``<out>/results.csv`` and ``<out>/noise_rate.png``.
+checkpoint (``resume=true``). Writes ``<out>/results.csv``, ``<out>/noise_rate.png`` and a table of
+normalised returns (mean over seeds per method and noise rate, ``<out>/summary.md``). ``--record FILE``
+merges the rows into a CSV kept in the repository (``recipes/rilco/results/``), so that a later session
+whose run folders are gone still draws every cell: a run in ``<out>`` replaces the record's row of the
+same env, method, noise rate and seed.
 Overrides after ``--`` go to every rilco_ppo run (and choose the data: ``demos.*``); BC's go with
 ``--bc-overrides``.
 """
@@ -17,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
 import math
 from pathlib import Path
@@ -35,7 +40,11 @@ DEFAULT_METHODS = ["rilco_ap", "gail_logistic", "gail_unhinged", "gail_ap", "fai
 QUICK_RILCO = ["total_frames=4096", "eval_every=1", "eval_episodes=2", "eval_num_envs=2", "demos.n_expert_samples=2000"]
 QUICK_BC = ["updates=20", "eval_every=10", "eval_episodes=2", "eval_num_envs=2"]
 FIELDS = ["env", "method", "label", "noise_rate", "seed", "return_mean", "return_std", "normalized_return",
-          "expert_return", "random_return", "demo_expert_auc", "env_steps", "updates", "wall_time_s", "run_dir"]
+          "expert_return", "random_return", "demo_expert_auc", "env_steps", "updates", "wall_time_s", "run_dir",
+          "last5_return", "last5_normalized", "source"]
+TEXT_FIELDS = {"env", "method", "label", "run_dir", "source"}
+# single 10-episode evaluations swing by a tenth of the expert's return; the last five (50 episodes) less
+LAST_N = 5
 
 
 def slug(env: str) -> str:
@@ -75,9 +84,19 @@ def sweep(envs, methods, noise_rates, seeds, out: Path, rilco_overrides, bc_over
                           flush=True)
 
 
+def last_evaluations(run_dir: Path, n: int = LAST_N) -> float | None:
+    """Mean of a run's last ``n`` periodic evaluations (its ``eval/return_mean`` log)."""
+    path = run_dir / "logs" / "scalars" / "eval" / "return_mean.csv"
+    if not path.exists():
+        return None
+    values = [float(line.split(",")[1]) for line in path.read_text().splitlines() if line.strip()]
+    return sum(values[-n:]) / len(values[-n:]) if values else None
+
+
 def gather(out: Path) -> list[dict]:
     """One row per finished run under ``<out>/runs`` (its metrics.json), written to results.csv;
-    the normalised return is filled in from the zoo where a recipe did not write it."""
+    the normalised return is filled in from the zoo where a recipe did not write it, and the
+    adversarial methods get the mean of their last five evaluations."""
     from ilrl.experts import reference_returns
 
     rows = []
@@ -88,20 +107,86 @@ def gather(out: Path) -> list[dict]:
             **{k: metrics.get(k) for k in FIELDS},
             "env": env_slug.replace("_", ":", 1), "method": name, "label": METHODS.get(name, (name,))[0],
             "noise_rate": float(noise.removeprefix("noise")), "seed": int(seed.removeprefix("seed")),
-            "run_dir": str(path.parent),
+            "run_dir": str(path.parent), "source": "run",
         })
         row = rows[-1]
         if row["normalized_return"] is None:
             reference = reference_returns(row["env"])
             if reference:
                 row.update(reference)
-                span = reference["expert_return"] - reference["random_return"]
-                row["normalized_return"] = (row["return_mean"] - reference["random_return"]) / span
-    with open(out / "results.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=FIELDS)
-        writer.writeheader()
-        writer.writerows(rows)
+        if name in METHODS and METHODS[name][1] == "rilco_ppo":
+            row["last5_return"] = last_evaluations(path.parent)
+        fill_normalized(row)
+    write_csv(rows, out / "results.csv")
     return rows
+
+
+def fill_normalized(row: dict) -> None:
+    span = None if row.get("expert_return") is None else row["expert_return"] - row["random_return"]
+    for raw, normalized in (("return_mean", "normalized_return"), ("last5_return", "last5_normalized")):
+        if row.get(normalized) is None and row.get(raw) is not None and span:
+            row[normalized] = (row[raw] - row["random_return"]) / span
+
+
+def write_csv(rows: list[dict], path: Path) -> None:
+    from ilrl.io import atomic_write_text
+
+    handle = io.StringIO()
+    writer = csv.DictWriter(handle, fieldnames=FIELDS)
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(path, handle.getvalue())
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    for row in rows:
+        for key in FIELDS:
+            value = row.get(key, "")
+            row[key] = value if key in TEXT_FIELDS else (None if value in ("", None) else float(value))
+        row["seed"] = int(row["seed"])
+    return rows
+
+
+def cell(row: dict) -> tuple:
+    return row["env"], row["method"], float(row["noise_rate"]), int(row["seed"])
+
+
+def merge_record(rows: list[dict], record: Path) -> list[dict]:
+    """The record's rows that no run of ``rows`` replaces, then ``rows``; written back to the record."""
+    merged = {cell(r): r for r in (read_csv(record) if record.exists() else [])}
+    merged.update({cell(r): r for r in rows})
+    rows = sorted(merged.values(), key=cell)
+    record.parent.mkdir(parents=True, exist_ok=True)
+    write_csv(rows, record)
+    return rows
+
+
+def summary(rows: list[dict]) -> str:
+    """Markdown: per env, a row per method and a column per noise rate, the normalised final return
+    averaged over seeds (the last five evaluations' mean in brackets) and the number of seeds."""
+    lines = []
+    for env in sorted({r["env"] for r in rows}):
+        mine = [r for r in rows if r["env"] == env and r.get("normalized_return") is not None]
+        rates = sorted({r["noise_rate"] for r in mine})
+        lines += [f"{env} (normalised final return, mean over seeds [last {LAST_N} evaluations]; seeds)", "",
+                  "| method | " + " | ".join(f"{x:g}" for x in rates) + " |", "|---|" + "---:|" * len(rates)]
+        for name in [m for m in METHODS if any(r["method"] == m for r in mine)]:
+            cells = []
+            for x in rates:
+                runs = [r for r in mine if r["method"] == name and r["noise_rate"] == x]
+                if not runs:
+                    cells.append("-")
+                    continue
+                text = f"{sum(r['normalized_return'] for r in runs) / len(runs):.3f}"
+                last = [r["last5_normalized"] for r in runs if r.get("last5_normalized") is not None]
+                if len(last) == len(runs):
+                    text += f" [{sum(last) / len(last):.3f}]"
+                cells.append(f"{text}; {len(runs)}")
+            lines.append(f"| {METHODS[name][0]} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
 
 
 def plot(rows: list[dict], path: Path) -> Path | None:
@@ -147,6 +232,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--bc-overrides", nargs="*", default=[])
     parser.add_argument("--quick", action="store_true", help="smoke: 2 noise rates, 1 seed, tiny budgets")
     parser.add_argument("--gather-only", action="store_true")
+    parser.add_argument("--record", default=None,
+                        help="CSV kept across sessions (recipes/rilco/results/<env>.csv): merged with this folder's runs")
     parser.add_argument("overrides", nargs="*", help="rilco_ppo overrides (after --)")
     args = parser.parse_args(argv)
     methods, rates, seeds = args.methods or DEFAULT_METHODS, args.noise_rates, args.seeds
@@ -160,8 +247,14 @@ def main(argv: list[str] | None = None) -> int:
     if not args.gather_only:
         sweep(args.envs, methods, rates, seeds, out, rilco_overrides, bc_overrides)
     rows = gather(out)
+    if args.record:
+        rows = merge_record(rows, Path(args.record))
     figure = plot(rows, out / "noise_rate.png")
-    print(f"{len(rows)} runs -> {out / 'results.csv'}" + (f", {figure}" if figure else ""))
+    table = summary(rows)
+    (out / "summary.md").write_text(table)
+    print(table)
+    print(f"{len(rows)} runs -> {out / 'results.csv'}" + (f", {args.record}" if args.record else "")
+          + (f", {figure}" if figure else ""))
     return 0
 
 

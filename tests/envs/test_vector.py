@@ -79,3 +79,16 @@ def test_step_without_step_count_starts_counting():
     state = env.reset()
     hand_built = TensorDict({"observation": state["observation"], "action": torch.zeros(2, 1)}, [2])
     assert env.step(hand_built)["next", "step_count"].flatten().tolist() == [1, 1]
+
+
+def test_stepping_the_sub_envs_equals_the_vector_step():
+    """VectorGymEnv steps a SyncVectorEnv's sub-envs itself; through SyncVectorEnv.step is the same."""
+    rollouts = []
+    for direct in (True, False):
+        env = VectorGymEnv(sync_vector_env(partial(gym.make, "Hopper-v5"), 3), step_sub_envs=direct)
+        env.set_seed(1)
+        torch.manual_seed(0)
+        rollouts.append(env.rollout(120, break_when_any_done=False))
+    assert rollouts[0]["next", "done"].any()  # terminations and partial resets were covered
+    for key in rollouts[1].keys(True, True):
+        assert torch.equal(rollouts[0][key], rollouts[1][key]), key

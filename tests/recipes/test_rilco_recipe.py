@@ -29,10 +29,15 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
         run_recipe("rilco_ppo", [*SMOKE, "method=bc", f"run_dir={tmp_path / 'bc'}", "progress=false"])
 
 
-def test_compare_quick_writes_csv_and_figure_and_skips_finished_runs(tmp_path):
+def load_compare():
     spec = importlib.util.spec_from_file_location("rilco_compare", available_recipes()["rilco_ppo"].parent / "compare.py")
     compare = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(compare)
+    return compare
+
+
+def test_compare_quick_writes_csv_and_figure_and_skips_finished_runs(tmp_path):
+    compare = load_compare()
     args = ["--quick", "--out", str(tmp_path), "--methods", "rilco_ap", "bc"]
     assert compare.main(args) == 0
     rows = list((tmp_path / "results.csv").read_text().splitlines())
@@ -49,3 +54,26 @@ def test_compare_quick_writes_csv_and_figure_and_skips_finished_runs(tmp_path):
     assert [p.stat().st_mtime_ns for p in metrics] == stamps
     bc_row = next(r for r in rows if ",bc," in r)
     assert ",1000.0," in bc_row  # BC's normalised return filled in from the zoo's references
+    rilco_rows = [r for r in compare.read_csv(tmp_path / "results.csv") if r["method"] == "rilco_ap"]
+    assert all(r["last5_return"] is not None and r["source"] == "run" for r in rilco_rows)
+    assert "| RIL-Co (AP) |" in (tmp_path / "summary.md").read_text()
+
+
+def test_compare_record_keeps_cells_of_lost_runs_and_lets_runs_replace_them(tmp_path):
+    compare = load_compare()
+    run = tmp_path / "runs" / "gym_Hopper-v5" / "rilco_ap" / "noise0.4" / "seed1"
+    (run / "logs" / "scalars" / "eval").mkdir(parents=True)
+    (run / "logs" / "scalars" / "eval" / "return_mean.csv").write_text("".join(f"{i},{v}\n" for i, v in enumerate([9, 1, 2, 3, 4, 5])))
+    (run / "metrics.json").write_text(json.dumps({"return_mean": 6.0, "normalized_return": 0.6,
+                                                  "expert_return": 11.0, "random_return": 1.0}))
+    assert compare.last_evaluations(run) == 3.0  # the last five of six
+    record = tmp_path / "record.csv"
+    old = {k: None for k in compare.FIELDS}
+    old.update(env="gym:Hopper-v5", method="rilco_ap", label="RIL-Co (AP)", run_dir="", source="transcribed")
+    compare.write_csv([{**old, "noise_rate": 0.4, "seed": 0, "return_mean": 8.0, "normalized_return": 0.7},
+                       {**old, "noise_rate": 0.4, "seed": 1, "return_mean": 2.0, "normalized_return": 0.1}], record)
+    rows = compare.merge_record(compare.gather(tmp_path), record)
+    assert [(r["seed"], r["normalized_return"], r["source"]) for r in rows] == [(0, 0.7, "transcribed"), (1, 0.6, "run")]
+    assert rows[1]["last5_normalized"] == pytest.approx(0.2)  # (3 - 1) / (11 - 1)
+    assert [r["seed"] for r in compare.read_csv(record)] == [0, 1]  # the record now holds the run's row
+    assert "| RIL-Co (AP) | 0.650; 2 |" in compare.summary(rows)  # the brackets need every seed's last five
