@@ -104,18 +104,43 @@ def _safe_tanh_forward(x: torch.Tensor) -> torch.Tensor:
     return x.tanh().clamp(-lim, lim)
 
 
+def safe_atanh_forward(action: torch.Tensor) -> torch.Tensor:
+    """The forward of TorchRL's ``safeatanh_noeps`` (``_SafeaTanhNoEps.forward``), op for op, for
+    actions that need no gradient (stored ones): the autograd ``Function`` binds its arguments
+    through ``inspect.signature`` on every call."""
+    lim = 1.0 - torch.finfo(action.dtype).resolution
+    return action.clamp(-lim, lim).atanh()
+
+
 def unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """``TanhNormal(loc, scale).rsample_and_log_prob()`` (torchrl 0.14.1, box [-1, 1]) written out:
     the same random draw (``Normal.rsample``'s ``normal_``), TorchRL's safe tanh, ``Normal.log_prob``
     and ``TanhTransform.log_abs_det_jacobian``, summed over the action dimension, op for op, so the
     results are bitwise equal. It skips the distribution objects and their argument validation
     (a non-finite ``loc`` then surfaces as a non-finite loss, which ``optimizer_step`` reports)."""
-    noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
-    preimage = loc + noise * scale
+    preimage = _normal_rsample(loc, scale)
+    # before the log-probability, as TanhNormal does: the order in which autograd sums the two
+    # branches' gradients into the pre-image is part of bitwise equality
     action = safetanh_noeps(preimage) if preimage.requires_grad else _safe_tanh_forward(preimage)
+    return action, _unit_tanh_normal_log_prob_of_preimage(preimage, loc, scale)
+
+
+def unit_tanh_normal_rsample_log_prob(loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
+    """The log-probability of :func:`unit_tanh_normal_rsample`'s draw alone (the same draw, so the
+    random stream moves the same way), for a one-sample entropy estimate: the safe tanh of the
+    action, which the log-probability does not read, is not computed."""
+    return _unit_tanh_normal_log_prob_of_preimage(_normal_rsample(loc, scale), loc, scale)
+
+
+def _normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
+    noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
+    return loc + noise * scale
+
+
+def _unit_tanh_normal_log_prob_of_preimage(preimage: torch.Tensor, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
     log_prob = (-((preimage - loc) ** 2) / (2 * scale**2) - scale.log() - _LOG_SQRT_2PI).sum(-1)
     log_det = 2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))
-    return action, log_prob - log_det.sum(-1)
+    return log_prob - log_det.sum(-1)
 
 
 def categorical_sample(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

@@ -24,7 +24,6 @@ from torch import nn
 from torch.nn import functional as F
 from torchrl._utils import _standardize
 from torchrl.modules import ValueOperator
-from torchrl.modules.distributions.continuous import safeatanh_noeps
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.utils import distance_loss
 from torchrl.objectives.value import GAE
@@ -35,7 +34,8 @@ from ilrl.modules.direct import (
     direct_network,
     is_unit_tanh_normal,
     parameter_module,
-    unit_tanh_normal_rsample,
+    safe_atanh_forward,
+    unit_tanh_normal_rsample_log_prob,
 )
 from ilrl.objectives.training import adam, optimizer_step
 
@@ -164,7 +164,7 @@ def _unit_tanh_normal_log_prob(action: torch.Tensor, loc: torch.Tensor, scale: t
     op for op: the pre-image is the safe atanh of the stored action (clamped to ±(1 - float
     resolution) first; the collector's pre-tanh draw is not kept), then the Jacobian term, then
     ``Normal.log_prob`` of the pre-image, each summed over the action dimension."""
-    preimage = safeatanh_noeps(action)
+    preimage = safe_atanh_forward(action)  # stored actions: DirectPPOLoss hands grad-carrying ones to ClipPPOLoss
     log_prob = 0.0 - (2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))).sum(-1)
     var = scale**2
     log_scale = scale.log()
@@ -353,7 +353,7 @@ class DirectPPOLoss:
             else:
                 # A TanhNormal has no closed-form entropy: ClipPPOLoss estimates it as -log p of
                 # one reparameterised draw (samples_mc_entropy = 1), the same draw as this one.
-                entropy = -unit_tanh_normal_rsample(loc, scale)[1]
+                entropy = -unit_tanh_normal_rsample_log_prob(loc, scale)
             entropy = entropy.unsqueeze(-1)
             out["entropy"] = entropy.detach().mean()
             out["loss_entropy"] = -loss.entropy_coeff * entropy

@@ -185,6 +185,21 @@ def test_unit_tanh_normal_rsample_is_torchrl_tanh_normal_bitwise():
     assert all(torch.equal(g, h) for g, h in zip(grads, ours))
 
 
+def test_rsample_log_prob_alone_is_the_rsample_log_prob():
+    from ilrl.modules.direct import unit_tanh_normal_rsample, unit_tanh_normal_rsample_log_prob
+
+    loc = (3 * torch.randn(50, ACT)).requires_grad_(True)
+    scale = (torch.rand(50, ACT) + 0.05).requires_grad_(True)
+    torch.manual_seed(5)
+    full = unit_tanh_normal_rsample(loc, scale)[1]
+    after_full = torch.rand(3)
+    torch.manual_seed(5)
+    alone = unit_tanh_normal_rsample_log_prob(loc, scale)
+    assert torch.equal(full, alone) and torch.equal(torch.rand(3), after_full)  # the same draw
+    assert all(torch.equal(g, h) for g, h in zip(torch.autograd.grad(full.sum(), [loc, scale]),
+                                                 torch.autograd.grad(alone.sum(), [loc, scale])))
+
+
 @pytest.mark.parametrize("kind", ["sac", "td3"])
 def test_target_step_is_softupdate_step(kind):
     from ilrl.modules import make_deterministic_actor
