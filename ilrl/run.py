@@ -58,9 +58,14 @@ class NonFiniteLossError(FloatingPointError):
 def check_finite(losses: Mapping[str, torch.Tensor], step: int | None = None) -> None:
     """Raise :class:`NonFiniteLossError` naming the first non-finite ``loss_*`` term."""
     for name, value in losses.items():
-        if name.startswith("loss") and not torch.isfinite(value).all():
+        if not name.startswith("loss"):
+            continue
+        # a scalar's .item() is ~20x cheaper than torch.isfinite(...).all() on this CPU (every update pays it)
+        if not (math.isfinite(value.item()) if value.numel() == 1 else bool(torch.isfinite(value).all())):
             where = f" at step {step}" if step is not None else ""
-            raise NonFiniteLossError(f"{name} is {value.detach().flatten()[0].item()}{where}: stopping the run")
+            values = value.detach().flatten()
+            first = values[~torch.isfinite(values)][0].item()
+            raise NonFiniteLossError(f"{name} is {first}{where}: stopping the run")
 
 
 def seed_everything(seed: int) -> None:

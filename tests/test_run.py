@@ -16,6 +16,8 @@ def test_check_finite_names_the_term():
     check_finite(TensorDict({"loss_a": torch.tensor(1.0)}, []))
     with pytest.raises(NonFiniteLossError, match="loss_b"):
         check_finite(TensorDict({"loss_a": torch.tensor(1.0), "loss_b": torch.tensor(float("nan"))}, []), step=3)
+    with pytest.raises(NonFiniteLossError, match="loss_c is inf"):  # a per-sample (unreduced) term
+        check_finite(TensorDict({"loss_c": torch.tensor([1.0, float("inf")])}, []))
 
 
 def test_run_writes_config_metrics_and_plot(tmp_path):
