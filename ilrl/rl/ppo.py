@@ -48,6 +48,13 @@ class PPOUpdater:
     through :class:`DirectPPOLoss` wherever it reproduces ClipPPOLoss (module notes); ``False``
     always runs ClipPPOLoss. Both train the same parameters, held by ``self.loss``.
 
+    ``diagnostics``: on which minibatches the direct path computes ClipPPOLoss's diagnostics
+    (``clip_fraction``, ``kl_approx``, ``entropy``, ``explained_variance``, ``ESS``, ``max_ratio``,
+    ``mean_ratio``): ``"epoch"`` (default) the last of each epoch, ``"minibatch"`` every one, as
+    ClipPPOLoss does. They are detached, so training is the same either way; every minibatch's were
+    about 6% of an update's time here (BENCHMARKS.md, PPO). ``update`` averages each statistic
+    over the minibatches that computed it.
+
     Example:
         >>> import torch
         >>> from ilrl.envs import DoorsEnv
@@ -79,7 +86,11 @@ class PPOUpdater:
         anneal_lr: bool = False,
         total_updates: int | None = None,
         direct: bool = True,
+        diagnostics: str = "epoch",
     ):
+        if diagnostics not in ("epoch", "minibatch"):
+            raise ValueError(f"diagnostics must be 'epoch' or 'minibatch', got {diagnostics!r}")
+        self.diagnostics = diagnostics
         self.actor = actor
         self.critic = critic
         self.loss = ClipPPOLoss(
@@ -123,11 +134,12 @@ class PPOUpdater:
         if self.scheduler is not None:
             self.scheduler.load_state_dict(state["scheduler"])
 
-    def losses(self, batch: TensorDictBase) -> TensorDictBase:
+    def losses(self, batch: TensorDictBase, diagnostics: bool = True) -> TensorDictBase:
         """ClipPPOLoss's output on a minibatch (``loss_objective``, ``loss_entropy``,
-        ``loss_critic`` and its diagnostics), through the direct path when it applies to the batch."""
+        ``loss_critic`` and, unless ``diagnostics`` is false on the direct path, its diagnostics),
+        through the direct path when it applies to the batch."""
         if self.direct is not None and self.direct.applies_to(batch):
-            return self.direct(batch)
+            return self.direct(batch, diagnostics=diagnostics)
         return self.loss(batch)
 
     def update(self, batch: TensorDictBase, critic_only: bool = False) -> dict[str, float]:
@@ -142,20 +154,22 @@ class PPOUpdater:
             # The direct path reads a few entries: each minibatch then indexes those alone.
             flat = flat.select(*self.direct.in_keys, strict=False)
         totals: dict[str, float] = {}
-        count = 0
+        counts: dict[str, int] = {}
+        starts = range(0, flat.shape[0], self.minibatch_size)
         for _ in range(self.epochs):
             order = torch.randperm(flat.shape[0])
-            for start in range(0, flat.shape[0], self.minibatch_size):
-                losses = self.losses(gather_rows(flat, order[start : start + self.minibatch_size]))
+            for start in starts:
+                diagnostics = self.diagnostics == "minibatch" or start == starts[-1]
+                losses = self.losses(gather_rows(flat, order[start : start + self.minibatch_size]), diagnostics)
                 if critic_only:
                     losses = losses.exclude("loss_objective", "loss_entropy")
                 stats = optimizer_step(losses, self.optimizer, max_grad_norm=self.max_grad_norm)
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
-                count += 1
+                    counts[name] = counts.get(name, 0) + 1
         if self.scheduler is not None:
             self.scheduler.step()
-        return {name: value / count for name, value in totals.items()}
+        return {name: value / counts[name] for name, value in totals.items()}
 
 
 def _unit_tanh_normal_log_prob(action: torch.Tensor, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
@@ -303,7 +317,9 @@ class DirectPPOLoss:
         # Masks change the advantage standardisation ("shifted_valid") and every loss reduction.
         return all(batch.get(key, None) is None for key in loss._loss_mask_keys())
 
-    def __call__(self, tensordict: TensorDictBase) -> TensorDictBase:
+    def __call__(self, tensordict: TensorDictBase, diagnostics: bool = True) -> TensorDictBase:
+        """ClipPPOLoss's output; ``diagnostics=False``: the three loss terms alone (the same values
+        and gradients, in the same order)."""
         loss = self.loss
         advantage = tensordict.get(self.advantage_key)
         prev_log_prob = tensordict.get(self.log_prob_key)
@@ -328,19 +344,18 @@ class DirectPPOLoss:
         if log_prob.shape != prev_log_prob.shape:
             return loss(tensordict)
         log_weight = (log_prob - prev_log_prob).unsqueeze(-1)
-        kl_approx = (prev_log_prob - log_prob).unsqueeze(-1)
-
-        with torch.no_grad():
-            lw = log_weight.squeeze(-1)
-            ess = (2 * lw.logsumexp(0) - (2 * lw).logsumexp(0)).exp()
-            batch = log_weight.shape[0]
         gain1 = log_weight.exp() * advantage
         log_weight_clip = log_weight.clamp(*loss._clip_bounds)
-        clip_fraction = (log_weight_clip != log_weight).to(log_weight.dtype).mean()
         gain2 = log_weight_clip.exp() * advantage
         # stack + min(dim), not torch.minimum: on ties they route the gradient differently
         gain = torch.stack([gain1, gain2], -1).min(dim=-1).values
-        out = {"loss_objective": -gain, "clip_fraction": clip_fraction, "kl_approx": kl_approx.detach().mean()}
+        out = {"loss_objective": -gain}
+        if diagnostics:
+            with torch.no_grad():
+                lw = log_weight.squeeze(-1)
+                ess = (2 * lw.logsumexp(0) - (2 * lw).logsumexp(0)).exp()
+            out["clip_fraction"] = (log_weight_clip != log_weight).to(log_weight.dtype).mean()
+            out["kl_approx"] = (prev_log_prob - log_prob).unsqueeze(-1).detach().mean()
 
         if loss.entropy_bonus:
             if self.categorical:
@@ -355,7 +370,8 @@ class DirectPPOLoss:
                 # one reparameterised draw (samples_mc_entropy = 1), the same draw as this one.
                 entropy = -unit_tanh_normal_rsample_log_prob(loc, scale)
             entropy = entropy.unsqueeze(-1)
-            out["entropy"] = entropy.detach().mean()
+            if diagnostics:
+                out["entropy"] = entropy.detach().mean()
             out["loss_entropy"] = -loss.entropy_coeff * entropy
 
         if self.critic_network is not None:
@@ -365,7 +381,7 @@ class DirectPPOLoss:
                 (state_value,) = state_value
             loss_value = distance_loss(target_return, state_value, loss_function=loss.loss_critic_type)
             out["loss_critic"] = loss.critic_coeff * loss_value
-            if loss.log_explained_variance:
+            if diagnostics and loss.log_explained_variance:
                 with torch.no_grad():
                     target, predicted = target_return.detach(), state_value.detach()
                     eps = torch.finfo(target.dtype).eps
@@ -373,11 +389,12 @@ class DirectPPOLoss:
                     total = torch.var(target, correction=0, dim=0)
                     out["explained_variance"] = 1.0 - resid / (total + eps)
 
-        out["ESS"] = ess / batch
-        with torch.no_grad():
-            ratio = log_weight.exp()
-            out["max_ratio"] = ratio.max()
-            out["mean_ratio"] = ratio.mean()
+        if diagnostics:
+            out["ESS"] = ess / log_weight.shape[0]
+            with torch.no_grad():
+                ratio = log_weight.exp()
+                out["max_ratio"] = ratio.max()
+                out["mean_ratio"] = ratio.mean()
         for name in ("loss_objective", "loss_entropy", "loss_critic"):  # _reduce_loss, unmasked
             if name in out:
                 out[name] = out[name].mean().squeeze(-1)

@@ -152,11 +152,13 @@ def test_other_clipppoloss_settings_are_reproduced(case, options):
     assert_same_as_clipppoloss(direct, loss, minibatch(case, ppo))
 
 
+@pytest.mark.parametrize("diagnostics", ["minibatch", "epoch"])
 @pytest.mark.parametrize("case", ["doors", "lane_latent"])
-def test_update_follows_clipppoloss_updates(case):
-    """Full PPOUpdater.update calls from the same seed: the same statistics and weights, bitwise;
-    the direct updater never calls ClipPPOLoss."""
-    direct, reference = make_ppo(case), make_ppo(case, direct=False)
+def test_update_follows_clipppoloss_updates(case, diagnostics):
+    """Full PPOUpdater.update calls from the same seed: the same weights, bitwise, and the same
+    statistics (every minibatch's diagnostics) or the same loss statistics and diagnostics keys
+    (the last minibatch's of each epoch); the direct updater never calls ClipPPOLoss."""
+    direct, reference = make_ppo(case, diagnostics=diagnostics), make_ppo(case, direct=False)
     assert direct.direct is not None and reference.direct is None
     calls = []
     direct.loss.register_forward_pre_hook(lambda *args: calls.append(1))
@@ -166,7 +168,11 @@ def test_update_follows_clipppoloss_updates(case):
         ours = direct.update(batch.clone())
         torch.manual_seed(100 + step)
         theirs = reference.update(batch.clone())
-        assert ours == theirs
+        if diagnostics == "minibatch":
+            assert ours == theirs
+        else:
+            assert ours.keys() == theirs.keys()
+            assert all(ours[k] == theirs[k] for k in theirs if k.startswith("loss"))
     assert not calls
     ours, theirs = direct.state_dict(), reference.state_dict()
     assert ours["loss"].keys() == theirs["loss"].keys()
@@ -272,3 +278,16 @@ def test_unexpected_shapes_fail_as_in_clipppoloss():
     for loss in (ppo.direct, ppo.loss):
         with pytest.raises(ValueError, match="outer product"):
             loss(data.clone())
+
+
+def test_diagnostics_option_is_checked_and_skips_only_diagnostics():
+    with pytest.raises(ValueError, match="diagnostics must be"):
+        make_ppo("doors", diagnostics="never")
+    ppo = make_ppo("doors")
+    batch = minibatch("doors", ppo)
+    torch.manual_seed(0)
+    full = ppo.losses(batch)
+    torch.manual_seed(0)
+    lean = ppo.losses(batch, diagnostics=False)
+    assert list(lean.keys()) == [k for k in full.keys() if k.startswith("loss")]
+    assert all(torch.equal(lean[k], full[k]) for k in lean.keys())
