@@ -190,7 +190,9 @@ def summary(rows: list[dict]) -> str:
 
 
 def plot(rows: list[dict], path: Path) -> Path | None:
-    """Final return (mean ± std over seeds) against the noise rate, a line per method, a panel per env."""
+    """Final return (mean ± std over seeds) against the noise rate, a line per method, a panel per
+    env; a second row of panels shows the mean of the last five evaluations (the adversarial
+    methods), which single evaluations' swings move less."""
     if not rows:
         return None
     import matplotlib
@@ -199,22 +201,34 @@ def plot(rows: list[dict], path: Path) -> Path | None:
     import matplotlib.pyplot as plt
 
     envs = sorted({r["env"] for r in rows})
-    fig, axes = plt.subplots(1, len(envs), figsize=(4.5 * len(envs), 3.6), squeeze=False)
-    for ax, env in zip(axes[0], envs):
+    measures = [("return_mean", "final return")]
+    if any(r.get("last5_return") is not None for r in rows):
+        measures.append(("last5_return", f"mean of the last {LAST_N} evaluations"))
+    fig, axes = plt.subplots(len(measures), len(envs), figsize=(5 * len(envs), 3.8 * len(measures)), squeeze=False)
+    for column, env in enumerate(envs):
         mine = [r for r in rows if r["env"] == env]
-        for name in [m for m in METHODS if any(r["method"] == m for r in mine)]:
-            rates = sorted({r["noise_rate"] for r in mine if r["method"] == name})
-            values = [[r["return_mean"] for r in mine if r["method"] == name and r["noise_rate"] == x] for x in rates]
-            means = [sum(v) / len(v) for v in values]
-            stds = [math.sqrt(sum((x - m) ** 2 for x in v) / len(v)) for v, m in zip(values, means)]
-            ax.errorbar(rates, means, yerr=stds, marker="o", capsize=3, label=METHODS[name][0])
-        expert = next((r["expert_return"] for r in mine if r.get("expert_return") is not None), None)
-        if expert is not None:
-            ax.axhline(expert, color="grey", linestyle="--", linewidth=1, label="expert demos")
-        ax.set_title(env)
-        ax.set_xlabel("noise rate")
-        ax.set_ylabel("final return")
-        ax.grid(alpha=0.3)
+        names = [m for m in METHODS if any(r["method"] == m for r in mine)]
+        for row_index, (field, title) in enumerate(measures):
+            ax = axes[row_index][column]
+            for offset, name in enumerate(names):
+                cells = {}
+                for r in mine:
+                    if r["method"] == name and r.get(field) is not None:
+                        cells.setdefault(r["noise_rate"], []).append(r[field])
+                if not cells:
+                    continue
+                rates = sorted(cells)
+                means = [sum(cells[x]) / len(cells[x]) for x in rates]
+                stds = [math.sqrt(sum((v - m) ** 2 for v in cells[x]) / len(cells[x])) for x, m in zip(rates, means)]
+                shift = 0.004 * (offset - (len(names) - 1) / 2)  # keeps overlapping error bars apart
+                ax.errorbar([x + shift for x in rates], means, yerr=stds, marker="o", capsize=3, label=METHODS[name][0])
+            expert = next((r["expert_return"] for r in mine if r.get("expert_return") is not None), None)
+            if expert is not None:
+                ax.axhline(expert, color="grey", linestyle="--", linewidth=1, label="expert demos")
+            ax.set_title(f"{env}: {title}", fontsize=9)
+            ax.set_xlabel("noise rate")
+            ax.set_ylabel("return (mean ± std over seeds)")
+            ax.grid(alpha=0.3)
     axes[0][-1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
