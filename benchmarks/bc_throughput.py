@@ -2,7 +2,8 @@
 TorchRL's own BCLoss and HumanCompatibleAI/imitation's BC, measured side by side in one run.
 
 The problem is HalfCheetah-sized: ``--n-data`` random transitions (obs dim 17, action dim 6, actions
-uniform in [-1, 1]), batch 256, a 2x256 ReLU MLP writing a tanh-Gaussian's loc and scale, Adam, one
+uniform in [-1, 1]) in a zoo demonstration set's layout (11 fields: next observation, reward, flags,
+step counts, episode and row ids beside the two that BC reads), batch 256, a 2x256 ReLU MLP writing a tanh-Gaussian's loc and scale, Adam, one
 torch thread. Rows:
 
 - plain: ``nn.Sequential`` MLP -> loc, softplus scale (``softplus(x + b) + 0.01``, the mapping of
@@ -10,7 +11,9 @@ torch thread. Rows:
   action, Gaussian log-density, log-det of tanh); batches by indexing two tensors; PyTorch's default
   Adam (foreach). The baseline. A second plain row steps a fused Adam (``fused=True``), the optimizer
   ilrl builds (``ilrl.objectives.training.adam``), so the optimizer's share can be read apart.
-- ilrl: ``ilrl.modules.make_actor`` + ``ilrl.objectives.BCLoss(distribution="tanh_normal")``, batches
+- ilrl: ``ilrl.modules.make_actor`` + ``ilrl.objectives.BCLoss(distribution="tanh_normal")``. The
+  recipe's row is ``recipes/bc/bc.py``'s update: ``stored_sample`` of the loss's ``in_keys``, then
+  ``optimizer_step``. The other rows step the optimizer on ``loss_bc`` alone, with batches
   from a ``TensorDictReplayBuffer`` over ``LazyTensorStorage``, or by indexing an in-memory
   TensorDict, or one pre-sampled batch (update only). Three "sampling only" rows time the samplers alone.
 - torchrl: ``torchrl.objectives.BCLoss`` (0.14.1) on the same actor: its NLL path (``get_dist`` ->
@@ -58,7 +61,7 @@ from torchrl.modules import MLP
 
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
-from ilrl.objectives.training import adam
+from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rl.offpolicy import stored_sample
 
 OBS_DIM, ACT_DIM, HIDDEN = 17, 6, (256, 256)
@@ -71,14 +74,28 @@ REPO = Path(__file__).resolve().parents[1]
 IMITATION_PYTHON = REPO / "benchmarks" / ".venv-imitation" / "bin" / "python"
 IMITATION_ROW = "imitation BC (SB3 policy, net_arch=[256, 256])"
 IMITATION_NO_VF_ROW = "imitation BC (net_arch=dict(pi=[256, 256], vf=[]))"
+RECIPE_ROW = "ilrl BC recipe's update (stored_sample, optimizer_step)"
 
 
 def make_data(n: int, seed: int = 0) -> TensorDict:
+    """Random rows in a zoo demonstration set's layout: its 11 fields, of which BC reads two."""
     gen = torch.Generator().manual_seed(seed)
+    step = torch.arange(n).remainder(1000).unsqueeze(-1)
     return TensorDict(
         {
             "observation": torch.randn(n, OBS_DIM, generator=gen),
             "action": torch.rand(n, ACT_DIM, generator=gen) * 2 - 1,
+            "episode": torch.arange(n) // 1000,
+            "index": torch.arange(n),
+            "step_count": step,
+            "next": {
+                "observation": torch.randn(n, OBS_DIM, generator=gen),
+                "reward": torch.randn(n, 1, generator=gen),
+                "step_count": step + 1,
+                "done": step == 999,
+                "terminated": torch.zeros(n, 1, dtype=torch.bool),
+                "truncated": step == 999,
+            },
         },
         batch_size=[n],
     )
@@ -103,6 +120,15 @@ def make_ilrl_update(loss_cls=BCLoss) -> tuple[Callable, BCLoss]:
         optim.step()
 
     return update, loss
+
+
+def make_recipe_update(buffer: TensorDictReplayBuffer) -> Callable:
+    """What ``recipes/bc/bc.py`` runs per update: ``stored_sample`` of the fields the loss reads,
+    then ``optimizer_step`` (the finite check, the summed ``loss_*`` terms, the statistics)."""
+    _, loss = make_ilrl_update()
+    optim = adam(loss.parameters(), lr=LR)
+    in_keys = loss.in_keys
+    return lambda: optimizer_step(loss(stored_sample(buffer, keys=in_keys)), optim, step=0)
 
 
 class PlainPolicy(nn.Module):
@@ -340,10 +366,10 @@ def main(argv: list[str] | None = None) -> dict:
             timed(lambda: ilrl_update(buffer.sample())),
         ),
         (
-            "ilrl BCLoss + stored_sample (the recipe's sampling)",
-            "whole update, stored_sample(buffer)",
+            RECIPE_ROW,
+            "whole update, stored_sample(buffer, keys=loss.in_keys), optimizer_step",
             "plain",
-            timed(lambda: ilrl_update(stored_sample(buffer))),
+            timed(make_recipe_update(buffer)),
         ),
         (
             "ilrl BCLoss + TensorDict indexing",
@@ -355,6 +381,8 @@ def main(argv: list[str] | None = None) -> dict:
         # Where the sampling time goes: the three samplers alone, no update (no ratio).
         ("sampling only: TensorDictReplayBuffer.sample()", "no update", None, timed(buffer.sample)),
         ("sampling only: stored_sample(buffer)", "no update", None, timed(lambda: stored_sample(buffer))),
+        ("sampling only: stored_sample, BC's 2 fields", "no update", None,
+         timed(lambda: stored_sample(buffer, keys=["observation", "action"]))),
         ("sampling only: TensorDict indexing", "no update", None, timed(lambda: data[randidx()])),
         (
             "sampling only: tensor indexing",
@@ -450,8 +478,9 @@ def main(argv: list[str] | None = None) -> dict:
     pairs = {
         "ilrl_rb_vs_plain": ("ilrl BCLoss + TensorDictReplayBuffer", "plain PyTorch loop"),
         "ilrl_tdindex_vs_plain": ("ilrl BCLoss + TensorDict indexing", "plain PyTorch loop"),
-        "ilrl_stored_vs_plain": ("ilrl BCLoss + stored_sample (the recipe's sampling)", "plain PyTorch loop"),
-        "ilrl_stored_vs_imitation": ("ilrl BCLoss + stored_sample (the recipe's sampling)", IMITATION_ROW),
+        "ilrl_recipe_vs_plain": (RECIPE_ROW, "plain PyTorch loop"),
+        "ilrl_recipe_vs_plain_fused": (RECIPE_ROW, "plain PyTorch loop, fused Adam"),
+        "ilrl_recipe_vs_imitation": (RECIPE_ROW, IMITATION_ROW),
         "ilrl_update_only_vs_plain_update_only": (
             "ilrl BCLoss (update only)",
             "plain PyTorch loop (update only)",

@@ -6,7 +6,9 @@ from collections.abc import Sequence
 
 import torch
 from tensordict.nn import NormalParamExtractor, TensorDictModule
+from tensordict.nn.utils import biased_softplus
 from torch import nn
+from torch.nn import functional as F
 from torchrl.data import Bounded, Categorical, OneHot, TensorSpec
 from torchrl.modules import MLP, ProbabilisticActor, TanhNormal
 
@@ -113,7 +115,7 @@ def make_actor(
         net = TensorDictModule(
             # nn.Sequential keeps the state_dict layout of the shipped zoo experts.
             _WithParamExtractor(body(2 * action_dim)) if latent_dim
-            else nn.Sequential(body(2 * action_dim), NormalParamExtractor()),
+            else nn.Sequential(body(2 * action_dim), NormalParams()),
             in_keys, [keys.LOC, keys.SCALE],
         )
         if name == "tanh_normal":
@@ -133,13 +135,34 @@ def make_actor(
     return actor
 
 
+class NormalParams(NormalParamExtractor):
+    """``NormalParamExtractor()`` (loc, softplus(x + b) + 0.01 with the scale 1 at x = 0), the same
+    tensors bit for bit, without its final ``clamp_min(1e-4)``: the softplus mapping's floor of 0.01
+    already keeps the scale above that bound, so the clamp (and the mapping's own module call) only
+    cost time, forward and backward, on every actor call. Other mappings keep the parent's forward.
+
+    Example:
+        >>> x = torch.randn(4, 6)
+        >>> all(torch.equal(a, b) for a, b in zip(NormalParams()(x), NormalParamExtractor()(x)))
+        True
+    """
+
+    def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        mapping = self.scale_mapping
+        if not (isinstance(mapping, biased_softplus) and mapping.min_val >= self.scale_lb):
+            return super().forward(*tensors)
+        tensor, *others = tensors
+        loc, scale = tensor.chunk(2, -1)
+        return (loc, F.softplus(scale + mapping.bias) + mapping.min_val, *others)
+
+
 class _WithParamExtractor(nn.Module):
     """body(*inputs) -> (loc, scale): ``nn.Sequential`` takes one input, a conditioned body two."""
 
     def __init__(self, body: nn.Module):
         super().__init__()
         self.body = body
-        self.extract = NormalParamExtractor()
+        self.extract = NormalParams()
 
     def forward(self, *inputs: torch.Tensor):
         return self.extract(self.body(*inputs))

@@ -94,6 +94,12 @@ class BCLoss(LossModule):
     def _forward_value_estimator_keys(self, **kwargs) -> None:
         pass
 
+    @property
+    def in_keys(self) -> list:
+        """The keys the loss reads: the policy's inputs and the expert action (a batch may hold
+        only these: the BC recipe gathers no other field of its demonstration rows)."""
+        return [*self.actor_network.in_keys, self.tensor_keys.action]
+
     def _reduce(self, value: torch.Tensor) -> torch.Tensor:
         if self.reduction == "mean":
             return value.mean()

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import functools
+import operator
+
 import torch
 from tensordict import TensorDictBase
 
@@ -36,7 +39,11 @@ def total_loss(losses: TensorDictBase) -> torch.Tensor:
     terms = [value for name, value in losses.items() if name == "loss" or name.startswith("loss_")]
     if not terms:
         raise ValueError(f"the loss output has no loss_* entry (keys: {list(losses.keys())})")
-    return sum(terms)
+    # A term without a graph (BC's zero loss_entropy when there is no bonus) adds nothing to the
+    # gradient: leaving it out of the sum saves an op forward and backward on every update.
+    # (sum() would also add its start value 0, one more op.)
+    terms = [value for value in terms if value.requires_grad] or terms
+    return functools.reduce(operator.add, terms)
 
 
 def optimizer_step(

@@ -75,8 +75,9 @@ def train(cfg: DictConfig) -> dict:
         return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))
 
     for step in run.steps(cfg.updates):
-        # The buffer's own indices without its per-sample bookkeeping (BENCHMARKS.md, BC).
-        batch = stored_sample(demos, cfg.batch_size)
+        # The buffer's own indices without its per-sample bookkeeping, and only the fields the loss
+        # reads (2 of a zoo set's 11: BENCHMARKS.md, BC).
+        batch = stored_sample(demos, cfg.batch_size, keys=loss.in_keys)
         if normalizer is not None:
             batch = normalizer.apply_to(batch)
         stats = optimizer_step(loss(batch), optimizer, step=step)

@@ -73,6 +73,26 @@ def test_contract_keys_and_set_keys():
     for name, value in out.items():
         assert value.requires_grad == name.startswith("loss_bc"), name
     assert loss.tensor_keys.action == "expert_action"
+    assert loss.in_keys == ["observation", "expert_action"]
+    # a batch holding only those keys gives the same loss (the BC recipe gathers no other field)
+    extra = batch.clone().set("reward", torch.randn(5))
+    assert torch.equal(loss(extra)["loss_bc"], loss(batch.select(*loss.in_keys))["loss_bc"])
+
+
+def test_normal_params_equal_normal_param_extractor_values_and_gradients():
+    from tensordict.nn import NormalParamExtractor
+
+    from ilrl.modules.actors import NormalParams
+
+    x = (torch.randn(64, 8) * 30).requires_grad_(True)  # far into softplus's flat tail as well
+    for ours, theirs in [(NormalParams(), NormalParamExtractor()),
+                         (NormalParams("exp"), NormalParamExtractor("exp")),  # the parent's forward
+                         (NormalParams(scale_lb=0.5), NormalParamExtractor(scale_lb=0.5))]:
+        a, b = ours(x), theirs(x)
+        assert all(torch.equal(u, v) for u, v in zip(a, b))
+        grads = [torch.autograd.grad((out[0] * 2 + out[1] ** 2).sum(), x)[0] for out in (a, b)]
+        assert torch.equal(*grads)
+    assert NormalParams(scale_lb=0.5)(torch.full((1, 2), -50.0))[1].item() == 0.5  # the clamp kept where it binds
 
 
 def test_bad_arguments():
