@@ -47,6 +47,7 @@ def test_bc_throughput_quick(tmp_path):
     assert all(r["samples_per_s"] > 0 for r in report["rows"])
     assert report["ratios"]["ilrl_rb_vs_plain"]["wall"] > 0
     assert report["ratios"]["ilrl_rb_vs_plain"]["cpu"] > 0
+    assert report["ratios"]["ilrl_recipe_vs_plain"]["wall"] > 0  # the recipe's own update
     assert "imitation" in " ".join(report["notes"])
 
 
