@@ -49,7 +49,7 @@ from ilrl.data.normalize import ObservationNormalizer
 from ilrl.envs.doors import HORIZON, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainEnv
 from ilrl.envs.lane import LaneEnv
-from ilrl.envs.vector import DMControlGymEnv, VectorGymEnv, sync_vector_env
+from ilrl.envs.vector import DMControlGymEnv, LeanTransformedEnv, VectorGymEnv, sync_vector_env
 
 ACCEPTED_IDS = (
     '"doors"',
@@ -185,7 +185,7 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) ->
         make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs)
         return _pixel_env(TransformedEnv(SerialEnv(num_envs, make_one)), max_episode_steps)
     vector = sync_vector_env(partial(gym.make, name, **kwargs), num_envs)
-    return TransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
+    return LeanTransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
 
 
 def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
@@ -198,4 +198,4 @@ def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kw
         state_keys = [key for key in env.observation_spec.keys() if key != "pixels"]
         return _pixel_env(TransformedEnv(env, CatTensors(state_keys, "observation", sort=False)), max_episode_steps)
     vector = sync_vector_env(partial(DMControlGymEnv, domain, task, **kwargs), num_envs)
-    return TransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
+    return LeanTransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))

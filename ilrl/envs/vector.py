@@ -244,6 +244,26 @@ class VectorGymEnv(EnvBase):
         super().close(raise_if_closed=raise_if_closed)
 
 
+class LeanTransformedEnv(TransformedEnv):
+    """A ``TransformedEnv`` whose step, while its transform is an empty ``Compose`` (what
+    ``make_env`` builds for ``gym:`` and ``dmc:`` ids before a recipe appends anything), calls the
+    base env's ``_step`` and completes its done flags, as ``TransformedEnv._step`` does, without
+    the inverse transform's shallow copy and the empty forward pass: about 55 us of an 8-env
+    HalfCheetah step of 890 (BENCHMARKS.md, collection). With any transform appended, or a
+    partial step (``"_step"``) or a preset ``"next"`` in the input, it is ``TransformedEnv`` itself.
+    """
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        transform = self.transform
+        if not (isinstance(transform, Compose) and len(transform) == 0) or "_step" in tensordict.keys() \
+                or "next" in tensordict.keys():
+            return super()._step(tensordict)
+        base = self.base_env
+        next_tensordict = base._step(tensordict)
+        base._complete_done(base.full_done_spec, next_tensordict)
+        return next_tensordict
+
+
 def torchrl_vector_env(vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,
                        device: str | torch.device = "cpu") -> TransformedEnv:
     """The same env through TorchRL's ``GymWrapper`` + ``DoubleToFloat`` + ``StepCounter``: what
