@@ -249,7 +249,7 @@ class LeanTransformedEnv(TransformedEnv):
     ``make_env`` builds for ``gym:`` and ``dmc:`` ids before a recipe appends anything), calls the
     base env's ``_step`` and completes its done flags, as ``TransformedEnv._step`` does, without
     the inverse transform's shallow copy and the empty forward pass: about 55 us of an 8-env
-    HalfCheetah step of 890 (BENCHMARKS.md, collection). With any transform appended, or a
+    HalfCheetah step of 890 (BENCHMARKS.md, PPO, session 11). With any transform appended, or a
     partial step (``"_step"``) or a preset ``"next"`` in the input, it is ``TransformedEnv`` itself.
     """
 

@@ -27,7 +27,7 @@ class BCLoss(LossModule):
     (categorical) or ``loc`` and ``scale`` (normal, tanh_normal); the log-likelihood is computed by
     :mod:`ilrl.objectives.functional` on plain tensors rather than through a distribution object,
     and the parameter network is called directly on tensors: the BC recipe's whole update runs
-    1.06-1.11x a hand-written PyTorch loop with PyTorch's default Adam (0.87-0.89x one with the fused
+    1.06-1.11x a hand-written PyTorch loop with PyTorch's default Adam (0.87-0.93x one with the fused
     Adam ilrl builds) on this machine, against 0.51x for TorchRL's own ``BCLoss`` with a tanh-Gaussian
     NLL (BENCHMARKS.md). For ``tanh_normal``,
     expert actions are mapped from ``[action_low, action_high]`` to (-1, 1) and kept inside the bounds.
