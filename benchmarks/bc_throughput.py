@@ -3,8 +3,8 @@ TorchRL's own BCLoss and HumanCompatibleAI/imitation's BC, measured side by side
 
 The problem is HalfCheetah-sized: ``--n-data`` random transitions (obs dim 17, action dim 6, actions
 uniform in [-1, 1]) in a zoo demonstration set's layout (11 fields: next observation, reward, flags,
-step counts, episode and row ids beside the two that BC reads), batch 256, a 2x256 ReLU MLP writing a tanh-Gaussian's loc and scale, Adam, one
-torch thread. Rows:
+step counts, episode and row ids beside the two that BC reads), batch 256, a 2x256 ReLU MLP writing
+a tanh-Gaussian's loc and scale, Adam, one torch thread. Rows:
 
 - plain: ``nn.Sequential`` MLP -> loc, softplus scale (``softplus(x + b) + 0.01``, the mapping of
   ``make_actor``'s ``NormalParamExtractor``); the tanh-Gaussian NLL written inline (atanh of the
