@@ -15,7 +15,7 @@ a tanh-Gaussian's loc and scale, Adam, one torch thread. Rows:
   recipe's row is ``recipes/bc/bc.py``'s update: ``stored_sample`` of the loss's ``in_keys``, then
   ``optimizer_step``. The other rows step the optimizer on ``loss_bc`` alone, with batches
   from a ``TensorDictReplayBuffer`` over ``LazyTensorStorage``, or by indexing an in-memory
-  TensorDict, or one pre-sampled batch (update only). Three "sampling only" rows time the samplers alone.
+  TensorDict, or one pre-sampled batch (update only). The "sampling only" rows time the samplers alone.
 - torchrl: ``torchrl.objectives.BCLoss`` (0.14.1) on the same actor: its NLL path (``get_dist`` ->
   ``TanhNormal.log_prob``), and its MSE path on a deterministic MLP -> tanh actor. Context rows.
 - imitation: ``imitation.algorithms.bc.BC`` 1.0.1 with an SB3 ``ActorCriticPolicy``: ``net_arch=[256,
