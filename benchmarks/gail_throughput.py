@@ -21,6 +21,9 @@ GAIL reward softplus(logit), PPO gamma 0.99, lambda 0.95, clip 0.2, entropy 0.01
   ``adversarial_ppo_loop``'s body: ``next(batch)``, ``discriminator.observe(batch)``, 8 x
   ``discriminator.step()``, ``reward(batch)``, ``ppo.update(batch)``, ``sync_weights`` (its
   logging and evaluation left out, as ``ppo_throughput.py`` leaves out the PPO recipe's).
+- ilrl GAIL-PPO, ppo.compile=true: the same recipe objects with ``ppo.compile=true``: each PPO
+  minibatch step is one ``torch.compile``'d function (``ilrl.rl.ppo_compiled``), compiled during
+  the warm-up chunk (``--no-compiled`` skips the row).
 - ilrl PPO: ``ppo_throughput.py``'s ilrl row (``build_env``, ``build_actor`` / ``build_value``,
   ``PPOUpdater.from_config``, ``build_collector``) with the same sizes and the env's reward; row 1
   / row 2 is what the discriminator costs.
@@ -106,6 +109,7 @@ DISC_BATCH = 256  # the discriminator-update rows: expert and policy transitions
 GP = {"loss": "logistic", "gradient_penalty": 10.0, "gp_target": 1.0, "gp_mode": "interpolate"}
 ROW_GAIL = "ilrl GAIL-PPO (recipe's objects)"
 ROW_PPO = "ilrl PPO (no discriminator)"
+ROW_GAIL_COMPILED = "ilrl GAIL-PPO, ppo.compile=true"
 ROW_IMITATION = "imitation GAIL (SB3 PPO)"
 ROW_D_PLAIN = "plain PyTorch discriminator step"
 ROW_D_ILRL = "ilrl DiscriminatorLoss + optimizer_step"
@@ -339,6 +343,7 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--config", default=str(RECIPE_CONFIG))
     parser.add_argument("--no-imitation", action="store_true", help="skip the imitation row")
     parser.add_argument("--no-torchrl", action="store_true", help="skip torchrl's GAILLoss row")
+    parser.add_argument("--no-compiled", action="store_true", help="skip the compiled GAIL row")
     parser.add_argument("--imitation-python", default=str(IMITATION_PYTHON))
     parser.add_argument("--profile", action="store_true", help="after the tables, cProfile an ilrl GAIL round")
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "gail_throughput.json"))
@@ -371,6 +376,8 @@ def main(argv: list[str] | None = None) -> dict:
     total = args.rounds * (args.repeats + 1)
     gail = IlrlGAIL(cfg, iterations=total)
     ppo = IlrlPPO(cfg, cfg.num_envs, frames, seed=cfg.seed, iterations=total)
+    # the same recipe with its PPO minibatch steps compiled (compiled in the warm-up chunk)
+    compiled = None if args.no_compiled else IlrlGAIL(OmegaConf.merge(cfg, {"ppo": {"compile": True}}), iterations=total)
     pair = fixed_pair(gail.setup.expert, gail.setup.env.observation_spec["observation"].shape[-1],
                       gail.setup.env.action_spec_unbatched.shape[-1], DISC_BATCH)
     disc_rows, loss_gap = discriminator_rows(cfg, gail.setup.env, pair, with_torchrl=not args.no_torchrl)
@@ -378,6 +385,7 @@ def main(argv: list[str] | None = None) -> dict:
     rows: list[tuple[str, str, Callable]] = [
         (ROW_GAIL, "round", round_chunk(gail.iteration)),
         (ROW_PPO, "round", round_chunk(lambda: ppo_parts(ppo))),
+        *([(ROW_GAIL_COMPILED, "round", round_chunk(compiled.iteration))] if compiled is not None else []),
     ]
     imitation_info = None
     if worker is not None:
@@ -406,6 +414,8 @@ def main(argv: list[str] | None = None) -> dict:
     finally:
         gail.shutdown()
         ppo.shutdown()
+        if compiled is not None:
+            compiled.shutdown()
         if worker is not None:
             worker.close()
     machine["loadavg_end"] = os.getloadavg()
@@ -430,6 +440,8 @@ def main(argv: list[str] | None = None) -> dict:
     pairs = {
         "gail_vs_ppo": (ROW_GAIL, ROW_PPO),
         "gail_vs_imitation": (ROW_GAIL, ROW_IMITATION),
+        "gail_compiled_vs_imitation": (ROW_GAIL_COMPILED, ROW_IMITATION),
+        "gail_compiled_vs_gail": (ROW_GAIL_COMPILED, ROW_GAIL),
         "ppo_vs_imitation": (ROW_PPO, ROW_IMITATION),
         "disc_ilrl_vs_plain": (ROW_D_ILRL, ROW_D_PLAIN),
         "disc_torchrl_vs_plain": (ROW_D_TORCHRL, ROW_D_PLAIN),

@@ -125,15 +125,18 @@ def unit_tanh_normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> tuple[to
     return action, _unit_tanh_normal_log_prob_of_preimage(preimage, loc, scale)
 
 
-def unit_tanh_normal_rsample_log_prob(loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
+def unit_tanh_normal_rsample_log_prob(loc: torch.Tensor, scale: torch.Tensor,
+                                      noise: torch.Tensor | None = None) -> torch.Tensor:
     """The log-probability of :func:`unit_tanh_normal_rsample`'s draw alone (the same draw, so the
     random stream moves the same way), for a one-sample entropy estimate: the safe tanh of the
-    action, which the log-probability does not read, is not computed."""
-    return _unit_tanh_normal_log_prob_of_preimage(_normal_rsample(loc, scale), loc, scale)
+    action, which the log-probability does not read, is not computed. ``noise``: the standard normal
+    draw, if it was made beforehand (outside a compiled function, which would draw from another stream)."""
+    return _unit_tanh_normal_log_prob_of_preimage(_normal_rsample(loc, scale, noise), loc, scale)
 
 
-def _normal_rsample(loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
-    noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
+def _normal_rsample(loc: torch.Tensor, scale: torch.Tensor, noise: torch.Tensor | None = None) -> torch.Tensor:
+    if noise is None:
+        noise = torch.empty(loc.shape, dtype=loc.dtype, device=loc.device).normal_()
     return loc + noise * scale
 
 

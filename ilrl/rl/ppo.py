@@ -15,6 +15,7 @@ same random numbers and leaves parameters, optimizer and ``state_dict`` in the C
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping
 
 import torch
@@ -38,6 +39,7 @@ from ilrl.modules.direct import (
     unit_tanh_normal_rsample_log_prob,
 )
 from ilrl.objectives.training import adam, optimizer_step
+from ilrl.rl.ppo_compiled import CompiledPPOStep
 
 
 class PPOUpdater:
@@ -47,6 +49,11 @@ class PPOUpdater:
     a time limit is never mistaken for a terminal state. ``direct`` (default): minibatch losses go
     through :class:`DirectPPOLoss` wherever it reproduces ClipPPOLoss (module notes); ``False``
     always runs ClipPPOLoss. Both train the same parameters, held by ``self.loss``.
+
+    ``compile``: each minibatch step (the direct loss, its gradient, clipping, a foreach Adam) runs
+    as one ``torch.compile``'d function (:class:`~ilrl.rl.ppo_compiled.CompiledPPOStep`): the same
+    update up to floating-point rounding, about 3x faster per minibatch on a CPU at 64x64 networks
+    and minibatches of 64 (BENCHMARKS.md, PPO), after 10-40 s of compilation on the first update.
 
     ``diagnostics``: on which minibatches the direct path computes ClipPPOLoss's diagnostics
     (``clip_fraction``, ``kl_approx``, ``entropy``, ``explained_variance``, ``ESS``, ``max_ratio``,
@@ -87,6 +94,7 @@ class PPOUpdater:
         total_updates: int | None = None,
         direct: bool = True,
         diagnostics: str = "epoch",
+        compile: bool = False,
     ):
         if diagnostics not in ("epoch", "minibatch"):
             raise ValueError(f"diagnostics must be 'epoch' or 'minibatch', got {diagnostics!r}")
@@ -104,6 +112,9 @@ class PPOUpdater:
         )
         # ClipPPOLoss's forward on the networks directly (module notes); None: ClipPPOLoss itself runs.
         self.direct = DirectPPOLoss.build(self.loss) if direct else None
+        if compile and self.direct is None:
+            raise ValueError("compile=True compiles the direct path, which this actor/critic/setting does not "
+                             "take (direct=False, or a layout DirectPPOLoss does not reproduce)")
         self.advantage = GAE(gamma=gamma, lmbda=lmbda, value_network=critic, average_gae=False)
         self.optimizer = adam(self.loss.parameters(), lr=lr)
         # anneal_lr: lr falls linearly to 0 over the run's total_updates update() calls (PPO's usual
@@ -117,6 +128,7 @@ class PPOUpdater:
         self.epochs = epochs
         self.minibatch_size = minibatch_size
         self.max_grad_norm = max_grad_norm
+        self.compiled = CompiledPPOStep(self.direct, self.optimizer, max_grad_norm) if compile else None
 
     @classmethod
     def from_config(cls, actor, critic, config: Mapping, *, total_updates: int | None = None) -> PPOUpdater:
@@ -150,9 +162,12 @@ class PPOUpdater:
         with torch.no_grad():
             self.advantage(batch)
         flat = batch.reshape(-1)
+        tensors = None  # the compiled step's inputs
         if self.direct is not None and self.direct.applies_to(flat):
             # The direct path reads a few entries: each minibatch then indexes those alone.
             flat = flat.select(*self.direct.in_keys, strict=False)
+            if self.compiled is not None and self.direct.takes_shapes(flat):
+                tensors = {key: flat.get(key) for key in self.direct.in_keys}
         totals: dict[str, float] = {}
         counts: dict[str, int] = {}
         starts = range(0, flat.shape[0], self.minibatch_size)
@@ -160,15 +175,24 @@ class PPOUpdater:
             order = torch.randperm(flat.shape[0])
             for start in starts:
                 diagnostics = self.diagnostics == "minibatch" or start == starts[-1]
-                losses = self.losses(gather_rows(flat, order[start : start + self.minibatch_size]), diagnostics)
-                if critic_only:
-                    losses = losses.exclude("loss_objective", "loss_entropy")
-                stats = optimizer_step(losses, self.optimizer, max_grad_norm=self.max_grad_norm)
+                rows = order[start : start + self.minibatch_size]
+                if tensors is not None:
+                    minibatch = {key: value.index_select(0, rows) for key, value in tensors.items()}
+                    stats = self.compiled(minibatch, diagnostics, critic_only)
+                else:
+                    losses = self.losses(gather_rows(flat, rows), diagnostics)
+                    if critic_only:
+                        losses = losses.exclude("loss_objective", "loss_entropy")
+                    stats = optimizer_step(losses, self.optimizer, max_grad_norm=self.max_grad_norm)
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
                     counts[name] = counts.get(name, 0) + 1
         if self.scheduler is not None:
-            self.scheduler.step()
+            with warnings.catch_warnings():
+                # the compiled step updates Adam's state without calling optimizer.step(), which the
+                # scheduler checks for; the schedule itself is the same
+                warnings.filterwarnings("ignore", message=r"Detected call of `lr_scheduler\.step\(\)` before")
+                self.scheduler.step()
         return {name: value / counts[name] for name, value in totals.items()}
 
 
@@ -320,17 +344,38 @@ class DirectPPOLoss:
     def __call__(self, tensordict: TensorDictBase, diagnostics: bool = True) -> TensorDictBase:
         """ClipPPOLoss's output; ``diagnostics=False``: the three loss terms alone (the same values
         and gradients, in the same order)."""
-        loss = self.loss
+        if not self.takes_shapes(tensordict):
+            return self.loss(tensordict)  # ClipPPOLoss broadcasts these shapes or raises its own error
+        out = self.terms({key: tensordict.get(key) for key in self.in_keys}, diagnostics)
+        return self.loss(tensordict) if out is None else TensorDict(out, batch_size=[])
+
+    def takes_shapes(self, tensordict: TensorDictBase) -> bool:
+        """The stored advantage, log-probability and action have the shapes and no-grad state that
+        :meth:`terms` computes ClipPPOLoss's terms for."""
         advantage = tensordict.get(self.advantage_key)
         prev_log_prob = tensordict.get(self.log_prob_key)
-        action = tensordict.get(self.action_key)
-        if advantage.shape != (*prev_log_prob.shape, 1) or prev_log_prob.requires_grad or action.requires_grad:
-            return loss(tensordict)  # ClipPPOLoss broadcasts these shapes or raises its own error
+        return (advantage.shape == (*prev_log_prob.shape, 1) and not prev_log_prob.requires_grad
+                and not tensordict.get(self.action_key).requires_grad)
+
+    def terms(self, batch: Mapping, diagnostics: bool = True, entropy_noise: torch.Tensor | None = None,
+              fallback: bool = True) -> dict[str, torch.Tensor] | None:
+        """ClipPPOLoss's output entries on ``batch`` (``{in_key: tensor}``, :meth:`takes_shapes`
+        true), or ``None`` where ClipPPOLoss must run instead (nothing has been drawn then).
+        ``entropy_noise``: the tanh-Gaussian entropy estimate's standard normal draw, made by the
+        caller (:class:`CompiledPPOStep` draws it outside the compiled function); by default drawn
+        here, where ClipPPOLoss draws it. ``fallback=False`` (inside a compiled function, where a
+        data-dependent branch would break the graph): a categorical's non-finite entropy is kept, so
+        ``loss_entropy`` is non-finite and ``check_finite`` stops the run, instead of ClipPPOLoss
+        estimating it by sampling."""
+        loss = self.loss
+        advantage = batch[self.advantage_key]
+        prev_log_prob = batch[self.log_prob_key]
+        action = batch[self.action_key]
         if loss.normalize_advantage and advantage.numel() > 1:  # _maybe_normalize_advantage, unmasked
             advantage = _standardize(advantage)
 
         # _log_weight: the current policy's log-probability of the stored action.
-        params = self.actor_network(*(tensordict.get(key) for key in self.actor_in_keys))
+        params = self.actor_network(*(batch[key] for key in self.actor_in_keys))
         if not isinstance(params, tuple):
             params = (params,)
         if self.categorical:
@@ -342,7 +387,7 @@ class DirectPPOLoss:
             loc, scale = params[self.param_index["loc"]], params[self.param_index["scale"]]
             log_prob = _unit_tanh_normal_log_prob(action, loc, scale)
         if log_prob.shape != prev_log_prob.shape:
-            return loss(tensordict)
+            return None
         log_weight = (log_prob - prev_log_prob).unsqueeze(-1)
         gain1 = log_weight.exp() * advantage
         log_weight_clip = log_weight.clamp(*loss._clip_bounds)
@@ -362,21 +407,21 @@ class DirectPPOLoss:
                 # Categorical.entropy(), with its clamp of the normalised logits
                 clamped = torch.clamp(normalized, min=torch.finfo(normalized.dtype).min)
                 entropy = -(clamped * F.softmax(normalized, dim=-1)).sum(-1)
-                if not entropy.isfinite().all():
+                if fallback and not entropy.isfinite().all():
                     # ClipPPOLoss then estimates it by sampling; nothing has been drawn here yet.
-                    return loss(tensordict)
+                    return None
             else:
                 # A TanhNormal has no closed-form entropy: ClipPPOLoss estimates it as -log p of
                 # one reparameterised draw (samples_mc_entropy = 1), the same draw as this one.
-                entropy = -unit_tanh_normal_rsample_log_prob(loc, scale)
+                entropy = -unit_tanh_normal_rsample_log_prob(loc, scale, entropy_noise)
             entropy = entropy.unsqueeze(-1)
             if diagnostics:
                 out["entropy"] = entropy.detach().mean()
             out["loss_entropy"] = -loss.entropy_coeff * entropy
 
         if self.critic_network is not None:
-            target_return = tensordict.get(self.value_target_key)
-            state_value = self.critic_network(*(tensordict.get(key) for key in self.critic_in_keys))
+            target_return = batch[self.value_target_key]
+            state_value = self.critic_network(*(batch[key] for key in self.critic_in_keys))
             if isinstance(state_value, tuple):
                 (state_value,) = state_value
             loss_value = distance_loss(target_return, state_value, loss_function=loss.loss_critic_type)
@@ -398,4 +443,4 @@ class DirectPPOLoss:
         for name in ("loss_objective", "loss_entropy", "loss_critic"):  # _reduce_loss, unmasked
             if name in out:
                 out[name] = out[name].mean().squeeze(-1)
-        return TensorDict(out, batch_size=[])
+        return out

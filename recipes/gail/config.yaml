@@ -34,6 +34,7 @@ ppo:
   lr: 0.0003
   max_grad_norm: 0.5
   anneal_lr: false             # true: lr falls linearly to 0 over the run
+  compile: false               # true: torch.compile each minibatch step (~3x faster update on CPU; 10-40 s to compile)
 discriminator:                 # ilrl.modules.make_discriminator
   input: state_action
   hidden_sizes: [64, 64]

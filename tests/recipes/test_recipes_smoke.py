@@ -1,6 +1,7 @@
 """Smoke runs of every recipe (tiny budgets): they run end to end and write metrics.json."""
 
 import json
+import math
 
 import pytest
 
@@ -89,3 +90,14 @@ def test_gail_on_a_zoo_env_reports_the_normalized_return(tmp_path):
     assert metrics["expert_return"] == reference["expert_return"] and metrics["random_return"] == reference["random_return"]
     expected = (metrics["return_mean"] - reference["random_return"]) / (reference["expert_return"] - reference["random_return"])
     assert metrics["normalized_return"] == pytest.approx(expected)
+
+
+def test_gail_with_the_compiled_ppo_update(tmp_path):
+    """ppo.compile reaches PPOUpdater (on an env with [-1, 1] actions: the direct path, which it
+    compiles, reproduces the unit tanh-Gaussian)."""
+    metrics = run_recipe("gail_ppo", ["env=gym:Hopper-v5", "demos.n_transitions=null", "demos.n_trajectories=2",
+                                      "num_envs=4", "frames_per_batch=256", "total_frames=512", "ppo.minibatch_size=64",
+                                      "ppo.compile=true",
+                                      "eval_every=1", "eval_episodes=2", "eval_num_envs=2",
+                                      f"run_dir={tmp_path}", "progress=false"])
+    assert metrics["env_steps"] == 512 and math.isfinite(metrics["return_mean"])
