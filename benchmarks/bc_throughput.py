@@ -13,9 +13,10 @@ a tanh-Gaussian's loc and scale, Adam, one torch thread. Rows:
   ilrl builds (``ilrl.objectives.training.adam``), so the optimizer's share can be read apart.
 - ilrl: ``ilrl.modules.make_actor`` + ``ilrl.objectives.BCLoss(distribution="tanh_normal")``. The
   recipe's row is ``recipes/bc/bc.py``'s update: ``stored_sample`` of the loss's ``in_keys``, then
-  ``optimizer_step``. The other rows step the optimizer on ``loss_bc`` alone, with batches
-  from a ``TensorDictReplayBuffer`` over ``LazyTensorStorage``, or by indexing an in-memory
-  TensorDict, or one pre-sampled batch (update only). The "sampling only" rows time the samplers alone.
+  ``optimizer_step``; a second recipe row is its ``compile=true`` update (``CompiledStep``: loss,
+  gradient and Adam as one ``torch.compile``'d function). The other rows step the optimizer on
+  ``loss_bc`` alone, with batches from a ``TensorDictReplayBuffer`` over ``LazyTensorStorage``, or
+  by indexing an in-memory TensorDict, or one pre-sampled batch (update only). The "sampling only" rows time the samplers alone.
 - torchrl: ``torchrl.objectives.BCLoss`` (0.14.1) on the same actor: its NLL path (``get_dist`` ->
   ``TanhNormal.log_prob``), and its MSE path on a deterministic MLP -> tanh actor. Context rows.
 - imitation: ``imitation.algorithms.bc.BC`` 1.0.1 with an SB3 ``ActorCriticPolicy``: ``net_arch=[256,
@@ -61,6 +62,7 @@ from torchrl.modules import MLP
 
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
+from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rl.offpolicy import stored_sample
 
@@ -75,6 +77,7 @@ IMITATION_PYTHON = REPO / "benchmarks" / ".venv-imitation" / "bin" / "python"
 IMITATION_ROW = "imitation BC (SB3 policy, net_arch=[256, 256])"
 IMITATION_NO_VF_ROW = "imitation BC (net_arch=dict(pi=[256, 256], vf=[]))"
 RECIPE_ROW = "ilrl BC recipe's update (stored_sample, optimizer_step)"
+COMPILED_ROW = "ilrl BC recipe's update, compile=true (stored_sample, CompiledStep)"
 
 
 def make_data(n: int, seed: int = 0) -> TensorDict:
@@ -129,6 +132,15 @@ def make_recipe_update(buffer: TensorDictReplayBuffer) -> Callable:
     optim = adam(loss.parameters(), lr=LR)
     in_keys = loss.in_keys
     return lambda: optimizer_step(loss(stored_sample(buffer, keys=in_keys)), optim, step=0)
+
+
+def make_compiled_recipe_update(buffer: TensorDictReplayBuffer) -> Callable:
+    """The recipe's update with ``compile=true``: ``stored_sample``, then one ``CompiledStep``
+    (loss, gradient and Adam compiled together; compiled in the warm-up chunk)."""
+    _, loss = make_ilrl_update()
+    step = CompiledStep(loss.actor_network, loss, adam(loss.parameters(), lr=LR))
+    in_keys = loss.in_keys
+    return lambda: step(stored_sample(buffer, keys=in_keys), step=0)
 
 
 class PlainPolicy(nn.Module):
@@ -372,6 +384,12 @@ def main(argv: list[str] | None = None) -> dict:
             timed(make_recipe_update(buffer)),
         ),
         (
+            COMPILED_ROW,
+            "whole update, stored_sample(buffer, keys=loss.in_keys), CompiledStep",
+            "plain",
+            timed(make_compiled_recipe_update(buffer)),
+        ),
+        (
             "ilrl BCLoss + TensorDict indexing",
             "whole update, data[idx]",
             "plain",
@@ -481,6 +499,9 @@ def main(argv: list[str] | None = None) -> dict:
         "ilrl_recipe_vs_plain": (RECIPE_ROW, "plain PyTorch loop"),
         "ilrl_recipe_vs_plain_fused": (RECIPE_ROW, "plain PyTorch loop, fused Adam"),
         "ilrl_recipe_vs_imitation": (RECIPE_ROW, IMITATION_ROW),
+        "ilrl_recipe_compiled_vs_imitation": (COMPILED_ROW, IMITATION_ROW),
+        "ilrl_recipe_compiled_vs_plain": (COMPILED_ROW, "plain PyTorch loop"),
+        "ilrl_recipe_compiled_vs_recipe": (COMPILED_ROW, RECIPE_ROW),
         "ilrl_update_only_vs_plain_update_only": (
             "ilrl BCLoss (update only)",
             "plain PyTorch loop (update only)",

@@ -26,6 +26,7 @@ from ilrl.data import build_noisy_demonstrations, save_demonstrations
 from ilrl.data.noisy import NOISY_OPTIONS
 from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import reference_returns
+from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.rl.offpolicy import stored_sample
@@ -70,6 +71,8 @@ def train(cfg: DictConfig) -> dict:
     loss = build_bc_loss(cfg.loss, actor, eval_env)
     optimizer = build_optimizer(loss.parameters(), cfg.optim)
     run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
+    # compile=true: loss, gradient and Adam as one compiled function (the same update up to rounding)
+    compiled = CompiledStep(actor, loss, optimizer) if cfg.get("compile", False) else None  # get: configs saved before the option
 
     def evaluation() -> dict:
         return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))
@@ -80,7 +83,7 @@ def train(cfg: DictConfig) -> dict:
         batch = stored_sample(demos, cfg.batch_size, keys=loss.in_keys)
         if normalizer is not None:
             batch = normalizer.apply_to(batch)
-        stats = optimizer_step(loss(batch), optimizer, step=step)
+        stats = compiled(batch, step=step) if compiled is not None else optimizer_step(loss(batch), optimizer, step=step)
         run.counters["updates"] = step + 1
         if (step + 1) % 50 == 0:
             run.log({f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}, step + 1)

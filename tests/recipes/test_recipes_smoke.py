@@ -101,3 +101,12 @@ def test_gail_with_the_compiled_ppo_update(tmp_path):
                                       "eval_every=1", "eval_episodes=2", "eval_num_envs=2",
                                       f"run_dir={tmp_path}", "progress=false"])
     assert metrics["env_steps"] == 512 and math.isfinite(metrics["return_mean"])
+
+
+def test_bc_with_the_compiled_update(tmp_path):
+    """compile=true reaches the BC recipe's update; the run learns as the eager one does (Doors)."""
+    common = ["updates=300", "eval_every=300", "batch_size=64", "progress=false"]
+    compiled = run_recipe("bc", [*common, "compile=true", f"run_dir={tmp_path / 'compiled'}"])
+    eager = run_recipe("bc", [*common, f"run_dir={tmp_path / 'eager'}"])
+    assert compiled["updates"] == 300
+    assert compiled["return_mean"] == pytest.approx(eager["return_mean"], abs=1.0)

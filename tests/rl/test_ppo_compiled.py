@@ -126,5 +126,5 @@ def test_compile_needs_the_direct_path_and_a_plain_adam():
     with pytest.raises(ValueError, match="plain torch.optim.Adam"):
         CompiledPPOStep(ppo.direct, decaying, 0.5)
     partial = torch.optim.Adam(ppo.actor.parameters())
-    with pytest.raises(ValueError, match="exactly the actor's and critic's"):
+    with pytest.raises(ValueError, match="exactly the networks' parameters"):
         CompiledPPOStep(ppo.direct, partial, 0.5)
