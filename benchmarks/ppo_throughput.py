@@ -24,7 +24,9 @@ config's own 64 is sized for Doors). Rows:
   ``next(batch)``, ``ppo.update(batch)``, ``sync_weights(collector)`` (the recipe's logging and
   evaluation are left out of both rows).
 - with ``--clipppoloss-row``, also ilrl PPO with ``direct=False``: the same, with torchrl's
-  ``ClipPPOLoss`` itself called on every minibatch (what the direct path replaces).
+  ``ClipPPOLoss`` itself called on every minibatch (what the direct path replaces);
+- with ``--compiled-row``, also ilrl PPO with ``ppo.compile=true``: each minibatch step compiled
+  (``ilrl.rl.ppo_compiled``), against the plain loop's eager steps: context, not the target's row.
 
 A consistency check runs first: with ilrl's weights copied into the plain networks, on one batch
 collected by ilrl, the plain loop's advantages and value targets, and its objective, entropy and
@@ -79,6 +81,7 @@ ADV_EPS = torch.finfo(torch.float32).resolution  # TorchRL's advantage standardi
 ROW_PLAIN = "plain PyTorch PPO (SyncVectorEnv)"
 ROW_ILRL = "ilrl PPO (build_collector + PPOUpdater)"
 ROW_ILRL_CLIPPPOLOSS = "ilrl PPO, direct=False (ClipPPOLoss per minibatch)"
+ROW_ILRL_COMPILED = "ilrl PPO, ppo.compile=true (compiled minibatch steps)"
 TARGET = 0.9
 
 
@@ -232,11 +235,11 @@ class IlrlPPO:
     build_collector; an iteration is next(batch), ppo.update(batch), sync_weights(collector)."""
 
     def __init__(self, cfg, num_envs: int, frames_per_batch: int, seed: int, iterations: int,
-                 direct: bool = True):
+                 direct: bool = True, compile: bool = False):
         torch.manual_seed(seed)
         self.env = build_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
         self.actor, self.critic = build_actor(cfg.policy, self.env), build_value(cfg.critic, self.env)
-        ppo_config = cfg.ppo if direct else {**cfg.ppo, "direct": False}
+        ppo_config = {**cfg.ppo, "direct": direct, "compile": compile}
         self.ppo = PPOUpdater.from_config(self.actor, self.critic, ppo_config, total_updates=iterations)
         self.collector = build_collector(self.env, self.actor, frames_per_batch=frames_per_batch,
                                          options=cfg.get("collector"), seed=seed)
@@ -334,6 +337,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--profile", action="store_true", help="after the table, cProfile ilrl iterations")
     parser.add_argument("--clipppoloss-row", action="store_true",
                         help="also time ilrl with PPOUpdater(direct=False): torchrl's ClipPPOLoss per minibatch")
+    parser.add_argument("--compiled-row", action="store_true",
+                        help="also time ilrl with ppo.compile=true (a compiled update; context, not the target's row)")
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "ppo_throughput.json"))
     args = parser.parse_args(argv)
     # TorchRL's MC entropy warning (a tanh-Gaussian has no closed form) and the collector's v0.15 note
@@ -358,6 +363,8 @@ def main(argv: list[str] | None = None) -> dict:
         rows.append((ROW_ILRL, n, IlrlPPO(cfg, n, frames, seed=0, iterations=total)))
         if args.clipppoloss_row:
             rows.append((ROW_ILRL_CLIPPPOLOSS, n, IlrlPPO(cfg, n, frames, seed=0, iterations=total, direct=False)))
+        if args.compiled_row:  # compiled in the warm-up chunk
+            rows.append((ROW_ILRL_COMPILED, n, IlrlPPO(cfg, n, frames, seed=0, iterations=total, compile=True)))
 
     def chunk(runner) -> tuple[float, float, float, float]:
         parts = [runner.iteration() for _ in range(args.iterations)]
