@@ -50,10 +50,11 @@ class PPOUpdater:
     through :class:`DirectPPOLoss` wherever it reproduces ClipPPOLoss (module notes); ``False``
     always runs ClipPPOLoss. Both train the same parameters, held by ``self.loss``.
 
-    ``compile``: each minibatch step (the direct loss, its gradient, clipping, a foreach Adam) runs
-    as one ``torch.compile``'d function (:class:`~ilrl.rl.ppo_compiled.CompiledPPOStep`): the same
-    update up to floating-point rounding, about 3x faster per minibatch on a CPU at 64x64 networks
-    and minibatches of 64 (BENCHMARKS.md, PPO), after 10-40 s of compilation on the first update.
+    ``compile``: each minibatch step (the direct loss, its gradient, clipping and Adam's update on
+    the optimizer's own state) runs as one ``torch.compile``'d function
+    (:class:`~ilrl.rl.ppo_compiled.CompiledPPOStep`): the same update up to floating-point rounding,
+    3.5-3.9x faster on this CPU at 64x64 networks and minibatches of 64 (BENCHMARKS.md, GAIL-PPO
+    throughput, session 12), after 10-40 s of compilation on the first update.
 
     ``diagnostics``: on which minibatches the direct path computes ClipPPOLoss's diagnostics
     (``clip_fraction``, ``kl_approx``, ``entropy``, ``explained_variance``, ``ESS``, ``max_ratio``,
