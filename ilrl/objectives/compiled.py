@@ -26,6 +26,7 @@ import torch
 from torch import nn
 from torch.func import functional_call, grad_and_value
 
+from ilrl.objectives.training import total_loss
 from ilrl.run import check_finite
 
 
@@ -42,14 +43,10 @@ def _adam(params, grads, exp_avgs, exp_avg_sqs, steps, lr, beta1: float, beta2: 
 
 
 def _loss_and_terms(call: nn.Module, values: dict, args: tuple, exclude: tuple):
-    """The sum of the ``loss_*`` terms not in ``exclude`` (in key order, as ``total_loss`` sums them)
-    and every scalar entry but the excluded ones, detached."""
+    """``total_loss`` of the entries not in ``exclude``, and those entries detached."""
     out = functional_call(call, values, args)
-    names = [name for name in out.keys() if (name == "loss" or name.startswith("loss_")) and name not in exclude]
-    total = out[names[0]]
-    for name in names[1:]:
-        total = total + out[name]
-    return total, {name: out[name].detach() for name in out.keys() if name not in exclude}
+    kept = {name: out[name] for name in out.keys() if name not in exclude}
+    return total_loss(kept), {name: value.detach() for name, value in kept.items()}
 
 
 def _step(call, names, params, state, lr, args, exclude: tuple, max_grad_norm, beta1: float, beta2: float,
