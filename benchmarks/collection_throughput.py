@@ -19,6 +19,9 @@
 - ilrl through ``SyncVectorEnv.step``, N envs (``--vector-step-rows``): make_env's env with
   ``VectorGymEnv(step_sub_envs=False)``, its path before session 10 (gymnasium's vector step, which
   also merges the sub-envs' info dicts); the same TensorDicts.
+- ilrl in TorchRL's ``TransformedEnv``, N envs (``--transformed-env-rows``): make_env's ``VectorGymEnv`` in a
+  plain ``TransformedEnv`` with an empty ``Compose``, so every step goes through ``EnvBase.step`` and
+  ``step_mdp`` rather than ``LeanTransformedEnv``'s written-out path (before session 13); the same TensorDicts.
 - ilrl, random policy, N envs: the same collector with ``policy=None`` (TorchRL's random policy): the
   env path without the network, so that the MLP rows split into simulators + TorchRL plumbing + policy.
 - TorchRL ``GymEnv`` + ``Collector``, 1 env: ``TransformedEnv(GymEnv("HalfCheetah-v5"), DoubleToFloat())``
@@ -50,7 +53,7 @@ import torch
 from reporting import command_line, cprofile, machine_note, write_report
 from reporting import timed as timed_calls
 from torchrl.collectors import Collector
-from torchrl.envs import DoubleToFloat, GymEnv, TransformedEnv
+from torchrl.envs import Compose, DoubleToFloat, GymEnv, TransformedEnv
 
 from ilrl.builders import build_actor, build_collector
 from ilrl.envs import make_env
@@ -106,7 +109,7 @@ def make_policy(env):
 
 
 def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True,
-                   torchrl_wrapper: bool = False, vector_step: bool = False):
+                   torchrl_wrapper: bool = False, vector_step: bool = False, transformed_env: bool = False):
     if torchrl_wrapper:  # make_env's gym path before session 7: GymWrapper + DoubleToFloat + StepCounter
         env = torchrl_vector_env(sync_vector_env(functools.partial(gym.make, ENV), num_envs))
         env.set_seed(seed)
@@ -116,6 +119,8 @@ def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_samp
         env.set_seed(seed)
     else:
         env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
+        if transformed_env:  # before session 13's lean step: TorchRL's TransformedEnv step and step_mdp
+            env = TransformedEnv(env.base_env, Compose())
     return build_collector(env, make_policy(env) if mlp else None, frames_per_batch=frames, seed=seed,
                            direct_sampler=direct_sampler)
 
@@ -162,6 +167,9 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--vector-step-rows", action="store_true",
                         help="add ilrl MLP rows whose VectorGymEnv steps through SyncVectorEnv.step "
                              "(step_sub_envs=False, make_env's path before session 10)")
+    parser.add_argument("--transformed-env-rows", action="store_true",
+                        help="add ilrl MLP rows whose VectorGymEnv sits in TorchRL's TransformedEnv, not make_env's "
+                             "LeanTransformedEnv (its step and step_mdp, the path before session 13)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--profile", type=int, default=0, metavar="N",
                         help="after the table, cProfile the ilrl MLP collector at N envs (0: no profile)")
@@ -206,6 +214,12 @@ def main(argv: list[str] | None = None) -> dict:
             collectors.append(collector)
             rows.append(("ilrl collector, MLP policy, VectorGymEnv through SyncVectorEnv.step", "ilrl_mlp_vectorstep", n,
                          collector_chunk(collector)))
+    if args.transformed_env_rows:
+        for n in args.num_envs:
+            collector = ilrl_collector(n, frames, seed=0, mlp=True, transformed_env=True)
+            collectors.append(collector)
+            rows.append(("ilrl collector, MLP policy, VectorGymEnv in TorchRL's TransformedEnv", "ilrl_mlp_transformed",
+                         n, collector_chunk(collector)))
     if not args.no_random_policy:
         for n in args.num_envs:
             collector = ilrl_collector(n, frames, seed=0, mlp=False)
@@ -264,27 +278,25 @@ def main(argv: list[str] | None = None) -> dict:
                           "policy_us": total - env_path, "total_us": total})
     met_wall = [r["num_envs"] for r in results if r["kind"] == "ilrl_mlp" and r["ratio"] >= TARGET]
     met_cpu = [r["num_envs"] for r in results if r["kind"] == "ilrl_mlp" and r["ratio_cpu"] >= TARGET]
-    sampler_speedup = {}  # DirectSampler (the default) against the ProbabilisticActor, same run
-    for n in args.num_envs:
-        fast, actor = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_actor", n))
-        if actor is not None:
-            sampler_speedup[n] = {"wall": fast["env_steps_per_s"] / actor["env_steps_per_s"],
-                                  "cpu": fast["env_steps_per_cpu_s"] / actor["env_steps_per_cpu_s"]}
-    env_speedup = {}  # VectorGymEnv (make_env's default) against TorchRL's wrapper path, same run
-    for n in args.num_envs:
-        fast, wrapped = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_gymwrapper", n))
-        if wrapped is not None:
-            env_speedup[n] = {"wall": fast["env_steps_per_s"] / wrapped["env_steps_per_s"],
-                              "cpu": fast["env_steps_per_cpu_s"] / wrapped["env_steps_per_cpu_s"]}
-    sub_env_speedup = {}  # VectorGymEnv stepping the sub-envs itself against SyncVectorEnv.step, same run
-    for n in args.num_envs:
-        fast, vector_step = by_key.get(("ilrl_mlp", n)), by_key.get(("ilrl_mlp_vectorstep", n))
-        if vector_step is not None:
-            sub_env_speedup[n] = {"wall": fast["env_steps_per_s"] / vector_step["env_steps_per_s"],
-                                  "cpu": fast["env_steps_per_cpu_s"] / vector_step["env_steps_per_cpu_s"]}
+    def speedup_over(kind: str) -> dict:
+        """make_env's default collector against the ``kind`` rows, per num_envs, same run."""
+        out = {}
+        for n in args.num_envs:
+            fast, other = by_key.get(("ilrl_mlp", n)), by_key.get((kind, n))
+            if other is not None:
+                out[n] = {"wall": fast["env_steps_per_s"] / other["env_steps_per_s"],
+                          "cpu": fast["env_steps_per_cpu_s"] / other["env_steps_per_cpu_s"]}
+        return out
+
+    # DirectSampler against the ProbabilisticActor; VectorGymEnv against TorchRL's wrapper path
+    sampler_speedup, env_speedup = speedup_over("ilrl_mlp_actor"), speedup_over("ilrl_mlp_gymwrapper")
+    # VectorGymEnv stepping the sub-envs itself against SyncVectorEnv.step; LeanTransformedEnv against
+    # TorchRL's TransformedEnv
+    sub_env_speedup, lean_env_speedup = speedup_over("ilrl_mlp_vectorstep"), speedup_over("ilrl_mlp_transformed")
     summary = {
         "target": TARGET,
         "sub_env_step_speedup": sub_env_speedup,
+        "lean_transformed_env_speedup": lean_env_speedup,
         "direct_sampler_speedup": sampler_speedup,
         "vector_gym_env_speedup": env_speedup,
         "smallest_num_envs_meeting_target_wall": min(met_wall) if met_wall else None,
@@ -318,6 +330,9 @@ def main(argv: list[str] | None = None) -> dict:
     if sub_env_speedup:
         print("\nilrl MLP collector, sub-env steps / SyncVectorEnv.step (wall / CPU time): " + ", ".join(
             f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in sub_env_speedup.items()))
+    if lean_env_speedup:
+        print("\nilrl MLP collector, LeanTransformedEnv / TorchRL's TransformedEnv (wall / CPU time): " + ", ".join(
+            f"{n} envs {v['wall']:.2f}x / {v['cpu']:.2f}x" for n, v in lean_env_speedup.items()))
     if breakdown:
         print("\nCPU time per env step of the ilrl MLP collector, split by the rows above (us):\n")
         print("| num_envs | simulators (SyncVectorEnv) | TorchRL env + collector | policy (64x64 MLP) | total |")

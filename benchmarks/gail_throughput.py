@@ -55,8 +55,8 @@ Every row is timed in chunks (``--rounds`` rounds, or ``--disc-updates`` discrim
 repeats interleave all rows (the order rotates each repeat), after one warm-up chunk each; the
 tables report medians. Each chunk also records its process's CPU time (``time.process_time``; the
 imitation worker reports its own), whose ratio moves less when other jobs preempt the benchmark.
-The issue's targets: ilrl GAIL-PPO >= 2x imitation's env steps/s, and ilrl's discriminator step >=
-0.9x the plain loop's.
+The issue's targets: ilrl GAIL-PPO >= 2x imitation's env steps/s (checked for the eager recipe and
+for ``ppo.compile=true``), and ilrl's discriminator step >= 0.9x the plain loop's.
 
     python benchmarks/gail_throughput.py                    # ~2-3 min; markdown tables + JSON
     python benchmarks/gail_throughput.py --quick --no-imitation   # smoke test, ~20 s
@@ -495,8 +495,9 @@ def main(argv: list[str] | None = None) -> dict:
     for key, value in ratios.items():
         print(f"- {key}: {value['wall']:.2f}x (CPU time: {value['cpu']:.2f}x)")
     targets = {}
-    if "gail_vs_imitation" in ratios:
-        targets["gail_vs_imitation"] = {"target": TARGET_VS_IMITATION, **ratios["gail_vs_imitation"]}
+    for key in ("gail_vs_imitation", "gail_compiled_vs_imitation"):  # the recipe eager, and with ppo.compile=true
+        if key in ratios:
+            targets[key] = {"target": TARGET_VS_IMITATION, **ratios[key]}
     targets["disc_ilrl_vs_plain"] = {"target": TARGET_DISC, **ratios["disc_ilrl_vs_plain"]}
     for key, t in targets.items():
         t["met_wall"], t["met_cpu"] = t["wall"] >= t["target"], t["cpu"] >= t["target"]

@@ -187,7 +187,10 @@ class VectorGymEnv(EnvBase):
         self._observation_dtype = vector_env.single_observation_space.dtype
 
     def _tensor(self, array, dtype) -> torch.Tensor:
-        return torch.as_tensor(np.asarray(array), dtype=dtype, device=self.device)
+        # from_numpy then .to: what as_tensor(..., dtype, device) computes (the memory shared where the
+        # dtype matches), with less argument handling per call
+        tensor = torch.from_numpy(np.asarray(array)).to(dtype)
+        return tensor if self.device is None else tensor.to(self.device)
 
     def _zeros(self, dtype) -> torch.Tensor:
         """One [N, 1] entry per sub-env: a fresh episode's step count, or a false flag."""
@@ -218,11 +221,14 @@ class VectorGymEnv(EnvBase):
         truncated = self._tensor(truncated, torch.bool).reshape(-1, 1)
         if self.max_episode_steps is not None:
             truncated = truncated | (step_count >= self.max_episode_steps)
-        return TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32),
-                           keys.REWARD: self._tensor(reward, torch.float32).reshape(-1, 1),
-                           keys.STEP_COUNT: step_count, keys.DONE: terminated | truncated,
-                           keys.TERMINATED: terminated, keys.TRUNCATED: truncated},
-                          batch_size=self.batch_size, device=self.device)
+        # _new_unsafe skips the per-entry checks of TensorDict(...): every entry is made here, of the
+        # batch size and device the specs declare (tests/envs/test_vector.py checks them against the specs)
+        return TensorDict._new_unsafe(
+            {keys.OBSERVATION: self._tensor(observation, torch.float32),
+             keys.REWARD: self._tensor(reward, torch.float32).reshape(-1, 1),
+             keys.STEP_COUNT: step_count, keys.DONE: terminated | truncated,
+             keys.TERMINATED: terminated, keys.TRUNCATED: truncated},
+            batch_size=self.batch_size, device=self.device)
 
     def _step_sub_envs(self, action: np.ndarray) -> tuple[np.ndarray, ...]:
         """``SyncVectorEnv.step`` without the infos: fresh arrays each step, since the tensors
@@ -244,6 +250,10 @@ class VectorGymEnv(EnvBase):
         super().close(raise_if_closed=raise_if_closed)
 
 
+# what step_mdp leaves out of the root of a VectorGymEnv step (the done flags come again from "next")
+_NOT_CARRIED = frozenset({"next", "_reset", keys.REWARD, keys.DONE, keys.TERMINATED, keys.TRUNCATED})
+
+
 class LeanTransformedEnv(TransformedEnv):
     """A ``TransformedEnv`` whose step, while its transform is an empty ``Compose`` (what
     ``make_env`` builds for ``gym:`` and ``dmc:`` ids before a recipe appends anything), calls the
@@ -251,17 +261,44 @@ class LeanTransformedEnv(TransformedEnv):
     the inverse transform's shallow copy and the empty forward pass: about 55 us of an 8-env
     HalfCheetah step of 890 (BENCHMARKS.md, PPO, session 11). With any transform appended, or a
     partial step (``"_step"``) or a preset ``"next"`` in the input, it is ``TransformedEnv`` itself.
+    Its :meth:`step_and_maybe_reset`, a collector's per-step call, is written out the same way.
     """
 
-    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+    def _is_lean(self, tensordict: TensorDictBase) -> bool:
         transform = self.transform
-        if not (isinstance(transform, Compose) and len(transform) == 0) or "_step" in tensordict.keys() \
-                or "next" in tensordict.keys():
+        return isinstance(transform, Compose) and len(transform) == 0 and "_step" not in tensordict.keys() \
+            and "next" not in tensordict.keys()
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        if not self._is_lean(tensordict):
             return super()._step(tensordict)
         base = self.base_env
         next_tensordict = base._step(tensordict)
         base._complete_done(base.full_done_spec, next_tensordict)
         return next_tensordict
+
+    def step_and_maybe_reset(self, tensordict: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase]:
+        """What a collector calls each step. Over a :class:`VectorGymEnv` with an empty transform,
+        ``EnvBase.step``'s checks and ``step_mdp``'s key bookkeeping are written out for that env's
+        flat keys (its ``_step`` writes every done flag at the spec's shapes); about 110 us of a
+        4-env HalfCheetah step of 650 (BENCHMARKS.md, GAIL-PPO, session 13). Anything else (a
+        transform, a device cast, a nested entry such as a collector's trajectory ids, a compiled
+        step) goes through ``TransformedEnv``'s own."""
+        base = self.base_env
+        # (an empty Compose has no post-step_mdp hooks to run)
+        if not (type(base) is VectorGymEnv and self._is_lean(tensordict) and tensordict.device == self.device
+                and not self.__dict__.get("_torchrl_native_autoreset", False)
+                and self.__dict__.get("_compiled_step_and_maybe_reset") is None):
+            return super().step_and_maybe_reset(tensordict)
+        entries = {key: value for key, value in tensordict.items() if key not in _NOT_CARRIED}
+        if not all(isinstance(value, torch.Tensor) for value in entries.values()):
+            return super().step_and_maybe_reset(tensordict)
+        next_tensordict = base._step(tensordict)
+        tensordict.set("next", next_tensordict)
+        # step_mdp: this step's policy outputs, then the next observation, step count and flags
+        entries.update((key, value) for key, value in next_tensordict.items() if key != keys.REWARD)
+        carrier = TensorDict._new_unsafe(entries, batch_size=tensordict.batch_size, device=tensordict.device)
+        return tensordict, self.maybe_reset(carrier)
 
 
 def torchrl_vector_env(vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import torch
-from tensordict import TensorDictBase
+from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import InteractionType, TensorDictModule, TensorDictModuleBase
 from tensordict.nn.probabilistic import interaction_type
 from tensordict.utils import NestedKey
@@ -193,6 +193,7 @@ class DirectSampler(TensorDictModuleBase):
         self.in_keys = list(actor.in_keys)
         self.out_keys = list(actor.out_keys)
         self.param_keys = list(params.out_keys)
+        self._flat_keys = all(isinstance(key, str) for key in self.out_keys)
 
     @classmethod
     def wrap(cls, policy: TensorDictModuleBase) -> TensorDictModuleBase:
@@ -220,12 +221,17 @@ class DirectSampler(TensorDictModuleBase):
         outputs = self.network(*(tensordict.get(key) for key in self.in_keys))
         if not isinstance(outputs, tuple):
             outputs = (outputs,)
-        for key, value in zip(self.param_keys, outputs):
-            tensordict.set(key, value)
         if self.kind == "categorical":
             action, log_prob = categorical_sample(outputs[0])
         else:
             action, log_prob = unit_tanh_normal_rsample(*outputs)
-        tensordict.set(keys.ACTION, action)
-        tensordict.set(keys.SAMPLE_LOG_PROB, log_prob)
+        entries = (*zip(self.param_keys, outputs), (keys.ACTION, action), (keys.SAMPLE_LOG_PROB, log_prob))
+        if type(tensordict) is TensorDict and self._flat_keys and tensordict.device in (None, action.device):
+            # tensors computed here from the input's own entries, so of its batch size: TensorDict.set's
+            # checks of each (about 1.5 us a key) are skipped
+            for key, value in entries:
+                tensordict._set_str(key, value, validated=True, inplace=False)
+        else:
+            for key, value in entries:
+                tensordict.set(key, value)
         return tensordict

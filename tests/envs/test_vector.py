@@ -31,20 +31,26 @@ def torchrl_reference(env_id: str, num_envs: int, seed: int, max_episode_steps: 
     ("gym:HalfCheetah-v5", 40),      # truncations by max_episode_steps
     ("dmc:cheetah-run", 25),
 ])
-def test_collected_batches_equal_torchrl_wrapper(env_id, max_episode_steps):
+# without trajectory ids (what build_collector asks for) the carrier holds tensors only and
+# LeanTransformedEnv.step_and_maybe_reset takes its own path; with them, TransformedEnv's
+@pytest.mark.parametrize("track_traj_ids", [False, True])
+def test_collected_batches_equal_torchrl_wrapper(env_id, max_episode_steps, track_traj_ids):
     reference = torchrl_reference(env_id, 3, 5, max_episode_steps)
     env = make_env(env_id, num_envs=3, seed=5, max_episode_steps=max_episode_steps)
     torch.manual_seed(0)
     weights = torch.randn(reference.observation_spec["observation"].shape[-1], reference.action_spec.shape[-1])
     policy = TensorDictModule(lambda obs: torch.tanh(0.7 * obs @ weights), ["observation"], ["action"])
     ends = 0
-    for expected, got in zip(Collector(reference, policy, frames_per_batch=150, total_frames=450),
-                             Collector(env, policy, frames_per_batch=150, total_frames=450), strict=True):
+    options = dict(frames_per_batch=150, total_frames=450, track_traj_ids=track_traj_ids)
+    generic_steps = []
+    env.step = lambda tensordict: generic_steps.append(1) or type(env).step(env, tensordict)
+    for expected, got in zip(Collector(reference, policy, **options), Collector(env, policy, **options), strict=True):
         assert set(got.keys(True, True)) == set(expected.keys(True, True))
         for key in expected.keys(True, True):
             assert torch.equal(got[key], expected[key]), key
         ends += int(got["next", "done"].sum())
     assert ends > 0  # the comparison covered resets
+    assert bool(generic_steps) == track_traj_ids
     check_env_specs(env)
 
 
@@ -110,7 +116,7 @@ def test_lean_transformed_env_equals_transformed_env(appended):
         if appended:
             env.append_transform(RewardScaling(loc=1.0, scale=2.0))
         torch.manual_seed(0)
-        rollouts.append(env.rollout(80, break_when_any_done=False))
+        rollouts.append(env.rollout(80, break_when_any_done=False))  # through step_and_maybe_reset
     assert rollouts[0]["next", "done"].any()
     assert set(rollouts[0].keys(True, True)) == set(rollouts[1].keys(True, True))
     for key in rollouts[1].keys(True, True):
