@@ -44,7 +44,10 @@ HalfCheetah's shapes, the recipe's 64x64 tanh D(s, a)), ``loss="logistic"``,
   logistic loss as softplus of the logits, the per-sample gradient penalty at interpolates with
   target norm 1, expert, policy and interpolated rows in one forward pass, Adam). The baseline.
 - ilrl: ``build_discriminator`` + ``DiscriminatorLoss`` + ``optimizer_step`` (what
-  ``DiscriminatorTrainer.step`` runs after sampling).
+  ``DiscriminatorTrainer.step`` runs after sampling), with its detached diagnostics (accuracies,
+  logit means, gradient norm): the step the training loop logs, the last of each round's.
+- ilrl without diagnostics: the same with ``DiscriminatorLoss(diagnostics=False)``, the loop's
+  other steps (7 of 8 per round here). "a round's steps" weighs the two rows 7 : 1 in time.
 - torchrl: ``torchrl.objectives.GAILLoss(use_grad_penalty=True, gp_lambda=10)`` on the same MLP
   followed by a sigmoid (it applies BCE to probabilities and draws the interpolation per element:
   not the same math, a context row).
@@ -113,6 +116,7 @@ ROW_GAIL_COMPILED = "ilrl GAIL-PPO, ppo.compile=true"
 ROW_IMITATION = "imitation GAIL (SB3 PPO)"
 ROW_D_PLAIN = "plain PyTorch discriminator step"
 ROW_D_ILRL = "ilrl DiscriminatorLoss + optimizer_step"
+ROW_D_ILRL_LEAN = "ilrl DiscriminatorLoss(diagnostics=False) + optimizer_step"
 ROW_D_TORCHRL = "torchrl GAILLoss (sigmoid + BCE, per-element GP)"
 TARGET_VS_IMITATION = 2.0
 TARGET_DISC = 0.9
@@ -171,8 +175,8 @@ class IlrlGAIL:
         batch = next(self.collected)
         marks.append((time.perf_counter(), time.process_time()))
         self.trainer.observe(batch)
-        for _ in range(self.updates):
-            self.trainer.step()
+        for update in range(self.updates):  # as adversarial_ppo_loop: the last step's diagnostics are logged
+            self.trainer.step(diagnostics=update == self.updates - 1)
         marks.append((time.perf_counter(), time.process_time()))
         self.reward(batch)
         marks.append((time.perf_counter(), time.process_time()))
@@ -287,9 +291,13 @@ def discriminator_rows(cfg, env, pair: TensorDict, with_torchrl: bool) -> tuple[
     plain = PlainDiscriminator(obs_dim, act_dim, gp_cfg, seed=0)
     _, loss = ilrl_loss(0)
     optimizer = torch.optim.Adam(loss.parameters(), lr=gp_cfg.discriminator_optim.lr)
+    _, lean_loss = ilrl_loss(0)
+    lean_loss.diagnostics = False
+    lean_optimizer = torch.optim.Adam(lean_loss.parameters(), lr=gp_cfg.discriminator_optim.lr)
     rows = [
         (ROW_D_PLAIN, lambda: plain.step(e_obs, e_act, p_obs, p_act)),
         (ROW_D_ILRL, lambda: optimizer_step(loss(pair), optimizer)),
+        (ROW_D_ILRL_LEAN, lambda: optimizer_step(lean_loss(pair), lean_optimizer)),
     ]
     if with_torchrl:
         from torchrl.objectives import GAILLoss
@@ -444,6 +452,7 @@ def main(argv: list[str] | None = None) -> dict:
         "gail_compiled_vs_gail": (ROW_GAIL_COMPILED, ROW_GAIL),
         "ppo_vs_imitation": (ROW_PPO, ROW_IMITATION),
         "disc_ilrl_vs_plain": (ROW_D_ILRL, ROW_D_PLAIN),
+        "disc_ilrl_lean_vs_plain": (ROW_D_ILRL_LEAN, ROW_D_PLAIN),
         "disc_torchrl_vs_plain": (ROW_D_TORCHRL, ROW_D_PLAIN),
     }
     ratios = {key: {"wall": by_name[a]["per_s"] / by_name[b]["per_s"],
@@ -498,7 +507,17 @@ def main(argv: list[str] | None = None) -> dict:
     for key in ("gail_vs_imitation", "gail_compiled_vs_imitation"):  # the recipe eager, and with ppo.compile=true
         if key in ratios:
             targets[key] = {"target": TARGET_VS_IMITATION, **ratios[key]}
-    targets["disc_ilrl_vs_plain"] = {"target": TARGET_DISC, **ratios["disc_ilrl_vs_plain"]}
+    if "disc_ilrl_lean_vs_plain" in ratios:
+        # a round's discriminator steps as the loop runs them: all but the last without diagnostics
+        n = cfg.discriminator_optim.updates_per_iteration
+        ratios["disc_ilrl_round_vs_plain"] = {
+            m: n / ((n - 1) / ratios["disc_ilrl_lean_vs_plain"][m] + 1 / ratios["disc_ilrl_vs_plain"][m])
+            for m in ("wall", "cpu")}
+        print(f"- disc_ilrl_round_vs_plain: {ratios['disc_ilrl_round_vs_plain']['wall']:.2f}x "
+              f"(CPU time: {ratios['disc_ilrl_round_vs_plain']['cpu']:.2f}x; {n - 1} of {n} steps without diagnostics)")
+    for key in ("disc_ilrl_vs_plain", "disc_ilrl_round_vs_plain"):
+        if key in ratios:
+            targets[key] = {"target": TARGET_DISC, **ratios[key]}
     for key, t in targets.items():
         t["met_wall"], t["met_cpu"] = t["wall"] >= t["target"], t["cpu"] >= t["target"]
         verdict = "met" if t["met_wall"] and t["met_cpu"] else ("not met" if not (t["met_wall"] or t["met_cpu"])

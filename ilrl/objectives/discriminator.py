@@ -56,7 +56,9 @@ class DiscriminatorLoss(LossModule):
 
     Detached diagnostics: ``expert_accuracy`` (z_E > 0), ``policy_accuracy`` (z_π < 0),
     ``expert_logit_mean``, ``policy_logit_mean``, plus ``gradient_norm`` and ``entropy`` when
-    their terms are on.
+    their terms are on. ``diagnostics=False`` leaves them out (the ``loss_*`` terms are the same):
+    a loop that logs one step in several skips their ops on the others (about 3% of a 64x64 step
+    with gradient penalty, BENCHMARKS.md, GAIL-PPO, session 13).
 
     Why not torchrl's ``GAILLoss``: it applies BCE to probabilities under ``d_logits``, takes the
     penalty's norm per element, has no state-only inputs, no loss choice and no AIRL.
@@ -72,6 +74,8 @@ class DiscriminatorLoss(LossModule):
             given, the discriminator's in_keys must be the keys it names (after ``set_keys``);
             ``None`` takes whatever the discriminator reads.
         expert_weight, policy_weight: the balanced-risk weights.
+        diagnostics: compute the detached diagnostics (an attribute; :class:`~ilrl.rl.DiscriminatorTrainer`
+            turns it off for the steps it does not report).
 
     Example:
         >>> import torch
@@ -120,6 +124,7 @@ class DiscriminatorLoss(LossModule):
         input: str | None = None,
         expert_weight: float = 1.0,
         policy_weight: float = 1.0,
+        diagnostics: bool = True,
     ):
         if loss not in Fn.MARGIN_LOSSES:
             raise ValueError(f"loss must be one of {sorted(Fn.MARGIN_LOSSES)}, got {loss!r}")
@@ -149,6 +154,7 @@ class DiscriminatorLoss(LossModule):
         self.input = input
         self.expert_weight = float(expert_weight)
         self.policy_weight = float(policy_weight)
+        self.diagnostics = bool(diagnostics)
         self._check_input_keys()
 
     # -- keys ---------------------------------------------------------------------------------
@@ -300,17 +306,20 @@ class DiscriminatorLoss(LossModule):
                 with torch.enable_grad():
                     norm = Fn.gradient_norm(self._logits(points, flat_mlp), leaves).detach()
             out["loss_gradient_penalty"] = self.gradient_penalty * (norm - self.gp_target).pow(2).mean()
-            out["gradient_norm"] = norm.mean().detach()
+            if self.diagnostics:
+                out["gradient_norm"] = norm.mean().detach()
         if self.entropy_bonus:
             entropy = Fn.bernoulli_entropy(torch.cat([z_expert, z_policy], 0)).mean()
             out["loss_entropy"] = -self.entropy_bonus * entropy
-            out["entropy"] = entropy.detach()
+            if self.diagnostics:
+                out["entropy"] = entropy.detach()
         if self.weight_decay:
             squared = sum(p.pow(2).sum() for p in self.discriminator.parameters())
             out["loss_weight_decay"] = 0.5 * self.weight_decay * squared
-        z_expert, z_policy = z_expert.detach(), z_policy.detach()
-        out["expert_accuracy"] = (z_expert > 0).float().mean()
-        out["policy_accuracy"] = (z_policy < 0).float().mean()
-        out["expert_logit_mean"] = z_expert.mean()
-        out["policy_logit_mean"] = z_policy.mean()
+        if self.diagnostics:
+            z_expert, z_policy = z_expert.detach(), z_policy.detach()
+            out["expert_accuracy"] = (z_expert > 0).float().mean()
+            out["policy_accuracy"] = (z_policy < 0).float().mean()
+            out["expert_logit_mean"] = z_expert.mean()
+            out["policy_logit_mean"] = z_policy.mean()
         return TensorDict(out, batch_size=[])

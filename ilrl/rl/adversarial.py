@@ -31,6 +31,7 @@ from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
 from ilrl.experts import reference_returns
 from ilrl.objectives.bc import pretrain_bc
+from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
 from ilrl.rl.averaging import PolicyAverage
@@ -78,8 +79,10 @@ class DiscriminatorTrainer:
             self.history.extend(flat.select(*self.policy_keys, strict=False))
         self._latest = flat
 
-    def step(self, policy_batch: TensorDictBase | None = None) -> dict[str, float]:
-        """One update; ``policy_batch`` (when given) is observed first."""
+    def step(self, policy_batch: TensorDictBase | None = None, *, diagnostics: bool = True) -> dict[str, float]:
+        """One update; ``policy_batch`` (when given) is observed first. ``diagnostics=False``: a
+        :class:`~ilrl.objectives.DiscriminatorLoss` leaves its detached diagnostics out of this
+        step (its ``loss_*`` terms only; other losses report what they always do)."""
         if policy_batch is not None:
             self.observe(policy_batch)
         if self.history is not None:
@@ -92,7 +95,14 @@ class DiscriminatorTrainer:
         }, [])
         if self.prepare is not None:
             pair = self.prepare(pair)
-        return optimizer_step(self.loss(pair), self.optimizer)
+        loss = self.loss
+        if diagnostics or not isinstance(loss, DiscriminatorLoss):
+            return optimizer_step(loss(pair), self.optimizer)
+        kept, loss.diagnostics = loss.diagnostics, False
+        try:
+            return optimizer_step(loss(pair), self.optimizer)
+        finally:
+            loss.diagnostics = kept
 
 
 # Evaluation entries logged as learning curves (the rest of the dict is constant or a list).
@@ -130,8 +140,8 @@ def adversarial_ppo_loop(
         batch = next(collected)
         run.counters["env_steps"] += batch.numel()
         discriminator.observe(batch)
-        for _ in range(discriminator_updates):
-            disc_stats = discriminator.step()
+        for update in range(discriminator_updates):  # the last step's diagnostics are logged
+            disc_stats = discriminator.step(diagnostics=update == discriminator_updates - 1)
         extra = auxiliary(batch) if auxiliary is not None else {}
         if reward is not None:
             reward(batch)  # this batch's rewards from the networks just updated

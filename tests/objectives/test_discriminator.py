@@ -304,6 +304,19 @@ def test_contract_loss_terms_require_grad_and_diagnostics_are_detached():
     }
 
 
+def test_without_diagnostics_the_loss_terms_are_the_same():
+    disc = make_discriminator(3, 2)
+    options = dict(gradient_penalty=1.0, entropy_bonus=0.01, weight_decay=1e-3)
+    batch = data(group(8), group(8))
+    torch.manual_seed(3)
+    full = DiscriminatorLoss(disc, **options)(batch)
+    torch.manual_seed(3)  # the same interpolation coefficients
+    lean = DiscriminatorLoss(disc, diagnostics=False, **options)(batch)
+    assert set(lean.keys()) == {"loss_discriminator", "loss_gradient_penalty", "loss_entropy", "loss_weight_decay"}
+    for name in lean.keys():
+        assert torch.equal(lean[name], full[name]), name
+
+
 def test_inputs_are_not_modified_and_batch_shapes_may_differ():
     disc = make_discriminator(3, Categorical(4), input="state_action_next")
     expert = TensorDict(

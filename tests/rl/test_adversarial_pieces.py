@@ -40,6 +40,15 @@ def test_without_buffer_the_latest_batch_is_used():
     assert trainer.history is None and (trainer._latest["observation"] == 5.0).all()
 
 
+def test_steps_without_diagnostics_report_the_loss_terms_only():
+    loss = DiscriminatorLoss(make_discriminator(2, 1), gradient_penalty=1.0)
+    trainer = DiscriminatorTrainer(loss, torch.optim.SGD(loss.parameters(), lr=0.0), transitions(8), batch_size=16)
+    trainer.observe(transitions(10, offset=1.0))
+    assert set(trainer.step(diagnostics=False)) == {"loss_discriminator", "loss_gradient_penalty"}
+    assert loss.diagnostics  # restored for the next caller
+    assert {"expert_accuracy", "gradient_norm"} <= set(trainer.step())
+
+
 def test_reward_augmentation_adds_eta_times_the_env_reward():
     disc = TensorDictModule(lambda obs: torch.zeros(obs.shape[0], 1), ["observation"], ["logits"])
     batch = TensorDict({"observation": torch.zeros(3, 2), "next": {"reward": torch.tensor([[1.0], [2.0], [-1.0]])}}, [3])
