@@ -240,7 +240,8 @@ class DiscriminatorLoss(LossModule):
             eps = torch.rand(n, device=expert[0].device)
             points = []
             for x_e, x_p in zip(expert, policy):
-                x_e, x_p = x_e[:n], x_p[:n]
+                if x_e.shape[0] != n or x_p.shape[0] != n:
+                    x_e, x_p = x_e[:n], x_p[:n]
                 if x_e.is_floating_point():
                     points.append(Fn.interpolate(x_e, x_p, eps.to(x_e.dtype)))
                 else:  # flags and indices: each sample takes its nearer endpoint

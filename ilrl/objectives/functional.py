@@ -218,7 +218,8 @@ def gradient_norm(logits: torch.Tensor, inputs: list[torch.Tensor], eps: float =
         )
     n = logits.shape[0]
     # An input the network reads through a non-differentiable encoder contributes no gradient.
-    parts = [g.reshape(n, -1).pow(2).sum(-1) for g in grads if g is not None]
+    # (a [n, d] gradient is summed as it is: a reshape would add a node to the penalty's double backward)
+    parts = [(g if g.dim() == 2 else g.reshape(n, -1)).pow(2).sum(-1) for g in grads if g is not None]
     squared = parts[0]
     for part in parts[1:]:
         squared = squared + part
