@@ -11,11 +11,12 @@ import math
 
 import torch
 from tensordict import TensorDict, TensorDictBase
-from tensordict.nn import InteractionType, TensorDictModule, TensorDictModuleBase
+from tensordict.nn import InteractionType, NormalParamExtractor, TensorDictModule, TensorDictModuleBase
 from tensordict.nn.probabilistic import interaction_type
 from tensordict.utils import NestedKey
 from torch import nn
 from torch.nn import functional as F
+from torchrl.modules import MLP
 from torchrl.modules.distributions.continuous import TanhNormal, safetanh_noeps
 
 from ilrl.data import keys
@@ -43,6 +44,58 @@ def direct_network(module: TensorDictModuleBase, out_key: NestedKey | None = Non
     ):
         return module.module
     return None
+
+
+# Activation modules whose forward is exactly this one torch function.
+_ELEMENTWISE = {nn.Tanh: torch.tanh, nn.ReLU: torch.relu}
+
+
+def layer_calls(network: nn.Module) -> list | None:
+    """``network`` as a list of plain calls, for an ``nn.Sequential`` of ``nn.Linear`` and tanh / ReLU
+    layers (nested Sequentials and TorchRL's ``MLP`` with an int ``out_features`` included), which may
+    end in a parameter extractor such as :class:`~ilrl.modules.actors.NormalParams`, called through its
+    ``forward``. :func:`run_layer_calls` applies them in order and reads the parameters at each call.
+    These are the modules' own ops, so the outputs are bitwise the same. What it skips is
+    ``nn.Module``'s per-call dispatch: about 18 us of a 64x64 actor's 42 here. Returns ``None`` for
+    anything else, including a module with hooks.
+
+    Example:
+        >>> net = nn.Sequential(nn.Linear(3, 4), nn.Tanh(), nn.Linear(4, 2))
+        >>> x = torch.randn(5, 3)
+        >>> torch.equal(run_layer_calls(layer_calls(net), x), net(x))
+        True
+    """
+    calls = []
+
+    def walk(module: nn.Module, last: bool) -> bool:
+        if module._forward_hooks or module._forward_pre_hooks or module._backward_hooks:
+            return False
+        kind = type(module)
+        if kind is nn.Sequential or (kind is MLP and not module._reshape_out):  # MLP: one input, flat output
+            children = list(module)
+            return all(walk(child, last and i == len(children) - 1) for i, child in enumerate(children))
+        if kind is nn.Linear:
+            calls.append((_linear, module))
+        elif kind in _ELEMENTWISE:
+            calls.append((_ELEMENTWISE[kind], None))
+        elif last and isinstance(module, NormalParamExtractor):
+            calls.append((module.forward, None))
+        else:
+            return False
+        return True
+
+    return calls if walk(network, True) else None
+
+
+def _linear(x: torch.Tensor, layer: nn.Linear) -> torch.Tensor:
+    return F.linear(x, layer.weight, layer.bias)
+
+
+def run_layer_calls(calls: list, x: torch.Tensor):
+    """Apply :func:`layer_calls`' list to ``x``."""
+    for function, module in calls:
+        x = function(x) if module is None else function(x, module)
+    return x
 
 
 def module_outputs(module: TensorDictModuleBase, tensordict: TensorDictBase) -> dict:
@@ -189,6 +242,8 @@ class DirectSampler(TensorDictModuleBase):
         object.__setattr__(self, "actor", actor)
         params = parameter_module(actor)
         object.__setattr__(self, "network", direct_network(params))
+        # one input: the network's layers called one by one (bitwise the same)
+        self._layer_calls = layer_calls(self.network) if len(actor.in_keys) == 1 else None
         self.kind = kind
         self.in_keys = list(actor.in_keys)
         self.out_keys = list(actor.out_keys)
@@ -218,7 +273,10 @@ class DirectSampler(TensorDictModuleBase):
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
         if interaction_type() is not InteractionType.RANDOM:
             return self.actor(tensordict)
-        outputs = self.network(*(tensordict.get(key) for key in self.in_keys))
+        if self._layer_calls is not None:
+            outputs = run_layer_calls(self._layer_calls, tensordict.get(self.in_keys[0]))
+        else:
+            outputs = self.network(*(tensordict.get(key) for key in self.in_keys))
         if not isinstance(outputs, tuple):
             outputs = (outputs,)
         if self.kind == "categorical":

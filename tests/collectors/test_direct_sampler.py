@@ -78,3 +78,21 @@ def test_a_collector_with_the_sampler_collects_the_actors_batch():
     fast, slow = collect(True), collect(False)
     for key in ("action", "action_log_prob", ("next", "observation")):
         assert torch.equal(fast[key], slow[key]), key
+
+
+@pytest.mark.parametrize("activation", ["tanh", "relu"])
+def test_the_actor_network_runs_as_plain_layer_calls(activation):
+    """DirectSampler calls a make_actor network's layers one by one; the draws above stay bitwise."""
+    from torch import nn
+
+    from ilrl.modules.direct import layer_calls, run_layer_calls
+
+    actor = make_actor(OBS, Bounded(-1.0, 1.0, shape=(2,)), distribution="tanh_normal", activation=activation)
+    policy = DirectSampler.wrap(actor)
+    assert policy._layer_calls is not None
+    x = observations()["observation"]
+    assert all(torch.equal(a, b) for a, b in zip(run_layer_calls(policy._layer_calls, x), policy.network(x)))
+    hooked = nn.Sequential(nn.Linear(2, 2), nn.Tanh())
+    hooked[0].register_forward_hook(lambda *args: None)
+    assert layer_calls(hooked) is None
+    assert layer_calls(nn.Sequential(nn.Linear(2, 2), nn.ELU())) is None  # not a listed activation
