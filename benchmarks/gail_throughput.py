@@ -501,20 +501,19 @@ def main(argv: list[str] | None = None) -> dict:
             print(f"| {r['row']} | {r['per_s']:,.0f} | {r['per_s_min']:,.0f}-{r['per_s_max']:,.0f} | "
                   f"{1e6 / r['per_cpu_s']:,.0f} | {fmt(r['ratio'])} | {fmt(r['ratio_cpu'])} |")
     print()
+    n_disc = cfg.discriminator_optim.updates_per_iteration
+    if "disc_ilrl_lean_vs_plain" in ratios:
+        # a round's discriminator steps as the loop runs them: all but the last without diagnostics
+        ratios["disc_ilrl_round_vs_plain"] = {
+            m: n_disc / ((n_disc - 1) / ratios["disc_ilrl_lean_vs_plain"][m] + 1 / ratios["disc_ilrl_vs_plain"][m])
+            for m in ("wall", "cpu")}
     for key, value in ratios.items():
-        print(f"- {key}: {value['wall']:.2f}x (CPU time: {value['cpu']:.2f}x)")
+        print(f"- {key}: {value['wall']:.2f}x (CPU time: {value['cpu']:.2f}x)"
+              + (f"; {n_disc - 1} of {n_disc} steps without diagnostics" if key == "disc_ilrl_round_vs_plain" else ""))
     targets = {}
     for key in ("gail_vs_imitation", "gail_compiled_vs_imitation"):  # the recipe eager, and with ppo.compile=true
         if key in ratios:
             targets[key] = {"target": TARGET_VS_IMITATION, **ratios[key]}
-    if "disc_ilrl_lean_vs_plain" in ratios:
-        # a round's discriminator steps as the loop runs them: all but the last without diagnostics
-        n = cfg.discriminator_optim.updates_per_iteration
-        ratios["disc_ilrl_round_vs_plain"] = {
-            m: n / ((n - 1) / ratios["disc_ilrl_lean_vs_plain"][m] + 1 / ratios["disc_ilrl_vs_plain"][m])
-            for m in ("wall", "cpu")}
-        print(f"- disc_ilrl_round_vs_plain: {ratios['disc_ilrl_round_vs_plain']['wall']:.2f}x "
-              f"(CPU time: {ratios['disc_ilrl_round_vs_plain']['cpu']:.2f}x; {n - 1} of {n} steps without diagnostics)")
     for key in ("disc_ilrl_vs_plain", "disc_ilrl_round_vs_plain"):
         if key in ratios:
             targets[key] = {"target": TARGET_DISC, **ratios[key]}
