@@ -133,6 +133,26 @@ def normalized_return(value: float, expert_return: float, random_return: float) 
     return (value - random_return) / (expert_return - random_return)
 
 
+def ranking_auc(scores: torch.Tensor, positive: torch.Tensor) -> float | None:
+    """ROC AUC of ``scores`` for the ``positive`` samples against the others: the probability that
+    a random positive scores above a random negative (ties count ½); None if either group is
+    empty. 0.5: no ranking; 1: every positive above every negative.
+
+    Example:
+        >>> ranking_auc(torch.tensor([0.9, 0.1, 0.4, 0.3]), torch.tensor([True, False, True, False]))
+        1.0
+    """
+    scores, positive = scores.reshape(-1).double(), positive.reshape(-1).bool()
+    n_pos, n_neg = int(positive.sum()), int((~positive).sum())
+    if n_pos == 0 or n_neg == 0:
+        return None
+    # Mann-Whitney: the positives' rank sum, with tied scores given their mean rank.
+    values, inverse, counts = scores.unique(return_inverse=True, return_counts=True)
+    mean_rank = counts.cumsum(0).double() - (counts.double() - 1) / 2
+    rank_sum = mean_rank[inverse][positive].sum()
+    return float((rank_sum - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
+
+
 class UniformRandomPolicy(TensorDictModuleBase):
     """Uniform random actions from an env's action spec (random_return baseline)."""
 

@@ -14,6 +14,7 @@ from ilrl.evaluation import (
     first_episode_mask,
     mode_recovery,
     normalized_return,
+    ranking_auc,
     rollout_returns,
 )
 from ilrl.experts import DoorsExpert
@@ -128,3 +129,15 @@ def test_lane_modes_are_the_share_of_steps_in_each_lane():
     assert styles["modes_recovered"] == 2 and styles["assignment"] == [0, 1]
     assert min(styles["mode_share"][0][0], styles["mode_share"][1][1]) > 0.9
     assert MODES["lane-multimodal"][1] == 2
+
+
+def test_ranking_auc_counts_ordered_pairs_and_halves_ties():
+    positive = torch.tensor([True, False, True, False])
+    assert ranking_auc(torch.tensor([0.9, 0.1, 0.4, 0.3]), positive) == 1.0
+    assert ranking_auc(torch.tensor([0.0, 1.0, 2.0, 3.0]), positive) == 0.25  # 1 of the 4 pairs in order
+    assert ranking_auc(torch.tensor([1.0, 1.0, 2.0, 0.0]), positive) == 0.875  # (1 + ½ + 1 + 1) / 4
+    assert ranking_auc(torch.ones(3), torch.tensor([True, False, False])) == 0.5
+    assert ranking_auc(torch.ones(3), torch.ones(3, dtype=torch.bool)) is None
+    scores, labels = torch.randn(50, generator=torch.Generator().manual_seed(0)), torch.arange(50) % 3 == 0
+    brute = sum(float(a > b) + 0.5 * float(a == b) for a in scores[labels] for b in scores[~labels])
+    assert ranking_auc(scores, labels) == pytest.approx(brute / (labels.sum() * (~labels).sum()).item())

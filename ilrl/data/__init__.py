@@ -15,6 +15,7 @@ from ilrl.data.noisy import (
     mix_demonstrations,
     noise_count,
     noisy_demonstrations,
+    source_of_transitions,
 )
 from ilrl.data.normalize import ObservationNormalizer
 from ilrl.data.rows import gather_rows
@@ -37,6 +38,7 @@ __all__ = [
     "noise_count",
     "noisy_demonstrations",
     "save_demonstrations",
+    "source_of_transitions",
     "subset_trajectories",
     "validate_demonstrations",
 ]

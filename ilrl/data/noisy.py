@@ -298,6 +298,16 @@ NOISY_OPTIONS = ("noise_rate", "n_expert_samples", "noise", "snapshots", "action
                  "segment_length", "counts", "seed")
 
 
+def source_of_transitions(demonstrations: TensorDictBase, metadata: Mapping) -> torch.Tensor | None:
+    """Each transition's source in a mixed set, from its metadata (0: the expert, i > 0: the
+    i-th non-expert source, ``metadata["noise"]["source_names"]``), or None for a set that is
+    not a mix. For diagnostics only: a learner never reads it."""
+    sources = (metadata.get("noise") or {}).get("episode_sources")
+    if not sources:
+        return None
+    return torch.tensor(sources, dtype=torch.int64)[demonstrations[keys.EPISODE].reshape(-1)]
+
+
 def build_noisy_demonstrations(env_id: str, demos: Mapping, *, seed: int) -> TensorDictReplayBuffer:
     """A recipe's ``demos`` sub-config: ``path`` (a saved set, e.g. the one a sweep built once for
     all methods: loaded as is, the noise keys ignored) or :func:`noisy_demonstrations`'s keyword

@@ -36,6 +36,44 @@ def pseudo_label_indices(scores: torch.Tensor, size: int, threshold: float = 0.0
     return below[scores[below].argsort()[:size]]
 
 
+def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size: int, candidates: int,
+                         threshold: float = 0.0, draws: int = 100,
+                         generator: torch.Generator | None = None) -> dict[str, float]:
+    """How pure a classifier's pseudo-labels are on a set whose true sources are known (a
+    diagnostic: the labels come from the mix's metadata, never from the learner's data).
+
+    ``scores`` [n] are the classifier's logits on the noisy demonstrations and ``nonexpert`` [n]
+    marks the non-expert ones. Returns ``labelled_nonexpert`` (the fraction of the set scored
+    below ``threshold``), ``threshold_precision`` (the fraction of those that are non-expert),
+    ``threshold_recall`` (the fraction of the non-expert ones scored below it), and, over
+    ``draws`` random draws of ``candidates`` samples as :class:`CoTrainingBatches` makes them,
+    ``picks`` (the mean number :func:`pseudo_label_indices` keeps, at most ``size``) and
+    ``pick_precision`` (the fraction of all picks that are non-expert; NaN with no pick).
+
+    Example:
+        >>> q = pseudo_label_quality(torch.tensor([-2.0, -1.0, 1.0, 2.0]), torch.tensor([True, False, False, False]),
+        ...                          size=1, candidates=4, draws=1)
+        >>> q["threshold_precision"], q["pick_precision"], q["picks"]
+        (0.5, 1.0, 1.0)
+    """
+    scores, nonexpert = scores.reshape(-1), nonexpert.reshape(-1).bool()
+    if scores.shape != nonexpert.shape:
+        raise ValueError(f"scores {tuple(scores.shape)} and nonexpert {tuple(nonexpert.shape)} differ in size")
+    below = scores < threshold
+    n_picked = n_true = 0
+    for _ in range(draws):
+        drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
+        picked = drawn[pseudo_label_indices(scores[drawn], size, threshold)]
+        n_picked, n_true = n_picked + picked.numel(), n_true + int(nonexpert[picked].sum())
+    return {
+        "labelled_nonexpert": float(below.float().mean()),
+        "threshold_precision": float(nonexpert[below].float().mean()) if below.any() else float("nan"),
+        "threshold_recall": float(below[nonexpert].float().mean()) if nonexpert.any() else float("nan"),
+        "picks": n_picked / draws,
+        "pick_precision": n_true / n_picked if n_picked else float("nan"),
+    }
+
+
 class RILCoLoss(LossModule):
     """RIL-Co (Tangkaratt, Charoenphakdee & Sugiyama 2021, "Robust Imitation Learning from Noisy
     Demonstrations", source 004): two classifiers g1, g2 (logits, **high = expert**) trained on

@@ -106,7 +106,8 @@ class DiscriminatorTrainer:
 
 
 # Evaluation entries logged as learning curves (the rest of the dict is constant or a list).
-EVAL_CURVES = ("return_mean", "return_std", "normalized_return", "mode_accuracy", "modes_recovered")
+EVAL_CURVES = ("return_mean", "return_std", "normalized_return", "mode_accuracy", "modes_recovered",
+               "demo_expert_auc", "demo_pick_precision")
 
 
 def adversarial_ppo_loop(

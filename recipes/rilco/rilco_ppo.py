@@ -12,40 +12,63 @@ BC on the same data is the bc recipe with ``demos.path=<run_dir>/demos`` (``comp
 
 from __future__ import annotations
 
+import math
+
 import hydra
 import torch
 from omegaconf import DictConfig, open_dict
 
 from ilrl.builders import build_discriminator, eval_episodes
-from ilrl.data import build_noisy_demonstrations, save_demonstrations
+from ilrl.data import build_noisy_demonstrations, save_demonstrations, source_of_transitions
 from ilrl.data.validate import as_tensordict
-from ilrl.evaluation import evaluate
+from ilrl.evaluation import evaluate, ranking_auc
 from ilrl.experts import reference_returns
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
-from ilrl.objectives.rilco import CoTrainingBatches
+from ilrl.objectives.rilco import CoTrainingBatches, pseudo_label_quality
 from ilrl.recipes import print_result
 from ilrl.rl.adversarial import ImitationSetup, train_adversarial_ppo
 from ilrl.run import Run
 
 METHODS = ("rilco", "gail")
+DIAGNOSTIC_DRAWS = 20  # random candidate sets per evaluation for demo_pick_precision
 
 
-def expert_auc(network, demonstrations, metadata: dict) -> float | None:
-    """How well the policy's logit ranks the expert transitions of the noisy demonstrations above
-    the non-expert ones (ROC AUC; 0.5: not at all). Reads the mix's labels from the metadata,
-    for this diagnostic only."""
-    sources = (metadata.get("noise") or {}).get("episode_sources")
-    if not sources:
-        return None
-    is_expert = torch.tensor(sources)[demonstrations["episode"]] == 0
-    if is_expert.all() or not is_expert.any():
-        return None
+def demo_diagnostics(network, demonstrations, metadata: dict, *, size: int, candidates: int,
+                     threshold: float = 0.0) -> dict:
+    """How the policy's reward network sees the noisy demonstrations, from the mix's labels in the
+    metadata (for this diagnostic only; the learner never reads them): ``demo_expert_auc``, how
+    well its logit ranks the expert transitions above the non-expert ones (ROC AUC; 0.5: not at
+    all), and ``demo_pick_precision``, the fraction of non-expert transitions among the
+    pseudo-labels it would pick (:func:`~ilrl.objectives.rilco.pseudo_label_quality`, on fixed
+    draws, so it leaves the run's random streams alone). Empty for a set that is not a mix."""
+    sources = source_of_transitions(demonstrations, metadata)
+    if sources is None:
+        return {}
     with torch.no_grad():
-        z = module_output(network, demonstrations).reshape(-1)
-    ranks = z.argsort().argsort().double() + 1  # ties are measure-zero for float logits
-    n_pos, n_neg = int(is_expert.sum()), int((~is_expert).sum())
-    return float((ranks[is_expert].sum() - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
+        z = module_output(network, demonstrations)
+    quality = pseudo_label_quality(z, sources > 0, size=size, candidates=candidates, threshold=threshold,
+                                   draws=DIAGNOSTIC_DRAWS, generator=torch.Generator().manual_seed(0))
+    precision = quality["pick_precision"]  # NaN when nothing is picked: no value, not a curve point
+    return {"demo_expert_auc": ranking_auc(z, sources == 0),
+            "demo_pick_precision": None if math.isnan(precision) else precision}
+
+
+def build_objective(cfg: DictConfig, setup: ImitationSetup):
+    """The method's classifier loss, the network the policy's reward reads, and the hook that
+    fills each discriminator batch (RIL-Co's co-training halves; None for GAIL)."""
+    if cfg.method == "gail":
+        discriminator = build_discriminator(cfg.discriminator, setup.env)
+        return DiscriminatorLoss(discriminator, loss=cfg.loss, **cfg.discriminator_loss), discriminator, None
+    classifiers = [build_discriminator(cfg.discriminator, setup.env) for _ in range(2)]
+    loss = RILCoLoss(*classifiers, loss=cfg.loss, **cfg.discriminator_loss, **cfg.rilco)
+    batches = CoTrainingBatches(setup.expert, batch_size=cfg.discriminator_optim.batch_size,
+                                candidate_ratio=cfg.co_training.candidate_ratio)
+
+    def prepare(actor, pair):  # the expert [2, n] and candidates [2, 5n] groups from the two halves
+        return batches.fill(pair)
+
+    return loss, loss.reward_module(cfg.reward.combine), prepare
 
 
 def train(cfg: DictConfig) -> dict:
@@ -62,24 +85,17 @@ def train(cfg: DictConfig) -> dict:
     with open_dict(setup_cfg):
         setup_cfg.demos = {"path": str(path)}
     setup = ImitationSetup.from_config(setup_cfg)
-    if cfg.method == "gail":
-        discriminator = build_discriminator(cfg.discriminator, setup.env)
-        loss = DiscriminatorLoss(discriminator, loss=cfg.loss, **cfg.discriminator_loss)
-        reward_network, prepare = discriminator, None
-    else:
-        classifiers = [build_discriminator(cfg.discriminator, setup.env) for _ in range(2)]
-        loss = RILCoLoss(*classifiers, loss=cfg.loss, **cfg.discriminator_loss, **cfg.rilco)
-        batches = CoTrainingBatches(setup.expert, batch_size=cfg.discriminator_optim.batch_size,
-                                    candidate_ratio=cfg.co_training.candidate_ratio)
-        reward_network = loss.reward_module(cfg.reward.combine)
-
-        def prepare(actor, pair):  # the expert [2, n] and candidates [2, 5n] groups from the two halves
-            return batches.fill(pair)
-
+    loss, reward_network, prepare = build_objective(cfg, setup)
     reference = reference_returns(cfg.env)  # normalized_return in eval/ and metrics (the noisy sets are the zoo's)
 
-    def evaluation(policy) -> dict:
-        return evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference)
+    demos = as_tensordict(setup.expert)
+    pick_sizes = dict(size=cfg.rilco.pseudo_label_size or cfg.discriminator_optim.batch_size,
+                      candidates=cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size,
+                      threshold=cfg.rilco.pseudo_label_threshold)
+
+    def evaluation(policy) -> dict:  # the reward's view of the noisy set beside the returns (eval/ curves)
+        return {**evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference),
+                **demo_diagnostics(reward_network, demos, setup.demos.metadata, **pick_sizes)}
 
     actor = train_adversarial_ppo(cfg, run, setup, loss=loss, reward_network=reward_network, prepare=prepare,
                                   evaluation=evaluation)
@@ -88,7 +104,6 @@ def train(cfg: DictConfig) -> dict:
         evaluation(actor),
         n_demo_transitions=len(setup.demos), method=cfg.method, loss=cfg.loss, reward_form=cfg.reward.form,
         noise_rate=noise.get("noise_rate"), realised_noise_rate=noise.get("realised_noise_rate"),
-        demo_expert_auc=expert_auc(reward_network, as_tensordict(setup.expert), setup.demos.metadata),
     )
 
 

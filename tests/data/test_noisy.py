@@ -13,6 +13,7 @@ from ilrl.data import (
     noise_count,
     noisy_demonstrations,
     save_demonstrations,
+    source_of_transitions,
     validate_demonstrations,
 )
 from ilrl.data.validate import DemonstrationError, as_tensordict, episode_bounds
@@ -80,6 +81,8 @@ def test_episode_sources_name_each_rows_source(sources):
     td = mixed[:]
     recorded = torch.tensor(mixed.metadata["noise"]["episode_sources"])[td["episode"]]
     assert torch.equal(recorded, td["tag"])
+    assert torch.equal(source_of_transitions(td, mixed.metadata), td["tag"])
+    assert source_of_transitions(td, {}) is None  # not a mix
 
 
 @pytest.mark.parametrize("unit", ["segment", "trajectory", "transition"])

@@ -5,6 +5,8 @@ TorchRL contract, the shared reward network, and an "it learns" test on a toy no
 (tests/objectives/test_discriminator.py::test_symmetry_property); here the property is checked
 where RIL-Co relies on it: the risk against the mixture decomposes as the paper's lemma says."""
 
+import math
+
 import pytest
 import torch
 from hypothesis import given, settings
@@ -16,7 +18,7 @@ from torch import nn
 from ilrl.modules import make_discriminator
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
 from ilrl.objectives import functional as Fn
-from ilrl.objectives.rilco import CoClassifierLogits, CoTrainingBatches, pseudo_label_indices
+from ilrl.objectives.rilco import CoClassifierLogits, CoTrainingBatches, pseudo_label_indices, pseudo_label_quality
 from ilrl.rewards import DiscriminatorReward, gail_reward
 
 SYMMETRIC = sorted(Fn.SYMMETRIC_LOSS_CONSTANTS)
@@ -65,6 +67,27 @@ def test_pseudo_labels_on_a_toy_mixture_with_known_labels():
     index = pseudo_label_indices(x, 128)  # the classifier's logit is x itself
     assert index.numel() == 128 and not labels[index].any()
     assert torch.equal(x[index], x[~labels].sort().values[:128])
+
+
+def test_pseudo_label_quality_on_a_toy_mixture_with_known_labels():
+    """Scores -3, -2, -1 on three non-expert samples, -0.5 on an expert one, 1-6 on the rest: four
+    are below 0, three of them non-expert; with every candidate drawn the two picks are the two
+    lowest, both non-expert. A scorer that inverts the labels picks experts only."""
+    scores = torch.tensor([-3.0, -2.0, -1.0, -0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    nonexpert = torch.tensor([True, True, True, False, True] + [False] * 5)
+    q = pseudo_label_quality(scores, nonexpert, size=2, candidates=10, draws=3)
+    assert q == pytest.approx({"labelled_nonexpert": 0.4, "threshold_precision": 0.75, "threshold_recall": 0.75,
+                               "picks": 2.0, "pick_precision": 1.0})
+    inverted = pseudo_label_quality(-scores, nonexpert, size=2, candidates=10, draws=3)
+    assert inverted["pick_precision"] == 0.0 and inverted["picks"] == 2.0
+    none = pseudo_label_quality(scores.abs(), nonexpert, size=2, candidates=10, draws=2)
+    assert none["picks"] == 0.0 and math.isnan(none["pick_precision"]) and math.isnan(none["threshold_precision"])
+    # partial draws: the picks are still the lowest of each draw, so drawn at random they mix both sources
+    partial = pseudo_label_quality(scores, nonexpert, size=1, candidates=5, draws=200,
+                                   generator=torch.Generator().manual_seed(0))
+    assert 0.6 < partial["pick_precision"] < 1.0 and partial["picks"] <= 1.0
+    with pytest.raises(ValueError, match="differ in size"):
+        pseudo_label_quality(scores, nonexpert[:3], size=2, candidates=10)
 
 
 def test_each_classifier_learns_from_the_other_ones_picks():

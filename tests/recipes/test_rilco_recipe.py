@@ -1,5 +1,6 @@
-"""The RIL-Co recipe (tiny budgets): RIL-Co and the GAIL baseline on one saved noisy set, and the
-comparison sweep's quick mode (CSV, figure, resume by skipping finished runs)."""
+"""The RIL-Co recipe (tiny budgets): RIL-Co and the GAIL baseline on one saved noisy set, their
+diagnostic curves and ``diagnose.py`` on their checkpoints, and the comparison sweep's quick mode
+(CSV, figure, resume by skipping finished runs)."""
 
 import importlib.util
 import json
@@ -27,13 +28,35 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     assert not (tmp_path / "gail" / "demos").exists()  # a given set is read, not copied
     with pytest.raises(ValueError, match="method must be one of"):
         run_recipe("rilco_ppo", [*SMOKE, "method=bc", f"run_dir={tmp_path / 'bc'}", "progress=false"])
+    # the reward's view of the noisy set is a curve beside the returns
+    auc_curve = (tmp_path / "rilco" / "logs" / "scalars" / "eval" / "demo_expert_auc.csv").read_text().splitlines()
+    assert len(auc_curve) == 2 and float(auc_curve[-1].split(",")[1]) == pytest.approx(on_disk["demo_expert_auc"])
+    assert 0.0 <= on_disk["demo_pick_precision"] <= 1.0
+
+    # diagnose.py rebuilds each run from its folder and reads its classifiers from the checkpoint
+    diagnose = load_script("diagnose")
+    rows = diagnose.diagnose(tmp_path / "rilco", draws=5)
+    assert [r["network"] for r in rows] == ["classifier1", "classifier2", "reward"]
+    assert rows[2]["auc"] == pytest.approx(on_disk["demo_expert_auc"])  # the trained weights, not fresh ones
+    assert rows[0]["noise"] == pytest.approx(1333 / 3333) and all(0 <= r["pick_precision"] <= 1 for r in rows)
+    (gail_row,) = diagnose.diagnose(tmp_path / "gail", draws=5)
+    assert gail_row["network"] == "discriminator" and gail_row["auc"] == pytest.approx(gail["demo_expert_auc"])
+    assert "| classifier1 |" in diagnose.table(rows)
+    with pytest.raises(FileNotFoundError, match="no checkpoint"):
+        (tmp_path / "empty").mkdir()
+        (tmp_path / "empty" / "config.yaml").write_text((tmp_path / "rilco" / "config.yaml").read_text())
+        diagnose.diagnose(tmp_path / "empty")
+
+
+def load_script(name):
+    spec = importlib.util.spec_from_file_location(f"rilco_{name}", available_recipes()["rilco_ppo"].parent / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def load_compare():
-    spec = importlib.util.spec_from_file_location("rilco_compare", available_recipes()["rilco_ppo"].parent / "compare.py")
-    compare = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(compare)
-    return compare
+    return load_script("compare")
 
 
 def test_compare_quick_writes_csv_and_figure_and_skips_finished_runs(tmp_path):

@@ -1,0 +1,134 @@
+"""What the classifiers of finished ``rilco_ppo`` runs learned about their noisy demonstrations:
+for each classifier (RIL-Co's two, GAIL's one) and for the policy's reward network, how well it
+ranks the set's expert transitions above the non-expert ones, what it scores each group, and how
+pure the pseudo-labels it would pick are. The true sources come from the set's ``metadata.json``;
+the learner never reads them.
+
+    python recipes/rilco/diagnose.py runs/rilco_walker_nowarm/runs/gym_Walker2d-v5/rilco_*/noise0.4/seed*
+    python recipes/rilco/diagnose.py <run dirs> --csv diagnose.csv
+
+Each run is rebuilt from its ``config.yaml`` (the set, the normaliser fitted on it, the networks)
+and its classifiers are loaded from its latest checkpoint. Columns, per network:
+
+- ``auc``: ROC AUC of its logit, expert above non-expert (0.5: no ranking);
+- ``z_expert``, ``z_nonexpert``: its mean logit on each group;
+- ``below0``: the fraction of the set it scores below the pseudo-label threshold (the true non-expert
+  fraction is ``noise``), ``precision`` and ``recall`` of those as non-expert labels;
+- ``picks``, ``pick_precision``: the pseudo-labels it would hand the other classifier in one step
+  (at most ``pseudo_label_size`` of ``candidate_ratio x batch_size`` candidates, the lowest below the
+  threshold) and the fraction of them that are non-expert, over 200 random candidate draws.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import importlib.util
+import sys
+from pathlib import Path
+
+import torch
+from omegaconf import OmegaConf, open_dict
+from torchrl.checkpoint import Checkpoint, CheckpointRotation
+
+from ilrl.data import source_of_transitions
+from ilrl.data.validate import as_tensordict
+from ilrl.evaluation import ranking_auc
+from ilrl.modules.direct import module_output
+from ilrl.objectives.rilco import pseudo_label_quality
+from ilrl.rl.adversarial import ImitationSetup
+
+DRAWS = 200
+FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert", "z_nonexpert", "below0", "precision",
+          "recall", "picks", "pick_precision"]
+
+
+def _recipe():
+    spec = importlib.util.spec_from_file_location("rilco_ppo_recipe", Path(__file__).with_name("rilco_ppo.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def load_run(run_dir: Path):
+    """The run's config, its set-up (noisy set, normaliser, envs) and its classifier loss with the
+    latest checkpoint's weights."""
+    cfg = OmegaConf.load(run_dir / "config.yaml")
+    if cfg.get("method") not in ("rilco", "gail"):
+        raise ValueError(f"{run_dir} is not a rilco_ppo run (method={cfg.get('method')!r})")
+    latest = CheckpointRotation(run_dir / "checkpoints", keep_last=1).latest()  # read only: nothing is pruned
+    if latest is None:
+        raise FileNotFoundError(f"no checkpoint in {run_dir / 'checkpoints'}")
+    setup_cfg = cfg.copy()
+    with open_dict(setup_cfg):
+        setup_cfg.demos = {"path": str(cfg.demos.path or run_dir / "demos")}
+        setup_cfg.num_envs = setup_cfg.eval_num_envs = 1  # the envs only give the networks their specs
+    setup = ImitationSetup.from_config(setup_cfg)
+    loss, reward_network, _ = _recipe().build_objective(cfg, setup)
+    Checkpoint(discriminator=loss).load(latest)
+    return cfg, setup, loss, reward_network
+
+
+def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[dict]:
+    """One row per network of the run (``classifier1``, ``classifier2`` and ``reward`` for RIL-Co,
+    ``discriminator`` for GAIL)."""
+    run_dir = Path(run_dir)
+    cfg, setup, loss, reward_network = load_run(run_dir)
+    demos = as_tensordict(setup.expert)
+    sources = source_of_transitions(demos, setup.demos.metadata)
+    if sources is None:
+        raise ValueError(f"{run_dir}: its demonstrations record no mix (metadata noise.episode_sources)")
+    nonexpert = sources > 0
+    if cfg.method == "rilco":
+        networks = {"classifier1": loss.classifiers[0], "classifier2": loss.classifiers[1], "reward": reward_network}
+        size, threshold = loss.pseudo_label_size or cfg.discriminator_optim.batch_size, loss.pseudo_label_threshold
+    else:
+        networks = {"discriminator": reward_network}
+        size, threshold = cfg.discriminator_optim.batch_size, cfg.rilco.pseudo_label_threshold
+    candidates = cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size
+    rows = []
+    for name, network in networks.items():
+        with torch.no_grad():
+            z = module_output(network, demos).reshape(-1)
+        quality = pseudo_label_quality(z, nonexpert, size=size, candidates=candidates, threshold=threshold,
+                                       draws=draws, generator=torch.Generator().manual_seed(seed))
+        rows.append({
+            "run": str(run_dir), "method": cfg.method, "loss": cfg.loss, "noise": float(nonexpert.float().mean()),
+            "seed": cfg.seed, "network": name, "auc": ranking_auc(z, ~nonexpert),
+            "z_expert": float(z[~nonexpert].mean()), "z_nonexpert": float(z[nonexpert].mean()),
+            "below0": quality["labelled_nonexpert"], "precision": quality["threshold_precision"],
+            "recall": quality["threshold_recall"], "picks": quality["picks"],
+            "pick_precision": quality["pick_precision"],
+        })
+    return rows
+
+
+def table(rows: list[dict]) -> str:
+    """A markdown table of the rows, numbers to 3 decimals."""
+    lines = ["| " + " | ".join(FIELDS) + " |", "|" + "---|" * len(FIELDS)]
+    for row in rows:
+        lines.append("| " + " | ".join(f"{row[k]:.3f}" if isinstance(row[k], float) else str(row[k])
+                                       for k in FIELDS) + " |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("runs", nargs="+", type=Path, help="rilco_ppo run folders (with config.yaml and checkpoints/)")
+    parser.add_argument("--csv", type=Path, help="also write the rows here")
+    parser.add_argument("--draws", type=int, default=DRAWS, help="random candidate draws per network")
+    args = parser.parse_args(argv)
+    torch.set_num_threads(1)
+    rows = [row for run in args.runs for row in diagnose(run, draws=args.draws)]
+    print(table(rows))
+    if args.csv:
+        args.csv.parent.mkdir(parents=True, exist_ok=True)
+        with open(args.csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=FIELDS)
+            writer.writeheader()
+            writer.writerows(rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
