@@ -4,6 +4,7 @@
 from ilrl.rewards.functional import (
     REWARDS,
     airl_reward,
+    ap_reward,
     fairl_reward,
     gail_reward,
     log_d_reward,
@@ -16,6 +17,7 @@ __all__ = [
     "DiscriminatorReward",
     "MutualInformationBonus",
     "airl_reward",
+    "ap_reward",
     "fairl_reward",
     "gail_reward",
     "log_d_reward",

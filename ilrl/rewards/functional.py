@@ -12,6 +12,7 @@ name               formula                 in D             shape
 ``airl``           z                       log D - log(1-D) increasing, unbounded both ways
 ``log_d``          -softplus(-z)           log D            < 0, increasing: a per-step cost
 ``fairl``          -z·e^z                  -D/(1-D)·logit   NOT monotone (see :func:`fairl_reward`)
+``ap``             ℓ_AP(-z) (RIL-Co code)  ½·NL(-z) + ½·D   in (0, 1), increasing: a bounded bonus
 =================  ======================  ===============  ==========================================
 
 Which of gail and log_d suits a task depends on its episodes' ends (Kostrikov et al. 2019, DAC):
@@ -26,6 +27,8 @@ from collections.abc import Callable
 
 import torch
 from torch.nn import functional as F
+
+from ilrl.objectives.functional import ap_loss
 
 Clip = tuple[float | None, float | None] | None
 
@@ -99,11 +102,26 @@ def fairl_reward(logits: torch.Tensor, clip: Clip = None) -> torch.Tensor:
     return _clip(-logits * logits.exp(), clip)
 
 
+def ap_reward(logits: torch.Tensor, clip: Clip = None) -> torch.Tensor:
+    """ℓ_AP(-z), the active-passive loss of the policy label: the reward RIL-Co's reference code
+    gives its AP classifiers (it rewards ℓ(-g(x)) with the classifier's own loss ℓ; for the
+    logistic loss that is softplus(z), ``gail``). ℓ_AP(-z) = ½ softplus(z) / (softplus(z) +
+    softplus(-z)) + ½ σ(z) (NL: the normalised logistic term), so ap_reward(z) + ap_reward(-z) = 1:
+    it lies in (0, 1), ½ at z = 0, increasing, a survival bonus that no logit can make large.
+
+    Example:
+        >>> ap_reward(torch.tensor([0.0, 50.0, -50.0]))
+        tensor([5.0000e-01, 1.0000e+00, 9.8366e-23])
+    """
+    return _clip(ap_loss(-logits), clip)
+
+
 REWARDS: dict[str, Callable[..., torch.Tensor]] = {
     "gail": gail_reward,
     "airl": airl_reward,
     "log_d": log_d_reward,
     "fairl": fairl_reward,
+    "ap": ap_reward,
 }
 
 

@@ -90,7 +90,7 @@ class DiscriminatorReward(SharedNetworkTransform):
     buffer of transitions that already carry it keeps the true value.
 
     Sign convention: logits high = expert; ``reward`` names a form of :mod:`ilrl.rewards.functional`
-    (``"gail"`` softplus(z), ``"airl"`` z, ``"log_d"`` log D, ``"fairl"`` -z·e^z) or is a callable
+    (``"gail"`` softplus(z), ``"airl"`` z, ``"log_d"`` log D, ``"fairl"`` -z·e^z, ``"ap"`` ℓ_AP(-z)) or is a callable
     logits -> reward; ``clip=(low, high)`` is applied after it.
 
     Args:

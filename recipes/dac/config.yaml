@@ -67,7 +67,7 @@ discriminator_optim:
   every: 1                    # one discriminator step per this many SAC updates
   batch_size: 256
 reward:
-  form: gail                  # gail | airl | log_d | fairl, of the discriminator's logit (method=airl: of f or g; airl = the value itself, Fu et al.'s reward)
+  form: gail                  # gail | airl | log_d | fairl | ap, of the discriminator's logit (method=airl: of f or g; airl = the value itself, Fu et al.'s reward)
   clip: null
 bc_warm_start:                # BC of the actor on the demonstrations before collection (skipped when resuming from a checkpoint)
   updates: 0                  # > 0: that many Adam steps (max likelihood for SAC's actor, MSE for TD3's)

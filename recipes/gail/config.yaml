@@ -53,7 +53,7 @@ discriminator_optim:
   batch_size: 256              # expert and policy samples per discriminator step (each)
   policy_buffer_size: 0        # > 0: policy samples from a replay buffer of past batches
 reward:
-  form: gail                   # gail | airl | log_d | fairl
+  form: gail                   # gail | airl | log_d | fairl | ap
   clip: null
   env_coef: 0.0                # reward augmentation: + env_coef * env reward
 policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)

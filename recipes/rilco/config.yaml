@@ -65,7 +65,7 @@ discriminator_optim:
   updates_per_iteration: 8     # classifier steps per PPO iteration
   batch_size: 128              # RIL-Co's code: 128 (expert, policy and pseudo-label samples per step)
 reward:
-  form: gail                   # gail | airl | log_d | fairl (of the policy's logit)
+  form: gail                   # gail | airl | log_d | fairl | ap (of the policy's logit; ap = ℓ_AP(-z), bounded: RIL-Co's code with loss=ap)
   clip: null
   combine: mean                # rilco: the policy's logit from the two classifiers: mean | min | first
 policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)

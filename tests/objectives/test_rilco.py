@@ -18,7 +18,12 @@ from torch import nn
 from ilrl.modules import make_discriminator
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
 from ilrl.objectives import functional as Fn
-from ilrl.objectives.rilco import CoClassifierLogits, CoTrainingBatches, pseudo_label_indices, pseudo_label_quality
+from ilrl.objectives.rilco import (
+    CoClassifierLogits,
+    CoTrainingBatches,
+    pseudo_label_indices,
+    pseudo_label_quality,
+)
 from ilrl.rewards import DiscriminatorReward, gail_reward
 
 SYMMETRIC = sorted(Fn.SYMMETRIC_LOSS_CONSTANTS)

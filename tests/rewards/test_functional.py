@@ -5,7 +5,16 @@ import math
 import pytest
 import torch
 
-from ilrl.rewards import REWARDS, airl_reward, fairl_reward, gail_reward, log_d_reward, reward_function
+from ilrl.objectives import functional as Fn
+from ilrl.rewards import (
+    REWARDS,
+    airl_reward,
+    ap_reward,
+    fairl_reward,
+    gail_reward,
+    log_d_reward,
+    reward_function,
+)
 
 Z = torch.linspace(-20, 20, 4001, dtype=torch.float64)
 
@@ -20,9 +29,14 @@ def test_closed_forms_in_terms_of_d():
     assert torch.allclose(fairl_reward(z), -ratio * torch.log(ratio))
     assert gail_reward(torch.zeros(())).item() == pytest.approx(math.log(2))
     assert log_d_reward(torch.zeros(())).item() == pytest.approx(-math.log(2))
+    # RIL-Co's code rewards ℓ(-z) with the classifier's own loss: the logistic one is GAIL's reward
+    assert torch.allclose(Fn.margin_loss(-z, "logistic"), gail_reward(z))
+    normalized = torch.log(1 - d) / (torch.log(1 - d) + torch.log(d))
+    assert torch.allclose(ap_reward(z), 0.5 * normalized + 0.5 * d)
+    assert ap_reward(torch.zeros(())).item() == 0.5
 
 
-@pytest.mark.parametrize("name", ["gail", "airl", "log_d"])
+@pytest.mark.parametrize("name", ["gail", "airl", "log_d", "ap"])
 def test_monotone_rewards_increase_with_the_logit(name):
     r = REWARDS[name](Z)
     assert (r.diff() > 0).all()
@@ -32,6 +46,8 @@ def test_signs():
     assert (gail_reward(Z) > 0).all()  # survival bonus
     assert (log_d_reward(Z) < 0).all()  # per-step cost
     assert (airl_reward(Z).sign() == Z.sign()).all()
+    assert ((ap_reward(Z) > 0) & (ap_reward(Z) < 1)).all()  # a bounded survival bonus
+    assert torch.allclose(ap_reward(Z) + ap_reward(-Z), torch.ones_like(Z))  # the AP loss is symmetric
 
 
 def test_fairl_shape_is_not_monotone():
@@ -55,7 +71,7 @@ def test_clip():
 
 def test_stable_at_large_logits():
     z = torch.tensor([-100.0, 100.0])
-    for name in ("gail", "airl", "log_d"):
+    for name in ("gail", "airl", "log_d", "ap"):
         assert torch.isfinite(REWARDS[name](z)).all(), name
     assert gail_reward(z)[1].item() == pytest.approx(100.0) and log_d_reward(z)[0].item() == pytest.approx(
         -100.0
@@ -74,7 +90,7 @@ def test_airl_reward_does_not_alias_its_input():
 
 
 def test_registry():
-    assert set(REWARDS) == {"gail", "airl", "log_d", "fairl"}
+    assert set(REWARDS) == {"gail", "airl", "log_d", "fairl", "ap"}
     assert reward_function("fairl") is fairl_reward
     custom = lambda z: 2 * z  # noqa: E731
     assert reward_function(custom) is custom
