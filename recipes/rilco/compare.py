@@ -30,6 +30,8 @@ from pathlib import Path
 METHODS = {
     "rilco_ap": ("RIL-Co (AP)", "rilco_ppo", ["method=rilco", "loss=ap"]),
     "rilco_logistic": ("RIL-Co (logistic)", "rilco_ppo", ["method=rilco", "loss=logistic"]),
+    # RIL-Co's code rewards ℓ(-g) with the classifier's loss: bounded for AP; for logistic it is gail's
+    "rilco_ap_bounded": ("RIL-Co (AP, ℓ(-g) reward)", "rilco_ppo", ["method=rilco", "loss=ap", "reward.form=ap"]),
     "gail_logistic": ("GAIL (logistic)", "rilco_ppo", ["method=gail", "loss=logistic"]),
     "gail_unhinged": ("GAIL (unhinged)", "rilco_ppo", ["method=gail", "loss=unhinged", "reward.form=airl"]),
     "gail_ap": ("GAIL (AP)", "rilco_ppo", ["method=gail", "loss=ap"]),

@@ -5,7 +5,7 @@ pure the pseudo-labels it would pick are. The true sources come from the set's `
 the learner never reads them.
 
     python recipes/rilco/diagnose.py runs/rilco_walker_nowarm/runs/gym_Walker2d-v5/rilco_*/noise0.4/seed*
-    python recipes/rilco/diagnose.py <run dirs> --csv diagnose.csv
+    python recipes/rilco/diagnose.py <run dirs> --csv diagnose.csv --curves <folder>
 
 Each run is rebuilt from its ``config.yaml`` (the set, the normaliser fitted on it, the networks)
 and its classifiers are loaded from its latest checkpoint. Columns, per network:
@@ -17,6 +17,10 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
 - ``picks``, ``pick_precision``: the pseudo-labels it would hand the other classifier in one step
   (at most ``pseudo_label_size`` of ``candidate_ratio x batch_size`` candidates, the lowest below the
   threshold) and the fraction of them that are non-expert, over 200 random candidate draws.
+
+``--curves FOLDER`` also draws, one line per run and a mean per method, the runs' evaluation curves
+of the normalised return and of the same two measures during training (``eval/demo_expert_auc``,
+``eval/demo_pick_precision``: the reward network's, logged by runs made since session 14).
 """
 
 from __future__ import annotations
@@ -37,8 +41,10 @@ from ilrl.evaluation import ranking_auc
 from ilrl.modules.direct import module_output
 from ilrl.objectives.rilco import pseudo_label_quality
 from ilrl.rl.adversarial import ImitationSetup
+from ilrl.sweep import plot_curves
 
 DRAWS = 200
+CURVES = ("eval/normalized_return", "eval/demo_expert_auc", "eval/demo_pick_precision")
 FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert", "z_nonexpert", "below0", "precision",
           "recall", "picks", "pick_precision"]
 
@@ -103,6 +109,27 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[
     return rows
 
 
+def method_label(cfg) -> str:
+    """A run's method as compare.py names it, with a reward form that is not the default."""
+    label = f"{'RIL-Co' if cfg.method == 'rilco' else 'GAIL'} ({cfg.loss})"
+    return label + (f", reward {cfg.reward.form}" if cfg.reward.form != "gail" else "")
+
+
+def draw_curves(run_dirs: list[Path], folder: Path) -> list[Path]:
+    """One figure per entry of ``CURVES`` in ``folder`` (the runs that logged it), runs grouped
+    by method; x in env steps."""
+    drawn = []
+    for metric in CURVES:
+        groups: dict[str, tuple[int, list[Path]]] = {}
+        for run in run_dirs:
+            if (run / "logs" / "scalars" / f"{metric}.csv").exists():
+                cfg = OmegaConf.load(run / "config.yaml")
+                groups.setdefault(method_label(cfg), (cfg.frames_per_batch, []))[1].append(run)
+        if groups:
+            drawn.append(plot_curves(groups, folder / f"{metric.split('/')[-1]}.png", metric=metric))
+    return drawn
+
+
 def table(rows: list[dict]) -> str:
     """A markdown table of the rows, numbers to 3 decimals."""
     lines = ["| " + " | ".join(FIELDS) + " |", "|" + "---|" * len(FIELDS)]
@@ -117,6 +144,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("runs", nargs="+", type=Path, help="rilco_ppo run folders (with config.yaml and checkpoints/)")
     parser.add_argument("--csv", type=Path, help="also write the rows here")
     parser.add_argument("--draws", type=int, default=DRAWS, help="random candidate draws per network")
+    parser.add_argument("--curves", type=Path, help="also draw the runs' diagnostic curves into this folder")
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
     rows = [row for run in args.runs for row in diagnose(run, draws=args.draws)]
@@ -127,6 +155,9 @@ def main(argv: list[str] | None = None) -> int:
             writer = csv.DictWriter(f, fieldnames=FIELDS)
             writer.writeheader()
             writer.writerows(rows)
+    if args.curves:
+        for path in draw_curves(args.runs, args.curves):
+            print(f"wrote {path}")
     return 0
 
 

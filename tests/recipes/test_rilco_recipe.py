@@ -42,6 +42,8 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     (gail_row,) = diagnose.diagnose(tmp_path / "gail", draws=5)
     assert gail_row["network"] == "discriminator" and gail_row["auc"] == pytest.approx(gail["demo_expert_auc"])
     assert "| classifier1 |" in diagnose.table(rows)
+    drawn = diagnose.draw_curves([tmp_path / "rilco", tmp_path / "gail"], tmp_path / "curves")
+    assert [p.name for p in drawn] == ["normalized_return.png", "demo_expert_auc.png", "demo_pick_precision.png"]
     with pytest.raises(FileNotFoundError, match="no checkpoint"):
         (tmp_path / "empty").mkdir()
         (tmp_path / "empty" / "config.yaml").write_text((tmp_path / "rilco" / "config.yaml").read_text())
