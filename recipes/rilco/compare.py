@@ -35,6 +35,7 @@ METHODS = {
     "gail_logistic": ("GAIL (logistic)", "rilco_ppo", ["method=gail", "loss=logistic"]),
     "gail_unhinged": ("GAIL (unhinged)", "rilco_ppo", ["method=gail", "loss=unhinged", "reward.form=airl"]),
     "gail_ap": ("GAIL (AP)", "rilco_ppo", ["method=gail", "loss=ap"]),
+    "gail_ap_bounded": ("GAIL (AP, ℓ(-g) reward)", "rilco_ppo", ["method=gail", "loss=ap", "reward.form=ap"]),
     "fairl": ("FAIRL", "rilco_ppo", ["method=gail", "loss=logistic", "reward.form=fairl"]),
     "bc": ("BC", "bc", ["demos.n_transitions=null"]),
 }

@@ -111,7 +111,7 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[
 
 def method_label(cfg) -> str:
     """A run's method as compare.py names it, with a reward form that is not the default."""
-    label = f"{'RIL-Co' if cfg.method == 'rilco' else 'GAIL'} ({cfg.loss})"
+    label = f"{'RIL-Co' if cfg.method == 'rilco' else 'GAIL'} ({'AP' if cfg.loss == 'ap' else cfg.loss})"
     return label + (f", reward {cfg.reward.form}" if cfg.reward.form != "gail" else "")
 
 
