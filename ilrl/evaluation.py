@@ -147,7 +147,7 @@ def ranking_auc(scores: torch.Tensor, positive: torch.Tensor) -> float | None:
     if n_pos == 0 or n_neg == 0:
         return None
     # Mann-Whitney: the positives' rank sum, with tied scores given their mean rank.
-    values, inverse, counts = scores.unique(return_inverse=True, return_counts=True)
+    _, inverse, counts = scores.unique(return_inverse=True, return_counts=True)
     mean_rank = counts.cumsum(0).double() - (counts.double() - 1) / 2
     rank_sum = mean_rank[inverse][positive].sum()
     return float((rank_sum - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
