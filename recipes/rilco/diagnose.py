@@ -57,8 +57,8 @@ def _recipe():
 
 
 def load_run(run_dir: Path):
-    """The run's config, its set-up (noisy set, normaliser, envs) and its classifier loss with the
-    latest checkpoint's weights."""
+    """The run's config, its set-up (noisy set, normaliser, envs), its classifier loss with the
+    latest checkpoint's weights, its reward network and its pseudo-label settings."""
     cfg = OmegaConf.load(run_dir / "config.yaml")
     if cfg.get("method") not in ("rilco", "gail"):
         raise ValueError(f"{run_dir} is not a rilco_ppo run (method={cfg.get('method')!r})")
@@ -70,16 +70,17 @@ def load_run(run_dir: Path):
         setup_cfg.demos = {"path": str(cfg.demos.path or run_dir / "demos")}
         setup_cfg.num_envs = setup_cfg.eval_num_envs = 1  # the envs only give the networks their specs
     setup = ImitationSetup.from_config(setup_cfg)
-    loss, reward_network, _ = _recipe().build_objective(cfg, setup)
+    recipe = _recipe()
+    loss, reward_network, _ = recipe.build_objective(cfg, setup)
     Checkpoint(discriminator=loss).load(latest)
-    return cfg, setup, loss, reward_network
+    return cfg, setup, loss, reward_network, recipe.pick_settings(cfg)
 
 
 def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[dict]:
     """One row per network of the run (``classifier1``, ``classifier2`` and ``reward`` for RIL-Co,
     ``discriminator`` for GAIL)."""
     run_dir = Path(run_dir)
-    cfg, setup, loss, reward_network = load_run(run_dir)
+    cfg, setup, loss, reward_network, picks = load_run(run_dir)
     demos = as_tensordict(setup.expert)
     sources = source_of_transitions(demos, setup.demos.metadata)
     if sources is None:
@@ -87,17 +88,13 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[
     nonexpert = sources > 0
     if cfg.method == "rilco":
         networks = {"classifier1": loss.classifiers[0], "classifier2": loss.classifiers[1], "reward": reward_network}
-        size, threshold = loss.pseudo_label_size or cfg.discriminator_optim.batch_size, loss.pseudo_label_threshold
     else:
         networks = {"discriminator": reward_network}
-        size, threshold = cfg.discriminator_optim.batch_size, cfg.rilco.pseudo_label_threshold
-    candidates = cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size
     rows = []
     for name, network in networks.items():
         with torch.no_grad():
             z = module_output(network, demos).reshape(-1)
-        quality = pseudo_label_quality(z, nonexpert, size=size, candidates=candidates, threshold=threshold,
-                                       draws=draws, generator=torch.Generator().manual_seed(seed))
+        quality = pseudo_label_quality(z, nonexpert, **picks, draws=draws, generator=torch.Generator().manual_seed(seed))
         rows.append({
             "run": str(run_dir), "method": cfg.method, "loss": cfg.loss, "noise": float(nonexpert.float().mean()),
             "seed": cfg.seed, "network": name, "auc": ranking_auc(z, ~nonexpert),

@@ -54,6 +54,15 @@ def demo_diagnostics(network, demonstrations, metadata: dict, *, size: int, cand
             "demo_pick_precision": None if math.isnan(precision) else precision}
 
 
+def pick_settings(cfg: DictConfig) -> dict:
+    """The pseudo-label picks one co-training step makes, as keywords of
+    :func:`~ilrl.objectives.rilco.pseudo_label_quality`: at most ``size`` of ``candidates`` samples
+    scored below ``threshold``."""
+    return dict(size=cfg.rilco.pseudo_label_size or cfg.discriminator_optim.batch_size,
+                candidates=cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size,
+                threshold=cfg.rilco.pseudo_label_threshold)
+
+
 def build_objective(cfg: DictConfig, setup: ImitationSetup):
     """The method's classifier loss, the network the policy's reward reads, and the hook that
     fills each discriminator batch (RIL-Co's co-training halves; None for GAIL)."""
@@ -88,14 +97,11 @@ def train(cfg: DictConfig) -> dict:
     loss, reward_network, prepare = build_objective(cfg, setup)
     reference = reference_returns(cfg.env)  # normalized_return in eval/ and metrics (the noisy sets are the zoo's)
 
-    demos = as_tensordict(setup.expert)
-    pick_sizes = dict(size=cfg.rilco.pseudo_label_size or cfg.discriminator_optim.batch_size,
-                      candidates=cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size,
-                      threshold=cfg.rilco.pseudo_label_threshold)
+    demos, picks = as_tensordict(setup.expert), pick_settings(cfg)
 
     def evaluation(policy) -> dict:  # the reward's view of the noisy set beside the returns (eval/ curves)
         return {**evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference),
-                **demo_diagnostics(reward_network, demos, setup.demos.metadata, **pick_sizes)}
+                **demo_diagnostics(reward_network, demos, setup.demos.metadata, **picks)}
 
     actor = train_adversarial_ppo(cfg, run, setup, loss=loss, reward_network=reward_network, prepare=prepare,
                                   evaluation=evaluation)
