@@ -153,6 +153,23 @@ def ranking_auc(scores: torch.Tensor, positive: torch.Tensor) -> float | None:
     return float((rank_sum - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
 
 
+def dip_and_recovery(values, *, recovered: float) -> tuple[int, int | None]:
+    """Where a learning curve is lowest and where it first climbs back: the index of the (first)
+    minimum of ``values`` and of the first later value at or above ``recovered`` (None if none).
+    For runs that start from a warm start, fall, and must relearn within their budget.
+
+    Example:
+        >>> dip_and_recovery([0.9, 0.2, 0.05, 0.5, 0.85, 0.9], recovered=0.8)
+        (2, 4)
+    """
+    values = [float(v) for v in values]
+    if not values:
+        raise ValueError("dip_and_recovery needs at least one value")
+    lowest = min(range(len(values)), key=values.__getitem__)
+    later = [i for i in range(lowest + 1, len(values)) if values[i] >= recovered]
+    return lowest, (later[0] if later else None)
+
+
 class UniformRandomPolicy(TensorDictModuleBase):
     """Uniform random actions from an env's action spec (random_return baseline)."""
 

@@ -8,6 +8,7 @@ from ilrl.envs import DoorsEnv, make_env
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import (
     UniformRandomPolicy,
+    dip_and_recovery,
     doors_door_modes,
     evaluate,
     evaluate_modes,
@@ -141,3 +142,12 @@ def test_ranking_auc_counts_ordered_pairs_and_halves_ties():
     scores, labels = torch.randn(50, generator=torch.Generator().manual_seed(0)), torch.arange(50) % 3 == 0
     brute = sum(float(a > b) + 0.5 * float(a == b) for a in scores[labels] for b in scores[~labels])
     assert ranking_auc(scores, labels) == pytest.approx(brute / (labels.sum() * (~labels).sum()).item())
+
+
+def test_dip_and_recovery_finds_the_lowest_point_and_the_first_climb_back_after_it():
+    assert dip_and_recovery([0.9, 0.2, 0.05, 0.5, 0.85, 0.9], recovered=0.8) == (2, 4)
+    assert dip_and_recovery([0.9, 0.1, 0.3], recovered=0.8) == (1, None)  # the 0.9 before the dip does not count
+    assert dip_and_recovery([0.3, 0.1, 0.1, 0.8], recovered=0.8) == (1, 3)  # first minimum; the threshold is inclusive
+    assert dip_and_recovery([0.5], recovered=0.4) == (0, None)
+    with pytest.raises(ValueError, match="at least one"):
+        dip_and_recovery([], recovered=0.8)

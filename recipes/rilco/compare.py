@@ -44,10 +44,12 @@ QUICK_RILCO = ["total_frames=4096", "eval_every=1", "eval_episodes=2", "eval_num
 QUICK_BC = ["updates=20", "eval_every=10", "eval_episodes=2", "eval_num_envs=2"]
 FIELDS = ["env", "method", "label", "noise_rate", "seed", "return_mean", "return_std", "normalized_return",
           "expert_return", "random_return", "demo_expert_auc", "env_steps", "updates", "wall_time_s", "run_dir",
-          "last5_return", "last5_normalized", "source"]
+          "last5_return", "last5_normalized", "lowest_normalized", "recovered_env_steps", "source"]
 TEXT_FIELDS = {"env", "method", "label", "run_dir", "source"}
 # single 10-episode evaluations swing by a tenth of the expert's return; the last five (50 episodes) less
 LAST_N = 5
+# after a warm start's fall, the normalised return that counts as having climbed back
+RECOVERED = 0.8
 
 
 def slug(env: str) -> str:
@@ -87,13 +89,36 @@ def sweep(envs, methods, noise_rates, seeds, out: Path, rilco_overrides, bc_over
                           flush=True)
 
 
+def evaluation_log(run_dir: Path, name: str) -> list[tuple[int, float]]:
+    """A run's periodic evaluations of ``eval/<name>``: (PPO iteration, value); empty without the log."""
+    path = run_dir / "logs" / "scalars" / "eval" / f"{name}.csv"
+    if not path.exists():
+        return []
+    return [(int(float(step)), float(value))
+            for step, value in (line.split(",")[:2] for line in path.read_text().splitlines() if line.strip())]
+
+
 def last_evaluations(run_dir: Path, n: int = LAST_N) -> float | None:
     """Mean of a run's last ``n`` periodic evaluations (its ``eval/return_mean`` log)."""
-    path = run_dir / "logs" / "scalars" / "eval" / "return_mean.csv"
-    if not path.exists():
-        return None
-    values = [float(line.split(",")[1]) for line in path.read_text().splitlines() if line.strip()]
+    values = [value for _, value in evaluation_log(run_dir, "return_mean")]
     return sum(values[-n:]) / len(values[-n:]) if values else None
+
+
+def fall_and_recovery(run_dir: Path) -> tuple[float | None, int | None]:
+    """The lowest normalised evaluation of a run, and the env steps at which it first got back to
+    ``RECOVERED`` after it (0 if it never fell below; None if it never got back, or has no log)."""
+    from omegaconf import OmegaConf
+
+    from ilrl.evaluation import dip_and_recovery
+
+    log = evaluation_log(run_dir, "normalized_return")
+    if not log:
+        return None, None
+    lowest, back = dip_and_recovery([value for _, value in log], recovered=RECOVERED)
+    if log[lowest][1] >= RECOVERED:
+        return log[lowest][1], 0
+    frames_per_batch = OmegaConf.load(run_dir / "config.yaml").frames_per_batch
+    return log[lowest][1], None if back is None else log[back][0] * frames_per_batch
 
 
 def gather(out: Path) -> list[dict]:
@@ -119,6 +144,7 @@ def gather(out: Path) -> list[dict]:
                 row.update(reference)
         if name in METHODS and METHODS[name][1] == "rilco_ppo":
             row["last5_return"] = last_evaluations(path.parent)
+            row["lowest_normalized"], row["recovered_env_steps"] = fall_and_recovery(path.parent)
         fill_normalized(row)
     write_csv(rows, out / "results.csv")
     return rows

@@ -102,3 +102,17 @@ def test_compare_record_keeps_cells_of_lost_runs_and_lets_runs_replace_them(tmp_
     assert rows[1]["last5_normalized"] == pytest.approx(0.2)  # (3 - 1) / (11 - 1)
     assert [r["seed"] for r in compare.read_csv(record)] == [0, 1]  # the record now holds the run's row
     assert "| RIL-Co (AP) | 0.650; 2 |" in compare.summary(rows)  # the brackets need every seed's last five
+
+
+def test_compare_fall_and_recovery_reads_the_lowest_evaluation_and_the_climb_back(tmp_path):
+    compare = load_compare()
+    (tmp_path / "logs" / "scalars" / "eval").mkdir(parents=True)
+    (tmp_path / "config.yaml").write_text("frames_per_batch: 100\n")
+    log = tmp_path / "logs" / "scalars" / "eval" / "normalized_return.csv"
+    assert compare.fall_and_recovery(tmp_path) == (None, None)  # no log yet
+    log.write_text("25,0.9\n50,0.1\n75,0.5\n100,0.85\n")
+    assert compare.fall_and_recovery(tmp_path) == (0.1, 100 * 100)  # back at iteration 100: 10,000 env steps
+    log.write_text("25,0.9\n50,0.1\n75,0.5\n")
+    assert compare.fall_and_recovery(tmp_path) == (0.1, None)  # never back
+    log.write_text("25,0.9\n50,0.85\n")
+    assert compare.fall_and_recovery(tmp_path) == (0.85, 0)  # never fell below the threshold
