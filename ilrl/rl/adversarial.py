@@ -125,13 +125,16 @@ def adversarial_ppo_loop(
     average: PolicyAverage | None = None,
     seed: int | None = None,
     critic_warmup: int = 0,
+    monitor: Callable[[], dict] | None = None,
 ) -> None:
     """``reward(batch)`` rewrites a batch's rewards with the networks just updated (a
     ``DiscriminatorReward``, or it followed by a bonus); ``reward=None`` keeps the rewards the
     collector's env wrote (rewards computed on the workers); ``auxiliary(batch)`` trains any other
     network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics.
     ``evaluation(policy)`` evaluates the policy; with ``average`` (updated after every PPO update)
-    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. The first
+    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. ``monitor()``
+    measures what does not depend on the policy (the reward network's view of the demonstrations)
+    once per evaluation, logged under ``eval/``. The first
     ``critic_warmup`` iterations train PPO's critic alone (:meth:`PPOUpdater.update`'s
     ``critic_only``; the discriminator trains as usual). Exact resume
     with ``seed`` given: :func:`~ilrl.collectors.backends.restart_episodes_at_checkpoints`."""
@@ -163,6 +166,9 @@ def adversarial_ppo_loop(
             for prefix, policy in evaluated.items():
                 results = evaluation(policy)
                 run.log({f"eval/{prefix}{k}": v for k, v in results.items() if k in EVAL_CURVES and v is not None},
+                        iteration + 1)
+            if monitor is not None:
+                run.log({f"eval/{k}": v for k, v in monitor().items() if k in EVAL_CURVES and v is not None},
                         iteration + 1)
     collector.shutdown()
 
@@ -247,6 +253,7 @@ def train_adversarial_ppo(
     prepare: Callable[[object, TensorDictBase], TensorDictBase] | None = None,
     posterior=None,
     evaluation: Callable[[object], dict] | None = None,
+    monitor: Callable[[], dict] | None = None,
 ):
     """Wire and run adversarial imitation on PPO from a recipe config (``policy``, ``critic``,
     ``ppo``, ``discriminator_optim``, ``reward``, ``bc_warm_start``, ``frames_per_batch``,
@@ -258,7 +265,8 @@ def train_adversarial_ppo(
     past policy samples. InfoGAIL: with ``setup.add_latent(...)`` called, actor and critic read the
     code, and ``posterior`` (an :class:`~ilrl.objectives.InfoGAILPosteriorLoss`, trained by the
     ``posterior_optim`` sub-config) adds ``MutualInformationBonus(coef=cfg.infogail.mi_coef)``.
-    ``evaluation(actor)`` (default ``setup.evaluate``) runs every ``eval_every`` iterations.
+    ``evaluation(actor)`` (default ``setup.evaluate``) runs every ``eval_every`` iterations, and
+    ``monitor()`` with it, once (:func:`adversarial_ppo_loop`).
     ``policy_average_decay`` (optional, e.g. 0.98): keep an exponential moving average of the
     policy's weights (:class:`~ilrl.rl.averaging.PolicyAverage`), evaluate it beside the policy,
     and return it, so the recipe's final evaluation is the averaged policy's.
@@ -322,5 +330,6 @@ def train_adversarial_ppo(
                          discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
                          iterations=cfg.total_frames // cfg.frames_per_batch,
                          evaluation=evaluation, eval_every=cfg.eval_every, auxiliary=auxiliary, average=average,
-                         seed=cfg.seed, critic_warmup=int(cfg.bc_warm_start.get("critic_iterations", 0)))
+                         seed=cfg.seed, critic_warmup=int(cfg.bc_warm_start.get("critic_iterations", 0)),
+                         monitor=monitor)
     return actor if average is None else average.policy

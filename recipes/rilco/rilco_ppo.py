@@ -99,15 +99,17 @@ def train(cfg: DictConfig) -> dict:
 
     demos, picks = as_tensordict(setup.expert), pick_settings(cfg)
 
-    def evaluation(policy) -> dict:  # the reward's view of the noisy set beside the returns (eval/ curves)
-        return {**evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference),
-                **demo_diagnostics(reward_network, demos, setup.demos.metadata, **picks)}
+    def evaluation(policy) -> dict:
+        return evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference)
+
+    def monitor() -> dict:  # the reward's view of the noisy set, logged beside the returns (eval/ curves)
+        return demo_diagnostics(reward_network, demos, setup.demos.metadata, **picks)
 
     actor = train_adversarial_ppo(cfg, run, setup, loss=loss, reward_network=reward_network, prepare=prepare,
-                                  evaluation=evaluation)
+                                  evaluation=evaluation, monitor=monitor)
     noise = setup.demos.metadata.get("noise", {})
     return run.finish(
-        evaluation(actor),
+        {**evaluation(actor), **monitor()},
         n_demo_transitions=len(setup.demos), method=cfg.method, loss=cfg.loss, reward_form=cfg.reward.form,
         noise_rate=noise.get("noise_rate"), realised_noise_rate=noise.get("realised_noise_rate"),
     )

@@ -23,7 +23,7 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     saved = json.loads((tmp_path / "rilco" / "demos" / "metadata.json").read_text())
     assert saved["noise"]["counts"]["expert"] == 2000  # the run's exact data, its mix in the metadata
     gail = run_recipe("rilco_ppo", [*SMOKE, "method=gail", "loss=logistic", f"demos.path={tmp_path / 'rilco' / 'demos'}",
-                                    f"run_dir={tmp_path / 'gail'}", "progress=false"])
+                                    f"run_dir={tmp_path / 'gail'}", "progress=false", "policy_average_decay=0.9"])
     assert gail["method"] == "gail" and gail["n_demo_transitions"] == rilco["n_demo_transitions"]
     assert not (tmp_path / "gail" / "demos").exists()  # a given set is read, not copied
     with pytest.raises(ValueError, match="method must be one of"):
@@ -32,6 +32,10 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     auc_curve = (tmp_path / "rilco" / "logs" / "scalars" / "eval" / "demo_expert_auc.csv").read_text().splitlines()
     assert len(auc_curve) == 2 and float(auc_curve[-1].split(",")[1]) == pytest.approx(on_disk["demo_expert_auc"])
     assert 0.0 <= on_disk["demo_pick_precision"] <= 1.0
+    # with an averaged policy evaluated too, the policy-free demo curves are still logged once
+    gail_curves = tmp_path / "gail" / "logs" / "scalars" / "eval"
+    assert (gail_curves / "averaged_return_mean.csv").exists() and not (gail_curves / "averaged_demo_expert_auc.csv").exists()
+    assert len((gail_curves / "demo_expert_auc.csv").read_text().splitlines()) == 2
 
     # diagnose.py rebuilds each run from its folder and reads its classifiers from the checkpoint
     diagnose = load_script("diagnose")
