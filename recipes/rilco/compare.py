@@ -9,7 +9,7 @@ adversarial methods are ``rilco_ppo`` configs, BC is the ``bc`` recipe on the sa
 
 Resumable: a run with ``metrics.json`` is skipped, a run folder without one resumes from its last
 checkpoint (``resume=true``). Writes ``<out>/results.csv``, ``<out>/noise_rate.png`` and a table of
-normalised returns (mean over seeds per method and noise rate, ``<out>/summary.md``). ``--record FILE``
+normalised returns (mean ± std over seeds per method and noise rate, ``<out>/summary.md``). ``--record FILE``
 merges the rows into a CSV kept in the repository (``recipes/rilco/results/``), so that a later session
 whose run folders are gone still draws every cell: a run in ``<out>`` replaces the record's row of the
 same env, method, noise rate and seed.
@@ -24,6 +24,7 @@ import csv
 import io
 import json
 import math
+import statistics
 from pathlib import Path
 
 # name -> (label, recipe, overrides)
@@ -194,12 +195,13 @@ def merge_record(rows: list[dict], record: Path) -> list[dict]:
 
 def summary(rows: list[dict]) -> str:
     """Markdown: per env, a row per method and a column per noise rate, the normalised final return
-    averaged over seeds (the last five evaluations' mean in brackets) and the number of seeds."""
+    averaged over seeds ± their sample std (the last five evaluations' mean in brackets) and the
+    number of seeds."""
     lines = []
     for env in sorted({r["env"] for r in rows}):
         mine = [r for r in rows if r["env"] == env and r.get("normalized_return") is not None]
         rates = sorted({r["noise_rate"] for r in mine})
-        lines += [f"{env} (normalised final return, mean over seeds [last {LAST_N} evaluations]; seeds)", "",
+        lines += [f"{env} (normalised final return, mean ± std over seeds [last {LAST_N} evaluations]; seeds)", "",
                   "| method | " + " | ".join(f"{x:g}" for x in rates) + " |", "|---|" + "---:|" * len(rates)]
         for name in [m for m in METHODS if any(r["method"] == m for r in mine)]:
             cells = []
@@ -208,7 +210,8 @@ def summary(rows: list[dict]) -> str:
                 if not runs:
                     cells.append("-")
                     continue
-                text = f"{sum(r['normalized_return'] for r in runs) / len(runs):.3f}"
+                finals = [r["normalized_return"] for r in runs]
+                text = f"{statistics.mean(finals):.3f}" + (f" ± {statistics.stdev(finals):.3f}" if len(finals) > 1 else "")
                 last = [r["last5_normalized"] for r in runs if r.get("last5_normalized") is not None]
                 if len(last) == len(runs):
                     text += f" [{sum(last) / len(last):.3f}]"

@@ -105,7 +105,7 @@ def test_compare_record_keeps_cells_of_lost_runs_and_lets_runs_replace_them(tmp_
     assert [(r["seed"], r["normalized_return"], r["source"]) for r in rows] == [(0, 0.7, "transcribed"), (1, 0.6, "run")]
     assert rows[1]["last5_normalized"] == pytest.approx(0.2)  # (3 - 1) / (11 - 1)
     assert [r["seed"] for r in compare.read_csv(record)] == [0, 1]  # the record now holds the run's row
-    assert "| RIL-Co (AP) | 0.650; 2 |" in compare.summary(rows)  # the brackets need every seed's last five
+    assert "| RIL-Co (AP) | 0.650 ± 0.071; 2 |" in compare.summary(rows)  # the brackets need every seed's last five
 
 
 def test_compare_fall_and_recovery_reads_the_lowest_evaluation_and_the_climb_back(tmp_path):
