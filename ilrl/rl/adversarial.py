@@ -35,7 +35,7 @@ from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
 from ilrl.rl.averaging import PolicyAverage
-from ilrl.rl.ppo import PPOUpdater
+from ilrl.rl.ppo import PPOUpdater, update_metrics
 from ilrl.run import GeneratorState, Run, episode_returns
 
 
@@ -155,9 +155,9 @@ def adversarial_ppo_loop(
             average.update(ppo.actor)
         sync_weights(collector)
         finished = episode_returns(batch, reward_key=("next", "env_reward"))
-        losses = {**stats, **disc_stats, **extra}
-        metrics = {f"loss/{k}": v for k, v in losses.items() if k.startswith("loss")}
-        metrics.update({f"train/{k}": v for k, v in {**disc_stats, **extra}.items() if not k.startswith("loss")})
+        metrics = update_metrics(stats, batch)
+        for name, value in {**disc_stats, **extra}.items():
+            metrics[f"loss/{name}" if name.startswith("loss") else f"train/{name}"] = value
         if finished.numel():
             metrics["train/env_return_mean"] = finished.mean().item()
         run.log(metrics, iteration + 1)

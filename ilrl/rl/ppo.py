@@ -197,6 +197,23 @@ class PPOUpdater:
         return {name: value / counts[name] for name, value in totals.items()}
 
 
+def update_metrics(stats: Mapping[str, float], batch: TensorDictBase | None = None) -> dict[str, float]:
+    """What a recipe logs of one :meth:`PPOUpdater.update`: its loss terms under ``loss/``, the rest
+    of its statistics (``kl_approx``, ``clip_fraction``, ``explained_variance``, ``entropy``...)
+    under ``train/ppo_``, and with ``batch`` (the collected batch) holding the policy's ``scale``,
+    its mean as ``train/policy_scale_mean``: how widely the collected actions spread, which after a
+    BC warm start is the spread cloned from the demonstrations.
+
+    Example:
+        >>> update_metrics({"loss_objective": 0.5, "kl_approx": 0.01})
+        {'loss/loss_objective': 0.5, 'train/ppo_kl_approx': 0.01}
+    """
+    metrics = {f"loss/{k}" if k.startswith("loss") else f"train/ppo_{k}": v for k, v in stats.items()}
+    if batch is not None and "scale" in batch.keys():
+        metrics["train/policy_scale_mean"] = batch["scale"].mean().item()
+    return metrics
+
+
 def _unit_tanh_normal_log_prob(action: torch.Tensor, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
     """``TanhNormal(loc, scale).log_prob(action)`` (torchrl 0.14.1, box [-1, 1]) written out as torch
     2.13's ``TransformedDistribution.log_prob`` evaluates it through TorchRL's ``SafeTanhTransform``,

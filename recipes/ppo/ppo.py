@@ -25,7 +25,7 @@ from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, s
 from ilrl.evaluation import evaluate
 from ilrl.recipes import print_result
 from ilrl.rewards import DiscriminatorReward
-from ilrl.rl import PPOUpdater
+from ilrl.rl.ppo import PPOUpdater, update_metrics
 from ilrl.run import Run, episode_returns
 
 
@@ -60,7 +60,7 @@ def train(cfg: DictConfig) -> dict:
         finished = episode_returns(batch, reward_key=true_reward)
         run.log(
             {
-                **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")},
+                **update_metrics(stats, batch),
                 **({"train/return_mean": finished.mean().item()} if finished.numel() else {}),
             },
             iteration + 1,

@@ -50,6 +50,9 @@ def test_recipe_smoke(name, tmp_path):
     assert on_disk["return_mean"] == metrics["return_mean"]
     assert on_disk["n_episodes"] == (15 if name in DOORS_RECIPES else 1) and on_disk["updates"] > 0
     assert (tmp_path / "config.yaml").exists()
+    if name in ("ppo", "gail_ppo"):  # PPO's statistics are logged; a categorical policy has no scale
+        train_curves = tmp_path / "logs" / "scalars" / "train"
+        assert (train_curves / "ppo_kl_approx.csv").exists() and not (train_curves / "policy_scale_mean.csv").exists()
     if name == "airl_ppo":
         assert (tmp_path / "airl_reward.pt").exists()
     if name == "infogail_ppo":

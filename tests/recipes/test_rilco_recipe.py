@@ -32,6 +32,11 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     auc_curve = (tmp_path / "rilco" / "logs" / "scalars" / "eval" / "demo_expert_auc.csv").read_text().splitlines()
     assert len(auc_curve) == 2 and float(auc_curve[-1].split(",")[1]) == pytest.approx(on_disk["demo_expert_auc"])
     assert 0.0 <= on_disk["demo_pick_precision"] <= 1.0
+    # PPO's own statistics and the collected actions' spread are curves too
+    train_curves = tmp_path / "rilco" / "logs" / "scalars" / "train"
+    for name in ("ppo_kl_approx", "ppo_clip_fraction", "ppo_explained_variance", "policy_scale_mean"):
+        assert len((train_curves / f"{name}.csv").read_text().splitlines()) == 2, name
+    assert float((train_curves / "policy_scale_mean.csv").read_text().splitlines()[-1].split(",")[1]) > 0
     # with an averaged policy evaluated too, the policy-free demo curves are still logged once
     gail_curves = tmp_path / "gail" / "logs" / "scalars" / "eval"
     assert (gail_curves / "averaged_return_mean.csv").exists() and not (gail_curves / "averaged_demo_expert_auc.csv").exists()
