@@ -61,7 +61,12 @@ class PPOUpdater:
     ``mean_ratio``): ``"epoch"`` (default) the last of each epoch, ``"minibatch"`` every one, as
     ClipPPOLoss does. They are detached, so training is the same either way; every minibatch's were
     about 6% of an update's time here (BENCHMARKS.md, PPO). ``update`` averages each statistic
-    over the minibatches that computed it.
+    over the minibatches that computed it, and reports how many ``epochs`` it ran.
+
+    ``target_kl``: stop an update early, after the first epoch whose last minibatch's
+    ``kl_approx`` (measured before its step) is above it; ``None`` (default) always runs ``epochs``.
+    It bounds how far one batch can move the policy, the usual early stop of PPO implementations
+    (recipes/rilco/README.md measures it against the fall after a BC warm start).
 
     Example:
         >>> import torch
@@ -96,9 +101,13 @@ class PPOUpdater:
         direct: bool = True,
         diagnostics: str = "epoch",
         compile: bool = False,
+        target_kl: float | None = None,
     ):
         if diagnostics not in ("epoch", "minibatch"):
             raise ValueError(f"diagnostics must be 'epoch' or 'minibatch', got {diagnostics!r}")
+        if target_kl is not None and not target_kl > 0:
+            raise ValueError(f"target_kl must be a positive number or None, got {target_kl!r}")
+        self.target_kl = target_kl
         self.diagnostics = diagnostics
         self.actor = actor
         self.critic = critic
@@ -172,7 +181,11 @@ class PPOUpdater:
         totals: dict[str, float] = {}
         counts: dict[str, int] = {}
         starts = range(0, flat.shape[0], self.minibatch_size)
+        epochs_run, kl_approx = 0, 0.0
         for _ in range(self.epochs):
+            if self.target_kl is not None and epochs_run and kl_approx > self.target_kl:
+                break
+            epochs_run += 1
             order = torch.randperm(flat.shape[0])
             for start in starts:
                 diagnostics = self.diagnostics == "minibatch" or start == starts[-1]
@@ -188,13 +201,14 @@ class PPOUpdater:
                 for name, value in stats.items():
                     totals[name] = totals.get(name, 0.0) + value
                     counts[name] = counts.get(name, 0) + 1
+            kl_approx = stats.get("kl_approx", 0.0)  # the epoch's last minibatch always has diagnostics
         if self.scheduler is not None:
             with warnings.catch_warnings():
                 # the compiled step updates Adam's state without calling optimizer.step(), which the
                 # scheduler checks for; the schedule itself is the same
                 warnings.filterwarnings("ignore", message=r"Detected call of `lr_scheduler\.step\(\)` before")
                 self.scheduler.step()
-        return {name: value / counts[name] for name, value in totals.items()}
+        return {**{name: value / counts[name] for name, value in totals.items()}, "epochs": epochs_run}
 
 
 def update_metrics(stats: Mapping[str, float], batch: TensorDictBase | None = None) -> dict[str, float]:

@@ -35,6 +35,7 @@ ppo:
   max_grad_norm: 0.5
   anneal_lr: false             # true: lr falls linearly to 0 over the run
   compile: false               # true: torch.compile each minibatch step (~3x faster update on CPU; 10-40 s to compile)
+  target_kl: null              # e.g. 0.02: end an update after the epoch whose KL from the batch's policy passes it
 airl:
   state_only: false            # g(s) instead of g(s, a): the disentangled reward of the paper
   reward_hidden_sizes: [32, 32]

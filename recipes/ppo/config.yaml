@@ -32,6 +32,7 @@ ppo:                         # ilrl.rl.PPOUpdater kwargs
   max_grad_norm: 0.5
   anneal_lr: false             # true: lr falls linearly to 0 over the run
   compile: false               # true: torch.compile each minibatch step (~3x faster update on CPU; 10-40 s to compile)
+  target_kl: null              # e.g. 0.02: end an update after the epoch whose KL from the batch's policy passes it
   diagnostics: epoch           # clip_fraction, kl, ESS, ... on the last minibatch of each epoch | minibatch (every one)
 collector:                     # ilrl.collectors.backends.build_collector
   backend: direct              # direct (one process) | process (worker processes) | ray (Ray actors)

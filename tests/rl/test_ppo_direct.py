@@ -291,3 +291,22 @@ def test_diagnostics_option_is_checked_and_skips_only_diagnostics():
     lean = ppo.losses(batch, diagnostics=False)
     assert list(lean.keys()) == [k for k in full.keys() if k.startswith("loss")]
     assert all(torch.equal(lean[k], full[k]) for k in lean.keys())
+
+
+# -- the early stop on KL --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("direct", [True, False])
+def test_target_kl_ends_the_update_after_the_epoch_that_passes_it(direct):
+    """Two minibatches an epoch: the first epoch's last one is measured after one step, so a tiny
+    target stops the update there; a huge one, or none, runs every epoch. Checked as given."""
+    batch = rollout("lane", networks("lane")[0])
+    assert make_ppo("lane", direct=direct, epochs=5).update(batch.clone())["epochs"] == 5
+    assert make_ppo("lane", direct=direct, epochs=5, target_kl=1e6).update(batch.clone())["epochs"] == 5
+    stopped = make_ppo("lane", direct=direct, epochs=5, target_kl=1e-12)
+    before = [p.clone() for p in stopped.loss.parameters()]
+    stats = stopped.update(batch.clone())
+    assert stats["epochs"] == 1 and stats["kl_approx"] != 0
+    assert any(not torch.equal(a, b) for a, b in zip(before, stopped.loss.parameters()))  # it did update
+    for bad in (0.0, -0.1):
+        with pytest.raises(ValueError, match="target_kl must be"):
+            make_ppo("lane", target_kl=bad)
