@@ -38,7 +38,8 @@ def pseudo_label_indices(scores: torch.Tensor, size: int, threshold: float = 0.0
 
 def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size: int, candidates: int,
                          threshold: float = 0.0, draws: int = 100,
-                         generator: torch.Generator | None = None) -> dict[str, float]:
+                         generator: torch.Generator | None = None,
+                         expert_group: torch.Tensor | None = None) -> dict[str, float]:
     """How pure a classifier's pseudo-labels are on a set whose true sources are known (a
     diagnostic: the labels come from the mix's metadata, never from the learner's data).
 
@@ -49,6 +50,9 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
     ``draws`` random draws of ``candidates`` samples as :class:`CoTrainingBatches` makes them,
     ``picks`` (the mean number :func:`pseudo_label_indices` keeps, at most ``size``) and
     ``pick_precision`` (the fraction of all picks that are non-expert; NaN with no pick).
+    ``expert_group`` [n] (a mask, e.g. the first steps of each episode) also returns
+    ``expert_picks_in_group``: the fraction of the expert samples picked that lie in it (NaN when
+    no expert sample is picked), to be read against the fraction of all expert samples in it.
 
     Example:
         >>> q = pseudo_label_quality(torch.tensor([-2.0, -1.0, 1.0, 2.0]), torch.tensor([True, False, False, False]),
@@ -60,17 +64,27 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
     if scores.shape != nonexpert.shape:
         raise ValueError(f"scores {tuple(scores.shape)} and nonexpert {tuple(nonexpert.shape)} differ in size")
     below = scores < threshold
-    n_picked = n_true = 0
+    if expert_group is not None and expert_group.numel() != scores.numel():
+        raise ValueError(f"expert_group has {expert_group.numel()} entries, scores {scores.numel()}")
+    n_picked = n_true = n_expert_in_group = 0
     for _ in range(draws):
         drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
         picked = drawn[pseudo_label_indices(scores[drawn], size, threshold)]
         n_picked, n_true = n_picked + picked.numel(), n_true + int(nonexpert[picked].sum())
+        if expert_group is not None:
+            expert_picked = picked[~nonexpert[picked]]
+            n_expert_in_group += int(expert_group.reshape(-1)[expert_picked].sum())
+    group = {}
+    if expert_group is not None:
+        n_expert_picks = n_picked - n_true
+        group["expert_picks_in_group"] = n_expert_in_group / n_expert_picks if n_expert_picks else float("nan")
     return {
         "labelled_nonexpert": float(below.float().mean()),
         "threshold_precision": float(nonexpert[below].float().mean()) if below.any() else float("nan"),
         "threshold_recall": float(below[nonexpert].float().mean()) if nonexpert.any() else float("nan"),
         "picks": n_picked / draws,
         "pick_precision": n_true / n_picked if n_picked else float("nan"),
+        **group,
     }
 
 

@@ -16,7 +16,11 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
   fraction is ``noise``), ``precision`` and ``recall`` of those as non-expert labels;
 - ``picks``, ``pick_precision``: the pseudo-labels it would hand the other classifier in one step
   (at most ``pseudo_label_size`` of ``candidate_ratio x batch_size`` candidates, the lowest below the
-  threshold) and the fraction of them that are non-expert, over 200 random candidate draws.
+  threshold) and the fraction of them that are non-expert, over 200 random candidate draws;
+- ``early_expert``: the fraction of the set's expert transitions in the first ``--early-steps`` (50)
+  steps of their episode, and ``early_expert_picks``: the same fraction among the expert transitions
+  picked. Far above ``early_expert``, the impure picks are the episodes' starts, where every policy
+  and every demonstrator pass through the same states (Hopper's AP classifiers, README).
 
 ``--curves FOLDER`` also draws, one line per run and a mean per method, the runs' evaluation curves
 of the normalised return and of the same two measures during training (``eval/demo_expert_auc``,
@@ -45,8 +49,9 @@ from ilrl.sweep import plot_curves
 
 DRAWS = 200
 CURVES = ("eval/normalized_return", "eval/demo_expert_auc", "eval/demo_pick_precision")
+EARLY_STEPS = 50
 FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert", "z_nonexpert", "below0", "precision",
-          "recall", "picks", "pick_precision"]
+          "recall", "picks", "pick_precision", "early_expert", "early_expert_picks"]
 
 
 def _recipe():
@@ -76,7 +81,7 @@ def load_run(run_dir: Path):
     return cfg, setup, loss, reward_network, recipe.pick_settings(cfg)
 
 
-def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[dict]:
+def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_steps: int = EARLY_STEPS) -> list[dict]:
     """One row per network of the run (``classifier1``, ``classifier2`` and ``reward`` for RIL-Co,
     ``discriminator`` for GAIL)."""
     run_dir = Path(run_dir)
@@ -86,6 +91,8 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[
     if sources is None:
         raise ValueError(f"{run_dir}: its demonstrations record no mix (metadata noise.episode_sources)")
     nonexpert = sources > 0
+    early = demos["step_count"].reshape(-1) < early_steps  # the transition's state's step in its episode
+    early_expert = float(early[~nonexpert].float().mean())
     if cfg.method == "rilco":
         networks = {"classifier1": loss.classifiers[0], "classifier2": loss.classifiers[1], "reward": reward_network}
     else:
@@ -94,14 +101,16 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0) -> list[
     for name, network in networks.items():
         with torch.no_grad():
             z = module_output(network, demos).reshape(-1)
-        quality = pseudo_label_quality(z, nonexpert, **picks, draws=draws, generator=torch.Generator().manual_seed(seed))
+        quality = pseudo_label_quality(z, nonexpert, **picks, draws=draws, generator=torch.Generator().manual_seed(seed),
+                                       expert_group=early)
         rows.append({
             "run": str(run_dir), "method": cfg.method, "loss": cfg.loss, "noise": float(nonexpert.float().mean()),
             "seed": cfg.seed, "network": name, "auc": ranking_auc(z, ~nonexpert),
             "z_expert": float(z[~nonexpert].mean()), "z_nonexpert": float(z[nonexpert].mean()),
             "below0": quality["labelled_nonexpert"], "precision": quality["threshold_precision"],
             "recall": quality["threshold_recall"], "picks": quality["picks"],
-            "pick_precision": quality["pick_precision"],
+            "pick_precision": quality["pick_precision"], "early_expert": early_expert,
+            "early_expert_picks": quality["expert_picks_in_group"],
         })
     return rows
 
@@ -142,9 +151,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--csv", type=Path, help="also write the rows here")
     parser.add_argument("--draws", type=int, default=DRAWS, help="random candidate draws per network")
     parser.add_argument("--curves", type=Path, help="also draw the runs' diagnostic curves into this folder")
+    parser.add_argument("--early-steps", type=int, default=EARLY_STEPS,
+                        help="the episode's first steps counted in early_expert and early_expert_picks")
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
-    rows = [row for run in args.runs for row in diagnose(run, draws=args.draws)]
+    rows = [row for run in args.runs for row in diagnose(run, draws=args.draws, early_steps=args.early_steps)]
     print(table(rows))
     if args.csv:
         args.csv.parent.mkdir(parents=True, exist_ok=True)

@@ -93,6 +93,15 @@ def test_pseudo_label_quality_on_a_toy_mixture_with_known_labels():
     assert 0.6 < partial["pick_precision"] < 1.0 and partial["picks"] <= 1.0
     with pytest.raises(ValueError, match="differ in size"):
         pseudo_label_quality(scores, nonexpert[:3], size=2, candidates=10)
+    # where the expert picks lie: the inverted scorer picks the two top experts, 6.0 in the group and 5.0 not
+    group = torch.zeros(10, dtype=torch.bool)
+    group[9] = True
+    assert pseudo_label_quality(-scores, nonexpert, size=2, candidates=10, draws=3,
+                                expert_group=group)["expert_picks_in_group"] == 0.5
+    assert math.isnan(pseudo_label_quality(scores, nonexpert, size=2, candidates=10, draws=1,
+                                           expert_group=group)["expert_picks_in_group"])  # no expert picked
+    with pytest.raises(ValueError, match="expert_group has 3"):
+        pseudo_label_quality(scores, nonexpert, size=2, candidates=10, expert_group=group[:3])
 
 
 def test_each_classifier_learns_from_the_other_ones_picks():

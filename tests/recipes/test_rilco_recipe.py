@@ -4,6 +4,7 @@ diagnostic curves and ``diagnose.py`` on their checkpoints, and the comparison s
 
 import importlib.util
 import json
+import math
 
 import pytest
 
@@ -48,6 +49,10 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     assert [r["network"] for r in rows] == ["classifier1", "classifier2", "reward"]
     assert rows[2]["auc"] == pytest.approx(on_disk["demo_expert_auc"])  # the trained weights, not fresh ones
     assert rows[0]["noise"] == pytest.approx(1333 / 3333) and all(0 <= r["pick_precision"] <= 1 for r in rows)
+    assert 0 < rows[0]["early_expert"] < 1  # the expert's 1000-step episodes: their first 50 steps are a part
+    everything_early = diagnose.diagnose(tmp_path / "rilco", draws=5, early_steps=10**6)
+    assert all(r["early_expert"] == 1.0 for r in everything_early)
+    assert all(math.isnan(r["early_expert_picks"]) or r["early_expert_picks"] == 1.0 for r in everything_early)
     (gail_row,) = diagnose.diagnose(tmp_path / "gail", draws=5)
     assert gail_row["network"] == "discriminator" and gail_row["auc"] == pytest.approx(gail["demo_expert_auc"])
     assert "| classifier1 |" in diagnose.table(rows)
