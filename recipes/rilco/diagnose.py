@@ -19,8 +19,8 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
   threshold) and the fraction of them that are non-expert, over 200 random candidate draws;
 - ``early_expert``: the fraction of the set's expert transitions in the first ``--early-steps`` (50)
   steps of their episode, and ``early_expert_picks``: the same fraction among the expert transitions
-  picked. Far above ``early_expert``, the impure picks are the episodes' starts, where every policy
-  and every demonstrator pass through the same states (Hopper's AP classifiers, README).
+  picked. Far above ``early_expert``, the impure picks crowd at the episodes' starts (Hopper and
+  Walker2d, README section of session 16).
 
 ``--curves FOLDER`` also draws, one line per run and a mean per method, the runs' evaluation curves
 of the normalised return and of the same two measures during training (``eval/demo_expert_auc``,
