@@ -66,6 +66,8 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
     below = scores < threshold
     if expert_group is not None and expert_group.numel() != scores.numel():
         raise ValueError(f"expert_group has {expert_group.numel()} entries, scores {scores.numel()}")
+    if expert_group is not None:
+        expert_group = expert_group.reshape(-1).bool()
     n_picked = n_true = n_expert_in_group = 0
     for _ in range(draws):
         drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
@@ -73,7 +75,7 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
         n_picked, n_true = n_picked + picked.numel(), n_true + int(nonexpert[picked].sum())
         if expert_group is not None:
             expert_picked = picked[~nonexpert[picked]]
-            n_expert_in_group += int(expert_group.reshape(-1)[expert_picked].sum())
+            n_expert_in_group += int(expert_group[expert_picked].sum())
     group = {}
     if expert_group is not None:
         n_expert_picks = n_picked - n_true
