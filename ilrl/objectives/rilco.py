@@ -20,6 +20,34 @@ from ilrl.objectives.discriminator import DiscriminatorLoss
 
 CANDIDATES = "candidates"  # the group of noisy demonstrations offered for pseudo-labelling
 COMBINES = ("mean", "min", "first")
+STEP_COUNT = "step_count"  # the step of a transition's state in its episode (every ilrl env writes it)
+
+
+def candidate_pool(demonstrations: TensorDictBase, min_step: int = 0, *,
+                   step_key: NestedKey = STEP_COUNT) -> torch.Tensor | None:
+    """The mask [n] of the demonstrations that may be offered as pseudo-label candidates: those
+    whose state is at step ``min_step`` or later of its episode; None (all of them) for
+    ``min_step`` 0. Every source starts its episodes from the same poses, so the first steps of
+    expert and non-expert episodes look alike, and a classifier trained against a policy that
+    falls often labels them non-expert (Hopper, Walker2d: recipes/rilco/README.md, session 16).
+    The step count is data the learner has, not the mix's labels.
+
+    Example:
+        >>> demos = TensorDict({"step_count": torch.tensor([[0], [1], [2], [0]])}, [4])
+        >>> candidate_pool(demos, 1).tolist()
+        [False, True, True, False]
+    """
+    if min_step < 0:
+        raise ValueError(f"min_step must be >= 0, got {min_step}")
+    if min_step == 0:
+        return None
+    if step_key not in demonstrations.keys(True):
+        raise KeyError(f"a candidate min_step needs the demonstrations' {step_key!r} field, which they lack "
+                       f"(their fields: {sorted(map(str, demonstrations.keys(True, True)))})")
+    pool = demonstrations.get(step_key).reshape(demonstrations.shape[0], -1)[:, 0] >= min_step
+    if not pool.any():
+        raise ValueError(f"no demonstration is at step {min_step} or later of its episode")
+    return pool
 
 
 def pseudo_label_indices(scores: torch.Tensor, size: int, threshold: float = 0.0) -> torch.Tensor:
@@ -39,7 +67,8 @@ def pseudo_label_indices(scores: torch.Tensor, size: int, threshold: float = 0.0
 def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size: int, candidates: int,
                          threshold: float = 0.0, draws: int = 100,
                          generator: torch.Generator | None = None,
-                         expert_group: torch.Tensor | None = None) -> dict[str, float]:
+                         expert_group: torch.Tensor | None = None,
+                         pool: torch.Tensor | None = None) -> dict[str, float]:
     """How pure a classifier's pseudo-labels are on a set whose true sources are known (a
     diagnostic: the labels come from the mix's metadata, never from the learner's data).
 
@@ -53,6 +82,8 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
     ``expert_group`` [n] (a mask, e.g. the first steps of each episode) also returns
     ``expert_picks_in_group``: the fraction of the expert samples picked that lie in it (NaN when
     no expert sample is picked), to be read against the fraction of all expert samples in it.
+    ``pool`` [n] (a mask, :func:`candidate_pool`) restricts the draws to its samples, as
+    ``CoTrainingBatches(candidate_min_step=...)`` does.
 
     Example:
         >>> q = pseudo_label_quality(torch.tensor([-2.0, -1.0, 1.0, 2.0]), torch.tensor([True, False, False, False]),
@@ -68,9 +99,15 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
         raise ValueError(f"expert_group has {expert_group.numel()} entries, scores {scores.numel()}")
     if expert_group is not None:
         expert_group = expert_group.reshape(-1).bool()
+    if pool is not None and pool.numel() != scores.numel():
+        raise ValueError(f"pool has {pool.numel()} entries, scores {scores.numel()}")
+    eligible = pool.reshape(-1).bool().nonzero().flatten() if pool is not None else None
     n_picked = n_true = n_expert_in_group = 0
     for _ in range(draws):
-        drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
+        if eligible is None:
+            drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
+        else:
+            drawn = eligible[torch.randperm(eligible.numel(), generator=generator)[:candidates]]
         picked = drawn[pseudo_label_indices(scores[drawn], size, threshold)]
         n_picked, n_true = n_picked + picked.numel(), n_true + int(nonexpert[picked].sum())
         if expert_group is not None:
@@ -329,6 +366,11 @@ class CoTrainingBatches:
     ``candidates`` [2, candidate_ratio·batch_size] groups :class:`RILCoLoss` reads (RIL-Co's
     code: ``b_size_multiplier = 5``). Draws from the global torch RNG unless given a generator.
 
+    ``candidate_min_step`` > 0 (not in RIL-Co) draws the candidates only from the half's
+    transitions at that step of their episode or later (:func:`candidate_pool`); the ``expert``
+    group still comes from the whole half, drawn apart from the candidates, so the two may share
+    a transition.
+
     Example:
         >>> demos = TensorDict({"observation": torch.randn(100, 3)}, [100])
         >>> batch = CoTrainingBatches(demos, batch_size=4).sample()
@@ -337,27 +379,40 @@ class CoTrainingBatches:
     """
 
     def __init__(self, demonstrations: TensorDictBase, *, batch_size: int, candidate_ratio: int = 5,
-                 generator: torch.Generator | None = None, expert_key: NestedKey = keys.EXPERT,
-                 candidates_key: NestedKey = CANDIDATES):
+                 candidate_min_step: int = 0, generator: torch.Generator | None = None,
+                 expert_key: NestedKey = keys.EXPERT, candidates_key: NestedKey = CANDIDATES,
+                 step_key: NestedKey = STEP_COUNT):
         n = demonstrations.shape[0]
         if n < 2:
             raise ValueError(f"co-training needs at least 2 demonstrations, got {n}")
+        pool = candidate_pool(demonstrations, candidate_min_step, step_key=step_key)
         order = torch.randperm(n, generator=generator)
-        self.halves = (demonstrations[order[: n // 2]], demonstrations[order[n // 2 :]])
+        parts = (order[: n // 2], order[n // 2 :])
+        self.halves = tuple(demonstrations[part] for part in parts)
+        # Per half, the rows the candidates may come from (None: any row, drawn jointly with the expert group).
+        self.pools = (None, None) if pool is None else tuple(pool[part].nonzero().flatten() for part in parts)
+        if any(p is not None and p.numel() == 0 for p in self.pools):
+            raise ValueError(f"a co-training half has no transition at step {candidate_min_step} or later")
         self.batch_size, self.candidate_ratio = int(batch_size), int(candidate_ratio)
         self.generator = generator
         self.expert_key, self.candidates_key = expert_key, candidates_key
 
-    def _draw(self, half: TensorDictBase) -> TensorDictBase:
-        size, n = (1 + self.candidate_ratio) * self.batch_size, half.shape[0]
+    def _indices(self, n: int, size: int) -> torch.Tensor:
         if n >= size:
-            index = torch.randperm(n, generator=self.generator)[:size]
+            return torch.randperm(n, generator=self.generator)[:size]
+        return torch.randint(n, (size,), generator=self.generator)
+
+    def _draw(self, half: TensorDictBase, pool: torch.Tensor | None) -> TensorDictBase:
+        n_candidates = self.candidate_ratio * self.batch_size
+        if pool is None:
+            index = self._indices(half.shape[0], self.batch_size + n_candidates)
         else:
-            index = torch.randint(n, (size,), generator=self.generator)
+            index = torch.cat([self._indices(half.shape[0], self.batch_size),
+                               pool[self._indices(pool.numel(), n_candidates)]])
         return gather_rows(half, index)
 
     def sample(self) -> TensorDict:
-        rows = torch.stack([self._draw(half) for half in self.halves])
+        rows = torch.stack([self._draw(half, pool) for half, pool in zip(self.halves, self.pools)])
         return TensorDict({self.expert_key: rows[:, : self.batch_size],
                            self.candidates_key: rows[:, self.batch_size :]}, [])
 

@@ -61,6 +61,7 @@ rilco:                         # ilrl.objectives.RILCoLoss
   pseudo_label_threshold: 0.0
 co_training:
   candidate_ratio: 5           # candidates per expert sample in each half (the code's b_size_multiplier)
+  candidate_min_step: 0        # > 0: candidates only from transitions at this step of their episode or later (not in RIL-Co)
 discriminator_optim:
   lr: 0.001                    # RIL-Co's code: 1e-3
   updates_per_iteration: 8     # classifier steps per PPO iteration

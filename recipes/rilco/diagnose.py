@@ -22,6 +22,12 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
   picked. Far above ``early_expert``, the impure picks crowd at the episodes' starts (Hopper and
   Walker2d, README section of session 16).
 
+``--separability`` adds ``oracle_auc`` (the same for every network of a run): the held-out ROC AUC
+of a classifier of the run's own architecture trained with the TRUE labels on a random half of
+the set (logistic loss, Adam 1e-3, batches of 256 per group, ``--oracle-steps`` 2000 steps). It
+says how separable the set's expert and non-expert transitions are at all, the ceiling the
+co-trained classifiers' ``auc`` is read against.
+
 ``--curves FOLDER`` also draws, one line per run and a mean per method, the runs' evaluation curves
 of the normalised return and of the same two measures during training (``eval/demo_expert_auc``,
 ``eval/demo_pick_precision``: the reward network's, logged by runs made since session 14).
@@ -37,12 +43,16 @@ from pathlib import Path
 
 import torch
 from omegaconf import OmegaConf, open_dict
+from tensordict import TensorDict
 from torchrl.checkpoint import Checkpoint, CheckpointRotation
 
+from ilrl.builders import build_discriminator
 from ilrl.data import source_of_transitions
+from ilrl.data.rows import gather_rows
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import ranking_auc
 from ilrl.modules.direct import module_output
+from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.rilco import pseudo_label_quality
 from ilrl.rl.adversarial import ImitationSetup
 from ilrl.sweep import plot_curves
@@ -50,8 +60,10 @@ from ilrl.sweep import plot_curves
 DRAWS = 200
 CURVES = ("eval/normalized_return", "eval/demo_expert_auc", "eval/demo_pick_precision")
 EARLY_STEPS = 50
+ORACLE_STEPS = 2000
+ORACLE_BATCH = 256
 FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert", "z_nonexpert", "below0", "precision",
-          "recall", "picks", "pick_precision", "early_expert", "early_expert_picks"]
+          "recall", "picks", "pick_precision", "early_expert", "early_expert_picks", "oracle_auc"]
 
 
 def _recipe():
@@ -78,12 +90,36 @@ def load_run(run_dir: Path):
     recipe = _recipe()
     loss, reward_network, _ = recipe.build_objective(cfg, setup)
     Checkpoint(discriminator=loss).load(latest)
-    return cfg, setup, loss, reward_network, recipe.pick_settings(cfg)
+    return cfg, setup, loss, reward_network, recipe.pick_settings(cfg, as_tensordict(setup.expert))
 
 
-def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_steps: int = EARLY_STEPS) -> list[dict]:
+def oracle_auc(cfg, setup, demos, nonexpert: torch.Tensor, *, steps: int = ORACLE_STEPS, seed: int = 0) -> float:
+    """Held-out ROC AUC (expert above non-expert) of a fresh classifier of the run's architecture
+    trained ``steps`` steps with the true labels on a random half of ``demos``: GAIL's logistic
+    discriminator loss with the expert half as ``expert`` and the non-expert half as ``policy``."""
+    generator = torch.Generator().manual_seed(seed)
+    torch.manual_seed(seed)  # the fresh network's initial weights
+    loss = DiscriminatorLoss(build_discriminator(cfg.discriminator, setup.env), loss="logistic")
+    optim = torch.optim.Adam(loss.parameters(), lr=1e-3)
+    order = torch.randperm(nonexpert.numel(), generator=generator)
+    train, held = order[: order.numel() // 2], order[order.numel() // 2 :]
+    groups = {"expert": train[~nonexpert[train]], "policy": train[nonexpert[train]]}
+    for _ in range(steps):
+        batch = {name: gather_rows(demos, rows[torch.randint(rows.numel(), (ORACLE_BATCH,), generator=generator)])
+                 for name, rows in groups.items()}
+        optim.zero_grad()
+        loss(TensorDict(batch, []))["loss_discriminator"].backward()
+        optim.step()
+    with torch.no_grad():
+        z = module_output(loss.discriminator, gather_rows(demos, held)).reshape(-1)
+    return ranking_auc(z, ~nonexpert[held])
+
+
+def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_steps: int = EARLY_STEPS,
+             separability: bool = False, oracle_steps: int = ORACLE_STEPS) -> list[dict]:
     """One row per network of the run (``classifier1``, ``classifier2`` and ``reward`` for RIL-Co,
-    ``discriminator`` for GAIL)."""
+    ``discriminator`` for GAIL); ``separability`` also trains the true-label classifier of
+    :func:`oracle_auc` (else ``oracle_auc`` is None)."""
     run_dir = Path(run_dir)
     cfg, setup, loss, reward_network, picks = load_run(run_dir)
     demos = as_tensordict(setup.expert)
@@ -93,6 +129,7 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_st
     nonexpert = sources > 0
     early = demos["step_count"].reshape(-1) < early_steps  # the transition's state's step in its episode
     early_expert = float(early[~nonexpert].float().mean())
+    oracle = oracle_auc(cfg, setup, demos, nonexpert, steps=oracle_steps, seed=seed) if separability else None
     if cfg.method == "rilco":
         networks = {"classifier1": loss.classifiers[0], "classifier2": loss.classifiers[1], "reward": reward_network}
     else:
@@ -110,7 +147,7 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_st
             "below0": quality["labelled_nonexpert"], "precision": quality["threshold_precision"],
             "recall": quality["threshold_recall"], "picks": quality["picks"],
             "pick_precision": quality["pick_precision"], "early_expert": early_expert,
-            "early_expert_picks": quality["expert_picks_in_group"],
+            "early_expert_picks": quality["expert_picks_in_group"], "oracle_auc": oracle,
         })
     return rows
 
@@ -153,9 +190,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--curves", type=Path, help="also draw the runs' diagnostic curves into this folder")
     parser.add_argument("--early-steps", type=int, default=EARLY_STEPS,
                         help="the episode's first steps counted in early_expert and early_expert_picks")
+    parser.add_argument("--separability", action="store_true",
+                        help="also train a true-label classifier per run and report its held-out oracle_auc")
+    parser.add_argument("--oracle-steps", type=int, default=ORACLE_STEPS, help="training steps of that classifier")
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
-    rows = [row for run in args.runs for row in diagnose(run, draws=args.draws, early_steps=args.early_steps)]
+    rows = [row for run in args.runs for row in diagnose(run, draws=args.draws, early_steps=args.early_steps,
+                                                         separability=args.separability,
+                                                         oracle_steps=args.oracle_steps)]
     print(table(rows))
     if args.csv:
         args.csv.parent.mkdir(parents=True, exist_ok=True)

@@ -25,7 +25,7 @@ from ilrl.evaluation import evaluate, ranking_auc
 from ilrl.experts import reference_returns
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
-from ilrl.objectives.rilco import CoTrainingBatches, pseudo_label_quality
+from ilrl.objectives.rilco import CoTrainingBatches, candidate_pool, pseudo_label_quality
 from ilrl.recipes import print_result
 from ilrl.rl.adversarial import ImitationSetup, train_adversarial_ppo
 from ilrl.run import Run
@@ -35,7 +35,7 @@ DIAGNOSTIC_DRAWS = 20  # random candidate sets per evaluation for demo_pick_prec
 
 
 def demo_diagnostics(network, demonstrations, metadata: dict, *, size: int, candidates: int,
-                     threshold: float = 0.0) -> dict:
+                     threshold: float = 0.0, pool: torch.Tensor | None = None) -> dict:
     """How the policy's reward network sees the noisy demonstrations, from the mix's labels in the
     metadata (for this diagnostic only; the learner never reads them): ``demo_expert_auc``, how
     well its logit ranks the expert transitions above the non-expert ones (ROC AUC; 0.5: not at
@@ -47,20 +47,21 @@ def demo_diagnostics(network, demonstrations, metadata: dict, *, size: int, cand
         return {}
     with torch.no_grad():
         z = module_output(network, demonstrations)
-    quality = pseudo_label_quality(z, sources > 0, size=size, candidates=candidates, threshold=threshold,
+    quality = pseudo_label_quality(z, sources > 0, size=size, candidates=candidates, threshold=threshold, pool=pool,
                                    draws=DIAGNOSTIC_DRAWS, generator=torch.Generator().manual_seed(0))
     precision = quality["pick_precision"]  # NaN when nothing is picked: no value, not a curve point
     return {"demo_expert_auc": ranking_auc(z, sources == 0),
             "demo_pick_precision": None if math.isnan(precision) else precision}
 
 
-def pick_settings(cfg: DictConfig) -> dict:
-    """The pseudo-label picks one co-training step makes, as keywords of
+def pick_settings(cfg: DictConfig, demonstrations) -> dict:
+    """The pseudo-label picks one co-training step makes on ``demonstrations``, as keywords of
     :func:`~ilrl.objectives.rilco.pseudo_label_quality`: at most ``size`` of ``candidates`` samples
-    scored below ``threshold``."""
+    drawn from ``pool`` and scored below ``threshold``."""
     return dict(size=cfg.rilco.pseudo_label_size or cfg.discriminator_optim.batch_size,
                 candidates=cfg.co_training.candidate_ratio * cfg.discriminator_optim.batch_size,
-                threshold=cfg.rilco.pseudo_label_threshold)
+                threshold=cfg.rilco.pseudo_label_threshold,
+                pool=candidate_pool(demonstrations, cfg.co_training.get("candidate_min_step", 0)))
 
 
 def build_objective(cfg: DictConfig, setup: ImitationSetup):
@@ -72,7 +73,8 @@ def build_objective(cfg: DictConfig, setup: ImitationSetup):
     classifiers = [build_discriminator(cfg.discriminator, setup.env) for _ in range(2)]
     loss = RILCoLoss(*classifiers, loss=cfg.loss, **cfg.discriminator_loss, **cfg.rilco)
     batches = CoTrainingBatches(setup.expert, batch_size=cfg.discriminator_optim.batch_size,
-                                candidate_ratio=cfg.co_training.candidate_ratio)
+                                candidate_ratio=cfg.co_training.candidate_ratio,
+                                candidate_min_step=cfg.co_training.get("candidate_min_step", 0))
 
     def prepare(actor, pair):  # the expert [2, n] and candidates [2, 5n] groups from the two halves
         return batches.fill(pair)
@@ -97,7 +99,8 @@ def train(cfg: DictConfig) -> dict:
     loss, reward_network, prepare = build_objective(cfg, setup)
     reference = reference_returns(cfg.env)  # normalized_return in eval/ and metrics (the noisy sets are the zoo's)
 
-    demos, picks = as_tensordict(setup.expert), pick_settings(cfg)
+    demos = as_tensordict(setup.expert)
+    picks = pick_settings(cfg, demos)
 
     def evaluation(policy) -> dict:
         return evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference)

@@ -21,6 +21,7 @@ from ilrl.objectives import functional as Fn
 from ilrl.objectives.rilco import (
     CoClassifierLogits,
     CoTrainingBatches,
+    candidate_pool,
     pseudo_label_indices,
     pseudo_label_quality,
 )
@@ -265,6 +266,43 @@ def test_co_training_batches_use_two_disjoint_halves():
         demos, batch_size=3, candidate_ratio=2, generator=torch.Generator().manual_seed(0)).sample()["expert"]["observation"])
     pair = batches.fill(TensorDict({"expert": demos[:3], "policy": demos[:3]}, []))
     assert pair["expert"].batch_size == (2, 3) and pair["policy"].batch_size == (3,)
+
+
+def test_co_training_batches_draw_candidates_from_late_steps_only():
+    steps = torch.arange(60).remainder(20).unsqueeze(-1)  # three episodes of 20 steps
+    demos = TensorDict({"observation": torch.arange(60.0).unsqueeze(-1), "step_count": steps}, [60])
+    batches = CoTrainingBatches(demos, batch_size=4, candidate_ratio=3, candidate_min_step=5,
+                                generator=torch.Generator().manual_seed(0))
+    expert_steps = set()
+    for _ in range(20):
+        sample = batches.sample()
+        assert sample["candidates"].batch_size == (2, 12)
+        assert (sample["candidates"]["step_count"] >= 5).all()
+        expert_steps |= set(sample["expert"]["step_count"].flatten().tolist())
+        for k, half in enumerate(batches.halves):  # each group still comes from its own half
+            rows = set(half["observation"].flatten().tolist())
+            assert set(sample["candidates"][k]["observation"].flatten().tolist()) <= rows
+            assert set(sample["expert"][k]["observation"].flatten().tolist()) <= rows
+    assert expert_steps & set(range(5))  # the expert group still sees the episodes' first steps
+    pool = candidate_pool(demos, 5)
+    assert pool.sum() == 45 and candidate_pool(demos, 0) is None
+    with pytest.raises(KeyError, match="step_count"):
+        CoTrainingBatches(demos.exclude("step_count"), batch_size=4, candidate_min_step=5)
+    with pytest.raises(ValueError, match="step 20 or later"):
+        CoTrainingBatches(demos, batch_size=4, candidate_min_step=20)
+    with pytest.raises(ValueError, match=">= 0"):
+        candidate_pool(demos, -1)
+
+
+def test_pseudo_label_quality_draws_from_the_pool_only():
+    scores = torch.tensor([-3.0, -2.0, -1.0, 1.0])  # the lowest two lie outside the pool
+    nonexpert = torch.tensor([True, True, False, False])
+    pool = torch.tensor([False, False, True, True])
+    q = pseudo_label_quality(scores, nonexpert, size=1, candidates=4, draws=3, pool=pool)
+    assert q["picks"] == 1.0 and q["pick_precision"] == 0.0  # only sample 2 can be picked
+    assert pseudo_label_quality(scores, nonexpert, size=1, candidates=4, draws=3)["pick_precision"] == 1.0
+    with pytest.raises(ValueError, match="pool has 3"):
+        pseudo_label_quality(scores, nonexpert, size=1, candidates=4, pool=pool[:3])
 
 
 # -- it learns ----------------------------------------------------------------------------------

@@ -15,7 +15,9 @@ SMOKE = ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_epi
 
 
 def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
-    rilco = run_recipe("rilco_ppo", [*SMOKE, f"run_dir={tmp_path / 'rilco'}", "progress=false"])
+    # candidates from step 50 on: the run and diagnose.py both draw them from there
+    rilco = run_recipe("rilco_ppo", [*SMOKE, f"run_dir={tmp_path / 'rilco'}", "progress=false",
+                                     "co_training.candidate_min_step=50"])
     on_disk = json.loads((tmp_path / "rilco" / "metrics.json").read_text())
     assert on_disk["return_mean"] == rilco["return_mean"] and on_disk["n_episodes"] == 1 and on_disk["updates"] == 2
     assert on_disk["method"] == "rilco" and on_disk["noise_rate"] == 0.4
@@ -50,9 +52,14 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     assert rows[2]["auc"] == pytest.approx(on_disk["demo_expert_auc"])  # the trained weights, not fresh ones
     assert rows[0]["noise"] == pytest.approx(1333 / 3333) and all(0 <= r["pick_precision"] <= 1 for r in rows)
     assert 0 < rows[0]["early_expert"] < 1  # the expert's 1000-step episodes: their first 50 steps are a part
+    assert all(math.isnan(r["early_expert_picks"]) or r["early_expert_picks"] == 0.0 for r in rows)  # not candidates
     everything_early = diagnose.diagnose(tmp_path / "rilco", draws=5, early_steps=10**6)
     assert all(r["early_expert"] == 1.0 for r in everything_early)
     assert all(math.isnan(r["early_expert_picks"]) or r["early_expert_picks"] == 1.0 for r in everything_early)
+    assert all(r["oracle_auc"] is None for r in rows)
+    oracle = [r["oracle_auc"] for r in diagnose.diagnose(tmp_path / "rilco", draws=5, separability=True, oracle_steps=200)]
+    untrained = diagnose.diagnose(tmp_path / "rilco", draws=5, separability=True, oracle_steps=0)[0]["oracle_auc"]
+    assert len(set(oracle)) == 1 and oracle[0] > max(untrained, 0.9)  # the true labels teach it the expert apart
     (gail_row,) = diagnose.diagnose(tmp_path / "gail", draws=5)
     assert gail_row["network"] == "discriminator" and gail_row["auc"] == pytest.approx(gail["demo_expert_auc"])
     assert "| classifier1 |" in diagnose.table(rows)
