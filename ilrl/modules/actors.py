@@ -80,12 +80,15 @@ def make_actor(
     encoder: nn.Module | None = None,
     latent_dim: int = 0,
     latent_key: str = keys.LATENT_CODE,
+    max_scale: float | None = None,
 ) -> ProbabilisticActor:
     """An MLP policy for ``action_spec``: categorical logits for discrete actions, a (tanh-)Gaussian
     with state-dependent scale for continuous ones. ``actor.distribution_name`` tells which, for
     :class:`ilrl.objectives.BCLoss`. An ``encoder`` (an ``nn.Module`` with ``out_features``) is
     applied to the observation before the MLP. ``latent_dim`` > 0 makes it π(a | s, c), also
-    reading the code under ``latent_key`` (InfoGAIL).
+    reading the code under ``latent_key`` (InfoGAIL). ``max_scale`` caps a Gaussian's scale (of the
+    pre-tanh Gaussian for a tanh-Gaussian), as SAC's log-std bound does: PPO cannot grow it past
+    that.
 
     Example:
         >>> from torchrl.data import Categorical
@@ -96,6 +99,8 @@ def make_actor(
         ['observation', 'latent_code']
     """
     name = actor_distribution(action_spec, distribution)
+    if max_scale is not None and (name == "categorical" or not max_scale > 0):
+        raise ValueError(f"max_scale must be None or > 0, for a Gaussian policy; got {max_scale!r} for a {name} one")
     in_keys = [in_key, latent_key] if latent_dim else [in_key]
 
     def body(out_features: int) -> nn.Module:
@@ -114,8 +119,8 @@ def make_actor(
         action_dim = action_spec.shape[-1]
         net = TensorDictModule(
             # nn.Sequential keeps the state_dict layout of the shipped zoo experts.
-            _WithParamExtractor(body(2 * action_dim)) if latent_dim
-            else nn.Sequential(body(2 * action_dim), NormalParams()),
+            _WithParamExtractor(body(2 * action_dim), max_scale) if latent_dim
+            else nn.Sequential(body(2 * action_dim), NormalParams(max_scale=max_scale)),
             in_keys, [keys.LOC, keys.SCALE],
         )
         if name == "tanh_normal":
@@ -140,29 +145,40 @@ class NormalParams(NormalParamExtractor):
     tensors bit for bit, without its final ``clamp_min(1e-4)``: the softplus mapping's floor of 0.01
     already keeps the scale above that bound, so the clamp (and the mapping's own module call) only
     cost time, forward and backward, on every actor call. Other mappings keep the parent's forward.
+    ``max_scale`` clamps the scale from above (no gradient past the cap).
 
     Example:
         >>> x = torch.randn(4, 6)
         >>> all(torch.equal(a, b) for a, b in zip(NormalParams()(x), NormalParamExtractor()(x)))
         True
+        >>> NormalParams(max_scale=0.5)(torch.full((1, 2), 3.0))[1].item()
+        0.5
     """
+
+    def __init__(self, *args, max_scale: float | None = None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.max_scale = max_scale
 
     def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, ...]:
         mapping = self.scale_mapping
         if not (isinstance(mapping, biased_softplus) and mapping.min_val >= self.scale_lb):
-            return super().forward(*tensors)
-        tensor, *others = tensors
-        loc, scale = tensor.chunk(2, -1)
-        return (loc, F.softplus(scale + mapping.bias) + mapping.min_val, *others)
+            loc, scale, *others = super().forward(*tensors)
+        else:
+            tensor, *others = tensors
+            loc, scale = tensor.chunk(2, -1)
+            scale = F.softplus(scale + mapping.bias) + mapping.min_val
+        if self.max_scale is not None:
+            scale = scale.clamp_max(self.max_scale)
+        return (loc, scale, *others)
 
 
 class _WithParamExtractor(nn.Module):
     """body(*inputs) -> (loc, scale): ``nn.Sequential`` takes one input, a conditioned body two."""
 
-    def __init__(self, body: nn.Module):
+    def __init__(self, body: nn.Module, max_scale: float | None = None):
         super().__init__()
         self.body = body
-        self.extract = NormalParams()
+        self.extract = NormalParams(max_scale=max_scale)
 
     def forward(self, *inputs: torch.Tensor):
         return self.extract(self.body(*inputs))

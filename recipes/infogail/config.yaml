@@ -21,6 +21,7 @@ policy:
   hidden_sizes: [64, 64]
   activation: tanh
   distribution: null
+  max_scale: null              # e.g. 0.6: cap the Gaussian's scale (pre-tanh), so PPO cannot grow it past that
   encoding: egocentric_position  # the local view plus where the agent is: a code can name a door
 critic:
   hidden_sizes: [64, 64]

@@ -14,6 +14,7 @@ policy:
   hidden_sizes: [64, 64]
   activation: tanh
   distribution: null
+  max_scale: null              # e.g. 0.6: cap the Gaussian's scale (pre-tanh), so PPO cannot grow it past that
   encoding: grid
 critic:
   hidden_sizes: [64, 64]

@@ -95,6 +95,34 @@ def test_normal_params_equal_normal_param_extractor_values_and_gradients():
     assert NormalParams(scale_lb=0.5)(torch.full((1, 2), -50.0))[1].item() == 0.5  # the clamp kept where it binds
 
 
+def test_max_scale_caps_the_gaussian_actors_scale():
+    from tensordict.nn import InteractionType, set_interaction_type
+    from torchrl.data import Bounded, Categorical
+
+    from ilrl.modules import make_actor
+    from ilrl.modules.direct import DirectSampler
+
+    spec = Bounded(-1.0, 1.0, shape=(2,))
+    obs = TensorDict({"observation": torch.randn(256, 3) * 10, "latent_code": torch.randn(256, 2)}, [256])
+    for latent_dim in (0, 2):
+        capped = make_actor(3, spec, max_scale=0.3, latent_dim=latent_dim)
+        free = make_actor(3, spec, latent_dim=latent_dim)
+        free.load_state_dict(capped.state_dict())  # the same weights: the cap is no parameter
+        with torch.no_grad():
+            for layer in capped.modules():
+                if isinstance(layer, nn.Linear):
+                    layer.bias.fill_(2.0)  # softplus(2 + b) + 0.01 is above 0.3 everywhere
+            free.load_state_dict(capped.state_dict())
+            scale_capped, scale_free = capped(obs.clone())["scale"], free(obs.clone())["scale"]
+        assert scale_free.min() > 0.3 and torch.equal(scale_capped, torch.full_like(scale_capped, 0.3))
+        with set_interaction_type(InteractionType.RANDOM):  # the collectors' fast path caps it too
+            assert DirectSampler.wrap(capped)(obs.clone())["scale"].max() == 0.3
+    with pytest.raises(ValueError, match="max_scale"):
+        make_actor(3, Categorical(4), max_scale=0.3)
+    with pytest.raises(ValueError, match="max_scale"):
+        make_actor(3, spec, max_scale=0.0)
+
+
 def test_bad_arguments():
     net = TensorDictModule(nn.Linear(2, 3), ["observation"], ["logits"])
     with pytest.raises(ValueError, match="distribution"):

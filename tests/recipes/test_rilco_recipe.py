@@ -26,7 +26,8 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     saved = json.loads((tmp_path / "rilco" / "demos" / "metadata.json").read_text())
     assert saved["noise"]["counts"]["expert"] == 2000  # the run's exact data, its mix in the metadata
     gail = run_recipe("rilco_ppo", [*SMOKE, "method=gail", "loss=logistic", f"demos.path={tmp_path / 'rilco' / 'demos'}",
-                                    f"run_dir={tmp_path / 'gail'}", "progress=false", "policy_average_decay=0.9"])
+                                    f"run_dir={tmp_path / 'gail'}", "progress=false", "policy_average_decay=0.9",
+                                    "policy.max_scale=0.2"])
     assert gail["method"] == "gail" and gail["n_demo_transitions"] == rilco["n_demo_transitions"]
     assert not (tmp_path / "gail" / "demos").exists()  # a given set is read, not copied
     with pytest.raises(ValueError, match="method must be one of"):
@@ -44,6 +45,8 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     gail_curves = tmp_path / "gail" / "logs" / "scalars" / "eval"
     assert (gail_curves / "averaged_return_mean.csv").exists() and not (gail_curves / "averaged_demo_expert_auc.csv").exists()
     assert len((gail_curves / "demo_expert_auc.csv").read_text().splitlines()) == 2
+    gail_scale = (tmp_path / "gail" / "logs" / "scalars" / "train" / "policy_scale_mean.csv").read_text()
+    assert 0 < float(gail_scale.splitlines()[-1].split(",")[1]) <= 0.2 + 1e-6  # the capped actor collected it
 
     # diagnose.py rebuilds each run from its folder and reads its classifiers from the checkpoint
     diagnose = load_script("diagnose")
