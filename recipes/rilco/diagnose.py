@@ -22,6 +22,12 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
   picked. Far above ``early_expert``, the impure picks crowd at the episodes' starts (Hopper and
   Walker2d, README section of session 16).
 
+- ``expert_margin``: λ·``pick_precision`` − ``noise`` (λ = ``rilco.mixture``; 0 for GAIL). Were the policy
+  the expert, the classifiers' negatives ρ_π^λ would hold the expert share 1 − λ·q for picks of
+  precision q, against 1 − noise in the noisy set; the symmetric-loss lemma of source 004 ranks the
+  expert above the non-expert only while the noisy set holds more of it, that is while this margin
+  is > 0. At noise 0.4 and λ = ½ that asks for picks more than 80% pure.
+
 ``--separability`` adds ``oracle_auc`` (the same for every network of a run): the held-out ROC AUC
 of a classifier of the run's own architecture trained with the TRUE labels on a random half of
 the set (logistic loss, Adam 1e-3, batches of 256 per group, ``--oracle-steps`` 2000 steps). It
@@ -63,7 +69,7 @@ EARLY_STEPS = 50
 ORACLE_STEPS = 2000
 ORACLE_BATCH = 256
 FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert", "z_nonexpert", "below0", "precision",
-          "recall", "picks", "pick_precision", "early_expert", "early_expert_picks", "oracle_auc"]
+          "recall", "picks", "pick_precision", "early_expert", "early_expert_picks", "expert_margin", "oracle_auc"]
 
 
 def _recipe():
@@ -130,6 +136,7 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_st
     early = demos["step_count"].reshape(-1) < early_steps  # the transition's state's step in its episode
     early_expert = float(early[~nonexpert].float().mean())
     oracle = oracle_auc(cfg, setup, demos, nonexpert, steps=oracle_steps, seed=seed) if separability else None
+    noise, mixture = float(nonexpert.float().mean()), cfg.rilco.mixture if cfg.method == "rilco" else 0.0
     if cfg.method == "rilco":
         networks = {"classifier1": loss.classifiers[0], "classifier2": loss.classifiers[1], "reward": reward_network}
     else:
@@ -141,13 +148,14 @@ def diagnose(run_dir: str | Path, *, draws: int = DRAWS, seed: int = 0, early_st
         quality = pseudo_label_quality(z, nonexpert, **picks, draws=draws, generator=torch.Generator().manual_seed(seed),
                                        expert_group=early)
         rows.append({
-            "run": str(run_dir), "method": cfg.method, "loss": cfg.loss, "noise": float(nonexpert.float().mean()),
+            "run": str(run_dir), "method": cfg.method, "loss": cfg.loss, "noise": noise,
             "seed": cfg.seed, "network": name, "auc": ranking_auc(z, ~nonexpert),
             "z_expert": float(z[~nonexpert].mean()), "z_nonexpert": float(z[nonexpert].mean()),
             "below0": quality["labelled_nonexpert"], "precision": quality["threshold_precision"],
             "recall": quality["threshold_recall"], "picks": quality["picks"],
             "pick_precision": quality["pick_precision"], "early_expert": early_expert,
             "early_expert_picks": quality["expert_picks_in_group"], "oracle_auc": oracle,
+            "expert_margin": mixture * quality["pick_precision"] - noise,
         })
     return rows
 

@@ -60,11 +60,13 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
     assert all(r["early_expert"] == 1.0 for r in everything_early)
     assert all(math.isnan(r["early_expert_picks"]) or r["early_expert_picks"] == 1.0 for r in everything_early)
     assert all(r["oracle_auc"] is None for r in rows)
+    assert all(r["expert_margin"] == pytest.approx(0.5 * r["pick_precision"] - r["noise"]) for r in rows)  # λ = ½
     oracle = [r["oracle_auc"] for r in diagnose.diagnose(tmp_path / "rilco", draws=5, separability=True, oracle_steps=200)]
     untrained = diagnose.diagnose(tmp_path / "rilco", draws=5, separability=True, oracle_steps=0)[0]["oracle_auc"]
     assert len(set(oracle)) == 1 and oracle[0] > max(untrained, 0.9)  # the true labels teach it the expert apart
     (gail_row,) = diagnose.diagnose(tmp_path / "gail", draws=5)
     assert gail_row["network"] == "discriminator" and gail_row["auc"] == pytest.approx(gail["demo_expert_auc"])
+    assert math.isnan(gail_row["expert_margin"]) or gail_row["expert_margin"] == pytest.approx(-gail_row["noise"])  # λ = 0
     assert "| classifier1 |" in diagnose.table(rows)
     drawn = diagnose.draw_curves([tmp_path / "rilco", tmp_path / "gail"], tmp_path / "curves")
     assert [p.name for p in drawn] == ["normalized_return.png", "demo_expert_auc.png", "demo_pick_precision.png"]
