@@ -20,11 +20,10 @@ from ilrl.objectives.discriminator import DiscriminatorLoss
 
 CANDIDATES = "candidates"  # the group of noisy demonstrations offered for pseudo-labelling
 COMBINES = ("mean", "min", "first")
-STEP_COUNT = "step_count"  # the step of a transition's state in its episode (every ilrl env writes it)
 
 
 def candidate_pool(demonstrations: TensorDictBase, min_step: int = 0, *,
-                   step_key: NestedKey = STEP_COUNT) -> torch.Tensor | None:
+                   step_key: NestedKey = keys.STEP_COUNT) -> torch.Tensor | None:
     """The mask [n] of the demonstrations that may be offered as pseudo-label candidates: those
     whose state is at step ``min_step`` or later of its episode; None (all of them) for
     ``min_step`` 0. Every source starts its episodes from the same poses, so the first steps of
@@ -381,7 +380,7 @@ class CoTrainingBatches:
     def __init__(self, demonstrations: TensorDictBase, *, batch_size: int, candidate_ratio: int = 5,
                  candidate_min_step: int = 0, generator: torch.Generator | None = None,
                  expert_key: NestedKey = keys.EXPERT, candidates_key: NestedKey = CANDIDATES,
-                 step_key: NestedKey = STEP_COUNT):
+                 step_key: NestedKey = keys.STEP_COUNT):
         n = demonstrations.shape[0]
         if n < 2:
             raise ValueError(f"co-training needs at least 2 demonstrations, got {n}")
