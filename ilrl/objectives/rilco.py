@@ -100,13 +100,10 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
         expert_group = expert_group.reshape(-1).bool()
     if pool is not None and pool.numel() != scores.numel():
         raise ValueError(f"pool has {pool.numel()} entries, scores {scores.numel()}")
-    eligible = pool.reshape(-1).bool().nonzero().flatten() if pool is not None else None
+    eligible = pool.reshape(-1).bool().nonzero().flatten() if pool is not None else torch.arange(scores.numel())
     n_picked = n_true = n_expert_in_group = 0
     for _ in range(draws):
-        if eligible is None:
-            drawn = torch.randperm(scores.numel(), generator=generator)[:candidates]
-        else:
-            drawn = eligible[torch.randperm(eligible.numel(), generator=generator)[:candidates]]
+        drawn = eligible[torch.randperm(eligible.numel(), generator=generator)[:candidates]]
         picked = drawn[pseudo_label_indices(scores[drawn], size, threshold)]
         n_picked, n_true = n_picked + picked.numel(), n_true + int(nonexpert[picked].sum())
         if expert_group is not None:
