@@ -320,7 +320,7 @@ def train_adversarial_ppo(
     run.register(**components)
     if cfg.bc_warm_start.updates and not run.will_resume():
         pretrain_bc(actor, setup.bc_demonstrations(), updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr,
-                    **action_bounds(actor, setup.env),
+                    batch_size=int(cfg.bc_warm_start.get("batch_size", 64)), **action_bounds(actor, setup.env),
                     normalizer=setup.normalizer)
     collector = build_collector(setup.env, actor, frames_per_batch=cfg.frames_per_batch,
                                 options=cfg.get("collector"), seed=cfg.seed)

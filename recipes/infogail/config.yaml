@@ -78,6 +78,7 @@ policy_average_decay: 0.98      # also evaluate an exponential moving average of
 bc_warm_start:
   updates: 2000                # > 0: BC on the demonstrations (a random code per trajectory) first
   lr: 0.001
+  batch_size: 64               # demonstration samples per BC step
   critic_iterations: 0         # > 0: the first PPO iterations train the critic alone (after a BC warm start, so its random values do not undo the cloning)
 mode_threshold: 0.9            # a code recovers a mode when >= this share of its rollouts follow it
 collector:                     # ilrl.collectors.backends.build_collector

@@ -75,6 +75,7 @@ policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving
 bc_warm_start:
   updates: 0
   lr: 0.001
+  batch_size: 64               # demonstration samples per BC step
   critic_iterations: 0         # > 0: the first PPO iterations train the critic alone (after a BC warm start, so its random values do not undo the cloning)
 collector:                     # ilrl.collectors.backends.build_collector
   backend: direct              # direct (one process) | process (worker processes) | ray (Ray actors)

@@ -128,3 +128,18 @@ def test_ppo_critic_only_update_leaves_the_policy_and_trains_the_critic():
     assert "loss_critic" in stats and "loss_objective" not in stats
     ppo.update(batch.clone())  # then both train
     assert any(not torch.equal(a, b) for a, b in zip(policy_before, actor.parameters()))
+
+
+def test_bc_warm_start_batch_size_reaches_the_clone(tmp_path, component_state):
+    """One iteration that trains PPO's critic alone: the saved actor is the warm start's own, and
+    ``bc_warm_start.batch_size`` decides it (same seed, same updates, other batches)."""
+    from ilrl.recipes import run_recipe
+
+    one_iteration = ["total_frames=2048", "frames_per_batch=2048", "num_envs=64", "eval_every=1",
+                     "bc_warm_start.updates=5", "bc_warm_start.critic_iterations=1", "progress=false", "logger=none"]
+    actors = {}
+    for name, size in (("a", 8), ("b", 8), ("c", 64)):
+        run_recipe("gail_ppo", [*one_iteration, f"bc_warm_start.batch_size={size}", f"run_dir={tmp_path / name}"])
+        actors[name] = component_state(tmp_path / name, "actor")
+    assert all(torch.equal(actors["a"][k], actors["b"][k]) for k in actors["a"])
+    assert any(not torch.equal(actors["a"][k], actors["c"][k]) for k in actors["a"])
