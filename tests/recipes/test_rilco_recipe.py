@@ -142,3 +142,34 @@ def test_compare_fall_and_recovery_reads_the_lowest_evaluation_and_the_climb_bac
     assert compare.fall_and_recovery(tmp_path) == (0.1, None)  # never back
     log.write_text("25,0.9\n50,0.85\n")
     assert compare.fall_and_recovery(tmp_path) == (0.85, 0)  # never fell below the threshold
+
+
+def test_settings_side_by_side_counts_wins_on_shared_sets(tmp_path):
+    settings = load_script("settings")
+    compare = settings.compare
+    blank = {k: None for k in compare.FIELDS}
+    blank.update(env="gym:Hopper-v5", label="", run_dir="", source="run", noise_rate=0.4)
+
+    def record(name, cells):
+        path = tmp_path / f"{name}.csv"
+        compare.write_csv([{**blank, "method": m, "seed": s, "normalized_return": v,
+                            "last5_normalized": v - 0.1} for m, s, v in cells], path)
+        return path
+
+    grid = record("grid", [("rilco_ap", 0, 0.9), ("rilco_ap", 1, 0.5), ("gail_logistic", 0, 0.8),
+                           ("gail_logistic", 1, 0.7), ("bc", 0, 0.6), ("bc", 1, 0.4)])
+    capped = record("capped", [("rilco_ap", 0, 1.0), ("rilco_ap", 1, 0.9), ("gail_logistic", 0, 0.95),
+                               ("gail_logistic", 2, 1.2)])
+    loaded = settings.load_settings([f"grid={grid}", f"cap={capped}", f"cap={grid}:bc"])
+    assert list(loaded) == ["grid", "cap"] and len(loaded["cap"]) == 4 + 2  # BC alone from the grid's file
+    text = settings.table(loaded)
+    assert "| RIL-Co (AP) | 0.700 ± 0.283 [0.600]; 2 | 0.950 ± 0.071 [0.850]; 2 |" in text
+    assert "grid: RIL-Co (AP) above GAIL (logistic) 1/2, BC 2/2 (sets)" in text
+    assert "cap: RIL-Co (AP) above GAIL (logistic) 1/1, BC 2/2 (sets)" in text  # seed 2 has no RIL-Co run
+    assert settings.plot(loaded, tmp_path / "fig.png").stat().st_size > 0
+    with pytest.raises(ValueError, match="in two of its records"):
+        settings.load_settings([f"cap={capped}", f"cap={capped}"])
+    with pytest.raises(ValueError, match="unknown method"):
+        settings.parse_setting(f"cap={capped}:gial")
+    with pytest.raises(ValueError, match="name=record.csv"):
+        settings.parse_setting(str(capped))
