@@ -31,14 +31,19 @@ def available_recipes() -> dict[str, Path]:
     return found
 
 
+def load_script(path: Path, module_name: str) -> ModuleType:
+    """The Python file at ``path`` imported as a module (recipe scripts are not a package)."""
+    spec = importlib.util.spec_from_file_location(module_name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def load_recipe(name: str) -> ModuleType:
     recipes = available_recipes()
     if name not in recipes:
         raise KeyError(f"unknown recipe {name!r}; available: {sorted(recipes)}")
-    spec = importlib.util.spec_from_file_location(f"ilrl_recipe_{name}", recipes[name])
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(recipes[name], f"ilrl_recipe_{name}")
 
 
 def compose_config(name: str, overrides: list[str] | tuple = ()) -> DictConfig:

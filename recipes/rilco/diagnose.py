@@ -43,7 +43,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import importlib.util
 import sys
 from pathlib import Path
 
@@ -60,6 +59,7 @@ from ilrl.evaluation import ranking_auc
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.rilco import pseudo_label_quality
+from ilrl.recipes import load_script
 from ilrl.rl.adversarial import ImitationSetup
 from ilrl.sweep import plot_curves
 
@@ -73,10 +73,7 @@ FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert"
 
 
 def _recipe():
-    spec = importlib.util.spec_from_file_location("rilco_ppo_recipe", Path(__file__).with_name("rilco_ppo.py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(Path(__file__).with_name("rilco_ppo.py"), "rilco_ppo_recipe")
 
 
 def load_run(run_dir: Path):

@@ -16,19 +16,12 @@ twice merges its records, and a cell (env, method, seed) that two of them hold i
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import statistics
 from pathlib import Path
 
+from ilrl.recipes import load_script
 
-def load_compare():
-    spec = importlib.util.spec_from_file_location("rilco_compare", Path(__file__).with_name("compare.py"))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-compare = load_compare()
+compare = load_script(Path(__file__).with_name("compare.py"), "rilco_compare")
 
 
 def parse_setting(text: str) -> tuple[str, Path, set[str] | None]:
@@ -80,6 +73,10 @@ def wins(rows: list[dict], env: str, method: str, other: str) -> tuple[int, int]
     return sum(mine[s] > theirs[s] for s in shared), len(shared)
 
 
+def envs_of(settings: dict[str, list[dict]]) -> list[str]:
+    return sorted({r["env"] for rows in settings.values() for r in rows})
+
+
 def methods_of(settings: dict[str, list[dict]], env: str) -> list[str]:
     present = {r["method"] for rows in settings.values() for r in rows if r["env"] == env}
     return [m for m in compare.METHODS if m in present]
@@ -89,8 +86,7 @@ def table(settings: dict[str, list[dict]], reference: str = "rilco_ap") -> str:
     """Markdown, per env: a row per method and a column per setting, then the ``reference``
     method's wins against each other method of the same setting."""
     lines = []
-    envs = sorted({r["env"] for rows in settings.values() for r in rows})
-    for env in envs:
+    for env in envs_of(settings):
         methods = methods_of(settings, env)
         lines += [f"### {env}", "", "| method | " + " | ".join(settings) + " |", "|---|" + "---:|" * len(settings)]
         for method in methods:
@@ -115,7 +111,7 @@ def plot(settings: dict[str, list[dict]], path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    envs = sorted({r["env"] for rows in settings.values() for r in rows})
+    envs = envs_of(settings)
     fig, axes = plt.subplots(1, len(envs), figsize=(6 * len(envs), 4), squeeze=False)
     width = 0.8 / len(settings)
     for ax, env in zip(axes[0], envs):

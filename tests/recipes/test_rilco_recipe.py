@@ -2,12 +2,12 @@
 diagnostic curves and ``diagnose.py`` on their checkpoints, and the comparison sweep's quick mode
 (CSV, figure, resume by skipping finished runs)."""
 
-import importlib.util
 import json
 import math
 
 import pytest
 
+from ilrl import recipes
 from ilrl.recipes import available_recipes, run_recipe
 
 SMOKE = ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1", "eval_num_envs=1",
@@ -77,10 +77,7 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
 
 
 def load_script(name):
-    spec = importlib.util.spec_from_file_location(f"rilco_{name}", available_recipes()["rilco_ppo"].parent / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return recipes.load_script(available_recipes()["rilco_ppo"].parent / f"{name}.py", f"rilco_{name}")
 
 
 def load_compare():
