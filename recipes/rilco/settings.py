@@ -1,12 +1,12 @@
 """Settings of the comparison side by side, from compare.py's records: per env and method, each
-setting's normalised final return at one noise rate (mean ± sample std over seeds, [mean of the last
-five evaluations], seeds), on how many shared sets (same env and seed) one method is above each other
-method of its setting, and a figure with a point per seed.
+setting's normalised final return at each noise rate asked for (mean ± sample std over seeds, [mean of
+the last five evaluations], seeds), on how many shared sets (same env and seed) one method is above each
+other method of its setting, and a figure with a point per seed (a row of panels per noise rate).
 
     python recipes/rilco/settings.py \\
         grid=recipes/rilco/results/gym_Hopper-v5.csv \\
         cap1.0=recipes/rilco/results/gym_Hopper-v5_maxscale1.0.csv cap1.0=recipes/rilco/results/gym_Hopper-v5.csv:bc \\
-        --plot docs/figures/rilco_settings_hopper.png
+        --noise-rate 0 0.4 --plot docs/figures/rilco_settings_hopper.png
 
 Each argument is ``name=record.csv`` or ``name=record.csv:method,method`` (only those methods of the
 file: e.g. BC, which has no PPO policy, in a setting that changes only the PPO runs); a name given
@@ -103,36 +103,39 @@ def table(settings: dict[str, list[dict]], reference: str = "rilco_ap") -> str:
     return "\n".join(lines)
 
 
-def plot(settings: dict[str, list[dict]], path: Path) -> Path:
-    """A panel per env: a column of points per method, one colour per setting, each seed a point
-    and the mean a bar."""
+def plot(by_rate: dict[float, dict[str, list[dict]]], path: Path) -> Path:
+    """A panel per env and noise rate (a row per rate): a column of points per method, one colour per
+    setting, each seed a point and the mean a bar."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    envs = envs_of(settings)
-    fig, axes = plt.subplots(1, len(envs), figsize=(6 * len(envs), 4), squeeze=False)
-    width = 0.8 / len(settings)
-    for ax, env in zip(axes[0], envs):
-        methods = methods_of(settings, env)
-        for index, (name, rows) in enumerate(settings.items()):
-            color, label = f"C{index}", name  # one legend entry per setting and panel
-            for x, method in enumerate(methods):
-                values = list(by_seed(rows, env, method).values())
-                if not values:
-                    continue
-                centre = x - 0.4 + width * (index + 0.5)
-                ax.scatter([centre] * len(values), values, s=14, color=color, alpha=0.7, label=label)
-                label = None
-                ax.hlines(statistics.mean(values), centre - width / 2.5, centre + width / 2.5, color=color, linewidth=2)
-        ax.set_xticks(range(len(methods)), [compare.METHODS[m][0] for m in methods], rotation=30, ha="right", fontsize=8)
-        ax.axhline(1.0, color="grey", linestyle="--", linewidth=1)
-        ax.set_title(env, fontsize=9)
-        ax.set_ylabel("normalised final return (a point per seed)")
-        ax.grid(alpha=0.3, axis="y")
-    entries = {label: handle for ax in axes[0] for handle, label in zip(*ax.get_legend_handles_labels())}
-    axes[0][-1].legend(entries.values(), entries.keys(), fontsize=7)
+    envs = sorted({env for settings in by_rate.values() for env in envs_of(settings)})
+    fig, axes = plt.subplots(len(by_rate), len(envs), figsize=(6 * len(envs), 4 * len(by_rate)), squeeze=False)
+    for panels, (rate, settings) in zip(axes, by_rate.items()):
+        width = 0.8 / max(len(settings), 1)
+        for ax, env in zip(panels, envs):
+            methods = methods_of(settings, env)
+            for index, (name, rows) in enumerate(settings.items()):
+                color, label = f"C{index}", name  # one legend entry per setting and panel
+                for x, method in enumerate(methods):
+                    values = list(by_seed(rows, env, method).values())
+                    if not values:
+                        continue
+                    centre = x - 0.4 + width * (index + 0.5)
+                    ax.scatter([centre] * len(values), values, s=14, color=color, alpha=0.7, label=label)
+                    label = None
+                    ax.hlines(statistics.mean(values), centre - width / 2.5, centre + width / 2.5, color=color,
+                              linewidth=2)
+            ax.set_xticks(range(len(methods)), [compare.METHODS[m][0] for m in methods], rotation=30, ha="right",
+                          fontsize=8)
+            ax.axhline(1.0, color="grey", linestyle="--", linewidth=1)
+            ax.set_title(f"{env}, noise {rate:g}", fontsize=9)
+            ax.set_ylabel("normalised final return (a point per seed)")
+            ax.grid(alpha=0.3, axis="y")
+        entries = {label: handle for ax in panels for handle, label in zip(*ax.get_legend_handles_labels())}
+        panels[-1].legend(entries.values(), entries.keys(), fontsize=7)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
@@ -143,15 +146,16 @@ def plot(settings: dict[str, list[dict]], path: Path) -> Path:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("settings", nargs="+", help="name=record.csv[:method,...]")
-    parser.add_argument("--noise-rate", type=float, default=0.4)
+    parser.add_argument("--noise-rate", nargs="+", type=float, default=[0.4], help="one or more noise rates")
     parser.add_argument("--reference", default="rilco_ap", choices=sorted(compare.METHODS),
                         help="the method whose wins are counted")
     parser.add_argument("--plot", default=None, help="figure path (PNG)")
     args = parser.parse_args(argv)
-    settings = load_settings(args.settings, args.noise_rate)
-    print(table(settings, args.reference))
+    by_rate = {rate: load_settings(args.settings, rate) for rate in args.noise_rate}
+    for rate, settings in by_rate.items():
+        print(f"## noise rate {rate:g}\n\n{table(settings, args.reference)}")
     if args.plot:
-        print(f"figure -> {plot(settings, Path(args.plot))}")
+        print(f"figure -> {plot(by_rate, Path(args.plot))}")
     return 0
 
 

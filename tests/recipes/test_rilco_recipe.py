@@ -163,7 +163,10 @@ def test_settings_side_by_side_counts_wins_on_shared_sets(tmp_path):
     assert "| RIL-Co (AP) | 0.700 ± 0.283 [0.600]; 2 | 0.950 ± 0.071 [0.850]; 2 |" in text
     assert "grid: RIL-Co (AP) above GAIL (logistic) 1/2, BC 2/2 (sets)" in text
     assert "cap: RIL-Co (AP) above GAIL (logistic) 1/1, BC 2/2 (sets)" in text  # seed 2 has no RIL-Co run
-    assert settings.plot(loaded, tmp_path / "fig.png").stat().st_size > 0
+    assert settings.plot({0.4: loaded}, tmp_path / "fig.png").stat().st_size > 0
+    assert settings.load_settings([f"grid={grid}"], 0.0) == {"grid": []}  # every row is at noise 0.4
+    settings.main([f"grid={grid}", f"cap={capped}", "--noise-rate", "0", "0.4", "--plot", str(tmp_path / "two.png")])
+    assert (tmp_path / "two.png").stat().st_size > 0
     with pytest.raises(ValueError, match="in two of its records"):
         settings.load_settings([f"cap={capped}", f"cap={capped}"])
     with pytest.raises(ValueError, match="unknown method"):
