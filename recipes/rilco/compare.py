@@ -47,6 +47,8 @@ FIELDS = ["env", "method", "label", "noise_rate", "seed", "return_mean", "return
           "expert_return", "random_return", "demo_expert_auc", "env_steps", "updates", "wall_time_s", "run_dir",
           "last5_return", "last5_normalized", "lowest_normalized", "recovered_env_steps", "source"]
 TEXT_FIELDS = {"env", "method", "label", "run_dir", "source"}
+# counts, read back as int so that merging a record rewrites its old rows byte for byte ("304", not "304.0")
+INT_FIELDS = {"seed", "env_steps", "updates", "recovered_env_steps"}
 # single 10-episode evaluations swing by a tenth of the expert's return; the last five (50 episodes) less
 LAST_N = 5
 # after a warm start's fall, the normalised return that counts as having climbed back
@@ -174,8 +176,10 @@ def read_csv(path: Path) -> list[dict]:
     for row in rows:
         for key in FIELDS:
             value = row.get(key, "")
-            row[key] = value if key in TEXT_FIELDS else (None if value in ("", None) else float(value))
-        row["seed"] = int(row["seed"])
+            if key in TEXT_FIELDS:
+                row[key] = value
+            else:
+                row[key] = None if value in ("", None) else (int if key in INT_FIELDS else float)(float(value))
     return rows
 
 

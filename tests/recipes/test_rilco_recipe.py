@@ -117,9 +117,13 @@ def test_compare_record_keeps_cells_of_lost_runs_and_lets_runs_replace_them(tmp_
     assert compare.last_evaluations(run) == 3.0  # the last five of six
     record = tmp_path / "record.csv"
     old = {k: None for k in compare.FIELDS}
-    old.update(env="gym:Hopper-v5", method="rilco_ap", label="RIL-Co (AP)", run_dir="", source="transcribed")
+    old.update(env="gym:Hopper-v5", method="rilco_ap", label="RIL-Co (AP)", run_dir="", source="transcribed",
+               env_steps=622592, updates=304)
     compare.write_csv([{**old, "noise_rate": 0.4, "seed": 0, "return_mean": 8.0, "normalized_return": 0.7},
                        {**old, "noise_rate": 0.4, "seed": 1, "return_mean": 2.0, "normalized_return": 0.1}], record)
+    written = record.read_text()
+    compare.merge_record([], record)
+    assert record.read_text() == written  # a merge rewrites the rows it keeps unchanged (counts stay integers)
     rows = compare.merge_record(compare.gather(tmp_path), record)
     assert [(r["seed"], r["normalized_return"], r["source"]) for r in rows] == [(0, 0.7, "transcribed"), (1, 0.6, "run")]
     assert rows[1]["last5_normalized"] == pytest.approx(0.2)  # (3 - 1) / (11 - 1)
