@@ -1,16 +1,16 @@
 defaults:
   - _self_
   - override hydra/job_logging: stdout
-# RIL-Co (Tangkaratt et al. 2021, source 004) on PPO, and the paper's adversarial baselines on the
+# RIL-Co ("Robust Imitation Learning from Noisy Demonstrations", Tangkaratt et al. 2021) on PPO, and the paper's adversarial baselines on the
 # same noisy demonstrations: method=gail with loss=logistic | unhinged | ap, FAIRL by reward.form.
 env: gym:InvertedPendulum-v5
 seed: 0
-method: rilco                  # rilco | gail (BC: the bc recipe on demos.path, see compare.py)
+method: rilco                  # rilco | gail (BC: the bc recipe on demos.path, see experiments/rilco/compare.py)
 loss: ap                       # margin loss of the classifier(s): ap | unhinged | sigmoid | ramp | normalized_logistic | logistic
 demos:                         # ilrl.data.build_noisy_demonstrations
   path: null                   # a saved set (a sweep's shared data): the keys below are then ignored
   noise_rate: 0.4              # fraction of non-expert samples (counts: fraction | ril_co)
-  n_expert_samples: 10000      # source 004: 10,000 expert samples
+  n_expert_samples: 10000      # the paper: 10,000 expert samples
   noise: snapshots             # snapshots (the zoo's weaker policies) | gaussian (action noise)
   snapshots: null              # null: all of the zoo's snapshots
   action_noise_std: [0.1, 0.25, 0.5, 1.0]   # noise=gaussian: one source per std (action units)
@@ -48,11 +48,11 @@ ppo:
   target_kl: null              # e.g. 0.02: end an update after the epoch whose KL from the batch's policy passes it
 discriminator:                 # ilrl.modules.make_discriminator (method=rilco builds two)
   input: state_action
-  hidden_sizes: [64, 64]       # source 004: 2 x 64 tanh for every network
+  hidden_sizes: [64, 64]       # the paper: 2 x 64 tanh for every network
   activation: tanh
   encoding: grid
 discriminator_loss:            # shared by DiscriminatorLoss and RILCoLoss
-  gradient_penalty: 10.0       # source 004: gradient penalty 10
+  gradient_penalty: 10.0       # the paper: gradient penalty 10
   gp_target: 1.0
   gp_mode: interpolate
 rilco:                         # ilrl.objectives.RILCoLoss
@@ -67,9 +67,11 @@ discriminator_optim:
   lr: 0.001                    # RIL-Co's code: 1e-3
   updates_per_iteration: 8     # classifier steps per PPO iteration
   batch_size: 128              # RIL-Co's code: 128 (expert, policy and pseudo-label samples per step)
+  policy_buffer_size: 0        # > 0: policy samples from a replay buffer of past batches
 reward:
   form: gail                   # gail | airl | log_d | fairl | ap (of the policy's logit; ap = ℓ_AP(-z), bounded: RIL-Co's code with loss=ap)
   clip: null
+  env_coef: 0.0                # reward augmentation: + env_coef * env reward
   combine: mean                # rilco: the policy's logit from the two classifiers: mean | min | first
 policy_average_decay: null      # e.g. 0.98: also evaluate an exponential moving average of the policy's weights, and report it at the end (ilrl.rl.averaging)
 bc_warm_start:

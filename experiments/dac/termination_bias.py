@@ -7,10 +7,10 @@ survive until the time limit (survival bias), a negative one (log D) to terminat
 can (termination bias); with absorbing states the discriminator also prices the state after
 termination (Kostrikov et al. 2019, DAC).
 
-    python recipes/dac/termination_bias.py                             # 3 forms x absorbing on/off x 3 seeds
-    python recipes/dac/termination_bias.py --seeds 0 --forms gail      # a subset
-    python recipes/dac/termination_bias.py --gather-only               # table and figure from the runs so far
-    python recipes/dac/termination_bias.py -- total_frames=6000        # dac_sac overrides after --
+    python experiments/dac/termination_bias.py                             # 3 forms x absorbing on/off x 3 seeds
+    python experiments/dac/termination_bias.py --seeds 0 --forms gail      # a subset
+    python experiments/dac/termination_bias.py --gather-only               # table and figure from the runs so far
+    python experiments/dac/termination_bias.py -- total_frames=6000        # dac_sac overrides after --
 
 Each run is ``recipes/dac/dac_sac.py``'s ``train`` through ``ilrl.recipes.run_recipe("dac_sac", ...)``
 with the budget of ``BUDGET`` (small networks, 3000 env steps; about a minute on one core).

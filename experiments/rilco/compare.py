@@ -1,17 +1,17 @@
-"""Source 004's comparison: final return against the noise rate, one line per method, one panel
+"""The comparison of "Robust Imitation Learning from Noisy Demonstrations" (Tangkaratt et al.): final return against the noise rate, one line per method, one panel
 per env. Sweeps method x noise rate x seed, every method on the same noisy set (built once per
 env, noise rate and seed, saved under ``<out>/data``), through ``ilrl.recipes.run_recipe``; the
 adversarial methods are ``rilco_ppo`` configs, BC is the ``bc`` recipe on the same set.
 
-    python recipes/rilco/compare.py --quick                          # smoke: tiny budgets
-    python recipes/rilco/compare.py --envs gym:Hopper-v5 --seeds 0 1 2 -- normalize=true total_frames=2000000
-    python recipes/rilco/compare.py --gather-only                    # CSV and figure from the runs so far
+    python experiments/rilco/compare.py --quick                          # smoke: tiny budgets
+    python experiments/rilco/compare.py --envs gym:Hopper-v5 --seeds 0 1 2 -- normalize=true total_frames=2000000
+    python experiments/rilco/compare.py --gather-only                    # CSV and figure from the runs so far
 
 Resumable: a run with ``metrics.json`` is skipped, a run folder without one resumes from its last
 checkpoint (``resume=true``). Writes ``<out>/results.csv``, ``<out>/noise_rate.png`` and a table of
 normalised returns (mean ± std over seeds per method and noise rate, ``<out>/summary.md``). ``--record FILE``
-merges the rows into a CSV kept in the repository (``recipes/rilco/results/``), so that a later session
-whose run folders are gone still draws every cell: a run in ``<out>`` replaces the record's row of the
+merges the rows into a CSV kept in the repository (``experiments/rilco/results/``), so that a later
+sweep whose run folders are gone still draws every cell: a run in ``<out>`` replaces the record's row of the
 same env, method, noise rate and seed.
 Overrides after ``--`` go to every rilco_ppo run (and choose the data: ``demos.*``); BC's go with
 ``--bc-overrides``.
@@ -283,7 +283,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="smoke: 2 noise rates, 1 seed, tiny budgets")
     parser.add_argument("--gather-only", action="store_true")
     parser.add_argument("--record", default=None,
-                        help="CSV kept across sessions (recipes/rilco/results/<env>.csv): merged with this folder's runs")
+                        help="CSV kept in the repository (experiments/rilco/results/<env>.csv): merged with this folder's runs")
     parser.add_argument("overrides", nargs="*", help="rilco_ppo overrides (after --)")
     args = parser.parse_args(argv)
     methods, rates, seeds = args.methods or DEFAULT_METHODS, args.noise_rates, args.seeds

@@ -4,8 +4,8 @@ ranks the set's expert transitions above the non-expert ones, what it scores eac
 pure the pseudo-labels it would pick are. The true sources come from the set's ``metadata.json``;
 the learner never reads them.
 
-    python recipes/rilco/diagnose.py runs/rilco_walker_nowarm/runs/gym_Walker2d-v5/rilco_*/noise0.4/seed*
-    python recipes/rilco/diagnose.py <run dirs> --csv diagnose.csv --curves <folder>
+    python experiments/rilco/diagnose.py runs/rilco_walker_nowarm/runs/gym_Walker2d-v5/rilco_*/noise0.4/seed*
+    python experiments/rilco/diagnose.py <run dirs> --csv diagnose.csv --curves <folder>
 
 Each run is rebuilt from its ``config.yaml`` (the set, the normaliser fitted on it, the networks)
 and its classifiers are loaded from its latest checkpoint. Columns, per network:
@@ -19,14 +19,13 @@ and its classifiers are loaded from its latest checkpoint. Columns, per network:
   threshold) and the fraction of them that are non-expert, over 200 random candidate draws;
 - ``early_expert``: the fraction of the set's expert transitions in the first ``--early-steps`` (50)
   steps of their episode, and ``early_expert_picks``: the same fraction among the expert transitions
-  picked. Far above ``early_expert``, the impure picks crowd at the episodes' starts (Hopper and
-  Walker2d, README section of session 16).
+  picked. Far above ``early_expert``, the impure picks crowd at the episodes' starts.
 
 - ``expert_margin``: λ·``pick_precision`` − ``noise`` (λ = ``rilco.mixture``; 0 for GAIL). Were the policy
   the expert, the classifiers' negatives ρ_π^λ would hold the expert share 1 − λ·q for picks of
-  precision q, against 1 − noise in the noisy set; the symmetric-loss lemma of source 004 ranks the
-  expert above the non-expert only while the noisy set holds more of it, that is while this margin
-  is > 0. At noise 0.4 and λ = ½ that asks for picks more than 80% pure.
+  precision q, against 1 − noise in the noisy set; the symmetric-loss lemma of "Robust Imitation
+  Learning from Noisy Demonstrations" (Tangkaratt et al.) ranks the expert above the non-expert only
+  while the noisy set holds more of it, that is while this margin is > 0. At noise 0.4 and λ = ½ that asks for picks more than 80% pure.
 
 ``--separability`` adds ``oracle_auc`` (the same for every network of a run): the held-out ROC AUC
 of a classifier of the run's own architecture trained with the TRUE labels on a random half of
@@ -36,7 +35,7 @@ co-trained classifiers' ``auc`` is read against.
 
 ``--curves FOLDER`` also draws, one line per run and a mean per method, the runs' evaluation curves
 of the normalised return and of the same two measures during training (``eval/demo_expert_auc``,
-``eval/demo_pick_precision``: the reward network's, logged by runs made since session 14).
+``eval/demo_pick_precision``: the reward network's, logged by every ``rilco_ppo`` evaluation).
 """
 
 from __future__ import annotations
@@ -59,7 +58,7 @@ from ilrl.evaluation import ranking_auc
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.rilco import pseudo_label_quality
-from ilrl.recipes import load_script
+from ilrl.recipes import available_recipes, load_script
 from ilrl.rl.adversarial import ImitationSetup
 from ilrl.sweep import plot_curves
 
@@ -73,7 +72,7 @@ FIELDS = ["run", "method", "loss", "noise", "seed", "network", "auc", "z_expert"
 
 
 def _recipe():
-    return load_script(Path(__file__).with_name("rilco_ppo.py"), "rilco_ppo_recipe")
+    return load_script(available_recipes()["rilco_ppo"], "rilco_ppo_recipe")
 
 
 def load_run(run_dir: Path):

@@ -3,9 +3,9 @@ setting's normalised final return at each noise rate asked for (mean ± sample s
 the last five evaluations], seeds), on how many shared sets (same env and seed) one method is above each
 other method of its setting, and a figure with a point per seed (a row of panels per noise rate).
 
-    python recipes/rilco/settings.py \\
-        grid=recipes/rilco/results/gym_Hopper-v5.csv \\
-        cap1.0=recipes/rilco/results/gym_Hopper-v5_maxscale1.0.csv cap1.0=recipes/rilco/results/gym_Hopper-v5.csv:bc \\
+    python experiments/rilco/settings.py \\
+        grid=experiments/rilco/results/gym_Hopper-v5.csv \\
+        cap1.0=experiments/rilco/results/gym_Hopper-v5_maxscale1.0.csv cap1.0=experiments/rilco/results/gym_Hopper-v5.csv:bc \\
         --noise-rate 0 0.4 --plot docs/figures/rilco_settings_hopper.png
 
 Each argument is ``name=record.csv`` or ``name=record.csv:method,method`` (only those methods of the
