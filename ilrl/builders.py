@@ -1,5 +1,5 @@
 """Builders that turn a recipe's sub-configs into ilrl/TorchRL objects, shared by all recipes
-(DESIGN.md: a factory takes the sub-config it needs; YAML keys equal constructor kwargs)."""
+(a factory takes the sub-config it needs; YAML keys equal constructor kwargs)."""
 
 from __future__ import annotations
 
@@ -194,7 +194,7 @@ def build_optimizer(parameters, optim: Mapping) -> torch.optim.Optimizer:
 
 def eval_episodes(cfg) -> int | None:
     """Episodes per evaluation: ``None`` on Doors (``evaluate`` then runs one per start column,
-    source 001's protocol), else ``cfg.eval_episodes``."""
+    the Hands-On Imitation Learning blog's protocol), else ``cfg.eval_episodes``."""
     return None if cfg.env.startswith("doors") else cfg.eval_episodes
 
 

@@ -4,6 +4,7 @@
     ilrl list                                    # recipes
     ilrl run bc env=doors seed=3 ...             # a recipe with hydra overrides
     ilrl gather runs/multirun/bc/<time> --by demos.noise_rate [--x demos.noise_rate] [--out DIR]
+    ilrl --version                               # prints ilrl.__version__ (also -V)
 """
 
 from __future__ import annotations
@@ -11,11 +12,16 @@ from __future__ import annotations
 import argparse
 import sys
 
+import ilrl
+
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="ilrl", description="ilrl: imitation learning on TorchRL")
+    parser.add_argument("-V", "--version", action="version", version=ilrl.__version__,
+                        help="print the version (ilrl.__version__) and exit")
     sub = parser.add_subparsers(dest="command", required=True)
-    table = sub.add_parser("main", help="run the Doors table of source 001 (no download)")
+    table = sub.add_parser("main", help="run the Doors table of the Hands-On Imitation Learning blog "
+                                        "(no download)")
     table.add_argument("--seeds", type=int, default=5)
     table.add_argument("--out", default="runs/main")
     table.add_argument("--row", action="append", help="only this row (repeatable)")

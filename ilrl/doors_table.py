@@ -1,11 +1,13 @@
-"""The main job: source 001's Doors table, reproduced and extended.
+"""The main job: the Doors table of "Hands-On Imitation Learning: From Behaviour Cloning to
+Multi-Modal Imitation Learning" (a blog post), reproduced and extended.
 
-Runs, on the Doors grid with no download, the scripted expert, BC and BC with entropy (source 001's
-flat-grid encoding and the egocentric encoding) and DAgger on source 001's low-data protocol (the
+Runs, on the Doors grid with no download, the scripted expert, BC and BC with entropy (the blog's
+flat-grid encoding and the egocentric encoding) and DAgger on the blog's low-data protocol (the
 first 240 expert state-action pairs of the 15 trajectories ordered by start column; evaluation on
-all 15 start columns), each over several seeds; prints a table beside source 001's figures, and
-writes ``table.md``, ``table.json`` and ``table.png`` to the output folder. Later issues add rows
-by appending to ``ROWS``.
+all 15 start columns), each over several seeds; prints a table beside the blog's figures, and
+writes ``table.md``, ``table.json`` and ``table.png`` to the output folder. A row is a
+:class:`Row` in ``ROWS``; ``SOURCE_001`` (and each result's ``"source_001"`` entry) holds the
+blog's figure for the row, or ``None``.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ def maxent_doors(**kwargs) -> dict:
 
     return solve(**kwargs)
 
-# Source 001's results table (episodic return, std over evaluation episodes).
+# The "Hands-On Imitation Learning" blog's results table (episodic return, std over evaluation episodes).
 SOURCE_001 = {
     "Expert": (16.33, 1.97),
     "DQN (forward RL)": (15.15, 4.42),
@@ -119,8 +121,8 @@ def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict
 
 def markdown_table(results: list[dict]) -> str:
     lines = [
-        "| method | return (mean over seeds) | std over seeds | episode std | normalised | seeds | source 001 "
-        "| modes recovered per seed |",
+        "| method | return (mean over seeds) | std over seeds | episode std | normalised | seeds "
+        "| Hands-On IL (blog) | modes recovered per seed |",
         "|---|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in results:
@@ -146,7 +148,7 @@ def plot_table(results: list[dict], path: Path) -> None:
     sources = [(yi, r["source_001"][0]) for yi, r in zip(y, results) if r["source_001"]]
     if sources:
         ax.scatter([s for _, s in sources], [yi for yi, _ in sources], color="tab:red", marker="D", zorder=3,
-                   label="source 001")
+                   label="Hands-On Imitation Learning (blog)")
     ax.set_yticks(y, [r["label"] for r in results])
     ax.set_xlabel("episodic return over the 15 start columns")
     ax.set_title("Doors grid, 240 expert state-action pairs")

@@ -82,8 +82,9 @@ def evaluate(
 ) -> dict:
     """Mean and std of the undiscounted return of ``policy`` on ``env``.
 
-    On a Doors env with ``n_episodes=None`` it runs one episode per start column (source 001's
-    evaluation), and fills in the scripted expert's and a uniform random policy's returns.
+    On a Doors env with ``n_episodes=None`` it runs one episode per start column (the evaluation of
+    the blog "Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation
+    Learning"), and fills in the scripted expert's and a uniform random policy's returns.
     Elsewhere ``n_episodes`` defaults to 10. With both reference returns known, the dict holds
     ``normalized_return`` = (return - random) / (expert - random) and ``imitation_gap`` =
     expert - return. The std is the population std (over the episodes run). ``seed`` reseeds
@@ -245,7 +246,7 @@ def mode_recovery(modes_per_code: list[torch.Tensor], n_modes: int, *, threshold
     ``assignment`` (the code -> mode matching maximising the matched share, Hungarian algorithm;
     each mode used once), ``mode_accuracy`` (the fraction of all samples in their code's assigned
     mode), and ``modes_recovered``: the number of codes whose assigned mode holds at least
-    ``threshold`` of their samples (the issue's ≥ 90%), so distinct modes by construction.
+    ``threshold`` of their samples (≥ 90% by default), so distinct modes by construction.
 
     Example:
         >>> out = mode_recovery([torch.tensor([0, 0, 0, 1]), torch.tensor([2, 2, 2, 2]), torch.tensor([2, 2, -1, 0])], 3)
@@ -370,7 +371,8 @@ def evaluate_modes(
 
 def lane_step_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
     """The lane (0 left, 1 right) of every first-episode step: a code "keeps its lane" when at
-    least the threshold share of its steps are in one lane (source 002's two driving styles)."""
+    least the threshold share of its steps are in one lane (the two driving styles of "Comparison
+    of Control Methods Based on Imitation Learning for Autonomous Driving")."""
     from ilrl.envs.lane import lane_index
 
     return lane_index(rollout[keys.NEXT, keys.POSE])[mask]

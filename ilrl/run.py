@@ -13,17 +13,47 @@ A recipe's loop::
 ``resume=true`` (with the same ``run_dir``) restores the latest checkpoint: weights, optimizer,
 RNG states and history, so the resumed run ends where an uninterrupted one does. Ctrl-C or SIGTERM
 stop at the end of the current step, write a checkpoint and exit with code 130.
+
+What a run guards against:
+
+- **A bad config.** ``Run`` checks ``cfg`` with :func:`ilrl.config.validate_config` against the
+  recipe's ``config.yaml`` (the one beside the script that creates the ``Run``, or ``schema=``)
+  before it creates the run folder: a wrong type or range, an appended key the recipe does not
+  know, an env id that does not exist raise :class:`ilrl.config.ConfigError` /
+  :class:`ilrl.config.UnknownEnvError` and nothing is written.
+- **Two runs in one folder.** A live run holds an exclusive ``flock`` on ``run_dir/.lock`` (which
+  holds its pid); a second process starting a run there gets :class:`RunDirLockedError` naming
+  it. The kernel releases the lock when its process ends, however it ends, so a killed run's lock
+  never blocks a resume. Runs within one process share the lock (a resumed run in the same
+  process, or a ``Run`` made only to ask ``will_resume``).
+- **Resuming with another config.** ``resume=true`` compares the config with the run's
+  ``config.yaml`` and refuses any difference (naming each key, old -> new), except in the keys of
+  :data:`RESUME_IGNORED` (where the run is shown and stored, not what it computes).
+  ``resume=force`` continues with the new config: ``config.yaml`` keeps the original and the new
+  one is saved as ``config.resume-<n>.yaml``.
+- **Logs written twice.** A checkpoint records the size of each CSV log; resuming truncates the
+  logs (atomically) to the checkpoint's sizes, so the steps run after it and lost by a ``kill -9``
+  are not in the logs twice. A resume with no checkpoint starts over, without the earlier logs.
+- **Divergence.** NaN or inf in a ``loss*`` term stops the run naming it (:func:`check_finite`);
+  :class:`DivergenceGuard` also stops a logged ``loss/`` series that stays finite but leaves its
+  scale (``divergence_factor``) or, when asked for, an evaluation return that collapses
+  (``return_collapse``).
 """
 
 from __future__ import annotations
 
+import inspect
 import json
 import math
 import os
 import random
 import signal
+import socket
+import statistics
 import sys
 import time
+import weakref
+from collections import deque
 from collections.abc import Iterator, Mapping
 from datetime import datetime
 from pathlib import Path
@@ -34,21 +64,28 @@ from omegaconf import DictConfig, OmegaConf
 from torchrl.checkpoint import Checkpoint, CheckpointRotation, GlobalRNGState
 from tqdm.auto import tqdm
 
+from ilrl.config import LOGGERS, RUN_DEFAULTS, ConfigError, flatten, validate_config
 from ilrl.io import atomic_write_json, atomic_write_text
 
-LOGGERS = ("csv", "wandb", "none")
-RUN_DEFAULTS = {
-    "seed": 0,
-    "run_dir": None,
-    "runs_root": "runs",
-    "resume": False,
-    "logger": "csv",
-    "wandb_mode": "offline",
-    "checkpoint_every": 1000,
-    "keep_checkpoints": 2,
-    "progress": True,
-    "key_metric": None,
-}
+try:
+    import fcntl
+except ImportError:  # not on POSIX: runs are not locked
+    fcntl = None
+
+__all__ = ["LOGGERS", "RUN_DEFAULTS", "RESUME_IGNORED", "Run", "RunDirLockedError", "DivergenceError",
+           "DivergenceGuard", "NonFiniteLossError", "check_finite"]
+
+# Keys that may change on resume: where the run is, how it is shown and stored, not what it computes.
+RESUME_IGNORED = frozenset({"resume", "run_dir", "runs_root", "progress", "logger", "wandb_mode", "key_metric",
+                            "keep_checkpoints"})
+
+
+class RunDirLockedError(RuntimeError):
+    """Another live process is running in this run folder; the message names its pid."""
+
+
+class DivergenceError(FloatingPointError):
+    """A logged loss left its running scale, or the evaluation return collapsed; names the term."""
 
 
 class NonFiniteLossError(FloatingPointError):
@@ -60,7 +97,8 @@ def check_finite(losses: Mapping[str, torch.Tensor], step: int | None = None) ->
     for name, value in losses.items():
         if not name.startswith("loss"):
             continue
-        # a scalar's .item() is ~20x cheaper than torch.isfinite(...).all() on this CPU (every update pays it)
+        # a scalar's .item() skips the isfinite kernel and the reduction of torch.isfinite(...).all()
+        # (every update pays this check)
         if not (math.isfinite(value.item()) if value.numel() == 1 else bool(torch.isfinite(value).all())):
             where = f" at step {step}" if step is not None else ""
             values = value.detach().flatten()
@@ -80,6 +118,177 @@ def _as_dict(cfg) -> dict:
     return dict(cfg)
 
 
+class DivergenceGuard:
+    """Stops a run whose logged losses blow up while staying finite, or whose return collapses.
+
+    Every ``loss/<term>`` value given to :meth:`check` joins a window of that term's last
+    ``window`` absolute values. Once ``warmup`` values are in, a value with
+    ``|value| > factor * max(median(window), floor)`` raises :class:`DivergenceError` naming the
+    term (``floor`` keeps terms that hover near zero, such as a PPO objective, from tripping
+    the guard on an ordinary value). With the default ``factor`` of 1e4 a loss has to
+    grow ten thousand times above its recent median: a learning rate of 1e6 does that, and ordinary
+    training (critic losses growing with the returns, discriminator losses swinging) does not,
+    because the median follows a slow trend. ``factor=0`` or ``None`` turns the loss check off.
+
+    ``return_collapse`` (off by default: returns legitimately dip, e.g. after a BC warm start)
+    is a fraction ``f``: with ``first`` the first ``eval/return_mean`` and ``best`` the best one so
+    far, a value below ``best - f * (best - first)`` once ``best > first`` raises
+    :class:`DivergenceError`; ``f = 1`` stops a run that falls back to its first evaluation.
+
+    Example:
+        >>> guard = DivergenceGuard(factor=1e3, warmup=3)
+        >>> for value in (1.2, 0.9, 1.1, 1.0):
+        ...     guard.check({"loss/bc": value}, step=value)
+        >>> guard.check({"loss/bc": 8e6}, step=500)
+        Traceback (most recent call last):
+        ...
+        ilrl.run.DivergenceError: loss/bc is 8e+06 at step 500, more than 1000 x its running median 1.05: the run diverged (lower the learning rate, clip gradients, or set divergence_factor=0 to turn this check off)
+    """
+
+    def __init__(self, factor: float | None = 1e4, warmup: int | None = 10, *, window: int = 200,
+                 floor: float = 1.0, return_collapse: float | None = None, return_key: str = "eval/return_mean"):
+        self.factor = float(factor or 0.0)
+        self.warmup = int(warmup or 0)
+        self.floor = floor
+        self.window = window
+        self.return_collapse = return_collapse
+        self.return_key = return_key
+        self.scales: dict[str, deque] = {}
+        self.returns: list[float] = []
+
+    def check(self, values: Mapping[str, float], step) -> None:
+        for name, value in values.items():
+            if name.startswith("loss/") and self.factor > 0 and math.isfinite(value):
+                seen = self.scales.setdefault(name, deque(maxlen=self.window))
+                if len(seen) >= max(self.warmup, 1):
+                    median = statistics.median(seen)
+                    if abs(value) > self.factor * max(median, self.floor):
+                        raise DivergenceError(
+                            f"{name} is {value:.3g} at step {step}, more than {self.factor:g} x its running median "
+                            f"{median:.3g}: the run diverged (lower the learning rate, clip gradients, or set "
+                            f"divergence_factor=0 to turn this check off)")
+                seen.append(abs(value))
+            elif name == self.return_key and self.return_collapse and math.isfinite(value):
+                self.returns.append(value)
+                first, best = self.returns[0], max(self.returns)
+                if best > first and value < best - self.return_collapse * (best - first):
+                    raise DivergenceError(
+                        f"{name} collapsed to {value:.3g} at step {step} (first {first:.3g}, best {best:.3g}, "
+                        f"return_collapse={self.return_collapse:g})")
+
+    def replay(self, rows: list[Mapping]) -> None:
+        """Refill the windows from logged rows (a resumed run's history), without checking them."""
+        self.scales, self.returns = {}, []
+        for row in rows:
+            for name, value in row.items():
+                if name.startswith("loss/") and math.isfinite(value):
+                    self.scales.setdefault(name, deque(maxlen=self.window)).append(abs(value))
+                elif name == self.return_key and math.isfinite(value):
+                    self.returns.append(value)
+
+
+# Run-folder locks this process holds: resolved folder -> [file descriptor, holders].
+_LOCKS: dict[str, list] = {}
+
+
+def _lock_run_dir(folder: Path) -> str:
+    """Take (or share, within this process) the exclusive lock on ``folder/.lock``."""
+    key = str(folder.resolve())
+    if key in _LOCKS:
+        _LOCKS[key][1] += 1
+        return key
+    path = folder / ".lock"
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    if fcntl is not None:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 200, 0).decode(errors="replace").strip()
+            os.close(fd)
+            who = f"process {holder}" if holder else "another process"
+            raise RunDirLockedError(
+                f"{folder} is in use by a live run ({who}): wait for it to end, stop it, or choose another "
+                f"run_dir") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()} since {datetime.now().isoformat(timespec='seconds')}\n"
+              .encode(), 0)
+    _LOCKS[key] = [fd, 1]
+    return key
+
+
+def _unlock_run_dir(key: str) -> None:
+    held = _LOCKS.get(key)
+    if held is None:
+        return
+    held[1] -= 1
+    if held[1] <= 0:
+        del _LOCKS[key]
+        if fcntl is not None:
+            fcntl.flock(held[0], fcntl.LOCK_UN)
+        os.close(held[0])
+
+
+def _caller_schema(frame) -> Path | None:
+    """The ``config.yaml`` beside the recipe script that called ``Run``, if the caller is one."""
+    if frame is None:
+        return None
+    caller = Path(frame.f_code.co_filename)
+    package = Path(__file__).resolve().parent
+    if not caller.is_file() or package in caller.resolve().parents:
+        return None
+    config = caller.parent / "config.yaml"
+    return config if config.is_file() else None
+
+
+def _log_sizes(folder: Path) -> dict[str, int]:
+    """Byte size of every CSV log under ``folder`` (the CSV logger flushes each row)."""
+    return {str(p.relative_to(folder)): p.stat().st_size for p in sorted(folder.rglob("*.csv"))} if folder.is_dir() else {}
+
+
+def _truncate_logs(folder: Path, sizes: Mapping[str, int] | None, step: int) -> None:
+    """Cut the CSV logs under ``folder`` back to a checkpoint: to the byte ``sizes`` it recorded,
+    or (a checkpoint without them) to the rows of steps up to ``step``; logs it did not know are
+    removed. Each file is rewritten atomically."""
+    if not folder.is_dir():
+        return
+    for path in sorted(folder.rglob("*.csv")):
+        rel = str(path.relative_to(folder))
+        data = path.read_bytes()
+        if sizes is not None:
+            if rel not in sizes:
+                path.unlink()
+                continue
+            kept = data[: sizes[rel]]
+        else:
+            rows = [row for row in data.splitlines(keepends=True)
+                    if row.strip() and _row_step(row) is not None and _row_step(row) <= step]
+            kept = b"".join(rows)
+        if kept != data:
+            tmp = path.with_name(f".{path.name}.tmp")
+            tmp.write_bytes(kept)
+            os.replace(tmp, path)
+
+
+def _row_step(row: bytes) -> float | None:
+    try:
+        return float(row.split(b",", 1)[0])
+    except ValueError:
+        return None
+
+
+def _config_changes(old: Mapping, new: Mapping) -> list[str]:
+    """``key: old -> new`` for each flattened key that differs (RESUME_IGNORED left out)."""
+    old_flat, new_flat = flatten(old), flatten(new)
+    changes = []
+    for key in sorted(set(old_flat) | set(new_flat)):
+        if key in RESUME_IGNORED:
+            continue
+        before, after = old_flat.get(key, "<absent>"), new_flat.get(key, "<absent>")
+        if before != after:
+            changes.append(f"{key}: {before!r} -> {after!r}")
+    return changes
+
+
 class _History:
     """Logged scalars kept in memory (and in the checkpoint) for the learning-curve plot."""
 
@@ -95,23 +304,51 @@ class _History:
 
 class Run:
     """One training run. ``cfg`` is the recipe's (hydra) config; the keys of ``RUN_DEFAULTS``
-    are read from it when present (``seed``, ``run_dir``, ``resume``, ``logger``, ...)."""
+    are read from it when present (``seed``, ``run_dir``, ``resume``, ``logger``, ...).
 
-    def __init__(self, cfg, *, algo: str, env_name: str | None = None):
-        self.config = _as_dict(cfg)
+    ``schema``: what ``cfg`` is validated against before anything is written (see
+    :func:`ilrl.config.validate_config`): the path of a ``config.yaml`` or its flattened
+    defaults; ``None`` (the default) takes the ``config.yaml`` beside the recipe script that makes
+    the ``Run`` (only the run machinery's keys when there is none); ``False`` skips the check.
+
+    Example:
+        >>> import tempfile
+        >>> run = Run({"seed": 0, "run_dir": tempfile.mkdtemp(), "logger": "none", "progress": False}, algo="toy")
+        >>> [step for step in run.steps(3)]
+        [0, 1, 2]
+        >>> Run({"seed": "abc", "run_dir": "never-made"}, algo="toy")
+        Traceback (most recent call last):
+        ...
+        ilrl.config.ConfigError: invalid config for recipe toy:
+          seed: expects an integer, got 'abc' (str)
+    """
+
+    def __init__(self, cfg, *, algo: str, env_name: str | None = None, schema=None):
+        if schema is None:
+            schema = _caller_schema(inspect.currentframe().f_back)
+        self.config = validate_config(cfg, schema or None, recipe=algo) if schema is not False else _as_dict(cfg)
         self.options = {**RUN_DEFAULTS, **{k: self.config[k] for k in RUN_DEFAULTS if k in self.config}}
         if self.options["logger"] not in LOGGERS:
-            raise ValueError(f"logger must be one of {LOGGERS}, got {self.options['logger']!r}")
+            raise ConfigError(f"logger must be one of {LOGGERS}, got {self.options['logger']!r}", ["logger"])
         self.algo = algo
         self.seed = int(self.options["seed"])
         self.env_name = env_name or str(self.config.get("env", "env"))
         self.dir = self._resolve_dir()
         self.dir.mkdir(parents=True, exist_ok=True)
-        self.config_path = atomic_write_text(self.dir / "config.yaml", OmegaConf.to_yaml(OmegaConf.create(self.config)))
+        self._lock_key = _lock_run_dir(self.dir)
+        self._release = weakref.finalize(self, _unlock_run_dir, self._lock_key)
+        self.rotation = CheckpointRotation(self.dir / "checkpoints", keep_last=int(self.options["keep_checkpoints"]))
+        try:
+            self.config_path = self._write_config()
+            self._cut_logs_to_checkpoint()
+        except BaseException:
+            self.close()
+            raise
         seed_everything(self.seed)
         self.history = _History()
+        self.guard = DivergenceGuard(self.options["divergence_factor"], self.options["divergence_warmup"],
+                                     return_collapse=self.options["return_collapse"])
         self.checkpoint = Checkpoint(rng=GlobalRNGState(), history=self.history)
-        self.rotation = CheckpointRotation(self.dir / "checkpoints", keep_last=int(self.options["keep_checkpoints"]))
         self.logger = self._make_logger()
         self.start_step = 0
         self.step = 0
@@ -123,6 +360,48 @@ class Run:
         # run: what a loop must put in a reproducible state there (restart in-flight episodes,
         # ilrl.collectors.backends.restart_episodes_at_checkpoints), the same in both runs.
         self.at_checkpoint: list = []
+
+    def close(self) -> None:
+        """Release the run folder's lock (``finish`` does; so does the end of the process)."""
+        self._release()
+
+    def _write_config(self) -> Path:
+        """``config.yaml`` for a new run. On resume the original is kept: the same config (up to
+        ``RESUME_IGNORED``) continues, a changed one is refused, or with ``resume=force`` saved
+        beside it as ``config.resume-<n>.yaml``."""
+        from omegaconf import OmegaConf
+
+        path = self.dir / "config.yaml"
+        text = OmegaConf.to_yaml(OmegaConf.create(self.config))
+        if not (self.options["resume"] and path.exists() and self.rotation.latest() is not None):
+            return atomic_write_text(path, text)
+        saved = OmegaConf.to_container(OmegaConf.load(path), resolve=True)
+        changes = _config_changes(saved, self.config)
+        if not changes:
+            return path
+        if self.options["resume"] != "force":
+            listed = "\n".join(f"  {change}" for change in changes)
+            raise ConfigError(
+                f"resume=true with a config that differs from {path}:\n{listed}\n"
+                f"resume with the run's own config, or pass resume=force to continue with the new one "
+                f"(config.yaml is kept; the new config is saved beside it)", [c.split(":")[0] for c in changes])
+        n = 1
+        while (self.dir / f"config.resume-{n}.yaml").exists():
+            n += 1
+        tqdm.write(f"resume=force: continuing with a changed config ({'; '.join(changes)}); "
+                   f"saved as config.resume-{n}.yaml, {path.name} kept")
+        return atomic_write_text(self.dir / f"config.resume-{n}.yaml", text)
+
+    def _cut_logs_to_checkpoint(self) -> None:
+        """On resume, the CSV logs as they were at the checkpoint resumed from (empty with none)."""
+        if not self.options["resume"]:
+            return
+        latest = self.rotation.latest()
+        if latest is None:
+            _truncate_logs(self.dir / "logs", {}, 0)
+            return
+        meta = Checkpoint.manifest(latest).get("metadata", {})
+        _truncate_logs(self.dir / "logs", meta.get("log_sizes"), int(meta["step"]))
 
     # --- set-up -------------------------------------------------------------------------------
     def _resolve_dir(self) -> Path:
@@ -186,12 +465,14 @@ class Run:
         self.start_step = int(meta["step"])
         self.counters.update(meta.get("counters", {}))
         self._elapsed_before = float(meta.get("wall_time_s", 0.0))
+        self.guard.replay(self.history.rows)
         tqdm.write(f"resumed {self.dir} at step {self.start_step}")
         return self.start_step
 
     # --- the loop -----------------------------------------------------------------------------
     def save_checkpoint(self, step: int) -> Path:
-        metadata = {"step": step, "counters": self.counters, "wall_time_s": self.wall_time()}
+        metadata = {"step": step, "counters": self.counters, "wall_time_s": self.wall_time(),
+                    "log_sizes": _log_sizes(self.dir / "logs")}
         return self.rotation.save(self.checkpoint, step=step, metadata=metadata)
 
     def wall_time(self) -> float:
@@ -262,6 +543,7 @@ class Run:
         the history and the progress bar's postfix."""
         step = self.step if step is None else step
         values = {k: float(v) for k, v in metrics.items()}
+        self.guard.check(values, step)
         self.history.rows.append({"step": step, **values})
         if self.logger is not None:
             for name, value in values.items():
@@ -272,7 +554,8 @@ class Run:
             self.bar.set_postfix({k.split("/")[-1]: f"{v:.3g}" for k, v in list(shown.items())[:3]}, refresh=False)
 
     def finish(self, evaluation: Mapping, **extra) -> dict:
-        """Write ``metrics.json`` (DESIGN.md's keys) and the learning-curve plot; return the metrics."""
+        """Write ``metrics.json`` (the ``evaluation`` entries, the step counters, ``wall_time_s``,
+        ``seed``, ``config``, ``run_dir`` and ``extra``) and ``learning_curve.png``; return the metrics."""
         metrics = {
             **dict(evaluation),
             **self.counters,
@@ -286,6 +569,7 @@ class Run:
         plot_history(self.history.rows, self.dir / "learning_curve.png", title=f"{self.algo} on {self.env_name}")
         if self.logger is not None and hasattr(self.logger, "experiment") and self.options["logger"] == "wandb":
             self.logger.experiment.finish()
+        self.close()
         return metrics
 
 

@@ -4,8 +4,9 @@ file, a Markdown table and a plot.
 
     ilrl gather runs/multirun/bc/20250101-120000 --by demos.noise_rate --x demos.noise_rate
 
-A run is a folder with ``metrics.json`` (DESIGN.md's keys); its ``config`` entry is the path of
-the run's resolved ``config.yaml``, from which the group-by keys are read (dotted: ``env``,
+A run is a folder with ``metrics.json`` (written by :meth:`ilrl.run.Run.finish`: the final
+evaluation's metrics, the counters, ``seed``, ``config``, ``run_dir``); its ``config`` entry is the
+path of the run's resolved ``config.yaml``, from which the group-by keys are read (dotted: ``env``,
 ``method``, ``demos.noise_rate``). The seeds are the replicates: ``seed`` is never a group key
 unless asked for. Any folder tree works (a hydra multirun, ``recipes/rilco/compare.py``'s
 ``runs/``, hand-made ones); folders without ``metrics.json`` (unfinished runs) are skipped.

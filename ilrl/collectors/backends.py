@@ -138,7 +138,7 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
         policy = DirectSampler.wrap(policy)
     if backend == "direct":
         # ("collector", "traj_ids") is read by nothing in ilrl (episodes end at the done flags) and
-        # costs about 0.17 ms per collected step, 13% of an 8-env HalfCheetah step (BENCHMARKS.md).
+        # costs a measurable share of each collected step (BENCHMARKS.md).
         return Collector(env, policy, frames_per_batch=frames_per_batch, total_frames=total_frames,
                          **{"track_traj_ids": False, **kwargs})
     networks = [transform.shared_network for transform in reward_transforms(env)]
@@ -165,9 +165,9 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
 
 
 def _local_ray_on_loopback() -> None:
-    """Make a Ray started here bind 127.0.0.1 (DESIGN.md). On Linux Ray turns a loopback
-    ``_node_ip_address`` into the machine's routable address unless its cluster mode is off
-    (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``, read when ray is imported: torchrl has imported it
+    """Make a Ray started here bind 127.0.0.1, so that it opens no port beyond this machine. On
+    Linux Ray turns a loopback ``_node_ip_address`` into the machine's routable address unless its
+    cluster mode is off (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``, read when ray is imported: torchrl has imported it
     by now, so the flag is also set on the imported constants; the env var reaches Ray's own
     processes)."""
     import ray

@@ -92,7 +92,9 @@ class BetaMixturePolicy(TensorDictModuleBase):
 
 class RawObservationExpert(TensorDictModuleBase):
     """An expert trained on raw observations, acting in an env that normalises them for the
-    learner: it un-normalises ``observation`` before the expert reads it (one normalizer, DESIGN.md)."""
+    learner: it un-normalises ``observation`` with ``normalizer`` before the expert reads it.
+    ``normalizer`` is the env's own (one set of statistics, so the expert sees exactly the raw
+    observation the env normalised)."""
 
     def __init__(self, expert: TensorDictModuleBase, normalizer):
         super().__init__()

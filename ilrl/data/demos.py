@@ -3,19 +3,22 @@
 A demonstration set is a TorchRL ``TensorDictReplayBuffer`` over a ``LazyMemmapStorage`` sized
 exactly to its transitions, one TED row per transition (schema in :mod:`ilrl.data.validate`). The
 buffer carries a plain ``dict`` as ``buffer.metadata`` (env, shapes, counts, episode returns and
-whatever the caller adds, e.g. a noise mix); :func:`save_demonstrations` writes it beside
-replay-buffer ``dumps`` as ``metadata.json`` and :func:`load_demonstrations` puts it back. On
-disk (format 2) a set is packed losslessly to about half its size: a next observation is stored
-only where it is not the next row's observation, and int64 fields that fit are stored as int32.
+whatever the caller adds, e.g. a noise mix). On disk (format 3, :mod:`ilrl.data.storage`) a set is
+a folder of raw arrays, ``metadata.json`` and a ``manifest.json`` of every file's size and
+SHA-256; it is packed losslessly to about half its size: a next observation is stored only where
+it is not the next row's observation, and int64 fields that fit are stored as int32. Loading
+never unpickles, never writes to the set, and checks the files against the manifest and the
+metadata against the data.
 
 What TorchRL lacks here: a rollout that stops once each env has finished one episode (``rollout``
 either stops on the first done or runs a fixed length), episode ids in collection order, an
-atomic on-disk set, and validation on load.
+atomic on-disk set with checksums, a loader that never unpickles, and validation on load.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 import shutil
 import tempfile
@@ -28,29 +31,37 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Categorical, LazyMemmapStorage, OneHot, ReplayBuffer, TensorDictReplayBuffer
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-from ilrl.data import keys
+from ilrl.data import keys, storage
 from ilrl.data.validate import (
     BUFFER_INDEX,
     NEXT_DONE,
     NEXT_OBSERVATION,
     NEXT_REWARD,
+    REQUIRED_KEYS,
     ROOT_DONE_FLAGS,
     DemonstrationError,
     as_tensordict,
     episode_bounds,
     extra_keys,
+    field_name,
+    match_env_dtypes,
     validate_demonstrations,
 )
 
 FORMAT = "ilrl-demonstrations"
-# Version 2 stores ("next", "observation") only where it is not the following row's
-# observation (the ends of episodes): inside an episode it repeats, and it was half of a set's bytes.
-FORMAT_VERSION = 2
+# Version 3: raw arrays and a manifest of sizes and SHA-256 (no pickle anywhere). Versions 1 and
+# 2 were TorchRL's ReplayBuffer.dumps layout; version 2 stored ("next", "observation") only where
+# it is not the following row's observation (the ends of episodes), as version 3 does.
+FORMAT_VERSION = 3
+READABLE_VERSIONS = (1, 2, 3)
 METADATA_FILE = "metadata.json"
-BUFFER_DIR = "buffer"
-EPISODE_ENDS_DIR = "next_observations"  # version 2: ("next", "observation") at the rows in "row"
+TRANSITIONS_DIR = "transitions"
+BUFFER_DIR = "buffer"  # versions 1 and 2: the transitions as a TorchRL dumps folder
+EPISODE_ENDS_DIR = "next_observations"  # ("next", "observation") at the rows in "row"
 # Outputs of stochastic policy heads: they describe the policy, not the demonstration.
 POLICY_INTERNAL_KEYS = (keys.LOGITS, keys.LOC, keys.SCALE, keys.SAMPLE_LOG_PROB)
+# Relative tolerance for episode returns recomputed from the data against the metadata's.
+RETURN_RTOL = 1e-4
 
 
 def describe(demonstrations: TensorDictBase | ReplayBuffer) -> dict:
@@ -217,13 +228,14 @@ def save_demonstrations(
 ) -> Path:
     """Save a demonstration buffer (or TED TensorDict) to the folder ``path``, atomically; returns ``path``.
 
-    The folder holds a buffer's own ``dumps`` (``buffer/``: every field but ``("next",
-    "observation")``), the next observations that are not the following row's observation
-    (``next_observations/``: the ends of episodes, with their ``row``), and ``metadata.json`` (the
-    buffer's ``metadata`` updated with ``metadata``). :func:`load_demonstrations` puts the set back
-    bit for bit. The set is validated first, then written into a temporary folder beside ``path``
-    and moved into place, so an interrupted or failed save leaves either the old set or the new
-    one, never half of one.
+    The folder (format 3, :mod:`ilrl.data.storage`) holds every field but ``("next",
+    "observation")`` as one raw array under ``transitions/``, the next observations that are not
+    the following row's observation (``next_observations/``: the ends of episodes, with their
+    ``row``), ``metadata.json`` (the buffer's ``metadata`` updated with ``metadata`` and with the
+    counts and shapes of the data) and ``manifest.json`` (each file's size and SHA-256).
+    :func:`load_demonstrations` puts the set back bit for bit. The set is validated first, then
+    written into a temporary folder beside ``path`` and moved into place, so an interrupted or
+    failed save leaves either the old set or the new one, never half of one.
 
     Example:
         >>> import tempfile
@@ -233,7 +245,7 @@ def save_demonstrations(
         >>> folder = tempfile.mkdtemp()
         >>> path = save_demonstrations(demos, f"{folder}/doors", metadata={"noise": 0.0})
         >>> sorted(p.name for p in path.iterdir())
-        ['buffer', 'metadata.json', 'next_observations']
+        ['manifest.json', 'metadata.json', 'next_observations', 'transitions']
     """
     if not isinstance(buffer, ReplayBuffer):
         buffer = demonstration_buffer(buffer)
@@ -249,31 +261,18 @@ def save_demonstrations(
         "n_stored_next_observations": len(episode_ends),
         "int64_stored_as_int32": narrowed,
     }
+    stored_metadata.pop("cast_on_load", None)  # a record of one load, not of the saved arrays
     text = metadata_json(stored_metadata)
     path.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
     try:
-        _as_buffer(transitions).dumps(staging / BUFFER_DIR)
-        _as_buffer(episode_ends).dumps(staging / EPISODE_ENDS_DIR)
-        (staging / METADATA_FILE).write_text(text)
+        storage.write_set(staging, {TRANSITIONS_DIR: transitions, EPISODE_ENDS_DIR: episode_ends},
+                          {METADATA_FILE: text.encode()})
         replace_path(staging, path)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return path
-
-
-def _as_buffer(td: TensorDictBase) -> ReplayBuffer:
-    # A plain ReplayBuffer: a TensorDictReplayBuffer would write its "index" into every row.
-    buffer = ReplayBuffer(storage=LazyMemmapStorage(td.shape[0]))
-    buffer.extend(td)
-    return buffer
-
-
-def _load_buffer(folder: Path, size: int, scratch_dir) -> ReplayBuffer:
-    buffer = ReplayBuffer(storage=LazyMemmapStorage(size, scratch_dir=scratch_dir))
-    buffer.loads(folder)
-    return buffer
 
 
 def _compact(td: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase, list[str]]:
@@ -298,18 +297,40 @@ def _compact(td: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase, list[s
     return transitions, ends, narrowed
 
 
-def _expand(transitions: TensorDictBase, episode_ends: TensorDictBase, narrowed: list[str]) -> TensorDictBase:
-    """The inverse of :func:`_compact`."""
+def _expand(transitions: TensorDictBase, episode_ends: TensorDictBase, narrowed: list[str],
+            where: Path) -> TensorDictBase:
+    """The inverse of :func:`_compact`; ``where`` (the set's folder) names the files in errors."""
     for name in narrowed:
         key = tuple(name.split("."))
         transitions.set(key, transitions.get(key).to(torch.int64))
+    if keys.OBSERVATION not in transitions.keys():
+        return transitions  # the required-field check names it
     observation = transitions.get(keys.OBSERVATION)
+    ends_file = where / EPISODE_ENDS_DIR
+    for name in ("row", keys.OBSERVATION):
+        if name not in episode_ends.keys():
+            raise DemonstrationError(f"{ends_file} has no '{name}' array")
+    rows, stored = episode_ends.get("row"), episode_ends.get(keys.OBSERVATION)
+    if rows.dtype != torch.int64 or rows.dim() != 1:
+        raise DemonstrationError(f"{ends_file}/row must be int64 of shape (n,), got {rows.dtype} {tuple(rows.shape)}")
+    if stored.dtype != observation.dtype or stored.shape[1:] != observation.shape[1:]:
+        raise DemonstrationError(
+            f"{ends_file}/observation is {stored.dtype} {tuple(stored.shape[1:])} per row, but 'observation' is "
+            f"{observation.dtype} {tuple(observation.shape[1:])}"
+        )
+    n = len(observation)
+    if len(rows) == 0 or rows.min() < 0 or rows.max() >= n:
+        raise DemonstrationError(f"{ends_file}/row has indices outside the {n} transitions")
+    if (rows[1:] <= rows[:-1]).any():
+        raise DemonstrationError(f"{ends_file}/row must be strictly increasing")
+    if int(rows[-1]) != n - 1:
+        raise DemonstrationError(
+            f"{ends_file}/row does not hold the last transition ({n - 1}), whose next observation has no "
+            "following row to come from"
+        )
     next_observation = torch.empty_like(observation)
     next_observation[:-1] = observation[1:]
-    rows = episode_ends.get("row")
-    if len(rows) == 0 or rows.min() < 0 or rows.max() >= len(observation):
-        raise DemonstrationError(f"{EPISODE_ENDS_DIR}/row has indices outside the {len(observation)} transitions")
-    next_observation[rows] = episode_ends.get(keys.OBSERVATION)
+    next_observation[rows] = stored
     transitions.set(NEXT_OBSERVATION, next_observation)
     return transitions
 
@@ -344,17 +365,31 @@ def load_demonstrations(
     n_trajectories: int | None = None,
     *,
     scratch_dir: str | Path | None = None,
+    float64_to_float32: bool = False,
 ) -> TensorDictReplayBuffer:
-    """Load a set saved by :func:`save_demonstrations`, validate it and return its buffer.
+    """Load a set saved by :func:`save_demonstrations`, check it and return its buffer.
+
+    Reading never unpickles and never writes: only the files that the set's ``manifest.json``
+    lists are opened, read-only, each once; any other file (a ``prefetch.pkl`` among them) is
+    ignored and never opened. Every file's size and SHA-256 must be the manifest's, and the
+    metadata (counts, shapes, dtypes, episode returns, the packing fields) must agree with the
+    data. Sets of format 1 and 2 (TorchRL's ``dumps`` layout, without checksums) are read from
+    their ``meta.json`` and memmap files the same way, their ``prefetch.pkl`` ignored; saving
+    such a set again gives it a manifest.
 
     The data is copied into a fresh ``LazyMemmapStorage`` (in ``scratch_dir``, a temporary folder
     by default), so the files on disk can be replaced while the buffer is in use. The saved
-    metadata is ``buffer.metadata``. With ``env`` the shapes and action range are checked against
-    its specs (:func:`~ilrl.data.validate.validate_demonstrations`); with ``n_trajectories`` only
-    the first that many episodes (by id) are kept.
+    metadata is ``buffer.metadata``. With ``env`` the data is checked against its specs
+    (:func:`~ilrl.data.validate.validate_demonstrations`: observation shape and dtype, action
+    shape, dtype and range, with the bound tolerance stated there); float64 actions for an env
+    with float32 actions are cast when float32 holds every value exactly (recorded in
+    ``metadata["cast_on_load"]``), otherwise only with ``float64_to_float32=True``. With
+    ``n_trajectories`` only the first that many episodes (by id) are kept.
 
     Raises:
-        DemonstrationError: the folder is not a demonstration set or the data breaks the schema.
+        DemonstrationError: naming the set and the file or field: the folder is not a set, a file
+            differs from the manifest, the metadata disagrees with the data, or the data breaks
+            the schema or does not fit ``env``.
 
     Example:
         >>> import tempfile
@@ -367,39 +402,137 @@ def load_demonstrations(
         (64, 2)
     """
     path = Path(path)
-    metadata_file = path / METADATA_FILE
-    if not metadata_file.is_file() or not (path / BUFFER_DIR).is_dir():
-        raise DemonstrationError(
-            f"{path} is not a demonstration set: it needs {METADATA_FILE} and {BUFFER_DIR}/"
-        )
-    metadata = json.loads(metadata_file.read_text())
-    n_transitions = metadata.get("n_transitions")
-    if not isinstance(n_transitions, int) or n_transitions < 1:
-        raise DemonstrationError(f"{metadata_file} has no positive 'n_transitions' (got {n_transitions!r})")
-    version = metadata.get("format_version", 1)
-    if version == 1:  # the whole TED buffer in buffer/
-        buffer = TensorDictReplayBuffer(storage=LazyMemmapStorage(n_transitions, scratch_dir=scratch_dir))
-        buffer.loads(path / BUFFER_DIR)
-    elif version == FORMAT_VERSION:
-        n_ends = metadata.get("n_stored_next_observations")
-        if not (path / EPISODE_ENDS_DIR).is_dir() or not isinstance(n_ends, int) or n_ends < 1:
-            raise DemonstrationError(f"{path} has format_version 2 but no {EPISODE_ENDS_DIR}/ or no positive "
-                                     f"'n_stored_next_observations' in {METADATA_FILE} (got {n_ends!r})")
-        transitions = _load_buffer(path / BUFFER_DIR, n_transitions, scratch_dir)[:].to_tensordict()
-        episode_ends = _load_buffer(path / EPISODE_ENDS_DIR, n_ends, scratch_dir)[:]
-        narrowed = metadata.get("int64_stored_as_int32", [])
-        buffer = demonstration_buffer(_expand(transitions, episode_ends, narrowed), scratch_dir=scratch_dir)
-    else:
-        raise DemonstrationError(f"{metadata_file} has format_version {version!r}; this ilrl reads 1 and 2")
-    if len(buffer) != n_transitions:
-        raise DemonstrationError(
-            f"{metadata_file} says n_transitions={n_transitions}, the buffer holds {len(buffer)}"
-        )
-    validate_demonstrations(buffer, env)
+    td, metadata = read_demonstration_set(path)
+    try:
+        if env is not None:
+            td, casts = match_env_dtypes(td, env, float64_to_float32=float64_to_float32)
+            if casts:
+                metadata["cast_on_load"] = casts
+        validate_demonstrations(td, env)
+    except DemonstrationError as error:
+        raise DemonstrationError(f"{path}: {error}") from None
+    buffer = demonstration_buffer(td, scratch_dir=scratch_dir)
     buffer.metadata = metadata
     if n_trajectories is not None:
         buffer = subset_trajectories(buffer, n_trajectories=n_trajectories, scratch_dir=scratch_dir)
     return buffer
+
+
+def read_demonstration_set(path: str | Path, *, check_digest: bool = True) -> tuple[TensorDictBase, dict]:
+    """The transitions (a TED TensorDict in memory) and metadata of the saved set ``path``.
+
+    Read without unpickling or writing, the files checked against the manifest and the metadata
+    against the data, but not yet against the TED schema or an env (:func:`load_demonstrations`
+    does both). ``check_digest=False`` skips the SHA-256 comparison (sizes are still checked): it
+    is there to measure what the comparison costs.
+
+    Raises:
+        DemonstrationError: naming the file and the field that is wrong.
+    """
+    path = Path(path)
+    metadata_file = path / METADATA_FILE
+    if not path.is_dir() or not metadata_file.is_file():
+        raise DemonstrationError(f"{path} is not a demonstration set: it needs {METADATA_FILE} and its arrays")
+    files = storage.read_manifest(path) if (path / storage.MANIFEST_FILE).exists() else None
+    if files is not None:
+        if METADATA_FILE not in files:
+            raise DemonstrationError(f"{path / storage.MANIFEST_FILE} has no entry for {METADATA_FILE}")
+        data = storage.read_verified(path, METADATA_FILE, files[METADATA_FILE], check_digest=check_digest)
+    else:
+        data = metadata_file.read_bytes()
+    metadata = storage.parse_json(metadata_file, data)
+    if not isinstance(metadata, dict):
+        raise DemonstrationError(f"{metadata_file} must be a JSON object, got {storage.json_kind(metadata)}")
+    version = metadata.get("format_version", 1)
+    if isinstance(version, bool) or version not in READABLE_VERSIONS:
+        raise DemonstrationError(
+            f"{metadata_file} has format_version {version!r}; this ilrl reads {list(READABLE_VERSIONS)}"
+        )
+    n_transitions = metadata.get("n_transitions")
+    if not _is_count(n_transitions) or n_transitions < 1:
+        raise DemonstrationError(f"{metadata_file} has no positive 'n_transitions' (got {n_transitions!r})")
+    if version == FORMAT_VERSION:
+        if files is None:
+            raise DemonstrationError(f"{path} has format_version 3 but no {storage.MANIFEST_FILE}")
+        transitions = storage.read_group(path, TRANSITIONS_DIR, files, check_digest=check_digest)
+        episode_ends = storage.read_group(path, EPISODE_ENDS_DIR, files, check_digest=check_digest)
+        array_file = f"{TRANSITIONS_DIR}/{{}}{storage.ARRAY_SUFFIX}"
+    else:
+        transitions = storage.read_legacy_group(path / BUFFER_DIR)
+        episode_ends = storage.read_legacy_group(path / EPISODE_ENDS_DIR) if version == 2 else None
+        array_file = f"{BUFFER_DIR}/storage/{{}}.memmap"
+    _check_counts(metadata, metadata_file, transitions, episode_ends)
+    if episode_ends is not None:
+        transitions = _expand(transitions, episode_ends, _narrowed_fields(metadata, metadata_file, transitions), path)
+    td = transitions.exclude(BUFFER_INDEX)
+    for key in REQUIRED_KEYS:
+        if key not in td.keys(include_nested=True, leaves_only=True):
+            name = array_file.format("/".join(key) if isinstance(key, tuple) else key)
+            raise DemonstrationError(f"{path}: missing required field {field_name(key)} (no {name})")
+    try:
+        validate_demonstrations(td)
+    except DemonstrationError as error:
+        raise DemonstrationError(f"{path}: {error}") from None
+    _check_described(metadata, metadata_file, td)
+    return td, metadata
+
+
+def _is_count(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _check_counts(metadata: dict, metadata_file: Path, transitions: TensorDictBase, episode_ends) -> None:
+    if metadata["n_transitions"] != transitions.shape[0]:
+        raise DemonstrationError(
+            f"{metadata_file} says n_transitions={metadata['n_transitions']}, the arrays hold "
+            f"{transitions.shape[0]} transitions"
+        )
+    if episode_ends is None:
+        return
+    n_ends = metadata.get("n_stored_next_observations")
+    if not _is_count(n_ends) or n_ends < 1:
+        raise DemonstrationError(f"{metadata_file} has no positive 'n_stored_next_observations' (got {n_ends!r})")
+    if n_ends != episode_ends.shape[0]:
+        raise DemonstrationError(
+            f"{metadata_file} says n_stored_next_observations={n_ends}, {EPISODE_ENDS_DIR}/ holds "
+            f"{episode_ends.shape[0]}"
+        )
+
+
+def _narrowed_fields(metadata: dict, metadata_file: Path, transitions: TensorDictBase) -> list[str]:
+    narrowed = metadata.get("int64_stored_as_int32", [])
+    if not isinstance(narrowed, list) or not all(isinstance(name, str) for name in narrowed):
+        raise DemonstrationError(f"{metadata_file} field 'int64_stored_as_int32' must be a list of field names, "
+                                 f"got {narrowed!r}")
+    stored = {field_path(key): value.dtype for key, value in transitions.items(True, True)}
+    for name in narrowed:
+        if stored.get(name) != torch.int32:
+            found = "not stored" if name not in stored else f"stored as {stored[name]}"
+            raise DemonstrationError(
+                f"{metadata_file} field 'int64_stored_as_int32' names {name!r}, which is {found}, not int32"
+            )
+    return narrowed
+
+
+def _check_described(metadata: dict, metadata_file: Path, td: TensorDictBase) -> None:
+    """Each field of :func:`describe` that the metadata holds must be what the data gives."""
+    actual = describe(td)
+    for name in ("observation_shape", "observation_dtype", "action_shape", "action_dtype", "n_episodes"):
+        if name in metadata and metadata[name] != actual[name]:
+            raise DemonstrationError(
+                f"{metadata_file} field {name!r} is {metadata[name]!r}, but the data gives {actual[name]!r}"
+            )
+    if "episode_returns" in metadata:
+        stored = metadata["episode_returns"]
+        matches = isinstance(stored, list) and len(stored) == len(actual["episode_returns"]) and all(
+            isinstance(r, (int, float)) and not isinstance(r, bool)
+            and math.isclose(r, a, rel_tol=RETURN_RTOL, abs_tol=RETURN_RTOL)
+            for r, a in zip(stored, actual["episode_returns"]))
+        if not matches:
+            raise DemonstrationError(
+                f"{metadata_file} field 'episode_returns' does not match the returns of the data's "
+                f"{actual['n_episodes']} episodes"
+            )
 
 
 def subset_trajectories(
@@ -412,9 +545,10 @@ def subset_trajectories(
     """The first ``n_trajectories`` episodes (by episode id), then the first ``n_transitions`` rows.
 
     Returns the same kind it was given: a TensorDict, or a new buffer whose metadata records the
-    subset. Source 001's low-data protocol is ``n_transitions=240`` of the 15 Doors expert
-    trajectories ordered by start column: columns 0-6 and half of column 7. A transition cut can
-    end mid-episode, so such a subset is for training, and :func:`save_demonstrations` refuses it.
+    subset. The low-data protocol of the Hands-On Imitation Learning blog is ``n_transitions=240``
+    of the 15 Doors expert trajectories ordered by start column: columns 0-6 and half of column 7.
+    A transition cut can end mid-episode, so such a subset is for training, and
+    :func:`save_demonstrations` refuses it.
     With neither count the input is returned unchanged.
 
     Example:

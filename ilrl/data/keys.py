@@ -12,7 +12,8 @@ DONE = "done"  # bool [1]: terminated or truncated
 TERMINATED = "terminated"  # bool [1]: the MDP ended (no bootstrap, absorbing state follows)
 TRUNCATED = "truncated"  # bool [1]: a time limit cut the episode (values bootstrap through it)
 NEXT = "next"
-ABSORBING = "absorbing"  # bool [1]: stored under ("next", ABSORBING) by AbsorbingStateTransform.absorb: the next state is the absorbing one
+ABSORBING = "absorbing"  # bool [1]: written by AbsorbingStateTransform.absorb: the state is the absorbing one (its self-loops)
+NEXT_ABSORBING = (NEXT, ABSORBING)  # bool [1]: written by AbsorbingStateTransform.absorb: the next state is the absorbing one
 STEP_COUNT = "step_count"  # int64 [1]: steps taken in the current episode
 EPISODE = "episode"  # int64 []: episode id inside a demonstration set (TED layout)
 
@@ -36,7 +37,7 @@ LOC = "loc"  # float32 [act_dim]: Gaussian mean
 SCALE = "scale"  # float32 [act_dim]: Gaussian standard deviation
 SAMPLE_LOG_PROB = "action_log_prob"  # float32 []: log-probability of the sampled action
 
-# Imitation data groups (DESIGN.md: expert and policy data as nested groups of one TensorDict)
+# Imitation data groups: expert and policy data as nested groups of one TensorDict
 EXPERT = "expert"
 POLICY = "policy"
 

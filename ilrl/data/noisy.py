@@ -1,9 +1,10 @@
-"""Noisy demonstrations: expert transitions mixed with non-expert ones at a noise rate (RIL-Co,
-Tangkaratt et al. 2020, source 004), or expert transitions with Gaussian action noise.
+"""Noisy demonstrations: expert transitions mixed with non-expert ones at a noise rate (RIL-Co:
+Tangkaratt, Charoenphakdee & Sugiyama, "Robust Imitation Learning from Noisy Demonstrations"), or
+expert transitions with Gaussian action noise.
 
 **Noise rate.** ``noise_rate`` η is the fraction of non-expert *samples* (transitions) in the
 mixed set, so ``n_expert`` expert samples get ``n_noise = round(η · n_expert / (1 - η))``
-non-expert ones (``counts="fraction"``, the default; exact up to that rounding). Source 004
+non-expert ones (``counts="fraction"``, the default; exact up to that rounding). The RIL-Co paper
 reads differently: its summary calls 10,000 expert + 7,500 non-expert samples "noise rate 0.4"
 (7,500 / 17,500 = 0.43), and RIL-Co's code (``load_expert_data``) draws 200, 500, 1,000, 1,500
 or 2,000 samples from *each* of 5 non-expert snapshots for η = 0.1 ... 0.5 beside 10,000 expert
@@ -214,7 +215,7 @@ def gaussian_action_noise(
     generator: torch.Generator | None = None,
 ) -> TensorDictBase:
     """The transitions with actions a + ε, ε ~ N(0, std²) per dimension (in action units),
-    clipped to [low, high]: source 004's Gaussian-noise datasets (Fig. 5, VILD's noise model).
+    clipped to [low, high]: RIL-Co's Gaussian-noise datasets (Fig. 5, VILD's noise model).
     States are not re-simulated, so s' still follows the clean action (a state-action
     discriminator sees (s, a + ε) pairs, as in a recorded noisy dataset).
 
@@ -253,7 +254,7 @@ def noisy_demonstrations(
     """A noisy demonstration set for ``env_id`` from the expert zoo (:mod:`ilrl.experts.zoo`).
 
     ``noise="snapshots"``: the non-expert sources are the zoo's snapshot demonstrations
-    (``snapshots`` names them; all of them by default), source 004's protocol (its 5 weaker
+    (``snapshots`` names them; all of them by default), RIL-Co's protocol (its 5 weaker
     policy snapshots). ``noise="gaussian"``: one source per σ in ``action_noise_std``, the expert
     transitions beyond the expert part (all of them if too few remain) with
     :func:`gaussian_action_noise` clipped to the env's action bounds. The rest as

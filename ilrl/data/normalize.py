@@ -1,6 +1,6 @@
 """The one observation normalizer: fitted on expert data, saved with the checkpoint, applied everywhere.
 
-DESIGN.md: one normalizer, fitted on expert data, applied identically to expert batches, learner
+One normalizer, fitted on expert data, applied identically to expert batches, learner
 batches and discriminator inputs. :class:`ObservationNormalizer` holds the fitted ``loc`` and
 ``scale``; it normalises tensors (``normalize``), offline TensorDicts such as expert replay-buffer
 samples (``apply_to``) and, as a TorchRL ``ObservationNorm`` transform (``as_transform``), what an

@@ -1,8 +1,8 @@
 """Row gathering for minibatches: ``gather_rows(td, index)`` is ``td[index]``, faster.
 
-TensorDict indexing with an index tensor costs about 10 µs a leaf more than the tensors' own
-``index_select`` (advanced indexing plus the TensorDict's per-key bookkeeping); on a replay batch
-that was a tenth of a DAC update (BENCHMARKS.md, DAC). Same rows, dtypes and values, bit for bit.
+TensorDict indexing with an index tensor costs more per leaf than the tensors' own ``index_select``
+(advanced indexing plus the TensorDict's per-key bookkeeping), a noticeable share of a small
+update on a replay batch (see BENCHMARKS.md, DAC). Same rows, dtypes and values, bit for bit.
 """
 
 from __future__ import annotations

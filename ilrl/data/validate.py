@@ -4,7 +4,21 @@ A demonstration set is a TED TensorDict with one row per transition (see :mod:`i
 ``observation``, ``action``, ``("next", "observation" | "reward" | "done" | "terminated" |
 "truncated")`` and ``episode``; any other per-step key is an extra that travels with the set.
 :func:`validate_demonstrations` runs on every load and import, so a broken file fails loudly, with
-the field named, instead of training on garbage. Nothing is ever cast silently.
+the field named, instead of training on garbage.
+
+Against an env (``env=``), the policy for actions is:
+
+- discrete (``Categorical``/``OneHot``): every action must be in the env's range; the first one
+  outside is named with its transition and the range;
+- continuous (``Bounded``): an action may exceed a bound by at most ``ACTION_BOUND_TOLERANCE``
+  (1e-6) times ``max(1, |bound|)``, a few float32 roundings, as an expert's tanh-squashed action
+  at the edge of its box can; such actions are kept as they are (a tanh-Gaussian BC loss clamps
+  its targets inside the box). Anything further out is an error naming the transition, the
+  action component, its value and the bound;
+- dtype: float64 actions for an env with float32 actions are cast by the loaders
+  (:func:`match_env_dtypes`) only when float32 holds every value exactly; otherwise the error
+  names the ``float64_to_float32=True`` option, which casts with rounding. Observations and
+  rewards must be float32 already (the schema).
 """
 
 from __future__ import annotations
@@ -25,6 +39,9 @@ REQUIRED_KEYS = (keys.OBSERVATION, keys.ACTION, NEXT_OBSERVATION, NEXT_REWARD, *
 
 # Written by TensorDictReplayBuffer.extend for priority updates; bookkeeping, not data.
 BUFFER_INDEX = "index"
+# How far (relative to max(1, |bound|)) a continuous action may exceed the env's box: float32
+# rounding of a tanh-squashed action at the edge of its box, not a wrong action.
+ACTION_BOUND_TOLERANCE = 1e-6
 # Root-level done flags of a rollout describe the state before the step (always False inside a
 # TED episode); the transition's flags live under "next".
 ROOT_DONE_FLAGS = (keys.DONE, keys.TERMINATED, keys.TRUNCATED)
@@ -74,7 +91,9 @@ def validate_demonstrations(demonstrations: TensorDictBase | ReplayBuffer, env=N
     ``done == terminated | truncated``; each episode one contiguous run of rows that ends on
     ``done`` (and is not done before); inside an episode ``("next", "observation")[t] ==
     observation[t + 1]``, i.e. one more observation than actions. With ``env`` (a TorchRL env) also
-    the observation shape and dtype, and the action shape, dtype and range of the env's specs.
+    the observation shape and dtype, and the action shape, dtype and range of the env's specs
+    (continuous bounds up to ``ACTION_BOUND_TOLERANCE``, see the module docstring); an error
+    names the field, the first transition that breaks it and what the env expects.
 
     Example:
         >>> import torch
@@ -185,36 +204,97 @@ def _check_episodes(td: TensorDictBase) -> None:
         )
 
 
+def match_env_dtypes(td: TensorDictBase, env, *, float64_to_float32: bool = False) -> tuple[TensorDictBase, dict]:
+    """``td`` with float64 actions cast to float32 when the env's actions are float32 and the cast
+    is exact (or ``float64_to_float32`` allows rounding), and a record of the casts made.
+
+    Raises:
+        DemonstrationError: float64 actions that float32 cannot hold exactly, without
+            ``float64_to_float32=True``.
+    """
+    spec = env.action_spec_unbatched
+    if keys.ACTION not in td.keys() or spec.dtype != torch.float32:
+        return td, {}
+    action = td.get(keys.ACTION)
+    if action.dtype != torch.float64:
+        return td, {}
+    cast = action.to(torch.float32)
+    changed = cast.to(torch.float64) != action
+    if changed.any() and not float64_to_float32:
+        row = int(changed.reshape(len(action), -1).any(-1).nonzero()[0])
+        error = float((cast.to(torch.float64) - action).abs().max())
+        raise DemonstrationError(
+            f"'action' is float64 and the env's actions are float32; {int(changed.sum())} values are not exact "
+            f"in float32 (first at transition {row}, largest change {error:.3g}): pass float64_to_float32=True "
+            "to cast them with rounding"
+        )
+    td = td.clone(recurse=False)
+    td.set(keys.ACTION, cast)
+    return td, {"action": "float64 -> float32, " + ("rounded" if changed.any() else "exact")}
+
+
 def _check_against_env(td: TensorDictBase, env) -> None:
+    if keys.OBSERVATION not in env.observation_spec_unbatched.keys():
+        raise DemonstrationError(
+            f"the env has no 'observation' in its observation spec (it has {list(env.observation_spec_unbatched.keys())})"
+        )
     observation_spec = env.observation_spec_unbatched[keys.OBSERVATION]
     observation = td.get(keys.OBSERVATION)
     if observation.shape[1:] != observation_spec.shape:
         raise DemonstrationError(
-            f"'observation' has shape {tuple(observation.shape[1:])} per transition, "
-            f"but the env's observation spec has {tuple(observation_spec.shape)}"
+            f"'observation' has shape {tuple(observation.shape[1:])} per transition (every transition, from 0), "
+            f"but the env's observation spec expects {tuple(observation_spec.shape)}"
         )
     if observation.dtype != observation_spec.dtype:
         raise DemonstrationError(
-            f"'observation' has dtype {observation.dtype}, but the env's observation spec has {observation_spec.dtype}"
+            f"'observation' has dtype {observation.dtype}, but the env's observation spec expects {observation_spec.dtype}"
         )
     action_spec = env.action_spec_unbatched
     action = td.get(keys.ACTION)
     if action.shape[1:] != action_spec.shape:
         raise DemonstrationError(
-            f"'action' has shape {tuple(action.shape[1:])} per transition, "
-            f"but the env's action spec has {tuple(action_spec.shape)}"
+            f"'action' has shape {tuple(action.shape[1:])} per transition (every transition, from 0), "
+            f"but the env's action spec expects {tuple(action_spec.shape)} ({type(action_spec).__name__}, "
+            f"{_spec_range(action_spec)})"
         )
     if action.dtype != action_spec.dtype:
+        hint = "; pass float64_to_float32=True to cast" if action.dtype == torch.float64 else ""
         raise DemonstrationError(
-            f"'action' has dtype {action.dtype}, but the env's action spec has {action_spec.dtype}"
+            f"'action' has dtype {action.dtype}, but the env's action spec expects {action_spec.dtype}{hint}"
         )
+    if isinstance(action_spec, Bounded) and action.is_floating_point():
+        _check_bounds(td, action, action_spec)
+        return
     outside = _outside_spec(action, action_spec)
     if outside.any():
         row = int(outside.nonzero()[0])
         raise DemonstrationError(
-            f"'action' at transition {row} ({action[row].tolist()}) is outside the env's action spec "
-            f"{type(action_spec).__name__} ({_spec_range(action_spec)})"
+            f"'action' at transition {row} (episode {int(td.get(keys.EPISODE)[row])}) is {action[row].tolist()}, "
+            f"outside the env's action spec: expected {type(action_spec).__name__} {_spec_range(action_spec)}"
         )
+
+
+def _check_bounds(td: TensorDictBase, action: torch.Tensor, spec: Bounded) -> None:
+    """Continuous actions inside the box, up to ``ACTION_BOUND_TOLERANCE`` (see the module docstring)."""
+    flat = action.reshape(action.shape[0], -1).to(torch.float64)
+    low = spec.space.low.reshape(-1).to(torch.float64)
+    high = spec.space.high.reshape(-1).to(torch.float64)
+    tolerance_low = ACTION_BOUND_TOLERANCE * low.abs().clamp_min(1)
+    tolerance_high = ACTION_BOUND_TOLERANCE * high.abs().clamp_min(1)
+    excess = torch.maximum(low - flat - tolerance_low, flat - high - tolerance_high)
+    outside = excess > 0
+    if not outside.any():
+        return
+    row, column = (int(i) for i in outside.nonzero()[0])
+    value = float(flat[row, column])
+    side, bound = ("below", float(low[column])) if value < low[column] else ("above", float(high[column]))
+    rows = int(outside.any(-1).sum())
+    raise DemonstrationError(
+        f"'action'[{row}][{column}] (transition {row}, episode {int(td.get(keys.EPISODE)[row])}) is {value:.6g}, "
+        f"{side} the env's bound {bound:.6g} by {abs(value - bound):.3g}; expected within "
+        f"[{float(low[column]):.6g}, {float(high[column]):.6g}] (tolerance {ACTION_BOUND_TOLERANCE:g} x max(1, |bound|)); "
+        f"{rows} of {len(flat)} transitions are outside"
+    )
 
 
 def _outside_spec(action: torch.Tensor, spec) -> torch.Tensor:

@@ -5,7 +5,7 @@ from ilrl.envs.goal_chain import GoalChainEnv
 from ilrl.envs.lane import LaneEnv, lane_index
 from ilrl.envs.make import make_env
 from ilrl.envs.tabular import FiniteMDP, ResetCliff, StandardImitation, TabularEnv
-from ilrl.envs.transforms import AbsorbingStateTransform, LatentCodeTransform
+from ilrl.envs.transforms import ABSORBING, NEXT_ABSORBING, AbsorbingStateTransform, LatentCodeTransform
 
-__all__ = ["AbsorbingStateTransform", "DoorsEnv", "FiniteMDP", "GoalChainEnv", "LaneEnv", "LatentCodeTransform",
+__all__ = ["ABSORBING", "NEXT_ABSORBING", "AbsorbingStateTransform", "DoorsEnv", "FiniteMDP", "GoalChainEnv", "LaneEnv", "LatentCodeTransform",
            "ResetCliff", "StandardImitation", "TabularEnv", "lane_index", "make_env"]

@@ -1,4 +1,5 @@
-"""The Doors grid of source 001 as a native batched TorchRL environment.
+"""The Doors grid of "Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation Learning"
+as a native batched TorchRL environment.
 
 A 15x15 grid with a wall across row 7 pierced by doors at columns 4, 9 and 14. The agent starts
 on the bottom row at column ``c``; the hidden goal sits on the top row at column ``14 - c`` (the
@@ -80,7 +81,8 @@ def decode(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
 
 
 class DoorsEnv(EnvBase):
-    """Source 001's Doors grid, batched: one TorchRL step moves ``batch_size`` agents.
+    """The Doors grid of the "Hands-On Imitation Learning" blog, batched: one TorchRL step moves
+    ``batch_size`` agents.
 
     Args:
         batch_size: number of independent grids stepped together (an int or a 1-tuple).

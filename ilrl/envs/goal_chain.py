@@ -5,7 +5,7 @@ environment.
 The point sits at x in [-1, 1] and moves by ``step_size * (action - drift)`` per step (``action``
 in [-1, 1], a velocity; ``drift`` 0 by default, a slope towards the pit when positive). Reaching the **goal** at x = +1 *terminates* the episode (success, env reward +1);
 falling into the **pit** at x = -1 *terminates* it too (failure, env reward -1); every other step
-pays 0, and the time limit (``horizon``, 50 steps) *truncates* (DESIGN.md: terminated ≠ truncated).
+pays 0, and the time limit (``horizon``, 50 steps) *truncates* (terminated ≠ truncated).
 Episodes start at x = ``start`` (-0.7) plus uniform noise of half-width ``start_noise`` (0.05): the
 pit is 3 full-speed steps away, the goal 17 or 18.
 

@@ -1,4 +1,5 @@
-"""A straight two-lane road with a kinematic bicycle car: source 002's lane-keeping task as a native
+"""A straight two-lane road with a kinematic bicycle car: the lane-keeping task of
+"Comparison of Control Methods Based on Imitation Learning for Autonomous Driving", as a native
 batched TorchRL environment.
 
 The road runs along x; the left lane is y in [0, 3.5] m, the right lane y in [-3.5, 0] m, and a
@@ -16,7 +17,7 @@ optional per-step gusts perturb y and psi (off by default: gusts excite the demo
 helps cloning, DART-style). A closed-loop driver corrects all of them; a policy cloned from one or
 two demonstrations meets biases, drifts and poses it has not seen, and compounds its errors.
 
-Score per step, source 002's shape::
+Score per step, the paper's shape::
 
     r = 1.5 - 300 * collision - 10 * (p_offroad + p_wrong_lane)
 
@@ -103,7 +104,7 @@ def area_fractions(y: torch.Tensor, drivable: str = "right", car_width: float = 
 
 def lane_reward(y: torch.Tensor, drivable: str = "right", *, barrier_offset: float = CAR_WIDTH,
                 car_width: float = CAR_WIDTH) -> tuple[torch.Tensor, torch.Tensor]:
-    """Source 002's score per step and the collision flag for cars at lateral positions ``y``:
+    """The lane-keeping paper's score per step and the collision flag for cars at lateral positions ``y``:
     ``1.5 - 300 * collision - 10 * (p_offroad + p_wrong_lane)``; a collision is touching a barrier
     (``barrier_offset`` beyond a road edge).
 
@@ -131,12 +132,13 @@ def observe(pose: torch.Tensor, previous_action: torch.Tensor) -> torch.Tensor:
 
 
 class LaneEnv(EnvBase):
-    """Source 002's lane keeping on a straight two-lane road, batched: one TorchRL step drives
+    """The lane keeping of "Comparison of Control Methods Based on Imitation Learning for Autonomous
+    Driving" on a straight two-lane road, batched: one TorchRL step drives
     ``batch_size`` cars (kinematic bicycle, dt 0.1 s; the module docstring has the model).
 
     Args:
         batch_size: number of independent cars stepped together (an int or a 1-tuple).
-        drivable: ``"right"`` (source 002's rule: the left lane is the wrong side and costs
+        drivable: ``"right"`` (the paper's rule: the left lane is the wrong side and costs
             ``10 * p_wrong_lane``) or ``"road"`` (both lanes fine: the two-style InfoGAIL task).
         horizon: steps before truncation (150 by default).
         multimodal: draw a target lane per episode (0 left, 1 right), written under ``"lane"`` and

@@ -3,7 +3,8 @@
 Accepted ids:
 
 - ``"doors"``, ``"doors-multimodal"``: the batched Doors grid (:class:`ilrl.envs.DoorsEnv`);
-- ``"lane"``: source 002's lane keeping (:class:`ilrl.envs.LaneEnv`, ``drivable="right"``: keep the
+- ``"lane"``: the lane keeping of "Comparison of Control Methods Based on
+  Imitation Learning for Autonomous Driving" (:class:`ilrl.envs.LaneEnv`, ``drivable="right"``: keep the
   right lane); ``"lane-multimodal"``: its two-style task (a target lane drawn per episode under
   ``"lane"``, both lanes drivable);
 - ``"goal-chain"``: a 1-D point between a pit and a goal, both terminal (:class:`ilrl.envs.GoalChainEnv`,
@@ -82,7 +83,7 @@ def make_env(
         seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
         device: device of the env's tensors. ``None`` (the default): CPU tensors in TensorDicts that
             declare no device; for gym and dm-control ids that spares the collector a device cast of
-            every step's TensorDict (about 10% of an 8-env step, BENCHMARKS.md); Doors, Lane and the
+            every step's TensorDict (a sizeable share of a step, see BENCHMARKS.md); Doors, Lane and the
             goal chain then run on the CPU.
         normalizer: an :class:`~ilrl.data.ObservationNormalizer` appended as the last transform.
         max_episode_steps: truncate episodes after this many steps (``StepCounter``; for gym ids it

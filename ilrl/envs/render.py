@@ -13,7 +13,7 @@ from ilrl.data import keys
 from ilrl.envs.doors import SIZE, START_ROW, goal_of, wall_mask
 from ilrl.envs.lane import CAR_WIDTH, LANE_WIDTH
 
-COLORS = {  # RGB, source 001's palette: walls green, start blue
+COLORS = {  # RGB, the "Hands-On Imitation Learning" blog's palette: walls green, start blue
     "empty": (245, 245, 245),
     "wall": (60, 150, 60),
     "start": (70, 110, 220),

@@ -1,4 +1,5 @@
-"""Finite-horizon tabular MDPs with exact tensors, and the two instances of source 000.
+"""Finite-horizon tabular MDPs with exact tensors, and the two instances of the lecture
+"Imitation Learning: An Introduction".
 
 A :class:`FiniteMDP` holds ``P[h, s, a, s']``, ``r[h, s, a]``, ``rho[s]`` and the horizon ``H`` as
 float64 tensors, so values, occupancy measures and imitation gaps are computed exactly (backward
@@ -83,9 +84,8 @@ class FiniteMDP:
     Everything is stored as float64; dense ``transitions`` are ``[H, S, A, S]`` and ``rewards``
     ``[H, S, A]`` (expanded views when given stationary). The backward and forward loops over
     ``h`` run on numpy views of these tensors and return tensors: on such small arrays numpy's
-    per-call overhead is about a fifth of torch's (one evaluation at ``H = 80``, ``|S| = 10``:
-    0.3 ms against 1.5 ms), and the iterative solvers call them thousands of times. Solvers
-    reach the transitions only through :meth:`backup`, :meth:`push`, :meth:`transition_matrix`
+    per-call overhead is several times smaller than torch's, and the iterative solvers call them
+    thousands of times. Solvers reach the transitions only through :meth:`backup`, :meth:`push`, :meth:`transition_matrix`
     and :meth:`next_state_distribution`, which work for both storages; a sparse MDP (the
     3375-state Doors grid, :mod:`ilrl.tabular.doors`, whose dense ``P`` would take 455 MB) has
     no dense ``transitions`` tensor.

@@ -6,24 +6,21 @@ Absorbing states (Kostrikov et al. 2019, "Discriminator-Actor-Critic", Sec. 4.2)
 An episode that *terminates* enters an absorbing state that loops on itself forever, so an
 adversarial reward can value termination: a survival bonus (GAIL's positive −log(1 − D)) or a
 termination incentive (log D, negative) no longer leaks into the policy through the episode's
-length. Truncation (a time limit) is not an MDP event and gets no absorbing state (DESIGN.md:
-terminated ≠ truncated).
+length. Truncation (a time limit) is not an MDP event and gets no absorbing state (terminated ≠
+truncated).
 
 Observations gain one last feature, the absorbing indicator: 0 for every real state, ``indicator``
-(1 in the paper) for the absorbing state (all other features 0). With observations standardised
-by the expert's statistics, "all other features 0" is the expert's mean state, and a
-discriminator held near 1-Lipschitz by its gradient penalty can then rate the absorbing state at
-most about ``indicator`` below the expert: on Hopper-v5 (whose expert never falls) it rated it
-above the agent's own states, so falling became the best policy. A larger ``indicator`` (the DAC
-recipe uses 10) puts the absorbing state far enough away to be rated below them (recipes/dac/README.md). :class:`AbsorbingStateTransform` adds the 0 column to an
-env's observations; :meth:`AbsorbingStateTransform.absorb` rewrites a batch of transitions (expert
-demonstrations and agent data alike) the way the paper does: a terminated transition now leads to
-the absorbing state and is no longer terminal (its value bootstraps through the absorbing state's),
-and one absorbing → absorbing transition is added after it. Every transition it returns carries
-``("next", "absorbing")``, true where the next state is the absorbing one: a max-entropy learner
-(SAC) must not credit its entropy bonus there (``SACUpdater(no_entropy_key=...)``): actions do
-not matter in the absorbing state, so the policy can be maximally random in it, and
-α · H / (1 − γ) would pay for falling over.
+for the absorbing state (all other features 0). :class:`AbsorbingStateTransform` adds the 0 column
+to an env's observations; :meth:`AbsorbingStateTransform.absorb` rewrites a batch of transitions
+(expert demonstrations and agent data alike) the way the paper does: a terminated transition now
+leads to the absorbing state and is no longer terminal (its value bootstraps through the absorbing
+state's), and one absorbing → absorbing transition is added after it.
+
+Every transition it returns carries two flags: ``("next", "absorbing")`` (:data:`NEXT_ABSORBING`),
+true where the next state is the absorbing one, and ``"absorbing"`` (:data:`ABSORBING`), true where
+the state itself is (the self-loops). A max-entropy learner (SAC) must not credit its entropy bonus
+at absorbing states (:class:`ilrl.objectives.AbsorbingSACLoss`): actions do not matter there, so
+the policy can be maximally random in it, and α · H / (1 − γ) would pay for falling over.
 """
 
 from __future__ import annotations
@@ -37,9 +34,12 @@ from ilrl.data import keys
 
 NEXT_OBSERVATION = (keys.NEXT, keys.OBSERVATION)
 TERMINATED = (keys.NEXT, keys.TERMINATED)
-NEXT_ABSORBING = (keys.NEXT, keys.ABSORBING)
+ABSORBING = keys.ABSORBING
+NEXT_ABSORBING = keys.NEXT_ABSORBING
 TRANSITION_KEYS = (keys.OBSERVATION, keys.ACTION, NEXT_OBSERVATION, (keys.NEXT, keys.REWARD),
                    (keys.NEXT, keys.DONE), TERMINATED, (keys.NEXT, keys.TRUNCATED))
+REQUIRED_KEYS = (keys.OBSERVATION, keys.ACTION, NEXT_OBSERVATION, TERMINATED)
+DEFAULT_INDICATOR = 10.0
 
 
 def with_indicator(observation: torch.Tensor, value: float = 0.0) -> torch.Tensor:
@@ -47,9 +47,35 @@ def with_indicator(observation: torch.Tensor, value: float = 0.0) -> torch.Tenso
     return torch.cat([observation, torch.full_like(observation[..., :1], value)], -1)
 
 
+def _missing(batch: TensorDictBase, required) -> list:
+    present = set(batch.keys(True, True))
+    return [key for key in required if key not in present]
+
+
 class AbsorbingStateTransform(Transform):
     """Appends the absorbing indicator (0) to ``observation`` as an env transform, and rewrites
-    transition batches with :meth:`absorb`.
+    transition batches with :meth:`absorb` (DAC's absorbing states, Kostrikov et al. 2019).
+
+    Contract: the env transform turns observations [..., d] into [..., d + 1] (last feature 0).
+    :meth:`add_indicator` does the same to offline data (``observation`` and
+    ``("next", "observation")``, any batch shape). :meth:`absorb` takes transitions of any batch
+    shape ([N], a collector's [1, T] or [B, T]), with the indicator, and returns them flattened to
+    [N + n_terminated] with the absorbing self-loops appended and :data:`ABSORBING` /
+    :data:`NEXT_ABSORBING` written.
+
+    Why the default ``indicator`` is 10 (:data:`DEFAULT_INDICATOR`; the paper uses 1): the absorbing
+    state is "all features 0, indicator set", so its distance to a real state s (indicator 0) is
+    sqrt(|s|² + indicator²), and with observations standardised by the expert's statistics all
+    features 0 is the expert's mean state. DAC's gradient penalty (coefficient 10, pulling
+    ‖∇z‖ towards 1) keeps the discriminator's logit z near 1-Lipschitz, so
+    |z(absorbing) - z(s)| ≲ that distance: at indicator 1 the absorbing state cannot be rated much
+    below the expert states around it, and where the expert never terminates (Hopper-v5) it ends up
+    rated above the agent's own states, which makes falling the best policy. At 10 the logit has
+    room to rate it below them (recipes/dac/README.md). Pass ``indicator=1.0`` for the paper's value.
+
+    Args:
+        in_keys: the observation entries the env transform extends.
+        indicator: the absorbing state's last feature (> 0).
 
     Example:
         >>> import torch
@@ -61,12 +87,16 @@ class AbsorbingStateTransform(Transform):
         ...              "done": torch.tensor([[False], [True]])}}, [2])
         >>> out = absorbing.absorb(absorbing.add_indicator(batch))
         >>> out.shape, out["next", "observation"][1].tolist(), out["observation"][2].tolist()
-        (torch.Size([3]), [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0])
-        >>> out["next", "terminated"].any().item()
-        False
+        (torch.Size([3]), [0.0, 0.0, 0.0, 10.0], [0.0, 0.0, 0.0, 10.0])
+        >>> out["next", "terminated"].any().item(), out["next", "absorbing"].flatten().tolist()
+        (False, [False, True, True])
+        >>> out["absorbing"].flatten().tolist()  # the state itself is absorbing: the self-loop
+        [False, False, True]
+        >>> absorbing.absorb(absorbing.add_indicator(batch).unsqueeze(0)).shape  # a collector's [1, T]
+        torch.Size([3])
     """
 
-    def __init__(self, in_keys=(keys.OBSERVATION,), indicator: float = 1.0):
+    def __init__(self, in_keys=(keys.OBSERVATION,), indicator: float = DEFAULT_INDICATOR):
         if not indicator > 0:
             raise ValueError(f"indicator must be > 0 (the absorbing state's last feature), got {indicator}")
         super().__init__(in_keys=list(in_keys), out_keys=list(in_keys))
@@ -87,20 +117,40 @@ class AbsorbingStateTransform(Transform):
 
     @staticmethod
     def add_indicator(batch: TensorDictBase) -> TensorDictBase:
-        """Offline data (demonstrations): add the 0 indicator to ``observation`` and its next."""
+        """Offline data (demonstrations) of any batch shape: a shallow copy with the 0 indicator
+        appended to ``observation`` and ``("next", "observation")`` ([..., d] -> [..., d + 1])."""
+        missing = _missing(batch, (keys.OBSERVATION, NEXT_OBSERVATION))
+        if missing:
+            raise KeyError(f"add_indicator needs {missing}, which the batch lacks "
+                           f"(its entries: {sorted(map(str, batch.keys(True, True)))})")
         batch = batch.clone(False)
         for key in (keys.OBSERVATION, NEXT_OBSERVATION):
             batch.set(key, with_indicator(batch.get(key)))
         return batch
 
     def absorb(self, batch: TensorDictBase) -> TensorDictBase:
-        """Transitions (with indicators) [N] -> [N + n_terminated]: each terminated transition's next
-        state becomes the absorbing state and stops being terminal, and an absorbing self-loop
-        (zero action, zero reward, not done) follows it. Truncated transitions are left as they are.
-        ``("next", "absorbing")`` marks the transitions into the absorbing state and its loops."""
-        batch = batch.select(*TRANSITION_KEYS, strict=False).clone()
-        batch.set(NEXT_ABSORBING, batch.get(TERMINATED).clone())
-        terminated = batch.get(TERMINATED).reshape(batch.shape[0])
+        """Transitions with indicators, of any batch shape (N transitions in all) ->
+        [N + n_terminated]: each terminated transition's next state becomes the absorbing state and
+        stops being terminal, and an absorbing self-loop (zero action, zero reward, not done)
+        follows it. Truncated transitions are left as they are. Only the transition entries
+        (``observation``, ``action``, the ``next`` observation, reward and done flags) are kept;
+        :data:`NEXT_ABSORBING` marks the transitions into the absorbing state and its loops,
+        :data:`ABSORBING` the loops (whose state is absorbing)."""
+        missing = _missing(batch, REQUIRED_KEYS)
+        if missing:
+            raise KeyError(f"absorb needs the transition entries {missing}, which the batch lacks "
+                           f"(its entries: {sorted(map(str, batch.keys(True, True)))})")
+        if batch.batch_dims == 0:
+            raise ValueError("absorb needs a batch of transitions (batch_size [N], [1, T] or [B, T]), got batch_size []")
+        batch = batch.select(*TRANSITION_KEYS, strict=False)
+        batch = batch.reshape(-1).clone() if batch.batch_dims != 1 else batch.clone()
+        flags = batch.get(TERMINATED)
+        if flags.numel() != batch.shape[0]:
+            raise ValueError(f"('next', 'terminated') must hold one flag per transition: {tuple(flags.shape)} "
+                             f"for {batch.shape[0]} transitions")
+        batch.set(NEXT_ABSORBING, flags.clone())
+        batch.set(ABSORBING, torch.zeros_like(flags))
+        terminated = flags.reshape(batch.shape[0])
         if not terminated.any():
             return batch
         absorbing = torch.zeros_like(batch.get(keys.OBSERVATION)[0])
@@ -111,6 +161,7 @@ class AbsorbingStateTransform(Transform):
         loops.set(keys.OBSERVATION, absorbing.expand_as(loops.get(keys.OBSERVATION)).clone())
         loops.set(NEXT_OBSERVATION, absorbing.expand_as(loops.get(keys.OBSERVATION)).clone())
         loops.set(keys.ACTION, torch.zeros_like(loops.get(keys.ACTION)))
+        loops.set(ABSORBING, torch.ones_like(loops.get(ABSORBING)))
         for key in loops.keys(True, True):
             if key[0] == keys.NEXT and key not in (NEXT_OBSERVATION, NEXT_ABSORBING):
                 loops.set(key, torch.zeros_like(loops.get(key)))

@@ -8,13 +8,12 @@
 
 dm-control tasks as gymnasium environments:
 
-Why this exists (DESIGN.md: write an ilrl part only where TorchRL lacks something): TorchRL's
-``DMControlEnv`` is a single simulator, and its vectorised forms do not amortise TorchRL's per-step
-cost on this machine. Measured on the 2 shared cores with ``cheetah-run``: raw dm-control steps at
-~37k steps/s, one ``DMControlEnv`` at ~3.0k, ``SerialEnv(4, DMControlEnv)`` at ~2.9k (it pays the
-TorchRL overhead once per sub-env) and ``ParallelEnv`` is slower still on 2 cores. Wrapping each task
-as a ``gymnasium.Env`` lets gymnasium's ``SyncVectorEnv`` step N simulators inside *one* TorchRL step
-(the same path ``make_env`` uses for ``gym:`` ids), which is what amortises the overhead.
+Why this exists (ilrl adds a part only where TorchRL lacks it): TorchRL's ``DMControlEnv`` is a
+single simulator, and its vectorised forms do not amortise TorchRL's per-step cost:
+``SerialEnv(N, DMControlEnv)`` pays that overhead once per sub-env, and ``ParallelEnv`` adds
+inter-process traffic on top. Wrapping each task as a ``gymnasium.Env`` lets gymnasium's
+``SyncVectorEnv`` step N simulators inside *one* TorchRL step (the same path ``make_env`` uses for
+``gym:`` ids), which pays the overhead once per batch (see BENCHMARKS.md for the measurements).
 
 Gymnasium's vector autoreset is switched off (``AutoresetMode.DISABLED``): TorchRL resets finished
 sub-envs itself through ``reset(options={"reset_mask": ...})``, so the final observation of an
@@ -180,7 +179,7 @@ class VectorGymEnv(EnvBase):
                                    shape=(n,), device=device)
         self._seed: int | None = None
         # gymnasium's SyncVectorEnv.step also merges each sub-env's info dict and copies the batch
-        # through its space helpers, about 0.1 ms of an 8-env HalfCheetah step (BENCHMARKS.md).
+        # through its space helpers, work nothing here reads: step the sub-envs directly (BENCHMARKS.md).
         direct = step_sub_envs and type(vector_env) is gym.vector.SyncVectorEnv
         self._sub_envs = list(vector_env.envs) if direct else None
         self._observation_shape = vector_env.single_observation_space.shape
@@ -210,7 +209,8 @@ class VectorGymEnv(EnvBase):
                           batch_size=self.batch_size, device=self.device)
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
-        action = tensordict.get(keys.ACTION).cpu().numpy()
+        # detach: an actor called outside no_grad (env.rollout(n, actor)) returns actions requiring grad
+        action = tensordict.get(keys.ACTION).detach().cpu().numpy()
         if self._sub_envs is None:
             observation, reward, terminated, truncated, _ = self.vector_env.step(action)
         else:
@@ -258,8 +258,8 @@ class LeanTransformedEnv(TransformedEnv):
     """A ``TransformedEnv`` whose step, while its transform is an empty ``Compose`` (what
     ``make_env`` builds for ``gym:`` and ``dmc:`` ids before a recipe appends anything), calls the
     base env's ``_step`` and completes its done flags, as ``TransformedEnv._step`` does, without
-    the inverse transform's shallow copy and the empty forward pass: about 55 us of an 8-env
-    HalfCheetah step of 890 (BENCHMARKS.md, PPO, session 11). With any transform appended, or a
+    the inverse transform's shallow copy and the empty forward pass, which do nothing there but
+    still cost a share of each step (see BENCHMARKS.md, PPO). With any transform appended, or a
     partial step (``"_step"``) or a preset ``"next"`` in the input, it is ``TransformedEnv`` itself.
     Its :meth:`step_and_maybe_reset`, a collector's per-step call, is written out the same way.
     """
@@ -280,8 +280,8 @@ class LeanTransformedEnv(TransformedEnv):
     def step_and_maybe_reset(self, tensordict: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase]:
         """What a collector calls each step. Over a :class:`VectorGymEnv` with an empty transform,
         ``EnvBase.step``'s checks and ``step_mdp``'s key bookkeeping are written out for that env's
-        flat keys (its ``_step`` writes every done flag at the spec's shapes); about 110 us of a
-        4-env HalfCheetah step of 650 (BENCHMARKS.md, GAIL-PPO, session 13). Anything else (a
+        flat keys (its ``_step`` writes every done flag at the spec's shapes), which skips generic
+        key handling that this env's flat output does not need (see BENCHMARKS.md, GAIL-PPO). Anything else (a
         transform, a device cast, a nested entry such as a collector's trajectory ids, a compiled
         step) goes through ``TransformedEnv``'s own."""
         base = self.base_env

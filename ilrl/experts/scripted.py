@@ -1,4 +1,6 @@
-"""Scripted experts: source 001's Doors expert and source 002's lane-keeping drivers."""
+"""Scripted experts: the Doors expert of "Hands-On Imitation Learning: From Behaviour Cloning to
+Multi-Modal Imitation Learning" and the lane-keeping drivers of "Comparison of Control Methods Based
+on Imitation Learning for Autonomous Driving"."""
 
 from __future__ import annotations
 
@@ -15,7 +17,8 @@ _DOORS = torch.tensor([[doors.WALL_ROW, c] for c in doors.DOOR_COLUMNS], dtype=t
 def doors_expert_action(
     position: torch.Tensor, start_column: torch.Tensor, door: torch.Tensor | None = None
 ) -> torch.Tensor:
-    """Source 001's expert action for each (row, column) ``position``, int64 [...].
+    """The Doors expert's action (the "Hands-On Imitation Learning" blog's expert) for each (row,
+    column) ``position``, int64 [...].
 
     Below the wall it heads for the nearest door (or ``door``, when pinned), then for the goal;
     it never stays before the goal and stays on it. Among the moves that do not hit the wall or
@@ -45,7 +48,8 @@ def doors_expert_action(
 
 
 class DoorsExpert(TensorDictModuleBase):
-    """Source 001's scripted Doors expert as a batched TensorDictModule.
+    """The scripted Doors expert of the "Hands-On Imitation Learning" blog as a batched
+    TensorDictModule.
 
     Reads ``observation`` (and decodes the agent's position and start cell from it; the goal is the
     start's mirror) and writes ``action``. With ``door=k`` it always goes through door ``k`` (0, 1, 2
@@ -110,11 +114,12 @@ def lane_expert_action(observation: torch.Tensor, target_lane: torch.Tensor | in
 
 
 class LaneExpert(TensorDictModuleBase):
-    """Source 002's lane-keeping driver for :class:`~ilrl.envs.LaneEnv`, batched: a speed-scheduled
+    """The lane-keeping driver of "Comparison of Control Methods Based on Imitation Learning for
+    Autonomous Driving" for :class:`~ilrl.envs.LaneEnv`, batched: a speed-scheduled
     PD steering law on the lateral and heading errors plus speed control
     (:func:`lane_expert_action`). Reads the raw ``observation`` and writes ``action``.
 
-    With ``lane=0`` (left) or ``lane=1`` (right, the default: source 002's lane keeping) it keeps that
+    With ``lane=0`` (left) or ``lane=1`` (right, the default: the paper's lane keeping) it keeps that
     lane; with ``lane=None`` it reads the multi-modal env's ``"lane"`` key (InfoGAIL's two styles).
 
     Example:

@@ -55,7 +55,8 @@ def train_expert(env_id: str, *, out_root: str | Path | None = None, seed: int =
     """Train, select, record and write the zoo entry for ``env_id``; returns its metadata. A
     finished run already in ``run_dir`` is reused unless ``retrain``. ``n_demos`` trajectories are
     recorded from the expert, ``n_snapshot_demos`` from each weaker snapshot (10 x 1000 steps is
-    source 004's non-expert share many times over, and keeps a MuJoCo entry near 10 MB)."""
+    the non-expert share of "Robust Imitation Learning from Noisy Demonstrations" (Tangkaratt et
+    al.) many times over, and keeps a MuJoCo entry near 10 MB)."""
     from ilrl.data import ObservationNormalizer, collect_demonstrations, save_demonstrations
     from ilrl.envs import make_env
     from ilrl.evaluation import UniformRandomPolicy, evaluate

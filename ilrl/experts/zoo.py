@@ -1,10 +1,13 @@
 """The expert zoo: experts and demonstrations that need no training and no network.
 
-Doors' expert is scripted (source 001), and so are the lane-keeping drivers (source 002); trained
-experts for gym and dm-control ids are shipped under ``ilrl/experts/zoo/<env>/`` by the
-expert-training issue. Until an env has a shipped expert,
-:func:`load_expert` says so and how to pass your own demonstrations (``demos.path=...``).
-"""
+Doors' expert is scripted (the blog "Hands-On Imitation Learning: From Behaviour Cloning to
+Multi-Modal Imitation Learning"), and so are the lane-keeping drivers ("Comparison of Control
+Methods Based on Imitation Learning for Autonomous Driving") and the goal-chain expert. Trained
+experts for gym and dm-control ids ship under ``ilrl/experts/zoo/<env>/`` (written by
+``ilrl zoo train <env>``, :mod:`ilrl.experts.train`): the policy's weights, weaker snapshots,
+their demonstration sets, ``metadata.json`` and a ``manifest.json`` of every file's size and
+SHA-256, checked before a file is used. For an env without one, :func:`load_expert` says how to
+train it or how to pass your own demonstrations (``demos.path=...``)."""
 
 from __future__ import annotations
 
@@ -25,7 +28,7 @@ ZOO_DIR = Path(__file__).parent / "zoo"
 SCRIPTED = {
     "doors": DoorsExpert,
     "doors-multimodal": lambda: DoorsExpert(door="from_env"),
-    "lane": LaneExpert,  # the right-lane driver (source 002's lane keeping)
+    "lane": LaneExpert,  # the right-lane driver (the driving paper's lane keeping)
     "lane-multimodal": lambda: LaneExpert(lane=None),  # follows the episode's "lane"
     "goal-chain": GoalChainExpert,  # full speed to the goal (terminates early, on purpose)
 }
@@ -166,14 +169,62 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
                           multimodal_doors_per_start: int = 1):
     """Demonstrations of the zoo expert for ``env_id`` as a TED replay buffer.
 
-    On Doors: one trajectory per start column, ordered by column (source 001's set, 15 x 32
-    transitions); on ``doors-multimodal``, each start is demonstrated through each of the three
-    doors (``3 * 15`` trajectories, door-major), unlabelled for the learner but with ``door`` kept.
-    On ``lane``: 50 (or ``n_trajectories``) episodes of the right-lane driver, 150 steps each (env
-    seed 1000); on ``lane-multimodal`` the target lane alternates left, right, ... by episode, so any
-    prefix holds both styles (``lane`` kept for metrics, hidden from the learner). On
-    ``goal-chain``: 50 (or ``n_trajectories``) episodes of the full-speed expert, each ending at the
-    goal (terminated) after 17 or 18 steps (env seed 1000).
+    Args:
+        env_id: an id of :func:`shipped_envs` (scripted: ``doors``, ``doors-multimodal``, ``lane``,
+            ``lane-multimodal``, ``goal-chain``; shipped: ``gym:...`` and ``dmc:...`` ids).
+        n_trajectories: keep only the first that many episodes (by episode id); ``None``: all.
+        quality: ``"expert"``, or a snapshot (``"snapshot1"``, ...: weaker policies saved during
+            the expert's training) of a shipped env; scripted envs have ``"expert"`` only.
+        multimodal_doors_per_start: on ``doors-multimodal``, trajectories per (door, start) pair.
+
+    Returns:
+        A ``TensorDictReplayBuffer`` over a ``LazyMemmapStorage`` sized to its transitions (a
+        memmap-backed copy: the shipped files are never written), one TED row per transition,
+        episodes contiguous and in episode-id order, with ``buffer.metadata`` (``env_name``,
+        ``n_episodes``, ``n_transitions``, ``episode_returns``, ``return_mean``, ``return_std``,
+        observation and action shapes and dtypes, ``quality``, ...).
+
+    Every row holds ``observation``, ``action``, ``episode`` (int64 id), ``step_count`` and under
+    ``"next"`` ``observation``, ``reward`` [1], ``done``, ``terminated`` and ``truncated`` [1]
+    (bool) and ``step_count``; the buffer adds its ``index``. The done flags are set on an
+    episode's last row only, ``terminated`` where the env ended it, ``truncated`` where the time
+    limit did. Env extras ride along (root and ``"next"``): ``position`` and ``start_column`` on
+    Doors (plus ``door`` on ``doors-multimodal``; Doors actions are int64 move indices []), ``pose``
+    on Lane (plus ``lane`` on ``lane-multimodal``).
+
+    On Doors: one trajectory per start column, ordered by column (the Hands-On Imitation Learning
+    blog's set, 15 x 32 transitions); on ``doors-multimodal``, each start is demonstrated through
+    each of the three doors (``3 * 15`` trajectories, door-major), unlabelled for the learner but
+    with ``door`` kept. On ``lane``: 50 (or ``n_trajectories``) episodes of the right-lane driver,
+    150 steps each (env seed 1000); on ``lane-multimodal`` the target lane alternates left, right,
+    ... by episode, so any prefix holds both styles (``lane`` kept for metrics, hidden from the
+    learner). On ``goal-chain``: 50 (or ``n_trajectories``) episodes of the full-speed expert, each
+    ending at the goal (terminated) after 17 or 18 steps (env seed 1000).
+
+    The gym and dm-control sets are read from ``ilrl/experts/zoo/<env>/demos/<quality>/`` and
+    checked against the entry's manifest first (:class:`ZooIntegrityError` if a file differs).
+    Their rows hold float32 observations and actions at the env's shapes (no ``door``/``lane``
+    extras), recorded with the deterministic policy (SAC's mean action). Every ``expert`` set has
+    25 trajectories:
+
+    ==========================  ============  ==========================================
+    env                         transitions   episode ends (expert set)
+    ==========================  ============  ==========================================
+    ``gym:Hopper-v5``           25,000        25 truncated at 1,000 steps
+    ``gym:Walker2d-v5``         24,689        24 truncated at 1,000, 1 terminated (689)
+    ``gym:HalfCheetah-v5``      25,000        25 truncated at 1,000 steps
+    ``gym:InvertedPendulum-v5`` 25,000        25 truncated at 1,000 steps
+    ``gym:Pendulum-v1``         5,000         25 truncated at 200 steps
+    ``dmc:cheetah-run``         25,000        25 truncated at 1,000 steps
+    ``dmc:walker-walk``         25,000        25 truncated at 1,000 steps
+    ==========================  ============  ==========================================
+
+    dm-control tasks never terminate (every episode ends at the time limit). The snapshot sets
+    (``snapshot1``..``snapshot4``; ``dmc:walker-walk`` has three) hold 5 (dm-control), 10
+    (HalfCheetah, Walker2d) or 25 (Hopper, InvertedPendulum, Pendulum) trajectories each; on
+    Hopper and InvertedPendulum every snapshot episode terminates (the policy falls), on Walker2d
+    29 of the 40 do, on HalfCheetah, Pendulum and dm-control every one is truncated. The returns of each set
+    are in :func:`zoo_metadata`.
 
     Example:
         >>> demos = expert_demonstrations("doors")

@@ -1,8 +1,9 @@
 """Calling a TensorDictModule's network directly on tensors, where that gives the same result.
 
 tensordict 0.14's ``TensorDictModule`` passes every output through ``TensorDict.from_any``, which
-runs ``importlib.util.find_spec("pandas")`` on each call (about 60 µs on this machine, about 10% of
-a 2x256 BC update); the losses and reward transforms skip that round trip on their hot paths.
+runs ``importlib.util.find_spec("pandas")`` on each call, a fixed cost that is a sizeable share of a
+small network's update (BENCHMARKS.md); the losses and reward transforms skip that round trip on
+their hot paths.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def layer_calls(network: nn.Module) -> list | None:
     end in a parameter extractor such as :class:`~ilrl.modules.actors.NormalParams`, called through its
     ``forward``. :func:`run_layer_calls` applies them in order and reads the parameters at each call.
     These are the modules' own ops, so the outputs are bitwise the same. What it skips is
-    ``nn.Module``'s per-call dispatch: about 18 us of a 64x64 actor's 42 here. Returns ``None`` for
+    ``nn.Module``'s per-call dispatch, a large share of a small actor's call. Returns ``None`` for
     anything else, including a module with hooks.
 
     Example:
@@ -151,8 +152,8 @@ def is_unit_tanh_normal(dist_module) -> bool:
 
 def _safe_tanh_forward(x: torch.Tensor) -> torch.Tensor:
     """The forward of TorchRL's ``safetanh_noeps`` (``_SafeTanhNoEps.forward``), op for op, for
-    tensors that need no gradient: calling the autograd ``Function`` costs about 0.28 ms a call
-    here, a tenth of a collected 8-env HalfCheetah step."""
+    tensors that need no gradient: calling the autograd ``Function`` adds a per-call cost that is a
+    sizeable share of a collected step (BENCHMARKS.md)."""
     lim = 1.0 - torch.finfo(x.dtype).resolution
     return x.tanh().clamp(-lim, lim)
 
@@ -286,7 +287,7 @@ class DirectSampler(TensorDictModuleBase):
         entries = (*zip(self.param_keys, outputs), (keys.ACTION, action), (keys.SAMPLE_LOG_PROB, log_prob))
         if type(tensordict) is TensorDict and self._flat_keys and tensordict.device in (None, action.device):
             # tensors computed here from the input's own entries, so of its batch size: TensorDict.set's
-            # checks of each (about 1.5 us a key) are skipped
+            # checks of each are skipped
             for key, value in entries:
                 tensordict._set_str(key, value, validated=True, inplace=False)
         else:

@@ -1,6 +1,6 @@
 """Discriminators and AIRL reward networks as TensorDictModules.
 
-Convention (DESIGN.md): a discriminator writes one **logit** per transition, shape [..., 1], high
+Convention: a discriminator writes one **logit** per transition, shape [..., 1], high
 meaning "expert"; D = σ(logit). Losses (:mod:`ilrl.objectives.discriminator`) and rewards
 (:mod:`ilrl.rewards`) all work on the logit, never on D.
 
@@ -181,7 +181,8 @@ def make_discriminator(
         action_spec_or_dim: the env's unbatched action spec (``Categorical`` actions are one-hot
             encoded inside) or a continuous action width; unused for ``"state"``/``"state_next"``.
         input: ``"state"``, ``"state_action"``, ``"state_next"`` or ``"state_action_next"``.
-        hidden_sizes, activation: the MLP (source 004's 2 x 64 tanh by default).
+        hidden_sizes, activation: the MLP (2 x 64 tanh by default, as in
+            "Robust Imitation Learning from Noisy Demonstrations" (Tangkaratt et al.)).
         encoder: optional ``nn.Module`` with ``out_features`` applied to s (and s').
 
     Example:
@@ -287,7 +288,7 @@ class AIRLDiscriminator(TensorDictModuleBase):
         logit       = f(s, a, s') - log π(a | s),   so  D = σ(logit) = exp f / (exp f + π(a | s)).
 
     h(s') is masked on **termination** only: after a time-limit truncation s' is a real state and
-    its potential counts (DESIGN.md: terminated ≠ truncated). log π(a | s) is read from the input
+    its potential counts (terminated ≠ truncated). log π(a | s) is read from the input
     (``action_log_prob``), detached: the current policy's log-probability of the stored action,
     which the recipe fills by re-evaluating the policy on both expert and policy batches.
 

@@ -14,8 +14,9 @@ class DoorsEgocentricEncoder(nn.Module):
     """An agent-centred view of the Doors grid: the (2r+1)² cells around the agent (1 = wall or
     off-grid, 0 = free) and the offset to the goal (inferred from the start cell, scaled by 1/14).
 
-    Why: source 001's flat 225-cell grid gives an MLP no way to transfer "walk through the gap"
-    from the start columns it has seen to those it has not; a local, translation-invariant view does.
+    Why: the flat 225-cell grid of "Hands-On Imitation Learning: From Behaviour Cloning to
+    Multi-Modal Imitation Learning" gives an MLP no way to transfer "walk through the gap" from the
+    start columns it has seen to those it has not; a local, translation-invariant view does.
     It reads only what the observation holds (the goal is the start cell's mirror). With
     ``position=True`` it also gives the agent's (row, column) / 14.
 
@@ -80,10 +81,11 @@ ENCODERS = {
 
 
 def make_doors_encoder(encoding: str, **kwargs) -> nn.Module | None:
-    """``"grid"``: the raw 225-cell observation (source 001), ``None``; ``"egocentric"``: the encoder
-    above; ``"egocentric_position"``: it plus the agent's (row, column) / 14, which a policy needs to
-    head for a *particular* door (the multi-modal variant), not just the nearest one; ``"position"``:
-    the (row, column) alone (:class:`DoorsPositionEncoder`)."""
+    """``"grid"``: the raw 225-cell observation (the "Hands-On Imitation Learning" blog's
+    encoding), ``None``; ``"egocentric"``: the encoder above; ``"egocentric_position"``: it plus the
+    agent's (row, column) / 14, which a policy needs to head for a *particular* door (the
+    multi-modal variant), not just the nearest one; ``"position"``: the (row, column) alone
+    (:class:`DoorsPositionEncoder`)."""
     if encoding not in ENCODERS:
         raise ValueError(f"encoding must be one of {sorted(ENCODERS)}, got {encoding!r}")
     return None if ENCODERS[encoding] is None else ENCODERS[encoding](**kwargs)

@@ -5,5 +5,6 @@ from ilrl.objectives.bc import BCLoss
 from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.infogail import InfoGAILPosteriorLoss
 from ilrl.objectives.rilco import RILCoLoss
+from ilrl.objectives.sac import AbsorbingSACLoss
 
-__all__ = ["AIRLLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss", "RILCoLoss"]
+__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss", "RILCoLoss"]

@@ -31,7 +31,7 @@ class AIRLLoss(DiscriminatorLoss):
     just before the discriminator update (the log-probability the collector stored is the
     behaviour policy's, which is the current one only on-policy and before any PPO epoch).
     Only termination masks h(s'): after a time-limit truncation s' is a real state and the
-    shaping term keeps its potential (DESIGN.md: terminated ≠ truncated).
+    shaping term keeps its potential (terminated ≠ truncated).
 
     The gradient penalty, when on, differentiates the logit w.r.t. s, a and s' only (log π and
     the termination flag are data, not features).

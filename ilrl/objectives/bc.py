@@ -18,19 +18,20 @@ DISTRIBUTIONS = ("categorical", "normal", "tanh_normal")
 
 
 class BCLoss(LossModule):
-    """Maximum-likelihood behavioural cloning (Pomerleau 1991; source 000 eq. (1) in the tabular case),
-    with an optional entropy bonus ("BC with entropy", source 001's MaxEnt row):
+    """Maximum-likelihood behavioural cloning (Pomerleau 1991; eq. (1) of the lecture "Imitation
+    Learning: An Introduction" in the tabular case), with an optional entropy bonus ("BC with
+    entropy", the "MaxEnt" row of the blog "Hands-On Imitation Learning: From Behaviour Cloning to
+    Multi-Modal Imitation Learning"):
 
         loss_bc = -mean log π(a_E | s_E),    loss_entropy = -entropy_coef * mean H(π(· | s_E)).
 
     The policy network is any TensorDictModule writing its distribution's parameters: ``logits``
     (categorical) or ``loc`` and ``scale`` (normal, tanh_normal); the log-likelihood is computed by
     :mod:`ilrl.objectives.functional` on plain tensors rather than through a distribution object,
-    and the parameter network is called directly on tensors: the BC recipe's whole update runs
-    1.06-1.11x a hand-written PyTorch loop with PyTorch's default Adam (0.87-0.93x one with the fused
-    Adam ilrl builds) on this machine, against 0.51x for TorchRL's own ``BCLoss`` with a tanh-Gaussian
-    NLL (BENCHMARKS.md). For ``tanh_normal``,
-    expert actions are mapped from ``[action_low, action_high]`` to (-1, 1) and kept inside the bounds.
+    and the parameter network is called directly on tensors, as a hand-written PyTorch loop would
+    (the update's speed against such a loop and against TorchRL's own ``BCLoss``: BENCHMARKS.md).
+    For ``tanh_normal``, expert actions are mapped from ``[action_low, action_high]`` to (-1, 1)
+    and kept inside the bounds.
 
     Example:
         >>> import torch

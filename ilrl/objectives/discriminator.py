@@ -20,8 +20,9 @@ GP_MODES = ("interpolate", "expert")
 
 class DiscriminatorLoss(LossModule):
     """Trains a discriminator between expert and policy transitions (GAIL, Ho & Ermon 2016; the
-    symmetric losses of RIL-Co, Tangkaratt et al. 2020 / source 004; WGAN for InfoGAIL, Li et al.
-    2017) on the logits it writes, **high = expert**.
+    symmetric losses of RIL-Co, Tangkaratt, Charoenphakdee & Sugiyama, "Robust Imitation Learning
+    from Noisy Demonstrations"; WGAN for InfoGAIL, Li et al. 2017) on the logits it writes,
+    **high = expert**.
 
     The input TensorDict holds two nested groups, ``("expert", ...)`` and ``("policy", ...)``, each
     a batch of transitions with the keys the discriminator reads (``observation``, ``action``,
@@ -31,13 +32,13 @@ class DiscriminatorLoss(LossModule):
 
         loss_discriminator = expert_weight · mean_E ℓ(z) + policy_weight · mean_π ℓ(-z)
 
-    for the margin loss ℓ named by ``loss`` (see :mod:`ilrl.objectives.functional`):
+    for the margin loss ℓ given by ``loss`` (see :mod:`ilrl.objectives.functional`):
     ``logistic`` softplus(-m) (GAIL's BCE), ``unhinged`` 1 - m, ``sigmoid`` σ(-m), ``ramp``
     clip(½ - ½m, 0, 1), ``normalized_logistic``, ``ap`` (½ normalized_logistic + ½ sigmoid, the
-    active-passive loss of RIL-Co's code; source 004's summary calls it "average precision"),
-    ``wasserstein`` -m (the WGAN critic, -E_E[z] + E_π[z]). Symmetric (ℓ(m) + ℓ(-m) constant,
-    ``functional.SYMMETRIC_LOSS_CONSTANTS``): all but ``logistic`` (``wasserstein`` trivially, being
-    ``unhinged`` minus 1).
+    active-passive loss of RIL-Co's code), ``wasserstein`` -m (the WGAN critic, -E_E[z] + E_π[z]),
+    or any callable m -> ℓ(m) elementwise. Symmetric (ℓ(m) + ℓ(-m) constant,
+    ``functional.SYMMETRIC_LOSS_CONSTANTS``): all the named ones but ``logistic``
+    (``wasserstein`` trivially, being ``unhinged`` minus 1).
 
     Regularisers, each its own ``loss_*`` entry (present only when its coefficient is non-zero):
 
@@ -50,15 +51,22 @@ class DiscriminatorLoss(LossModule):
       inputs the network cannot differentiate (e.g. a termination flag) take each sample's nearer
       endpoint.
     * ``loss_entropy`` = -entropy_bonus · mean H(Bernoulli(σ(z))) over both groups (the logit
-      entropy bonus of OpenAI Baselines' GAIL adversary, its ``entcoeff``): a negative loss that keeps D from saturating.
+      entropy bonus of OpenAI Baselines' GAIL adversary, its ``entcoeff``): a negative loss that
+      keeps D from saturating.
     * ``loss_weight_decay`` = weight_decay · ½ Σ_θ ‖θ‖² over the discriminator's parameters (its
       gradient is weight_decay · θ, what ``torch.optim.SGD(weight_decay=...)`` adds).
 
     Detached diagnostics: ``expert_accuracy`` (z_E > 0), ``policy_accuracy`` (z_π < 0),
     ``expert_logit_mean``, ``policy_logit_mean``, plus ``gradient_norm`` and ``entropy`` when
     their terms are on. ``diagnostics=False`` leaves them out (the ``loss_*`` terms are the same):
-    a loop that logs one step in several skips their ops on the others (about 3% of a 64x64 step
-    with gradient penalty, BENCHMARKS.md, GAIL-PPO, session 13).
+    a loop that logs one step in several skips their ops on the others.
+
+    Building blocks, for losses written on this one's public API (:class:`~ilrl.objectives.RILCoLoss`,
+    ``examples/nnpu_discriminator.py``): :meth:`groups` (the checked expert and policy groups),
+    :meth:`logits` (the logits of one or several groups, in one pass), :meth:`margin_loss` (ℓ),
+    :meth:`risks` (the two class risks), :meth:`penalty_points` and :meth:`gradient_penalty_loss`
+    (the penalty and its per-sample norms), :meth:`logit_diagnostics`. :meth:`forward` computes
+    the same quantities in one fused pass.
 
     Why not torchrl's ``GAILLoss``: it applies BCE to probabilities under ``d_logits``, takes the
     penalty's norm per element, has no state-only inputs, no loss choice and no AIRL.
@@ -67,7 +75,9 @@ class DiscriminatorLoss(LossModule):
         discriminator: a TensorDictModule writing ``logits`` [..., 1] from the group keys
             (:func:`ilrl.modules.make_discriminator`); shared with
             :class:`~ilrl.rewards.DiscriminatorReward`.
-        loss: the margin loss name.
+        loss: the margin loss: a name of ``functional.MARGIN_LOSSES`` or a callable mapping the
+            margins m [...] to the per-sample losses ℓ(m) [...] (as ``DiscriminatorReward``
+            accepts a callable reward).
         gradient_penalty, gp_target, gp_mode: see above.
         entropy_bonus, weight_decay: see above.
         input: ``"state"``, ``"state_action"``, ``"state_next"`` or ``"state_action_next"``; when
@@ -76,6 +86,9 @@ class DiscriminatorLoss(LossModule):
         expert_weight, policy_weight: the balanced-risk weights.
         diagnostics: compute the detached diagnostics (an attribute; :class:`~ilrl.rl.DiscriminatorTrainer`
             turns it off for the steps it does not report).
+
+    Raises (on a call): ``KeyError`` naming a missing group or a discriminator input missing from
+    a group; ``ValueError`` for a group that is not a TensorDict or holds no transition.
 
     Example:
         >>> import torch
@@ -115,7 +128,7 @@ class DiscriminatorLoss(LossModule):
         self,
         discriminator: TensorDictModuleBase,
         *,
-        loss: str = "logistic",
+        loss: str | Fn.MarginLoss = "logistic",
         gradient_penalty: float = 0.0,
         gp_target: float = 1.0,
         gp_mode: str = "interpolate",
@@ -126,8 +139,7 @@ class DiscriminatorLoss(LossModule):
         policy_weight: float = 1.0,
         diagnostics: bool = True,
     ):
-        if loss not in Fn.MARGIN_LOSSES:
-            raise ValueError(f"loss must be one of {sorted(Fn.MARGIN_LOSSES)}, got {loss!r}")
+        Fn.margin_loss_function(loss)  # a name of MARGIN_LOSSES or a callable, else a ValueError naming them
         if gp_mode not in GP_MODES:
             raise ValueError(f"gp_mode must be one of {GP_MODES}, got {gp_mode!r}")
         if input is not None and input not in INPUTS:
@@ -192,15 +204,21 @@ class DiscriminatorLoss(LossModule):
     # order: selecting, flattening, interpolating and concatenating TensorDicts costs more than
     # the small MLPs of adversarial imitation (the update must keep up with a plain PyTorch loop).
 
-    def _prepare(self, group: TensorDictBase) -> list[torch.Tensor]:
+    def _prepare(self, group: TensorDictBase, name: NestedKey | None = None) -> list[torch.Tensor]:
         """The discriminator's inputs of one group as columns [n, ...], the group's batch dims
         flattened into n, discrete actions one-hot encoded (so groups and interpolates concatenate
-        with one dtype)."""
+        with one dtype). ``name``: the group's key, for the error on a missing input."""
         batch_dims = group.batch_dims
         one_hot_sizes = getattr(self.discriminator, "one_hot_sizes", {})
         columns = []
         for key in self.discriminator.in_keys:
-            x = group.get(key)
+            x = group.get(key, None)
+            if x is None:
+                where = "a group" if name is None else f"the {name!r} group"
+                raise KeyError(
+                    f"{where} lacks {key!r}, an input of the discriminator (it reads "
+                    f"{list(self.discriminator.in_keys)}; the group holds {sorted(map(str, group.keys(True, True)))})"
+                )
             if batch_dims != 1:  # a [B, T] collector batch, or a group built without batch_size
                 x = x.reshape(-1, *x.shape[max(batch_dims, 1) :])
             if key in one_hot_sizes:
@@ -269,11 +287,204 @@ class DiscriminatorLoss(LossModule):
             batch.set(key, column)
         return disc(batch).get(self.tensor_keys.logits)
 
+    def _penalty(self, norm: torch.Tensor) -> torch.Tensor:
+        """gradient_penalty · mean_i (norm_i - gp_target)² of the per-sample norms [n]."""
+        return self.gradient_penalty * (norm - self.gp_target).pow(2).mean()
+
+    # -- building blocks (public) ---------------------------------------------------------------
+
+    def groups(self, tensordict: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase]:
+        """The ``(expert, policy)`` groups of a loss input (under ``tensor_keys.expert`` and
+        ``tensor_keys.policy``), checked: each must be a TensorDict holding at least one
+        transition. The discriminator's inputs in them are checked where they are read
+        (:meth:`logits`: a ``KeyError`` naming the group and the missing key).
+
+        Raises:
+            KeyError: a group is missing; the message names it, the two groups and the keys the
+                loss reads in each, and the keys the input holds.
+            ValueError: a group is not a TensorDict, or its batch holds no transition.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2))
+            >>> try:
+            ...     loss.groups(TensorDict({"expert": TensorDict({}, [4])}, []))
+            ... except KeyError as error:
+            ...     print(error.args[0])  # doctest: +NORMALIZE_WHITESPACE
+            the discriminator loss reads two groups of transitions, 'expert' and 'policy', each a
+            TensorDict holding the discriminator's inputs ['observation', 'action']; the input lacks
+            'policy' (it holds ['expert'])
+        """
+        names = (self.tensor_keys.expert, self.tensor_keys.policy)
+        groups = [tensordict.get(name, None) for name in names]
+        expects = (
+            f"the discriminator loss reads two groups of transitions, {names[0]!r} and {names[1]!r}, each a "
+            f"TensorDict holding the discriminator's inputs {list(self.discriminator.in_keys)}"
+        )
+        missing = [name for name, group in zip(names, groups) if group is None]
+        if missing:
+            raise KeyError(
+                f"{expects}; the input lacks {' and '.join(map(repr, missing))} "
+                f"(it holds {sorted(map(str, tensordict.keys()))})"
+            )
+        for name, group in zip(names, groups):
+            if not isinstance(group, TensorDictBase):
+                raise ValueError(f"{expects}; {name!r} is a {type(group).__name__}")
+            if group.batch_size.numel() == 0:
+                raise ValueError(f"{expects}; {name!r} holds no transition (batch size {list(group.batch_size)})")
+        return groups[0], groups[1]
+
+    def logits(self, group: TensorDictBase, *groups: TensorDictBase) -> torch.Tensor | tuple[torch.Tensor, ...]:
+        """The discriminator's logits z [n, 1] on one group of transitions, the group's batch dims
+        flattened into n (discrete actions one-hot encoded, as the loss feeds them); given several
+        groups, the tuple of their logits, computed in **one** forward pass over the groups
+        concatenated (the network acts row by row, so each is the logits of that group).
+        Gradients flow to the discriminator's parameters and to the group entries that require
+        grad (the points of :meth:`penalty_points`).
+
+        Raises:
+            KeyError: a group lacks an input of the discriminator (named, with the group's keys).
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2))
+            >>> batch = lambda *b: TensorDict({"observation": torch.randn(*b, 3), "action": torch.randn(*b, 2)}, list(b))
+            >>> loss.logits(batch(4, 5)).shape  # a [B, T] batch, flattened
+            torch.Size([20, 1])
+            >>> z_expert, z_policy = loss.logits(batch(8), batch(6))
+            >>> z_expert.shape, z_policy.shape
+            (torch.Size([8, 1]), torch.Size([6, 1]))
+        """
+        columns = [self._prepare(g) for g in (group, *groups)]
+        if not groups:
+            return self._logits(columns[0])
+        logits = self._logits([torch.cat(column, 0) for column in zip(*columns)])
+        return logits.split([c[0].shape[0] for c in columns], 0)
+
+    def margin_loss(self, margin: torch.Tensor) -> torch.Tensor:
+        """ℓ(m) elementwise for this loss's margin loss (``loss``: a name of
+        ``functional.MARGIN_LOSSES`` or a callable). An expert sample's margin is z, a policy
+        sample's -z.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> DiscriminatorLoss(make_discriminator(3, 2), loss="unhinged").margin_loss(torch.tensor([0.0, 2.0]))
+            tensor([ 1., -1.])
+        """
+        return Fn.margin_loss(margin, self.loss)
+
+    def risks(self, tensordict: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor]:
+        """The two class risks of the classification term, unweighted: ``(expert_risk,
+        policy_risk) = (mean_E ℓ(z), mean_π ℓ(-z))`` over the expert and policy groups (scalars,
+        with gradients; one forward pass), so that ``loss_discriminator = expert_weight ·
+        expert_risk + policy_weight · policy_risk``.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2), loss="sigmoid", policy_weight=0.5)
+            >>> batch = lambda n: TensorDict({"observation": torch.randn(n, 3), "action": torch.randn(n, 2)}, [n])
+            >>> td = TensorDict({"expert": batch(8), "policy": batch(6)}, [])
+            >>> expert_risk, policy_risk = loss.risks(td)
+            >>> torch.allclose(expert_risk + 0.5 * policy_risk, loss(td)["loss_discriminator"])
+            True
+        """
+        expert, policy = self.groups(tensordict)
+        z_expert, z_policy = self.logits(expert, policy)
+        return self.margin_loss(z_expert).mean(), self.margin_loss(-z_policy).mean()
+
+    def penalty_points(self, expert: TensorDictBase, policy: TensorDictBase) -> TensorDict:
+        """The points x_i the gradient penalty is taken at, as a TensorDict [n] of the
+        discriminator's inputs: interpolates ε_i·x_E + (1 - ε_i)·x_π, one ε_i ~ U(0, 1) per sample
+        drawn from the global torch RNG, of the first n = min(N_E, N_π) samples of the two
+        flattened groups (``gp_mode="interpolate"``), or the n = N_E expert inputs
+        (``gp_mode="expert"``). Discrete actions come one-hot (interpolated as vectors); non-float
+        inputs (flags) take each sample's nearer endpoint. Each float input the penalty
+        differentiates is a fresh leaf requiring grad (all but data that is no feature, such as
+        AIRL's log π); pass the points to :meth:`gradient_penalty_loss`, or to :meth:`logits`
+        beside other groups.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2), gradient_penalty=10.0)
+            >>> batch = lambda n: TensorDict({"observation": torch.randn(n, 3), "action": torch.randn(n, 2)}, [n])
+            >>> points = loss.penalty_points(batch(8), batch(6))
+            >>> points.batch_size, points["observation"].requires_grad
+            (torch.Size([6]), True)
+        """
+        columns, _ = self._penalty_inputs(
+            self._prepare(expert, self.tensor_keys.expert), self._prepare(policy, self.tensor_keys.policy)
+        )
+        points = TensorDict({}, batch_size=columns[0].shape[:1])
+        for key, column in zip(self.discriminator.in_keys, columns):
+            points.set(key, column)
+        return points
+
+    def gradient_penalty_loss(
+        self, points: TensorDictBase, logits: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """The gradient penalty at ``points`` (from :meth:`penalty_points`) and its per-sample
+        norms: ``(gradient_penalty · mean_i (‖∇_x z(x_i)‖ - gp_target)², ‖∇_x z(x_i)‖ [n])``, the
+        norm taken over all the differentiated inputs of sample i together, with the graph kept so
+        the penalty trains the discriminator. It is ``forward``'s ``loss_gradient_penalty`` (and
+        ``gradient_norm`` the norms' mean) on points drawn from the same RNG state. ``logits``:
+        the logits [n, 1] on ``points`` when already computed (in one :meth:`logits` pass with
+        other groups); computed here when None, and always under ``torch.no_grad`` (the input
+        gradient needs a graph), where both outputs come detached.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2), gradient_penalty=10.0, gp_target=1.0)
+            >>> batch = lambda n: TensorDict({"observation": torch.randn(n, 3), "action": torch.randn(n, 2)}, [n])
+            >>> points = loss.penalty_points(batch(8), batch(8))
+            >>> penalty, norm = loss.gradient_penalty_loss(points)
+            >>> norm.shape, torch.allclose(penalty, 10.0 * (norm - 1.0).pow(2).mean())
+            (torch.Size([8]), True)
+        """
+        no_grad = self._no_gradient_keys()
+        leaves = []
+        for key in self.discriminator.in_keys:
+            x = points.get(key, None)
+            if x is not None and x.requires_grad and key not in no_grad:
+                leaves.append(x)
+        if not leaves:
+            raise ValueError(
+                "gradient_penalty_loss: no input of the points requires grad; build them with penalty_points"
+            )
+        if torch.is_grad_enabled():
+            norm = Fn.gradient_norm(self.logits(points) if logits is None else logits, leaves)
+        else:  # under no_grad the penalty's value still needs the input gradient
+            with torch.enable_grad():
+                norm = Fn.gradient_norm(self.logits(points), leaves).detach()
+        return self._penalty(norm), norm
+
+    def logit_diagnostics(self, z_expert: torch.Tensor, z_policy: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Detached scalar diagnostics of the two groups' logits: ``expert_accuracy`` (the fraction
+        with z_E > 0), ``policy_accuracy`` (z_π < 0), ``expert_logit_mean`` and ``policy_logit_mean``.
+
+        Example:
+            >>> from ilrl.modules.discriminators import make_discriminator
+            >>> loss = DiscriminatorLoss(make_discriminator(3, 2))
+            >>> stats = loss.logit_diagnostics(torch.tensor([[2.0], [-1.0]]), torch.tensor([[-3.0]]))
+            >>> {name: value.item() for name, value in stats.items()}
+            {'expert_accuracy': 0.5, 'policy_accuracy': 1.0, 'expert_logit_mean': 0.5, 'policy_logit_mean': -3.0}
+        """
+        z_expert, z_policy = z_expert.detach(), z_policy.detach()
+        return {
+            "expert_accuracy": (z_expert > 0).float().mean(),
+            "policy_accuracy": (z_policy < 0).float().mean(),
+            "expert_logit_mean": z_expert.mean(),
+            "policy_logit_mean": z_policy.mean(),
+        }
+
     # -- loss ---------------------------------------------------------------------------------
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert = self._prepare(tensordict.get(self.tensor_keys.expert))
-        policy = self._prepare(tensordict.get(self.tensor_keys.policy))
+        """The ``loss_*`` terms and diagnostics above, in one fused pass: the building blocks'
+        quantities (:meth:`risks`, :meth:`gradient_penalty_loss`, :meth:`logit_diagnostics`) on
+        plain tensors, the two groups and the penalty points through one forward of the network."""
+        expert_group, policy_group = self.groups(tensordict)
+        expert = self._prepare(expert_group, self.tensor_keys.expert)
+        policy = self._prepare(policy_group, self.tensor_keys.policy)
         flat_mlp = self._flat_mlp(expert, policy)
         if flat_mlp is not None:
             expert, policy = [torch.cat(expert, -1)], [torch.cat(policy, -1)]
@@ -306,7 +517,7 @@ class DiscriminatorLoss(LossModule):
             else:  # evaluated under no_grad: the penalty's value still needs the input gradient
                 with torch.enable_grad():
                     norm = Fn.gradient_norm(self._logits(points, flat_mlp), leaves).detach()
-            out["loss_gradient_penalty"] = self.gradient_penalty * (norm - self.gp_target).pow(2).mean()
+            out["loss_gradient_penalty"] = self._penalty(norm)
             if self.diagnostics:
                 out["gradient_norm"] = norm.mean().detach()
         if self.entropy_bonus:
@@ -318,9 +529,5 @@ class DiscriminatorLoss(LossModule):
             squared = sum(p.pow(2).sum() for p in self.discriminator.parameters())
             out["loss_weight_decay"] = 0.5 * self.weight_decay * squared
         if self.diagnostics:
-            z_expert, z_policy = z_expert.detach(), z_policy.detach()
-            out["expert_accuracy"] = (z_expert > 0).float().mean()
-            out["policy_accuracy"] = (z_policy < 0).float().mean()
-            out["expert_logit_mean"] = z_expert.mean()
-            out["policy_logit_mean"] = z_policy.mean()
+            out.update(self.logit_diagnostics(z_expert, z_policy))
         return TensorDict(out, batch_size=[])

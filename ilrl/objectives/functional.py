@@ -4,6 +4,7 @@ tested against its closed form on its own."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import torch
 from torch.nn import functional as F
@@ -120,8 +121,9 @@ def ramp_loss(margin: torch.Tensor) -> torch.Tensor:
 
 def normalized_logistic_loss(margin: torch.Tensor) -> torch.Tensor:
     """ℓ(m) = log σ(m) / (log σ(m) + log σ(-m)) = softplus(-m) / (softplus(-m) + softplus(m)): the
-    logistic loss normalised into a symmetric one (Ma et al. 2020's normalisation; source 004's
-    "the loss can become symmetric after normalization"). Symmetric: ℓ(m) + ℓ(-m) = 1. The
+    logistic loss normalised into a symmetric one (Ma et al. 2020's normalisation, which
+    Tangkaratt, Charoenphakdee & Sugiyama's "Robust Imitation Learning from Noisy Demonstrations"
+    notes makes the loss symmetric). Symmetric: ℓ(m) + ℓ(-m) = 1. The
     denominator is ≥ 2 log 2, so the ratio is always finite."""
     pos, neg = F.softplus(-margin), F.softplus(margin)
     return pos / (pos + neg)
@@ -130,8 +132,8 @@ def normalized_logistic_loss(margin: torch.Tensor) -> torch.Tensor:
 def ap_loss(margin: torch.Tensor) -> torch.Tensor:
     """ℓ(m) = ½ normalized_logistic(m) + ½ sigmoid(m): the active-passive loss (Ma et al. 2020, "APL":
     an "active" normalised loss plus a "passive" one) that RIL-Co's reference code uses (its
-    ``APL_Loss``, alpha = beta = ½, "NCE and RCE"; Tangkaratt et al. 2020). Source 004's summary
-    calls it "average precision"; the code computes no average precision. Symmetric:
+    ``APL_Loss``, alpha = beta = ½, "NCE and RCE"; Tangkaratt et al. 2020). "AP" abbreviates
+    active-passive, not average precision: the code computes no average precision. Symmetric:
     ℓ(m) + ℓ(-m) = 1."""
     return 0.5 * normalized_logistic_loss(margin) + 0.5 * sigmoid_loss(margin)
 
@@ -165,24 +167,57 @@ SYMMETRIC_LOSS_CONSTANTS = {
 }
 
 
-def margin_loss(margin: torch.Tensor, loss: str) -> torch.Tensor:
-    """ℓ(m) elementwise for the classification loss named ``loss`` (a key of ``MARGIN_LOSSES``)."""
+MarginLoss = Callable[[torch.Tensor], torch.Tensor]
+
+
+def margin_loss_function(loss: str | MarginLoss) -> MarginLoss:
+    """The margin loss ℓ named ``loss`` (a key of ``MARGIN_LOSSES``), or ``loss`` itself if it is
+    callable: a function of the margins m [...] returning the per-sample losses ℓ(m) [...].
+
+    Example:
+        >>> margin_loss_function("sigmoid") is sigmoid_loss
+        True
+        >>> square = lambda m: (1 - m) ** 2
+        >>> margin_loss_function(square) is square
+        True
+    """
+    if callable(loss):
+        return loss
     if loss not in MARGIN_LOSSES:
-        raise ValueError(f"loss must be one of {sorted(MARGIN_LOSSES)}, got {loss!r}")
-    return MARGIN_LOSSES[loss](margin)
+        raise ValueError(f"loss must be one of {sorted(MARGIN_LOSSES)} or a callable m -> per-sample loss ℓ(m), "
+                         f"got {loss!r}")
+    return MARGIN_LOSSES[loss]
+
+
+def margin_loss(margin: torch.Tensor, loss: str | MarginLoss) -> torch.Tensor:
+    """ℓ(m) elementwise for the classification loss ``loss``: a key of ``MARGIN_LOSSES`` or a
+    callable (see :func:`margin_loss_function`).
+
+    Example:
+        >>> margin_loss(torch.tensor([0.0, 2.0]), "unhinged")
+        tensor([ 1., -1.])
+    """
+    return margin_loss_function(loss)(margin)
 
 
 def balanced_risk(
     expert_logits: torch.Tensor,
     policy_logits: torch.Tensor,
-    loss: str = "logistic",
+    loss: str | MarginLoss = "logistic",
     expert_weight: float = 1.0,
     policy_weight: float = 1.0,
 ) -> torch.Tensor:
     """The balanced risk w_E·mean ℓ(z_E) + w_π·mean ℓ(-z_π) (expert label +1, policy label -1),
-    each group averaged on its own so unequal batch sizes do not reweight the classes (source
-    004's balanced risk). With weights ½, ½ and equal batch sizes, ``logistic`` is exactly
-    ``BCEWithLogits`` on the concatenated batch; ``wasserstein`` gives -E_E[z] + E_π[z]."""
+    each group averaged on its own so unequal batch sizes do not reweight the classes (the
+    balanced risk of "Robust Imitation Learning from Noisy Demonstrations"). ``loss`` is a name of
+    ``MARGIN_LOSSES`` or a callable (:func:`margin_loss_function`). With weights ½, ½ and equal
+    batch sizes, ``logistic`` is exactly ``BCEWithLogits`` on the concatenated batch;
+    ``wasserstein`` gives -E_E[z] + E_π[z].
+
+    Example:
+        >>> balanced_risk(torch.zeros(4, 1), torch.zeros(2, 1), "sigmoid")
+        tensor(1.)
+    """
     expert_term = margin_loss(expert_logits, loss).mean()
     policy_term = margin_loss(-policy_logits, loss).mean()
     # A weight of 1 multiplies nothing (x · 1.0 == x exactly): skip the op and its backward.

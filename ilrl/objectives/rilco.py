@@ -15,8 +15,8 @@ from ilrl.data import keys
 from ilrl.data.rows import gather_rows
 from ilrl.modules.direct import module_output
 from ilrl.modules.discriminators import NEXT_OBSERVATION
-from ilrl.objectives import functional as Fn
 from ilrl.objectives.discriminator import DiscriminatorLoss
+from ilrl.objectives.functional import MarginLoss
 
 CANDIDATES = "candidates"  # the group of noisy demonstrations offered for pseudo-labelling
 COMBINES = ("mean", "min", "first")
@@ -28,8 +28,8 @@ def candidate_pool(demonstrations: TensorDictBase, min_step: int = 0, *,
     whose state is at step ``min_step`` or later of its episode; None (all of them) for
     ``min_step`` 0. Every source starts its episodes from the same poses, so the first steps of
     expert and non-expert episodes look alike, and a classifier trained against a policy that
-    falls often labels them non-expert (Hopper, Walker2d: recipes/rilco/README.md, session 16).
-    The step count is data the learner has, not the mix's labels.
+    falls often labels them non-expert (Hopper, Walker2d: recipes/rilco/README.md). The step
+    count is data the learner has, not the mix's labels.
 
     Example:
         >>> demos = TensorDict({"step_count": torch.tensor([[0], [1], [2], [0]])}, [4])
@@ -125,7 +125,7 @@ def pseudo_label_quality(scores: torch.Tensor, nonexpert: torch.Tensor, *, size:
 
 class RILCoLoss(LossModule):
     """RIL-Co (Tangkaratt, Charoenphakdee & Sugiyama 2021, "Robust Imitation Learning from Noisy
-    Demonstrations", source 004): two classifiers g1, g2 (logits, **high = expert**) trained on
+    Demonstrations"): two classifiers g1, g2 (logits, **high = expert**) trained on
     noisy demonstrations ρ' = α ρ_E + (1 - α) ρ_N by co-pseudo-labelling.
 
     The policy maximises, and each classifier minimises, the balanced risk against the mixture
@@ -146,7 +146,7 @@ class RILCoLoss(LossModule):
     does; without a ``candidates`` group both classifiers train as plain GAIL (λ = 0).
 
     λ follows ``mixture_at(update)``: linear from 0 (GAIL) to ``mixture`` over the first
-    ``mixture_warmup_updates`` updates (source 004's fix for low noise), then constant; 0 warmup
+    ``mixture_warmup_updates`` updates (the paper's remedy for low noise rates), then constant; 0 warmup
     is the code's constant λ = 0.5. ``update`` counts the forward calls made with gradients
     enabled (a buffer, so it is checkpointed); calls under ``torch.no_grad`` do not advance it.
 
@@ -167,13 +167,14 @@ class RILCoLoss(LossModule):
         classifier1, classifier2: TensorDictModules writing ``logits`` [..., 1] from the same
             keys (:func:`ilrl.modules.make_discriminator`, two independent initialisations).
         loss: the margin loss (``ap`` default; ``unhinged``, ``sigmoid``, ``ramp``,
-            ``normalized_logistic``; ``logistic``, not symmetric, is the paper's ablation).
+            ``normalized_logistic``; ``logistic``, not symmetric, is the paper's ablation; or a
+            callable m -> ℓ(m), as in :class:`DiscriminatorLoss`).
         mixture, mixture_warmup_updates: λ and its warm-up (above).
         pseudo_label_size: the most pseudo-labels per classifier and step (default: the expert
             rows' size n, the code's batch size).
         pseudo_label_threshold: the logit below which a candidate counts as non-expert.
         gradient_penalty, gp_target, gp_mode, input, expert_weight, policy_weight: as in
-            :class:`DiscriminatorLoss` (source 004: gradient penalty 10).
+            :class:`DiscriminatorLoss` (the paper: gradient penalty 10).
 
     Example:
         >>> from ilrl.modules import make_discriminator
@@ -214,7 +215,7 @@ class RILCoLoss(LossModule):
         classifier1: TensorDictModuleBase,
         classifier2: TensorDictModuleBase,
         *,
-        loss: str = "ap",
+        loss: str | MarginLoss = "ap",
         mixture: float = 0.5,
         mixture_warmup_updates: int = 0,
         pseudo_label_size: int | None = None,
@@ -234,8 +235,8 @@ class RILCoLoss(LossModule):
             raise ValueError(f"the classifiers read different keys: {classifier1.in_keys} vs {classifier2.in_keys}")
         super().__init__()
         self._set_deprecated_ctor_keys()
-        # One DiscriminatorLoss per classifier: its input preparation (flattening, one-hot
-        # actions), forward pass and penalty points are reused; its weights are these.
+        # One DiscriminatorLoss per classifier, used through its public building blocks (groups,
+        # logits, margin loss, penalty points and penalty, diagnostics); its weights are these.
         self.risks = nn.ModuleList(
             DiscriminatorLoss(g, loss=loss, gradient_penalty=gradient_penalty, gp_target=gp_target, gp_mode=gp_mode,
                               input=input, expert_weight=expert_weight, policy_weight=policy_weight)
@@ -268,9 +269,9 @@ class RILCoLoss(LossModule):
         return names + (["gradient_norm"] if self.gradient_penalty else [])
 
     def _forward_value_estimator_keys(self, **kwargs) -> None:
-        for risk in self.risks:  # the per-classifier losses read the same data keys
+        for risk in self.risks:  # the per-classifier losses read the same groups and data keys
             risk.set_keys(**{k: getattr(self.tensor_keys, k) for k in
-                             ("observation", "action", "next_observation", "logits")})
+                             ("expert", "policy", "observation", "action", "next_observation", "logits")})
 
     def mixture_at(self, update: int) -> float:
         """λ after ``update`` classifier updates."""
@@ -285,68 +286,62 @@ class RILCoLoss(LossModule):
 
     # -- loss ---------------------------------------------------------------------------------
 
-    def _pseudo_labels(self, candidates: TensorDictBase | None, n_expert: int) -> tuple[list, list[float]]:
-        """Per classifier k, the input columns of its pseudo-labelled samples (picked from the
-        OTHER row of candidates by the other classifier, without gradient), and the fraction of
-        each candidate row scored below the threshold."""
+    def _pseudo_labels(self, candidates: TensorDictBase | None, n_expert: int) -> tuple[list, list[torch.Tensor]]:
+        """Per classifier k, the group of its pseudo-labelled samples (picked from the OTHER row of
+        candidates by the other classifier, without gradient), and the fraction of each candidate
+        row scored below the threshold."""
         if candidates is None:
             return [None, None], []
         size = self.pseudo_label_size or n_expert
         picks, fractions = [None, None], []
         for k, risk in enumerate(self.risks):
-            columns = risk._prepare(candidates[k])
+            row = candidates[k]
             with torch.no_grad():
-                scores = risk._logits(columns).reshape(-1)
+                scores = risk.logits(row).reshape(-1)
             index = pseudo_label_indices(scores, size, self.pseudo_label_threshold)
             fractions.append((scores < self.pseudo_label_threshold).float().mean())
-            if index.numel():
-                picks[1 - k] = [column[index] for column in columns]  # k's picks train the other one
+            if index.numel():  # k's picks train the other one
+                row = row.select(*risk.discriminator.in_keys)
+                picks[1 - k] = (row if row.batch_dims == 1 else row.reshape(-1))[index]
         return picks, fractions
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert = tensordict.get(self.tensor_keys.expert)
+        expert, policy = self.risks[0].groups(tensordict)
         if expert.batch_size[:1] != torch.Size([2]):
             raise ValueError(f"the expert group must have batch [2, n] (one row per classifier), got {expert.batch_size}")
         candidates = tensordict.get(self.tensor_keys.candidates, None)
         grad_enabled = torch.is_grad_enabled()
         mixture = self.mixture_at(int(self.updates))
         picks, fractions = self._pseudo_labels(candidates, expert[0].numel())
-        out, stats = {}, []
-        penalties, norms = [], []
+        out, stats, penalties, norms = {}, [], [], []
         for k, risk in enumerate(self.risks):
-            e_cols, p_cols = risk._prepare(expert[k]), risk._prepare(tensordict.get(self.tensor_keys.policy))
-            parts = [e_cols, p_cols] + ([picks[k]] if picks[k] is not None else [])
-            if self.gradient_penalty:
-                points, leaves = risk._penalty_inputs(e_cols, p_cols)
-                if grad_enabled:
-                    parts.append(points)
-            chunks = risk._logits([torch.cat(c, 0) for c in zip(*parts)]).split([p[0].shape[0] for p in parts], 0)
-            z_e, z_p = chunks[0], chunks[1]
+            # One pass of classifier k over its ρ' row, the policy batch, its pseudo-labels (ρ_N)
+            # and, when training with a penalty, its penalty points.
+            groups = [expert[k], policy] + ([picks[k]] if picks[k] is not None else [])
+            points = risk.penalty_points(expert[k], policy) if self.gradient_penalty else None
+            if points is not None and grad_enabled:
+                groups.append(points)
+            z = risk.logits(*groups)
+            z_e, z_p = z[0], z[1]
             lam = mixture if picks[k] is not None else 0.0
-            policy_term = (1 - lam) * Fn.margin_loss(-z_p, self.loss).mean()
+            policy_term = (1 - lam) * risk.margin_loss(-z_p).mean()
             if lam:
-                policy_term = policy_term + lam * Fn.margin_loss(-chunks[2], self.loss).mean()
-            out[f"loss_classifier{k + 1}"] = (self.expert_weight * Fn.margin_loss(z_e, self.loss).mean()
+                policy_term = policy_term + lam * risk.margin_loss(-z[2]).mean()
+            out[f"loss_classifier{k + 1}"] = (self.expert_weight * risk.margin_loss(z_e).mean()
                                               + self.policy_weight * policy_term)
-            if self.gradient_penalty:
-                if grad_enabled:
-                    norm = Fn.gradient_norm(chunks[-1], leaves)
-                else:  # under no_grad the penalty's value still needs the input gradient
-                    with torch.enable_grad():
-                        norm = Fn.gradient_norm(risk._logits(points), leaves).detach()
-                penalties.append(self.gradient_penalty * (norm - self.gp_target).pow(2).mean())
+            if points is not None:
+                penalty, norm = risk.gradient_penalty_loss(points, z[-1] if grad_enabled else None)
+                penalties.append(penalty)
                 norms.append(norm.mean().detach())
-            stats.append((z_e.detach(), z_p.detach()))
+            stats.append(risk.logit_diagnostics(z_e, z_p))
         if self.gradient_penalty:
             out["loss_gradient_penalty"] = penalties[0] + penalties[1]
-        out["expert_accuracy"] = torch.stack([(z_e > 0).float().mean() for z_e, _ in stats]).mean()
-        out["policy_accuracy"] = torch.stack([(z_p < 0).float().mean() for _, z_p in stats]).mean()
-        out["expert_logit_mean"] = torch.stack([z_e.mean() for z_e, _ in stats]).mean()
-        out["policy_logit_mean"] = torch.stack([z_p.mean() for _, z_p in stats]).mean()
-        scalar = stats[0][0].new_tensor  # diagnostics on the data's device (no stored device)
+        for name in stats[0]:  # means over both classifiers
+            out[name] = torch.stack([stat[name] for stat in stats]).mean()
+        scalar = out["expert_logit_mean"].new_tensor  # diagnostics on the data's device (no stored device)
         out["mixture"] = scalar(mixture)
         for k in range(2):
-            out[f"pseudo_labels{k + 1}"] = scalar(0.0 if picks[k] is None else float(picks[k][0].shape[0]))
+            out[f"pseudo_labels{k + 1}"] = scalar(0.0 if picks[k] is None else float(picks[k].shape[0]))
         out["candidate_nonexpert_fraction"] = torch.stack(fractions).mean() if fractions else scalar(0.0)
         if self.gradient_penalty:
             out["gradient_norm"] = torch.stack(norms).mean()

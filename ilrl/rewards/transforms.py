@@ -106,7 +106,7 @@ class DiscriminatorReward(SharedNetworkTransform):
         normalizer: optional callable (e.g. :class:`ilrl.data.normalize.ObservationNormalizer`)
             applied to the ``normalize_keys`` inputs, for a transform that sees raw observations
             while the discriminator was trained on normalised ones. Leave it ``None`` when the env
-            or the buffer already holds normalised observations (DESIGN.md: one normalizer,
+            or the buffer already holds normalised observations (one normalizer,
             applied once).
         normalize_keys: the input keys the normalizer applies to.
         env_reward_coef: η of InfoGAIL's reward augmentation (Li et al. 2017, Sec. 5): the reward

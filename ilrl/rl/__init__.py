@@ -1,7 +1,11 @@
-"""Forward-RL update steps built on TorchRL's losses, shared by the RL and the adversarial recipes."""
+"""Forward-RL update steps built on TorchRL's losses, shared by the RL and the adversarial recipes,
+and the off-policy data helpers: transform-free replay sampling, expert/agent mixed batches and the
+optimiser step."""
 
-from ilrl.rl.dac import train_dac
+from ilrl.data.replay import MixedBatchSampler, mixed_batch, stored_sample
+from ilrl.objectives.training import optimizer_step
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.rl.sac import SACUpdater, TD3Updater
 
-__all__ = ["PPOUpdater", "SACUpdater", "TD3Updater", "train_dac"]
+__all__ = ["MixedBatchSampler", "PPOUpdater", "SACUpdater", "TD3Updater", "mixed_batch", "optimizer_step",
+           "stored_sample"]

@@ -1,11 +1,15 @@
-"""The on-policy adversarial loop shared by the GAIL, AIRL (and InfoGAIL) recipes: collect with the
-discriminator reward, train the discriminator on expert vs. the fresh policy batch, rewrite the
-batch's rewards with the updated discriminator, then one PPO update."""
+"""Parts of on-policy adversarial imitation (GAIL, AIRL, InfoGAIL, RIL-Co on PPO), which
+``recipes/gail/gail_ppo.py`` composes in its loop: :class:`ImitationSetup` (demonstrations, the one
+normalizer, the envs, the evaluation), :class:`DiscriminatorTrainer` (discriminator steps on expert
+against policy transitions), :class:`PosteriorTrainer` (InfoGAIL's posterior),
+:func:`policy_log_prob` (AIRL's current log π), :func:`iteration_metrics` and :func:`eval_curves`
+(what an iteration logs). The AIRL, InfoGAIL and RIL-Co recipes write the same loop with them:
+collect with the policy, train the discriminator on expert against the fresh batch, rewrite the
+batch's rewards with the updated discriminator, one PPO update."""
 
 from __future__ import annotations
 
-import functools
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import torch
@@ -14,29 +18,21 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.envs import EnvBase
 
 from ilrl.builders import (
-    action_bounds,
-    build_actor,
-    build_collector,
     build_demonstrations,
     build_env,
     build_normalizer,
-    build_value,
     eval_episodes,
-    register_env_state,
 )
-from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.data import ObservationNormalizer, keys
 from ilrl.data.rows import gather_rows
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation import evaluate_with_modes
 from ilrl.experts import reference_returns
-from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.discriminator import DiscriminatorLoss
-from ilrl.objectives.training import adam, optimizer_step
-from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
-from ilrl.rl.averaging import PolicyAverage
-from ilrl.rl.ppo import PPOUpdater, update_metrics
-from ilrl.run import GeneratorState, Run, episode_returns
+from ilrl.objectives.training import optimizer_step
+from ilrl.rewards.transforms import NEXT_ENV_REWARD
+from ilrl.rl.ppo import update_metrics
+from ilrl.run import episode_returns
 
 
 def policy_log_prob(actor, batch: TensorDictBase) -> torch.Tensor:
@@ -55,11 +51,29 @@ class DiscriminatorTrainer:
     ``observe(batch)`` hands it each new policy batch. By default the policy samples come from
     that latest batch; with ``policy_buffer_size`` > 0 they come from a replay buffer of the last
     ``policy_buffer_size`` policy transitions (InfoGAIL's "replay buffer of past policy samples",
-    Li et al. 2017 Sec. 5: the discriminator does not forget earlier policies' mistakes)."""
+    Li et al. 2017 Sec. 5: the discriminator does not forget earlier policies' mistakes).
+    ``policy_keys``: what that buffer keeps of each transition (default: the discriminator's in_keys).
+
+    Example:
+        >>> from ilrl.modules import make_discriminator
+        >>> from ilrl.objectives import DiscriminatorLoss
+        >>> loss = DiscriminatorLoss(make_discriminator(2, 1))
+        >>> def rows(n, value):
+        ...     return TensorDict({"observation": torch.full((n, 2), value), "action": torch.zeros(n, 1)}, [n])
+        >>> trainer = DiscriminatorTrainer(loss, torch.optim.Adam(loss.parameters()), rows(16, 1.0), batch_size=8)
+        >>> sorted(k for k in trainer.step(rows(32, -1.0)) if k.startswith("loss"))
+        ['loss_discriminator']
+    """
 
     def __init__(self, loss, optimizer: torch.optim.Optimizer, expert: TensorDictBase, *, batch_size: int,
                  prepare: Callable[[TensorDictBase], TensorDictBase] | None = None, policy_buffer_size: int = 0,
                  policy_keys: list | None = None):
+        if not isinstance(expert, TensorDictBase) or expert.batch_dims != 1 or not expert.numel():
+            raise TypeError("expert must be a non-empty TensorDict of [N] expert transitions")
+        if batch_size <= 0:
+            raise ValueError(f"batch_size must be > 0, got {batch_size}")
+        if policy_buffer_size < 0:
+            raise ValueError(f"policy_buffer_size must be >= 0, got {policy_buffer_size}")
         self.loss = loss
         self.optimizer = optimizer
         self.expert = expert
@@ -85,6 +99,8 @@ class DiscriminatorTrainer:
         step (its ``loss_*`` terms only; other losses report what they always do)."""
         if policy_batch is not None:
             self.observe(policy_batch)
+        if self._latest is None:
+            raise RuntimeError("no policy batch yet: call observe(batch) or step(batch) first")
         if self.history is not None:
             policy = self.history.sample()
         else:
@@ -105,72 +121,51 @@ class DiscriminatorTrainer:
             loss.diagnostics = kept
 
 
-# Evaluation entries logged as learning curves (the rest of the dict is constant or a list).
+# Evaluation entries logged as learning curves (the rest of an evaluation's dict is constant or a list).
 EVAL_CURVES = ("return_mean", "return_std", "normalized_return", "mode_accuracy", "modes_recovered",
                "demo_expert_auc", "demo_pick_precision")
 
 
-def adversarial_ppo_loop(
-    run: Run,
-    *,
-    collector,
-    ppo: PPOUpdater,
-    reward: Callable[[TensorDictBase], TensorDictBase] | None,
-    discriminator: DiscriminatorTrainer,
-    discriminator_updates: int,
-    iterations: int,
-    evaluation: Callable[[object], dict],
-    eval_every: int,
-    auxiliary: Callable[[TensorDictBase], dict] | None = None,
-    average: PolicyAverage | None = None,
-    seed: int | None = None,
-    critic_warmup: int = 0,
-    monitor: Callable[[], dict] | None = None,
-) -> None:
-    """``reward(batch)`` rewrites a batch's rewards with the networks just updated (a
-    ``DiscriminatorReward``, or it followed by a bonus); ``reward=None`` keeps the rewards the
-    collector's env wrote (rewards computed on the workers); ``auxiliary(batch)`` trains any other
-    network on the fresh batch before that (InfoGAIL's posterior) and returns its metrics.
-    ``evaluation(policy)`` evaluates the policy; with ``average`` (updated after every PPO update)
-    the averaged policy is evaluated too, its curves logged as ``eval/averaged_*``. ``monitor()``
-    measures what does not depend on the policy (the reward network's view of the demonstrations)
-    once per evaluation, logged under ``eval/``. The first
-    ``critic_warmup`` iterations train PPO's critic alone (:meth:`PPOUpdater.update`'s
-    ``critic_only``; the discriminator trains as usual). Exact resume
-    with ``seed`` given: :func:`~ilrl.collectors.backends.restart_episodes_at_checkpoints`."""
-    restart_episodes_at_checkpoints(run, collector, seed)
-    collected = batches(collector)
-    for iteration in run.steps(iterations):
-        batch = next(collected)
-        run.counters["env_steps"] += batch.numel()
-        discriminator.observe(batch)
-        for update in range(discriminator_updates):  # the last step's diagnostics are logged
-            disc_stats = discriminator.step(diagnostics=update == discriminator_updates - 1)
-        extra = auxiliary(batch) if auxiliary is not None else {}
-        if reward is not None:
-            reward(batch)  # this batch's rewards from the networks just updated
-        stats = ppo.update(batch, critic_only=iteration < critic_warmup)
-        run.counters["updates"] += 1
-        if average is not None:
-            average.update(ppo.actor)
-        sync_weights(collector)
-        finished = episode_returns(batch, reward_key=("next", "env_reward"))
-        metrics = update_metrics(stats, batch)
-        for name, value in {**disc_stats, **extra}.items():
+def eval_curves(results: Mapping, prefix: str = "") -> dict[str, float]:
+    """The entries of an evaluation's ``results`` (:meth:`ImitationSetup.evaluate`,
+    :func:`~ilrl.evaluation.evaluate`) that a recipe logs as learning curves, named
+    ``eval/<prefix><name>``: those of :data:`EVAL_CURVES` that are present and not ``None``.
+
+    Example:
+        >>> eval_curves({"return_mean": 3.0, "returns": [2.0, 4.0], "normalized_return": None}, prefix="averaged_")
+        {'eval/averaged_return_mean': 3.0}
+    """
+    if not isinstance(results, Mapping):
+        raise TypeError(f"results must be a mapping of evaluation entries, got {type(results).__name__}")
+    return {f"eval/{prefix}{name}": value for name, value in results.items()
+            if name in EVAL_CURVES and value is not None}
+
+
+def iteration_metrics(ppo_stats: Mapping[str, float], batch: TensorDictBase,
+                      *trainer_stats: Mapping[str, float]) -> dict[str, float]:
+    """What one adversarial PPO iteration logs: PPO's statistics (:func:`~ilrl.rl.ppo.update_metrics`
+    of ``ppo_stats`` and the collected ``batch``), each of ``trainer_stats`` (a discriminator's, a
+    posterior's: ``loss*`` terms under ``loss/``, the rest under ``train/``), and
+    ``train/env_return_mean``: the mean true return of the episodes that end in ``batch`` (its
+    ``("next", "env_reward")``, which :class:`~ilrl.rewards.DiscriminatorReward` keeps), when any does.
+
+    Example:
+        >>> batch = TensorDict({"next": {"done": torch.tensor([[[False], [True]]]),
+        ...                              "env_reward": torch.ones(1, 2, 1)}}, [1, 2])
+        >>> iteration_metrics({"loss_objective": 0.5}, batch, {"loss_discriminator": 0.7, "expert_accuracy": 0.9})
+        {'loss/loss_objective': 0.5, 'loss/loss_discriminator': 0.7, 'train/expert_accuracy': 0.9, 'train/env_return_mean': 2.0}
+    """
+    if NEXT_ENV_REWARD not in batch.keys(True):
+        raise KeyError(f"batch has no {NEXT_ENV_REWARD!r}: reward it with a DiscriminatorReward (which "
+                       f"keeps the env's reward there) before iteration_metrics")
+    metrics = update_metrics(ppo_stats, batch)
+    for stats in trainer_stats:
+        for name, value in stats.items():
             metrics[f"loss/{name}" if name.startswith("loss") else f"train/{name}"] = value
-        if finished.numel():
-            metrics["train/env_return_mean"] = finished.mean().item()
-        run.log(metrics, iteration + 1)
-        if (iteration + 1) % eval_every == 0:
-            evaluated = {"": ppo.actor} if average is None else {"": ppo.actor, "averaged_": average.policy}
-            for prefix, policy in evaluated.items():
-                results = evaluation(policy)
-                run.log({f"eval/{prefix}{k}": v for k, v in results.items() if k in EVAL_CURVES and v is not None},
-                        iteration + 1)
-            if monitor is not None:
-                run.log({f"eval/{k}": v for k, v in monitor().items() if k in EVAL_CURVES and v is not None},
-                        iteration + 1)
-    collector.shutdown()
+    finished = episode_returns(batch, reward_key=NEXT_ENV_REWARD)
+    if finished.numel():
+        metrics["train/env_return_mean"] = finished.mean().item()
+    return metrics
 
 
 @dataclass
@@ -241,95 +236,3 @@ class PosteriorTrainer:
         for _ in range(self.updates):
             stats = optimizer_step(self.loss(gather_rows(flat, torch.randint(flat.shape[0], (self.batch_size,)))), self.optimizer)
         return stats
-
-
-def train_adversarial_ppo(
-    cfg,
-    run: Run,
-    setup: ImitationSetup,
-    *,
-    loss,
-    reward_network,
-    prepare: Callable[[object, TensorDictBase], TensorDictBase] | None = None,
-    posterior=None,
-    evaluation: Callable[[object], dict] | None = None,
-    monitor: Callable[[], dict] | None = None,
-):
-    """Wire and run adversarial imitation on PPO from a recipe config (``policy``, ``critic``,
-    ``ppo``, ``discriminator_optim``, ``reward``, ``bc_warm_start``, ``frames_per_batch``,
-    ``total_frames``, ``eval_every``): ``loss`` trains ``reward_network``'s parameters, and
-    ``DiscriminatorReward(reward_network)`` writes the policy's reward after the env's normalizer
-    (plus ``reward.env_coef`` times the env's reward: InfoGAIL's reward augmentation).
-    ``prepare(actor, pair)`` fills extra keys of each discriminator batch;
-    ``discriminator_optim.policy_buffer_size`` > 0 trains the discriminator on a replay buffer of
-    past policy samples. InfoGAIL: with ``setup.add_latent(...)`` called, actor and critic read the
-    code, and ``posterior`` (an :class:`~ilrl.objectives.InfoGAILPosteriorLoss`, trained by the
-    ``posterior_optim`` sub-config) adds ``MutualInformationBonus(coef=cfg.infogail.mi_coef)``.
-    ``evaluation(actor)`` (default ``setup.evaluate``) runs every ``eval_every`` iterations, and
-    ``monitor()`` with it, once (:func:`adversarial_ppo_loop`).
-    ``policy_average_decay`` (optional, e.g. 0.98): keep an exponential moving average of the
-    policy's weights (:class:`~ilrl.rl.averaging.PolicyAverage`), evaluate it beside the policy,
-    and return it, so the recipe's final evaluation is the averaged policy's.
-
-    Where rewards are computed (``collector.rewards_on``): ``learner`` (the default) rewrites each
-    batch's rewards after the discriminator update, so PPO trains on the current reward and only
-    the policy's weights travel to collector workers; ``workers`` puts the reward transforms on
-    the collector's env (each worker's copy), syncs their networks with the policy's on every
-    update, and trains on the rewards as collected (the discriminator of the previous iteration,
-    as in Ho & Ermon's GAIL). Returns the actor (the averaged one with ``policy_average_decay``)."""
-    reward = DiscriminatorReward(reward_network, reward=cfg.reward.form, clip=cfg.reward.clip,
-                                 env_reward_coef=cfg.reward.get("env_coef", 0.0))
-    on_workers = collector_options(cfg.get("collector")).get("rewards_on") == "workers"
-    if on_workers:
-        setup.env.append_transform(reward)  # after the normalizer: it sees what the loss sees
-    latent_dim = setup.latent.dim if setup.latent is not None else 0
-    actor = build_actor(cfg.policy, setup.env, latent_dim=latent_dim)
-    critic = build_value(cfg.critic, setup.env, latent_dim=latent_dim)
-    ppo = PPOUpdater.from_config(actor, critic, cfg.ppo, total_updates=cfg.total_frames // cfg.frames_per_batch)
-    optimizer = adam(loss.parameters(), lr=cfg.discriminator_optim.lr)
-    trainer = DiscriminatorTrainer(loss, optimizer, setup.expert, batch_size=cfg.discriminator_optim.batch_size,
-                                   prepare=None if prepare is None else functools.partial(prepare, actor),
-                                   policy_buffer_size=cfg.discriminator_optim.get("policy_buffer_size", 0),
-                                   policy_keys=list(reward_network.in_keys))
-    components = dict(actor=actor, critic=critic, ppo=ppo, discriminator=loss, disc_optimizer=optimizer,
-                      **register_env_state(setup.env, setup.normalizer))
-    rewrite, auxiliary = reward, None
-    if posterior is not None:
-        if setup.latent is None:
-            raise ValueError("a posterior needs a latent code: call setup.add_latent(...) first")
-        bonus = MutualInformationBonus(posterior.posterior, coef=cfg.infogail.mi_coef,
-                                       centered=cfg.infogail.get("centered", False))
-        if on_workers:
-            setup.env.append_transform(bonus)
-        posterior_optimizer = adam(posterior.parameters(), lr=cfg.posterior_optim.lr)
-        auxiliary = PosteriorTrainer(posterior, posterior_optimizer, batch_size=cfg.posterior_optim.batch_size,
-                                     updates=cfg.posterior_optim.updates_per_iteration).step
-
-        def rewrite(batch):
-            return bonus(reward(batch))
-
-        components.update(posterior=posterior, posterior_optimizer=posterior_optimizer)
-    if setup.latent is not None:
-        components["latent_rng"] = GeneratorState(setup.latent.generator)
-    if trainer.history is not None:
-        components["policy_history"] = trainer.history
-    decay = cfg.get("policy_average_decay")
-    average = PolicyAverage(actor, decay) if decay is not None else None
-    if average is not None:
-        components["policy_average"] = average.averaged
-    run.register(**components)
-    if cfg.bc_warm_start.updates and not run.will_resume():
-        pretrain_bc(actor, setup.bc_demonstrations(), updates=cfg.bc_warm_start.updates, lr=cfg.bc_warm_start.lr,
-                    batch_size=int(cfg.bc_warm_start.get("batch_size", 64)), **action_bounds(actor, setup.env),
-                    normalizer=setup.normalizer)
-    collector = build_collector(setup.env, actor, frames_per_batch=cfg.frames_per_batch,
-                                options=cfg.get("collector"), seed=cfg.seed)
-    evaluation = evaluation or (lambda policy: setup.evaluate(policy, cfg))
-    adversarial_ppo_loop(run, collector=collector, ppo=ppo, reward=None if on_workers else rewrite,
-                         discriminator=trainer,
-                         discriminator_updates=cfg.discriminator_optim.updates_per_iteration,
-                         iterations=cfg.total_frames // cfg.frames_per_batch,
-                         evaluation=evaluation, eval_every=cfg.eval_every, auxiliary=auxiliary, average=average,
-                         seed=cfg.seed, critic_warmup=int(cfg.bc_warm_start.get("critic_iterations", 0)),
-                         monitor=monitor)
-    return actor if average is None else average.policy

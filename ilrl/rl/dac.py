@@ -1,46 +1,40 @@
-"""Off-policy adversarial imitation, DAC-style (Kostrikov et al. 2019), on SAC or TD3: the wiring
-``recipes/dac/dac_sac.py`` and ``recipes/dac/dac_td3.py`` share.
+"""Parts of off-policy adversarial imitation, DAC-style (Kostrikov et al. 2019, "Discriminator-Actor-
+Critic: Addressing Sample Inefficiency and Reward Bias in Adversarial Imitation Learning"), on SAC or
+TD3, which ``recipes/dac/dac_sac.py`` and ``recipes/dac/dac_td3.py`` compose in their loops:
 
-* The agent's replay buffer carries :class:`~ilrl.rewards.DiscriminatorReward` as its sample-time
-  transform: every actor-critic batch is rewarded by the discriminator as it is at that update,
-  never by a stored (stale) reward.
-* The discriminator trains on expert versus replay samples (``discriminator_loss``: any
-  :class:`~ilrl.objectives.DiscriminatorLoss` loss, gradient penalty included), one step every
-  ``discriminator_optim.every`` actor-critic updates.
-* Absorbing states after termination (``absorbing``), on the expert data and the agent's alike.
-* ``method``: ``gail`` (a classifier D(s, a), the reward ``reward.form`` of its logit) or ``airl``
-  (:class:`~ilrl.objectives.AIRLLoss`, off-policy AIRL: the discriminator's logit f - log π is
-  computed with the *current* policy's log π(a | s) on both expert and replay samples, while the
-  sample-time reward is ``reward.form`` of f(s, a, s') or g(s, a) (``airl.reward``), which need no
-  log π: the log π stored in a replay buffer is the behaviour policy's, stale by many updates).
-  AIRL needs a stochastic actor, so ``method=airl`` runs on SAC only.
-* ``expert_mix``: the fraction of each actor-critic batch replaced by expert transitions
-  (:class:`MixedBatches`), rewarded by the same sample-time transform.
-* ``bc_warm_start``: behavioural cloning of the actor on the demonstrations before collection
-  (:func:`bc_warm_start`), skipped when the run resumes from a checkpoint.
+* :func:`build_dac_env`: an env whose observations carry the absorbing indicator
+  (:class:`~ilrl.envs.transforms.AbsorbingStateTransform`), so the absorbing state after a
+  termination (never a truncation) is a state the discriminator and the critic can tell apart.
+* :func:`expert_transitions`: the demonstrations as the actor sees them (normalised, indicator
+  added) and as the discriminator and the critic see them (absorbing transitions added).
+* :func:`discriminator_batch`: a discriminator step's expert and replay samples, drawn without the
+  reward transform; with ``policy`` (off-policy AIRL, :class:`~ilrl.objectives.AIRLLoss`) each
+  group also carries the *current* policy's log π(a | s): the log π stored in a replay buffer is
+  the behaviour policy's, stale by many updates.
+* :func:`bc_warm_start`: behavioural cloning of a stochastic (SAC) or deterministic (TD3) actor
+  on the demonstrations before collection.
 
-TorchRL has the pieces (replay buffers, SACLoss, TD3Loss, collectors); what it lacks is the
-discriminator reward at sample time, absorbing states and the expert-mixed batches.
+The actor-critic batches (agent rows and a fraction of expert rows, both rewarded by the
+discriminator as it is at that update) are :class:`~ilrl.data.replay.MixedBatchSampler`'s.
+TorchRL has the rest (replay buffers, SACLoss, TD3Loss, collectors).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import torch
 from tensordict import NestedKey, TensorDict, TensorDictBase
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+from torchrl.envs import EnvBase
 
 from ilrl.data import keys
+from ilrl.data.replay import NEXT_REWARD, TRANSITION_KEYS, stored_sample
 from ilrl.data.rows import gather_rows
-from ilrl.rl.offpolicy import stored_sample
 
 GENERATORS = ("sac", "td3")
 METHODS = ("gail", "airl")
 AIRL_REWARDS = ("f", "g")
-# What an actor-critic update reads from a transition; a mixed batch keeps every entry both parts hold.
-REQUIRED_KEYS = (keys.OBSERVATION, keys.ACTION, (keys.NEXT, keys.OBSERVATION), (keys.NEXT, keys.REWARD),
-                 (keys.NEXT, keys.DONE), (keys.NEXT, keys.TERMINATED))
 
 
 def check_dac_config(cfg: Mapping, generator: str) -> None:
@@ -62,221 +56,133 @@ def check_dac_config(cfg: Mapping, generator: str) -> None:
         raise ValueError(f"expert_mix must be in [0, 1], got {mix}")
 
 
-def mix_transitions(agent: TensorDictBase | None, expert: TensorDictBase) -> TensorDictBase:
-    """``agent`` rows then ``expert`` rows in one batch, on the entries both hold (the expert's
-    episode ids or the collector's log-probabilities are dropped); raises if an entry an
-    actor-critic update reads is missing from either."""
-    if agent is None:
-        return expert
-    common = set(agent.keys(True, True)) & set(expert.keys(True, True))
-    missing = [key for key in REQUIRED_KEYS if key not in common]
-    if missing:
-        raise KeyError(f"agent and expert transitions must both hold {missing} to be mixed")
-    ordered = [key for key in agent.keys(True, True) if key in common]
-    return torch.cat([agent.select(*ordered), expert.select(*ordered)])
-
-
-class MixedBatches:
-    """Actor-critic batches of ``batch_size`` rows: ``batch_size - n`` sampled from the agent's
-    replay buffer (rewarded by its sample-time transform) and ``n = round(expert_mix *
-    batch_size)`` sampled from ``expert`` (a buffer of the expert's transitions, absorbing ones
-    included when the run uses absorbing states), both rewarded by ``reward`` (the agent buffer's
-    sample-time transform). With ``expert_mix = 0`` it is what the agent buffer's own
-    ``sample()`` returns.
+def build_dac_env(env_id: str, *, num_envs: int, seed: int, normalizer=None, max_episode_steps: int | None = None,
+                  absorbing_indicator: float | None = None) -> EnvBase:
+    """:func:`~ilrl.builders.build_env` (``normalizer`` applied to its observations), followed by an
+    :class:`~ilrl.envs.transforms.AbsorbingStateTransform` with ``absorbing_indicator`` when that is
+    not ``None``: each observation then ends with a 0 indicator feature, and the absorbing state
+    (:meth:`~ilrl.envs.transforms.AbsorbingStateTransform.absorb`) is zeros with the indicator there.
 
     Example:
-        >>> from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
-        >>> def transitions(n, value):
-        ...     return TensorDict({"observation": torch.full((n, 2), value), "action": torch.zeros(n, 1),
-        ...         "next": {"observation": torch.zeros(n, 2), "reward": torch.zeros(n, 1),
-        ...                  "done": torch.zeros(n, 1, dtype=torch.bool),
-        ...                  "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
-        >>> agent, expert = (TensorDictReplayBuffer(storage=LazyTensorStorage(10), batch_size=8) for _ in "ae")
-        >>> _ = agent.extend(transitions(10, 0.0)); _ = expert.extend(transitions(10, 1.0))
-        >>> batch = MixedBatches(agent, expert, lambda td: td, batch_size=8, expert_mix=0.25).sample()
-        >>> batch.shape, int(batch["observation"][:, 0].sum())
-        (torch.Size([8]), 2)
+        >>> env = build_dac_env("gym:InvertedPendulum-v5", num_envs=1, seed=0, absorbing_indicator=10.0)
+        >>> env.reset()["observation"].shape
+        torch.Size([1, 5])
     """
+    from ilrl.builders import build_env
+    from ilrl.envs.transforms import AbsorbingStateTransform
 
-    def __init__(self, buffer: TensorDictReplayBuffer, expert: TensorDictReplayBuffer,
-                 reward: Callable[[TensorDictBase], TensorDictBase], *, batch_size: int, expert_mix: float):
-        if not 0.0 <= expert_mix <= 1.0:
-            raise ValueError(f"expert_mix must be in [0, 1], got {expert_mix}")
-        self.buffer, self.expert, self.reward = buffer, expert, reward
-        self.batch_size = int(batch_size)
-        self.n_expert = round(expert_mix * self.batch_size)
+    env = build_env(env_id, num_envs=num_envs, seed=seed, normalizer=normalizer, max_episode_steps=max_episode_steps)
+    if absorbing_indicator is not None:
+        env.append_transform(AbsorbingStateTransform(indicator=absorbing_indicator))
+    return env
 
-    def sample(self) -> TensorDictBase:
-        # The rows buffer.sample() would draw (stored_sample), rewarded by the same transform, so the
-        # agent and expert parts take one path; both see the discriminator as it is now.
-        n_agent = self.batch_size - self.n_expert
-        agent = self.reward(stored_sample(self.buffer, n_agent)) if n_agent > 0 else None
-        if self.n_expert == 0:
-            return agent
-        return mix_transitions(agent, self.reward(stored_sample(self.expert, self.n_expert)))
+
+def expert_transitions(demonstrations, *, normalizer=None, absorbing=None) -> tuple[TensorDictBase, TensorDictBase]:
+    """``(observed, expert)`` from ``demonstrations`` (a replay buffer or a TensorDict of [N]
+    transitions): ``observed`` are the transitions as the actor sees them (``normalizer`` applied,
+    the absorbing indicator added with an ``absorbing``
+    :class:`~ilrl.envs.transforms.AbsorbingStateTransform`), what a BC warm start clones;
+    ``expert`` are those the discriminator and the critic see: with ``absorbing``, ``observed``
+    plus one absorbing self-loop after each termination, and ``("next", "absorbing")``
+    (:meth:`~ilrl.envs.transforms.AbsorbingStateTransform.absorb`); else ``observed`` itself.
+
+    Example:
+        >>> from ilrl.envs.transforms import AbsorbingStateTransform
+        >>> demos = TensorDict({"observation": torch.zeros(3, 2), "action": torch.zeros(3, 1),
+        ...     "next": {"observation": torch.ones(3, 2), "reward": torch.zeros(3, 1),
+        ...              "done": torch.tensor([[False], [False], [True]]),
+        ...              "terminated": torch.tensor([[False], [False], [True]])}}, [3])
+        >>> observed, expert = expert_transitions(demos, absorbing=AbsorbingStateTransform(indicator=10.0))
+        >>> observed["observation"].shape, expert.shape
+        (torch.Size([3, 3]), torch.Size([4]))
+    """
+    data = demonstrations[:] if isinstance(demonstrations, TensorDictReplayBuffer) else demonstrations
+    if not isinstance(data, TensorDictBase) or data.batch_dims != 1:
+        raise TypeError(f"demonstrations must be a replay buffer or a TensorDict of [N] transitions, got "
+                        f"{type(demonstrations).__name__}" + (f" of shape {list(data.shape)}"
+                                                              if isinstance(data, TensorDictBase) else ""))
+    # The reward is the discriminator's (written at sample time): the stored one is never read.
+    missing = [key for key in TRANSITION_KEYS if key != NEXT_REWARD and key not in data.keys(True, True)]
+    if missing:
+        raise KeyError(f"demonstrations lack {missing}: DAC needs whole transitions")
+    observed = normalizer.apply_to(data) if normalizer is not None else data
+    if absorbing is None:
+        return observed, observed
+    observed = absorbing.add_indicator(observed)
+    return observed, absorbing.absorb(observed)
 
 
 def discriminator_batch(expert: TensorDictReplayBuffer, agent: TensorDictReplayBuffer,
-                        row_keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
+                        row_keys: Sequence[NestedKey] | None = None, *, policy=None) -> TensorDictBase:
     """A discriminator step's input: ``{"expert": ..., "policy": ...}``, a batch from each buffer
-    drawn by :func:`~ilrl.rl.offpolicy.stored_sample` (no sample-time reward: the discriminator
+    drawn by :func:`~ilrl.data.replay.stored_sample` (no sample-time reward: the discriminator
     never reads one), holding only ``row_keys`` of each row when given (the discriminator's in_keys:
-    the other fields would be random reads of a large buffer for nothing, BENCHMARKS.md, DAC)."""
-    return TensorDict({"expert": stored_sample(expert, keys=row_keys), "policy": stored_sample(agent, keys=row_keys)},
+    the other fields would be random reads of a large buffer for nothing, BENCHMARKS.md, DAC).
+    ``policy`` (a stochastic actor, off-policy AIRL): each group also gets the actor's current
+    log π(a | s) of its stored actions under ``"action_log_prob"``
+    (:func:`~ilrl.rl.adversarial.policy_log_prob`), which :class:`~ilrl.objectives.AIRLLoss` reads.
+
+    Example:
+        >>> buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(8), batch_size=4)
+        >>> _ = buffer.extend(TensorDict({"observation": torch.zeros(8, 2), "action": torch.zeros(8, 1)}, [8]))
+        >>> pair = discriminator_batch(buffer, buffer, ["observation"])
+        >>> pair["expert"].shape, list(pair["policy"].keys())
+        (torch.Size([4]), ['observation'])
+    """
+    if policy is not None and row_keys is not None:
+        missing = [key for key in (*policy.in_keys, keys.ACTION) if key not in row_keys]
+        if missing:
+            raise ValueError(f"row_keys must hold what the policy's log π reads: {missing} are missing")
+    pair = TensorDict({"expert": stored_sample(expert, keys=row_keys), "policy": stored_sample(agent, keys=row_keys)},
                       [])
+    if policy is not None:
+        from ilrl.rl.adversarial import policy_log_prob
+
+        for group in (keys.EXPERT, keys.POLICY):
+            pair[group, keys.SAMPLE_LOG_PROB] = policy_log_prob(policy, pair[group])
+    return pair
 
 
 def bc_warm_start(actor, demonstrations: TensorDictBase, env, *, updates: int, lr: float,
                   batch_size: int = 256) -> dict[str, float]:
-    """Behavioural cloning of ``actor`` on ``demonstrations`` (transitions as the actor sees them:
-    normalised, with the absorbing indicator where the run uses one), ``updates`` Adam steps on
-    uniform minibatches: maximum likelihood (:class:`~ilrl.objectives.BCLoss`, with the env's
-    action bounds for a tanh-Gaussian) for a stochastic actor, mean squared error on the action for
-    a deterministic (TD3) one. Returns the last step's statistics."""
-    from ilrl.builders import build_bc_loss
+    """Behavioural cloning of ``actor`` on ``demonstrations`` (a TensorDict of [N] transitions as the
+    actor sees them: normalised, with the absorbing indicator where the run uses one, e.g.
+    :func:`expert_transitions`' ``observed``), ``updates`` Adam steps on ``min(batch_size, N)``
+    uniformly drawn rows. A stochastic actor (``make_actor``'s, with a ``distribution_name``) is
+    trained by :func:`~ilrl.objectives.bc.pretrain_bc` (maximum likelihood, the env's action
+    bounds for a tanh-Gaussian); a deterministic (TD3) one by the mean squared error on the action.
+    Returns the last step's statistics.
+
+    Example:
+        >>> from torchrl.data import Bounded
+        >>> from ilrl.modules import make_deterministic_actor
+        >>> actor = make_deterministic_actor(3, Bounded(-1.0, 1.0, shape=(1,)), hidden_sizes=[16])
+        >>> demos = TensorDict({"observation": torch.randn(32, 3), "action": torch.full((32, 1), 0.5)}, [32])
+        >>> stats = bc_warm_start(actor, demos, None, updates=200, lr=1e-2, batch_size=16)
+        >>> stats["loss_bc"] < 0.01
+        True
+    """
+    if not isinstance(demonstrations, TensorDictBase) or demonstrations.batch_dims != 1 or not demonstrations.numel():
+        raise TypeError("demonstrations must be a non-empty TensorDict of [N] transitions")
+    if updates < 0 or batch_size <= 0:
+        raise ValueError(f"updates must be >= 0 and batch_size > 0, got updates={updates}, batch_size={batch_size}")
     from ilrl.objectives.training import adam, optimizer_step
 
-    stochastic = hasattr(actor, "distribution_name")
-    bc = build_bc_loss({}, actor, env) if stochastic else None
-    optimizer = adam(actor.parameters(), lr=lr)
     n = demonstrations.shape[0]
+    if hasattr(actor, "distribution_name"):
+        from ilrl.builders import action_bounds
+        from ilrl.objectives.bc import pretrain_bc
+
+        rows = TensorDictReplayBuffer(storage=LazyTensorStorage(n))
+        rows.extend(demonstrations)
+        # Its uniform draws are the same torch.randint(n, (batch,)) as the deterministic branch's.
+        return pretrain_bc(actor, rows, updates=updates, lr=lr, batch_size=min(batch_size, n),
+                           **action_bounds(actor, env))
+    optimizer = adam(actor.parameters(), lr=lr)
     stats: dict[str, float] = {}
     for step in range(updates):
         batch = gather_rows(demonstrations, torch.randint(n, (min(batch_size, n),)))
-        if stochastic:
-            losses = bc(batch)
-        else:
-            predicted = actor(batch.select(*actor.in_keys).clone(False))[keys.ACTION]
-            losses = TensorDict({"loss_bc": (predicted - batch[keys.ACTION]).pow(2).mean()}, [])
-        stats = optimizer_step(losses, optimizer, step=step)
+        predicted = actor(batch.select(*actor.in_keys).clone(False))[keys.ACTION]
+        stats = optimizer_step(TensorDict({"loss_bc": (predicted - batch[keys.ACTION]).pow(2).mean()}, []),
+                               optimizer, step=step)
     return stats
-
-
-def train_dac(cfg, run, generator: str = "sac") -> dict:
-    """Wire and run DAC from a ``recipes/dac/config.yaml`` config with ``generator`` ``"sac"``
-    (``policy``, ``critic``, ``sac``) or ``"td3"`` (``policy``, ``critic``, ``td3``,
-    ``exploration_noise``), and the shared keys (``method``, ``discriminator*``, ``airl``,
-    ``reward``, ``absorbing``, ``normalize``, ``expert_mix``, ``bc_warm_start``, ``collector``, the
-    off-policy budget); returns the final metrics (written to ``metrics.json`` by ``run.finish``).
-
-    Exact resume: the collector is built with ``seed=cfg.seed`` and the loop given it, and every
-    evaluation reseeds the eval env, so a killed run resumed from its last checkpoint ends where an
-    uninterrupted one does (:func:`ilrl.rl.offpolicy.off_policy_loop`)."""
-    from tensordict.nn import TensorDictSequential
-    from torchrl.modules import AdditiveGaussianModule
-
-    from ilrl.builders import (
-        build_actor,
-        build_airl_loss,
-        build_collector,
-        build_demonstrations,
-        build_deterministic_actor,
-        build_discriminator,
-        build_env,
-        build_normalizer,
-        build_state_action_value,
-        register_env_state,
-    )
-    from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
-    from ilrl.evaluation import evaluate
-    from ilrl.experts import reference_returns
-    from ilrl.objectives import DiscriminatorLoss
-    from ilrl.objectives.training import adam, optimizer_step
-    from ilrl.rewards import DiscriminatorReward
-    from ilrl.rl.adversarial import policy_log_prob
-    from ilrl.rl.offpolicy import off_policy_loop
-    from ilrl.rl.sac import SACUpdater, TD3Updater
-
-    check_dac_config(cfg, generator)
-    method = cfg.get("method", "gail")
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    indicator = float(cfg.get("absorbing_indicator", 1.0))
-    absorbing = AbsorbingStateTransform(indicator=indicator) if cfg.absorbing else None
-
-    def make(num_envs, seed):
-        env = build_env(cfg.env, num_envs=num_envs, seed=seed, normalizer=normalizer,
-                        max_episode_steps=cfg.max_episode_steps)
-        if absorbing is not None:
-            env.append_transform(AbsorbingStateTransform(indicator=indicator))
-        return env
-
-    eval_seed = cfg.seed + 1000
-    env, eval_env = make(cfg.num_envs, cfg.seed), make(cfg.eval_num_envs, eval_seed)
-    observed = normalizer.apply_to(demos[:]) if normalizer is not None else demos[:]
-    if absorbing is not None:
-        observed = absorbing.add_indicator(observed)  # the demonstrations as the actor sees them
-    expert = absorbing.absorb(observed) if absorbing is not None else observed
-    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]),
-                                           batch_size=cfg.discriminator_optim.batch_size)
-    expert_buffer.extend(expert)
-
-    if method == "airl":
-        disc_loss = build_airl_loss(cfg.airl, cfg.discriminator_loss, env, gamma=cfg.sac.gamma)
-        # The sample-time reward reads f(s, a, s') or g(s, a), never the logit f - log π: the replay
-        # buffer's log π is the behaviour policy's. Its parameters are the loss's g and h.
-        discriminator = disc_loss.reward_module(cfg.airl.get("reward", "f"))
-    else:
-        discriminator = build_discriminator(cfg.discriminator, env)
-        disc_loss = DiscriminatorLoss(discriminator, **cfg.discriminator_loss)
-    disc_optimizer = adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
-    # Rewards at sample time, from the discriminator as it is now (DAC): the stored ones are ignored.
-    reward = DiscriminatorReward(discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
-    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size,
-                                    transform=reward)
-    if generator == "sac":
-        actor = build_actor(cfg.policy, env)
-    else:
-        actor = build_deterministic_actor({k: v for k, v in cfg.policy.items() if k != "distribution"}, env)
-    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
-    warm = cfg.get("bc_warm_start") or {}
-    if warm.get("updates", 0) and not run.will_resume():  # before the updater: TD3's target actor copies it
-        bc_warm_start(actor, observed, env, updates=int(warm["updates"]), lr=float(warm.get("lr", 1e-3)),
-                      batch_size=int(warm.get("batch_size", 256)))
-    if generator == "sac":
-        # No entropy bonus in the absorbing state (ilrl.envs.transforms): absorbing_entropy=true is plain SAC.
-        no_entropy_key = NEXT_ABSORBING if absorbing is not None and not cfg.get("absorbing_entropy", False) else None
-        updater = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched,
-                                         no_entropy_key=no_entropy_key)
-        behaviour = actor
-    else:
-        updater = TD3Updater.from_config(actor, qvalue, cfg.td3, action_spec=env.action_spec_unbatched)
-        noise = AdditiveGaussianModule(env.action_spec_unbatched, sigma_init=cfg.exploration_noise,
-                                       sigma_end=cfg.exploration_noise, annealing_num_steps=1)
-        behaviour = TensorDictSequential(actor, noise)
-    # dac_sac's checkpoint names (``sac`` for its updater) are kept, so older DAC-SAC runs resume.
-    run.register(actor=actor, **{generator: updater}, discriminator=discriminator, disc_optimizer=disc_optimizer,
-                 buffer=buffer, **register_env_state(env, normalizer))
-    batches = MixedBatches(buffer, expert_buffer, reward, batch_size=cfg.batch_size,
-                           expert_mix=float(cfg.get("expert_mix", 0.0)))
-
-    def discriminator_pair() -> TensorDictBase:
-        # GAIL's D reads its in_keys alone; AIRL's pair also feeds the policy's log π below.
-        pair = discriminator_batch(expert_buffer, buffer, None if method == "airl" else discriminator.in_keys)
-        if method == "airl":  # the current policy's log π(a|s) of the stored actions, on both groups
-            for group in (keys.EXPERT, keys.POLICY):
-                pair[group, keys.SAMPLE_LOG_PROB] = policy_log_prob(actor, pair[group])
-        return pair
-
-    def update() -> dict:
-        stats = {}
-        if run.counters["updates"] % cfg.discriminator_optim.every == 0:
-            stats = optimizer_step(disc_loss(discriminator_pair()), disc_optimizer)
-        return {**updater.update(batches.sample()), **stats}
-
-    collector = build_collector(env, behaviour, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
-                                init_random_frames=cfg.init_random_frames, options=cfg.get("collector"),
-                                seed=cfg.seed)
-
-    def evaluation(**reference) -> dict:  # the same start states every time (the eval env's seed)
-        return evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-
-    off_policy_loop(run, collector=collector, buffer=buffer, update=update, evaluation=evaluation,
-                    total_frames=cfg.total_frames, frames_per_batch=cfg.frames_per_batch,
-                    init_random_frames=cfg.init_random_frames, utd_ratio=cfg.utd_ratio, eval_every=cfg.eval_every,
-                    preprocess=absorbing.absorb if absorbing is not None else None, seed=cfg.seed)
-    if method == "airl":  # the recovered rewards, as recipes/airl/airl_ppo.py saves them
-        torch.save({"g": disc_loss.reward_module("g").state_dict(), "f": disc_loss.reward_module("f").state_dict()},
-                   run.dir / "airl_reward.pt")
-    metrics = evaluation(**({} if cfg.demos.path else reference_returns(cfg.env)))
-    return run.finish(metrics, n_demo_transitions=len(demos))

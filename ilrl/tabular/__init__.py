@@ -1,4 +1,5 @@
-"""Exact tabular imitation learning: the solvers behind source 000's sample-complexity theory.
+"""Exact tabular imitation learning: the solvers behind the sample-complexity theory of
+the lecture "Imitation Learning: An Introduction".
 
 Every solver takes a :class:`ilrl.envs.tabular.FiniteMDP` (or just its sizes, for BC) and expert
 :class:`ilrl.envs.tabular.Trajectories`, and returns a policy tensor ``pi[h, s, a]`` whose value
@@ -11,8 +12,8 @@ and imitation gap the MDP computes exactly.
 * :func:`mimic_md`: the split estimator of eq. (5) matched over BC-consistent policies, an LP.
 * :func:`tail`: the same problem as a game solved by no-regret dynamics (low memory).
 * :func:`maxent_irl`: Ziebart's maximum-entropy IRL, returning a reward and its soft-optimal policy.
-* :func:`maxent_doors`: MaxEnt IRL on source 001's Doors grid as a 3375-state tabular MDP
-  (:func:`doors_mdp`), on the 240-pair protocol, evaluated exactly on the 15 start columns.
+* :func:`maxent_doors`: MaxEnt IRL on the Doors grid of the "Hands-On Imitation Learning" blog as a
+  3375-state tabular MDP (:func:`doors_mdp`), on the 240-pair protocol, evaluated exactly on the 15 start columns.
 """
 
 from ilrl.tabular.bc import behavioral_cloning

@@ -1,4 +1,5 @@
-"""Behavioural cloning by counts, eq. (1) of source 000 (the tabular maximum-likelihood policy)."""
+"""Behavioural cloning by counts, eq. (1) of the lecture "Imitation Learning: An Introduction" (the tabular
+maximum-likelihood policy)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from ilrl.tabular.counts import visit_counts
 
 
 def behavioral_cloning(trajectories: Trajectories, n_states: int, n_actions: int) -> torch.Tensor:
-    """Tabular BC (Pomerleau, 1991; analysed by Rajaraman et al., 2020), eq. (1) of source 000.
+    """Tabular BC (Pomerleau, 1991; analysed by Rajaraman et al., 2020), eq. (1) of the lecture.
 
     ``pi_h(a|s) = #tr_h = (s, a) / sum_a' #tr_h = (s, a')`` where state ``s`` was visited at
     step ``h``, and ``1/|A|`` on unvisited states, separately for every step ``h``. It maximises

@@ -1,4 +1,5 @@
-"""Dataset statistics of expert trajectories: visited states and the empirical occupancy, eq. (2) of source 000."""
+"""Dataset statistics of expert trajectories: visited states and the empirical occupancy, eq. (2) of
+the lecture "Imitation Learning: An Introduction"."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Source 001's Doors grid as an exact tabular MDP, and MaxEnt IRL on it (the row source 001 skipped).
+"""The Doors grid of "Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation Learning"
+as an exact tabular MDP, and MaxEnt IRL on it (the blog's table has no true MaxEnt IRL row).
 
 The state is ``(agent row, agent column, start column)``: 15 * 15 * 15 = 3375 states, indexed
 ``(row * 15 + column) * 15 + start`` (:func:`state_index`). The start column never changes and
@@ -10,7 +11,7 @@ computed with its own helpers (:func:`ilrl.envs.doors.move`, :func:`~ilrl.envs.d
 transitions are deterministic and stored sparse (:meth:`ilrl.envs.tabular.FiniteMDP.deterministic`),
 so values and occupancies are exact and cost milliseconds.
 
-:func:`maxent_doors` runs Ziebart's MaxEnt IRL (:func:`ilrl.tabular.maxent_irl`) on source 001's
+:func:`maxent_doors` runs Ziebart's MaxEnt IRL (:func:`ilrl.tabular.maxent_irl`) on the blog's
 low-data protocol and evaluates the recovered soft-optimal policy exactly, one value per start
 column, which is what the main job's table reports for every other method.
 """
@@ -146,7 +147,7 @@ def doors_features(kind: str = "cells+goal_offset") -> sparse.csr_matrix:
 
 
 def doors_demonstrations(n_transitions: int | None = 240) -> tuple[Trajectories, torch.Tensor]:
-    """Source 001's expert data as tabular trajectories: ``(Trajectories [N, 32], lengths [N])``.
+    """The blog's expert data as tabular trajectories: ``(Trajectories [N, 32], lengths [N])``.
 
     The first ``n_transitions`` state-action pairs of the 15 scripted-expert trajectories ordered
     by start column (:func:`ilrl.experts.expert_demonstrations` and
@@ -216,7 +217,7 @@ def maxent_doors(
 ) -> dict:
     """MaxEnt IRL (Ziebart et al., 2008) on the Doors grid, evaluated exactly on the 15 start columns.
 
-    Trains :func:`ilrl.tabular.maxent_irl` on :func:`doors_demonstrations` (source 001's first 240
+    Trains :func:`ilrl.tabular.maxent_irl` on :func:`doors_demonstrations` (the blog's first 240
     expert pairs; the half trajectory of column 7 enters through its prefix likelihood) with
     :func:`doors_features`, recovers a reward and its soft-optimal policy, and returns the exact
     value of that (stochastic) policy from every start column, in the keys of ``metrics.json``:

@@ -2,7 +2,8 @@
 
 A learner's per-step feature expectation is ``mu_h = sum_{s,a} d_h(s, a) phi_h(s, a)``. With the
 one-hot features ``phi_h(s, a) = e_(s,a)`` it is the occupancy ``d_h`` itself, so matching
-feature expectations is matching state-action distributions, as in source 000's unified form
+feature expectations is matching state-action distributions, as in the unified form of
+the lecture "Imitation Learning: An Introduction",
 ``min_pi sum_h psi(d_h^pi, d_hat_h)``.
 """
 

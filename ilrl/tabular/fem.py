@@ -31,8 +31,9 @@ def feature_expectation_matching(
 
     Minimises ``||mu(pi) - mu_hat_E||_2`` over mixtures of policies, where ``mu`` stacks the
     per-step feature expectations ``mu_h = sum_{s,a} d_h(s, a) phi_h(s, a)`` and ``mu_hat_E``
-    uses the empirical occupancy (source 000 eq. (2)). With the default one-hot features
-    ``phi_h(s, a) = e_(s,a)`` this is ``psi = L2`` distribution matching,
+    uses the empirical occupancy (eq. (2) of the lecture "Imitation Learning: An Introduction").
+    With the default one-hot features ``phi_h(s, a) = e_(s,a)`` this is ``psi = L2`` distribution
+    matching,
     ``min_pi (sum_h ||d_h^pi - d_hat_h||_2^2)^(1/2)``. Each iteration:
 
     1. ``w = mu_hat_E - mu_bar``; stop when ``||w||_2 <= tolerance``;

@@ -45,10 +45,10 @@ def gtal(
 
     The game ``max_pi sum_h min_{w_h in simplex} <w_h, mu_h(pi) - mu_hat_h>`` with per-step
     feature expectations ``mu_h = sum_{s,a} d_h(s, a) phi_h(s, a)`` and ``mu_hat`` from the
-    empirical occupancy (source 000 eq. (2)). The reward player picks one convex combination of
-    features per step (a finite-horizon reward may change with ``h``; the paper's discounted
+    empirical occupancy (eq. (2) of the lecture "Imitation Learning: An Introduction"). The
+    reward player picks one convex combination of features per step (a finite-horizon reward may change with ``h``; the paper's discounted
     setting has one). With the default signed one-hot features (:func:`signed_one_hot_features`)
-    the inner minimum is ``-||d_h^pi - d_hat_h||_inf``, so GTAL is source 000's
+    the inner minimum is ``-||d_h^pi - d_hat_h||_inf``, so GTAL is the lecture's
     ``min_pi sum_h psi(d_h^pi, d_hat_h)`` with ``psi = L_inf``.
 
     Args:

@@ -109,9 +109,9 @@ def maxent_irl(
             ``[H, S, A, K]``, or a scipy sparse ``[S * A, K]`` (large MDPs: the Doors grid);
             ``None``: one-hot ``(s, a)`` features, a free tabular reward.
         lengths: optional int64 ``[N]``: trajectory ``i`` is observed for its first
-            ``lengths[i]`` pairs only (a demonstration cut mid-episode, as in source 001's
-            240-pair protocol); ``states[i, lengths[i]]`` must then hold the state its last
-            observed action led to, and later entries are ignored. The likelihood is that of
+            ``lengths[i]`` pairs only (a demonstration cut mid-episode, as in the Doors
+            240-pair protocol of the "Hands-On Imitation Learning" blog); ``states[i, lengths[i]]``
+            must then hold the state its last observed action led to, and later entries are ignored. The likelihood is that of
             the observed prefix: with the soft-optimal policy ``pi``, the gradient of
             ``sum_{h < L} log pi_h(a_h|s_h)`` is ``sum_{h < L} phi(s_h, a_h) + mu_L(s_L) - mu_0(s_0)``,
             where ``mu_h(s)`` is the policy's expected feature count from state ``s`` at step

@@ -1,4 +1,5 @@
-"""MIMIC-MD (Rajaraman et al., 2020; LP form of Rajaraman et al., 2021), eqs. (4)-(5) of source 000."""
+"""MIMIC-MD (Rajaraman et al., 2020; LP form of Rajaraman et al., 2021), eqs. (4)-(5) of
+the lecture "Imitation Learning: An Introduction"."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from ilrl.tabular.occupancy_lp import OptimalSet, l1_matching
 
 
 class MimicTarget(NamedTuple):
-    """The split estimator of source 000 eq. (5) and the constraint set it comes with.
+    """The split estimator of the lecture's eq. (5) and the constraint set it comes with.
 
     ``target``: ``d_tilde[h, s, a]``, float64 ``[H, S, A]``. ``known``: bool ``[H, S]``, state ``s``
     visited at step ``h`` in ``D1``. ``bc_policy``: BC (eq. (1)) on ``D1``, the expert's action on
@@ -29,7 +30,7 @@ class MimicTarget(NamedTuple):
 
 
 def split_dataset(trajectories: Trajectories) -> tuple[Trajectories, Trajectories]:
-    """Source 000's half cut ``D = D1 u D1^c``: the first ``ceil(N/2)`` trajectories and the rest.
+    """The lecture's half cut ``D = D1 u D1^c``: the first ``ceil(N/2)`` trajectories and the rest.
 
     The trajectories are i.i.d., so a fixed cut is as good as a random one and keeps runs deterministic.
     """
@@ -40,7 +41,7 @@ def split_dataset(trajectories: Trajectories) -> tuple[Trajectories, Trajectorie
 
 
 def mimic_md_estimator(mdp: FiniteMDP, trajectories: Trajectories) -> MimicTarget:
-    """Source 000 eq. (5): ``d_tilde_h(s, a) = red_h(s, a) + blue_hat_h(s, a)``.
+    """The lecture's eq. (5): ``d_tilde_h(s, a) = red_h(s, a) + blue_hat_h(s, a)``.
 
     Split ``D`` into ``D1`` and ``D1^c``. A length-``h`` trajectory prefix is in ``Tr_h^{D1}`` when
     every state ``s_tau`` (``tau <= h``) was visited at step ``tau`` in ``D1``.
@@ -87,9 +88,9 @@ def mimic_md(mdp: FiniteMDP, trajectories: Trajectories, tolerance: float = 1e-9
     Rajaraman et al. (2020), "Toward the Fundamental Limits of Imitation Learning"; the LP form
     is from Rajaraman et al. (2021). ``Pi_BC(D1)`` holds the policies that play the expert's
     (BC on ``D1``) action on every state visited at that step in ``D1``; ``d_tilde`` is the
-    split estimator :func:`mimic_md_estimator` (source 000 eq. (5)). For every policy in
+    split estimator :func:`mimic_md_estimator` (the lecture's eq. (5)). For every policy in
     ``Pi_BC(D1)`` the red part of ``d^pi`` equals the expert's, so matching ``d_tilde`` in
-    total is matching the blue part, as the paper states it. Source 000 gives the estimation
+    total is matching the blue part, as the paper states it. The lecture gives the estimation
     error ``sum_h ||d_tilde_h - d_h^E||_1 <~ min(H^{3/2} |S| / N, H sqrt(|S| / N))``; the paper's
     gap bound is ``~ |S| H^{3/2} / N``. Like VAIL the optimum need not be unique.
 

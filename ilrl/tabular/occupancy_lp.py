@@ -6,14 +6,13 @@ satisfies the flow constraints ``sum_a d_0(s, a) = rho(s)`` and
 normalising ``d`` (:func:`ilrl.envs.tabular.policy_from_occupancy`). Distribution-matching
 imitation with known transitions (VAIL, MIMIC-MD, GTAL) is an LP over this polytope.
 
-The L1 matching optimum is often not unique (source 000's two-state example has a whole interval
-of optimal policies), so :func:`l1_matching` returns the solver's optimum and, from two more LPs
-over the optimal set, the optima of highest and lowest true value.
+The L1 matching optimum is often not unique (the two-state example of the lecture "Imitation Learning: An Introduction"
+has a whole interval of optimal policies), so :func:`l1_matching` returns the solver's optimum and,
+from two more LPs over the optimal set, the optima of highest and lowest true value.
 
-How :func:`l1_matching` stays fast (``|S| = 100``, ``|A| = 2``, ``H = 100``: a few tenths of a
-second for all three LPs, where the plain formulation took two to three minutes on Reset Cliff;
-``benchmarks/tabular_speed.py`` and ``BENCHMARKS.md`` have the figures), with the
-answers unchanged:
+How :func:`l1_matching` stays fast at ``|S| = 100``, ``|A| = 2``, ``H = 100`` (orders of magnitude
+faster than the plain formulation on Reset Cliff; ``benchmarks/tabular_speed.py`` measures both and
+``BENCHMARKS.md`` has the figures), with the answers unchanged:
 
 * **Aggregation.** At step ``h``, states whose target row is zero and that have the same
   transition rows, rewards and allowed actions are interchangeable: their cost is their mass
@@ -33,8 +32,8 @@ answers unchanged:
   dual: variables with positive reduced cost sit at their bounds, inequalities with non-zero
   multipliers are tight. The best and worst LPs keep the constraints, change bounds and turn
   the tight inequalities into equalities; the alternative, a constraint ``loss(d) <= L*`` (``optimal_set="loss_cap"``, kept for
-  checking), is one dense row on a degenerate face, and HiGHS took 68 s and 121 s on those two
-  LPs at the size above.
+  checking), is one dense row on a degenerate face, on which HiGHS is far slower at the size
+  above.
 """
 
 from __future__ import annotations
@@ -323,7 +322,7 @@ def l1_matching(
     Two further LPs maximise and minimise the true value ``sum d * r`` over the optimal set.
     The LP is the aggregated, shared-row, w-form one of the module notes.
 
-    Example (source 000's two-state example: every pi(a1|s1) in [0.8, 1] is optimal):
+    Example (the lecture's two-state example: every pi(a1|s1) in [0.8, 1] is optimal):
         >>> from ilrl.envs.tabular import StandardImitation
         >>> mdp = StandardImitation(n_states=2, n_actions=2, horizon=1)
         >>> target = torch.tensor([[[0.4, 0.0], [0.6, 0.0]]], dtype=torch.float64)

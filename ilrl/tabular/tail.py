@@ -30,8 +30,8 @@ def tail(
     The MIMIC-MD problem (:func:`ilrl.tabular.mimic_md.mimic_md`) written as a game,
     ``min_{pi in Pi_BC(D1)} max_{||w||_inf <= 1} sum_h <w_h, d_tilde_h - d_h^pi>``, whose inner
     maximum is the L1 loss. Instead of an LP with ``O(H |S| |A|)`` rows it keeps only ``w`` and
-    the policy (source 000: "polynomial in solving an eps-approximate solution but its space
-    complexity is cheap"). Each iteration:
+    the policy (the lecture "Imitation Learning: An Introduction": "polynomial in solving an
+    eps-approximate solution but its space complexity is cheap"). Each iteration:
 
     * reward player, projected online gradient ascent with per-coordinate AdaGrad steps,
       ``g = d_tilde - d^pi``, ``G += g^2``, ``w <- clip(w + eta_w g / sqrt(G), -1, 1)``;

@@ -43,3 +43,23 @@ def assert_same_transitions(actual, expected):
 @pytest.fixture
 def assert_same():
     return assert_same_transitions
+
+
+def rewrite_set_file(folder, name, data: bytes) -> None:
+    """Replace ``folder/name`` with ``data`` and record it in the set's manifest, as a consistent
+    forgery would: the loader's checks of the content, not of the checksum, must catch it."""
+    import hashlib
+    import json
+    from pathlib import Path
+
+    folder = Path(folder)
+    (folder / name).write_bytes(data)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    entry = manifest["files"].setdefault(name, {})
+    entry.update(bytes=len(data), sha256=hashlib.sha256(data).hexdigest())
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+
+
+@pytest.fixture
+def rewrite_in_set():
+    return rewrite_set_file

@@ -6,10 +6,11 @@ import os
 import pytest
 import torch
 from tensordict import TensorDict
-from torchrl.data import LazyMemmapStorage, ReplayBuffer, TensorDictReplayBuffer
+from torchrl.data import LazyMemmapStorage, TensorDictReplayBuffer
 from torchrl.envs import GymEnv
 
 from ilrl.data import demos as demos_module
+from ilrl.data import storage as storage_module
 from ilrl.data.demos import (
     collect_demonstrations,
     load_demonstrations,
@@ -141,12 +142,16 @@ def test_load_with_n_trajectories(tmp_path, doors_demos, assert_same):
 def test_failed_save_leaves_the_old_set_intact(tmp_path, monkeypatch, doors_demos, small_demos, assert_same):
     path = save_demonstrations(small_demos, tmp_path / "doors")
 
-    def dumps_then_crash(self, target):
-        os.makedirs(target)
-        (target / "half_written.memmap").write_bytes(b"\0" * 16)
-        raise OSError("disk full")
+    real_write = storage_module._write
+    written = []
 
-    monkeypatch.setattr(ReplayBuffer, "dumps", dumps_then_crash)
+    def write_then_crash(target, data):
+        if written:
+            raise OSError("disk full")
+        written.append(target)
+        return real_write(target, data[: len(data) // 2])  # one half-written file, then the crash
+
+    monkeypatch.setattr(storage_module, "_write", write_then_crash)
     with pytest.raises(OSError, match="disk full"):
         save_demonstrations(doors_demos, path)
     monkeypatch.undo()
@@ -177,10 +182,10 @@ def test_load_rejects_a_folder_that_is_not_a_set(tmp_path):
         load_demonstrations(tmp_path / "empty")
 
 
-def test_load_rejects_metadata_that_disagrees_with_the_buffer(tmp_path, small_demos):
+def test_load_rejects_metadata_that_disagrees_with_the_buffer(tmp_path, small_demos, rewrite_in_set):
     path = save_demonstrations(small_demos, tmp_path / "set")
     metadata = json.loads((path / "metadata.json").read_text())
-    (path / "metadata.json").write_text(json.dumps({**metadata, "n_transitions": 0}))
+    rewrite_in_set(path, "metadata.json", json.dumps({**metadata, "n_transitions": 0}).encode())
     with pytest.raises(DemonstrationError, match="n_transitions"):
         load_demonstrations(path)
 
@@ -228,9 +233,10 @@ def test_a_transition_cut_set_cannot_be_saved(tmp_path, doors_demos):
 def test_saved_set_stores_next_observations_only_at_episode_ends(tmp_path, doors_demos, assert_same):
     path = save_demonstrations(doors_demos, tmp_path / "set")
     metadata = json.loads((path / "metadata.json").read_text())
-    assert metadata["format_version"] == 2
+    assert metadata["format_version"] == 3
     assert metadata["n_stored_next_observations"] == 15  # one per episode
-    assert not list((path / "buffer").rglob("next/observation*"))
+    assert not list((path / "transitions").rglob("next/observation*"))
+    assert (path / "next_observations" / "observation.bin").stat().st_size == 15 * 225 * 4
     assert_same(load_demonstrations(path), doors_demos)
 
 
@@ -256,10 +262,10 @@ def test_version_1_sets_still_load(tmp_path, small_demos, assert_same):
     ({"format_version": 7}, "format_version 7"),
     ({"n_stored_next_observations": 0}, "n_stored_next_observations"),
 ])
-def test_load_rejects_a_bad_format_field(tmp_path, small_demos, change, message):
+def test_load_rejects_a_bad_format_field(tmp_path, small_demos, change, message, rewrite_in_set):
     path = save_demonstrations(small_demos, tmp_path / "set")
     metadata = json.loads((path / "metadata.json").read_text())
-    (path / "metadata.json").write_text(json.dumps({**metadata, **change}))
+    rewrite_in_set(path, "metadata.json", json.dumps({**metadata, **change}).encode())
     with pytest.raises(DemonstrationError, match=message):
         load_demonstrations(path)
 

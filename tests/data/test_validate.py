@@ -115,7 +115,7 @@ def test_observation_shape_must_match_the_env(td):
 def test_action_outside_the_spec_range(td):
     td["action"][7] = 5
     validate_demonstrations(td)  # without an env nothing says 5 is out of range
-    with pytest.raises(DemonstrationError, match=r"'action' at transition 7 \(5\) is outside .*0\.\.4"):
+    with pytest.raises(DemonstrationError, match=r"'action' at transition 7 \(episode 0\) is 5, outside .*0\.\.4"):
         validate_demonstrations(td, DoorsEnv(batch_size=2))
 
 

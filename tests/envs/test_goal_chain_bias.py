@@ -12,7 +12,7 @@ import torch
 
 from ilrl.envs import GoalChainEnv
 from ilrl.envs.goal_chain import GOAL, goal_chain_expert_action
-from ilrl.envs.transforms import AbsorbingStateTransform
+from ilrl.envs.transforms import DEFAULT_INDICATOR, AbsorbingStateTransform
 from ilrl.experts import GoalChainExpert, expert_demonstrations
 from ilrl.rewards.functional import reward_function
 
@@ -27,7 +27,7 @@ def hand_made_logits(observation, action, absorbing_logit):
     expert_like = (action - goal_chain_expert_action(position)).abs() < 0.05
     logits = torch.where(expert_like, EXPERT_LOGIT, OTHER_LOGIT)
     if observation.shape[-1] == 2:
-        logits = torch.where(observation[..., 1:] == 1, absorbing_logit, logits)
+        logits = torch.where(observation[..., 1:] == DEFAULT_INDICATOR, absorbing_logit, logits)
     return logits
 
 
@@ -60,7 +60,7 @@ def value(transitions, form, *, absorbing: bool, absorbing_logit: float = EXPERT
     rewards = reward_function(form)(hand_made_logits(transitions["observation"], transitions["action"],
                                                      absorbing_logit)).flatten()
     discounts = GAMMA ** torch.arange(len(rewards), dtype=torch.float64)
-    if absorbing and transitions["observation"][-1, -1] == 1:  # the self-loop, forever
+    if absorbing and transitions["observation"][-1, -1] == DEFAULT_INDICATOR:  # the self-loop, forever
         discounts[-1] = discounts[-1] / (1 - GAMMA)
     return float((discounts * rewards.double()).sum())
 
@@ -76,7 +76,7 @@ def test_expert_data_ends_in_the_goal_then_the_absorbing_self_loop():
     transform = AbsorbingStateTransform()
     out = transform.absorb(transform.add_indicator(demos))
     assert out.shape[0] == demos.shape[0] + 5
-    absorbing = torch.tensor([0.0, 1.0])
+    absorbing = torch.tensor([0.0, DEFAULT_INDICATOR])
     assert not out["next", "terminated"].any()  # values bootstrap through the absorbing state
     into = out[: demos.shape[0]][terminal]  # the transitions into the goal now lead to the absorbing state
     assert (into["next", "observation"] == absorbing).all() and into["observation"][:, 1].eq(0).all()

@@ -1,14 +1,15 @@
 """The RIL-Co recipe (tiny budgets): RIL-Co and the GAIL baseline on one saved noisy set, their
-diagnostic curves and ``diagnose.py`` on their checkpoints, and the comparison sweep's quick mode
-(CSV, figure, resume by skipping finished runs)."""
+diagnostic curves and ``experiments/rilco/diagnose.py`` on their checkpoints, and the comparison
+sweep's quick mode (CSV, figure, resume by skipping finished runs)."""
 
 import json
 import math
+from pathlib import Path
 
 import pytest
 
 from ilrl import recipes
-from ilrl.recipes import available_recipes, run_recipe
+from ilrl.recipes import run_recipe
 
 SMOKE = ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1", "eval_num_envs=1",
          "demos.n_expert_samples=2000"]
@@ -76,8 +77,12 @@ def test_rilco_and_gail_on_the_same_noisy_demonstrations(tmp_path):
         diagnose.diagnose(tmp_path / "empty")
 
 
+EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments" / "rilco"
+
+
 def load_script(name):
-    return recipes.load_script(available_recipes()["rilco_ppo"].parent / f"{name}.py", f"rilco_{name}")
+    """One of the RIL-Co study's scripts (``experiments/rilco/<name>.py``), which are not recipes."""
+    return recipes.load_script(EXPERIMENTS / f"{name}.py", f"rilco_{name}")
 
 
 def load_compare():

@@ -1,17 +1,17 @@
-"""recipes/dac/termination_bias.py in quick mode: DAC-SAC runs on the goal chain with absorbing
+"""experiments/dac/termination_bias.py in quick mode: DAC-SAC runs on the goal chain with absorbing
 states on and off, the table (CSV, Markdown), the figure, and resuming by skipping finished runs."""
 
 import csv
-import importlib.util
+from pathlib import Path
 
-from ilrl.recipes import available_recipes, recipes_root
+from ilrl.recipes import available_recipes
+from ilrl.recipes import load_script as load_file
+
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "dac" / "termination_bias.py"
 
 
 def load_script():
-    spec = importlib.util.spec_from_file_location("termination_bias", recipes_root() / "dac" / "termination_bias.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_file(SCRIPT, "termination_bias")
 
 
 def test_outcomes_read_the_goal_chain_returns():

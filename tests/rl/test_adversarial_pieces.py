@@ -143,3 +143,33 @@ def test_bc_warm_start_batch_size_reaches_the_clone(tmp_path, component_state):
         actors[name] = component_state(tmp_path / name, "actor")
     assert all(torch.equal(actors["a"][k], actors["b"][k]) for k in actors["a"])
     assert any(not torch.equal(actors["a"][k], actors["c"][k]) for k in actors["a"])
+
+
+def test_discriminator_trainer_rejects_bad_input():
+    loss = DiscriminatorLoss(make_discriminator(2, 1))
+    optimizer = torch.optim.SGD(loss.parameters(), lr=0.0)
+    with pytest.raises(ValueError, match="batch_size"):
+        DiscriminatorTrainer(loss, optimizer, transitions(8), batch_size=0)
+    with pytest.raises(TypeError, match="expert"):
+        DiscriminatorTrainer(loss, optimizer, transitions(8).reshape(2, 4), batch_size=4)
+    with pytest.raises(RuntimeError, match="observe"):
+        DiscriminatorTrainer(loss, optimizer, transitions(8), batch_size=4).step()
+
+
+def test_iteration_metrics_and_eval_curves_name_what_a_recipe_logs():
+    from ilrl.rl.adversarial import eval_curves, iteration_metrics
+
+    done = torch.tensor([[False, True, False, True]]).unsqueeze(-1)
+    batch = TensorDict({"scale": torch.full((1, 4, 1), 0.5),
+                        "next": {"done": done, "env_reward": torch.tensor([[1.0, 2.0, 3.0, 5.0]]).unsqueeze(-1)}},
+                       [1, 4])
+    metrics = iteration_metrics({"loss_critic": 1.0, "kl_approx": 0.1}, batch,
+                                {"loss_discriminator": 0.7, "expert_accuracy": 0.9}, {"posterior_accuracy": 1.0})
+    assert metrics == {"loss/loss_critic": 1.0, "train/ppo_kl_approx": 0.1, "train/policy_scale_mean": 0.5,
+                       "loss/loss_discriminator": 0.7, "train/expert_accuracy": 0.9,
+                       "train/posterior_accuracy": 1.0, "train/env_return_mean": 5.5}
+    with pytest.raises(KeyError, match="env_reward"):
+        iteration_metrics({}, batch.exclude(("next", "env_reward")))
+    assert eval_curves({"return_mean": 1.0, "mode_accuracy": None, "returns": [1.0]}) == {"eval/return_mean": 1.0}
+    with pytest.raises(TypeError, match="mapping"):
+        eval_curves([1.0])
