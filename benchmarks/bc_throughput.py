@@ -60,11 +60,11 @@ from torch.nn import functional as F
 from torchrl.data import Bounded, LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.modules import MLP
 
+from ilrl.data.replay import stored_sample
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
 from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import adam, optimizer_step
-from ilrl.rl.offpolicy import stored_sample
 
 OBS_DIM, ACT_DIM, HIDDEN = 17, 6, (256, 256)
 LR = 3e-4

@@ -14,27 +14,27 @@
   ``build_actor``'s 64x64 tanh tanh-Gaussian policy (``recipes/ppo/config.yaml``'s ``policy``),
   sampling actions; one chunk is one collector batch of ``--frames`` frames (2048 in the recipe).
 - ilrl over TorchRL's wrapper, N envs: the same collector and policy over ``GymWrapper`` +
-  ``DoubleToFloat`` + ``StepCounter`` (``ilrl.envs.vector.torchrl_vector_env``, make_env's path before
-  ``VectorGymEnv``; the same TensorDicts, ``tests/envs/test_vector.py``).
+  ``DoubleToFloat`` + ``StepCounter`` (``ilrl.envs.vector.torchrl_vector_env``: TorchRL's own wrapper
+  in place of ``VectorGymEnv``; the same TensorDicts, ``tests/envs/test_vector.py``).
 - ilrl through ``SyncVectorEnv.step``, N envs (``--vector-step-rows``): make_env's env with
-  ``VectorGymEnv(step_sub_envs=False)``, its path before session 10 (gymnasium's vector step, which
-  also merges the sub-envs' info dicts); the same TensorDicts.
+  ``VectorGymEnv(step_sub_envs=False)``, which steps through gymnasium's vector step (it also merges
+  the sub-envs' info dicts) instead of each sub-env's own ``step``; the same TensorDicts.
 - ilrl in TorchRL's ``TransformedEnv``, N envs (``--transformed-env-rows``): make_env's ``VectorGymEnv`` in a
   plain ``TransformedEnv`` with an empty ``Compose``, so every step goes through ``EnvBase.step`` and
-  ``step_mdp`` rather than ``LeanTransformedEnv``'s written-out path (before session 13); the same TensorDicts.
+  ``step_mdp`` rather than ``LeanTransformedEnv``'s written-out path; the same TensorDicts.
 - ilrl, random policy, N envs: the same collector with ``policy=None`` (TorchRL's random policy): the
   env path without the network, so that the MLP rows split into simulators + TorchRL plumbing + policy.
 - TorchRL ``GymEnv`` + ``Collector``, 1 env: ``TransformedEnv(GymEnv("HalfCheetah-v5"), DoubleToFloat())``
-  and a plain ``Collector`` with the same policy (DESIGN.md's reference figure: ~1.66k steps/s).
+  and a plain ``Collector`` with the same policy: TorchRL's own path, the reference for ilrl's.
 
 Every row is timed in chunks of about ``--frames`` simulator steps; the repeats interleave the rows
 (the order rotates each repeat) and the table reports medians. Ratios divide by the single-env
 gymnasium loop's median from the same run; each chunk also records this process's CPU time
 (``time.process_time``; everything runs in this one process, one torch thread), whose ratio moves
-less when other jobs preempt the benchmark. The issue's target: the ilrl MLP-policy collector at
->= 0.5x raw single-env gymnasium.
+less when other jobs preempt the benchmark. The figure to read: the ilrl MLP-policy collector's
+ratio to raw single-env gymnasium (ilrl aims at >= 0.5x).
 
-    python benchmarks/collection_throughput.py            # ~3 min under load; markdown table + JSON
+    python benchmarks/collection_throughput.py            # a few minutes; markdown table + JSON
     python benchmarks/collection_throughput.py --quick    # smoke test, a few seconds
     python benchmarks/collection_throughput.py --profile 8   # also cProfile the ilrl MLP collector at 8 envs
 """
@@ -110,16 +110,16 @@ def make_policy(env):
 
 def ilrl_collector(num_envs: int, frames: int, seed: int, mlp: bool, direct_sampler: bool = True,
                    torchrl_wrapper: bool = False, vector_step: bool = False, transformed_env: bool = False):
-    if torchrl_wrapper:  # make_env's gym path before session 7: GymWrapper + DoubleToFloat + StepCounter
+    if torchrl_wrapper:  # TorchRL's wrapper, not VectorGymEnv: GymWrapper + DoubleToFloat + StepCounter
         env = torchrl_vector_env(sync_vector_env(functools.partial(gym.make, ENV), num_envs))
         env.set_seed(seed)
-    elif vector_step:  # make_env's gym path before session 10: VectorGymEnv through SyncVectorEnv.step
+    elif vector_step:  # VectorGymEnv through SyncVectorEnv.step instead of each sub-env's step
         env = TransformedEnv(VectorGymEnv(sync_vector_env(functools.partial(gym.make, ENV), num_envs),
                                           step_sub_envs=False))
         env.set_seed(seed)
     else:
         env = make_env(f"gym:{ENV}", num_envs=num_envs, seed=seed)
-        if transformed_env:  # before session 13's lean step: TorchRL's TransformedEnv step and step_mdp
+        if transformed_env:  # TorchRL's TransformedEnv step and step_mdp instead of LeanTransformedEnv's
             env = TransformedEnv(env.base_env, Compose())
     return build_collector(env, make_policy(env) if mlp else None, frames_per_batch=frames, seed=seed,
                            direct_sampler=direct_sampler)
@@ -163,13 +163,13 @@ def main(argv: list[str] | None = None) -> dict:
                         help="skip the ilrl MLP rows that sample through the ProbabilisticActor (direct_sampler=False)")
     parser.add_argument("--no-wrapper-rows", action="store_true",
                         help="skip the ilrl MLP rows over TorchRL's GymWrapper + DoubleToFloat + StepCounter "
-                             "(make_env's path before VectorGymEnv)")
+                             "(TorchRL's wrapper in place of VectorGymEnv)")
     parser.add_argument("--vector-step-rows", action="store_true",
                         help="add ilrl MLP rows whose VectorGymEnv steps through SyncVectorEnv.step "
-                             "(step_sub_envs=False, make_env's path before session 10)")
+                             "(step_sub_envs=False, gymnasium's vector step)")
     parser.add_argument("--transformed-env-rows", action="store_true",
                         help="add ilrl MLP rows whose VectorGymEnv sits in TorchRL's TransformedEnv, not make_env's "
-                             "LeanTransformedEnv (its step and step_mdp, the path before session 13)")
+                             "LeanTransformedEnv (TorchRL's step and step_mdp)")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--profile", type=int, default=0, metavar="N",
                         help="after the table, cProfile the ilrl MLP collector at N envs (0: no profile)")

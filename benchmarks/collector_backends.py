@@ -4,7 +4,7 @@ Default: GAIL-PPO on Doors (egocentric encoding + BC warm start, recipes/gail/RE
 row), 800k env steps per run, seeds 0-2, the single-process collector (64 grids) against Ray
 with 2 local workers (32 grids each: the same 64 simulators and 2048-step batches).
 
-    python benchmarks/collector_backends.py                         # ~1 h on 2 cores
+    python benchmarks/collector_backends.py                         # 3 seeds x 2 backends
     python benchmarks/collector_backends.py --quick                 # smoke: tiny budget, 1 seed
     python benchmarks/collector_backends.py --backends direct ray process --seeds 0 -- total_frames=200000
 

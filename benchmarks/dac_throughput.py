@@ -21,13 +21,13 @@ update, GAIL reward -log(1 - D) = softplus(logit). Rows:
   sample-time transform, an expert buffer, ``DiscriminatorLoss`` and ``optimizer_step``; one update
   is the recipe's ``update()`` (a discriminator step on an expert and an agent sample drawn by
   ``discriminator_batch``: ``stored_sample`` of the discriminator's input fields, without the reward
-  transform; then ``sac.update(MixedBatches.sample())``, the
+  transform; then ``sac.update(MixedBatchSampler.sample())``, the
   agent sample rewarded by the transform). Its Adams are ilrl's (fused).
 - plain PyTorch SAC / ilrl SAC: the same two without the discriminator (a buffer of stored rewards;
   ilrl samples it by ``stored_sample``, as the SAC and TD3 recipes do).
 - ilrl DAC / SAC with ``SACUpdater(direct=False)``: the SAC update through torchrl's
-  ``SACLoss.forward`` (what ``SACUpdater`` ran before its direct path), for a before/after in the
-  same run; ``--no-before`` skips them.
+  ``SACLoss.forward`` (``SACUpdater``'s general path), against its direct path in the same run;
+  ``--no-before`` skips them.
 
 A consistency check runs first: with the ilrl networks' weights copied into the plain ones and the
 same random seed, the plain loop's SAC losses, discriminator loss (with penalty) and rewards must
@@ -65,13 +65,13 @@ from torch.nn import functional as F
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.builders import build_actor, build_discriminator, build_env, build_state_action_value
+from ilrl.data.replay import MixedBatchSampler, stored_sample
 from ilrl.envs.transforms import AbsorbingStateTransform
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward
 from ilrl.rl import SACUpdater
-from ilrl.rl.dac import MixedBatches, discriminator_batch
-from ilrl.rl.offpolicy import stored_sample
+from ilrl.rl.dac import discriminator_batch
 
 REPO = Path(__file__).resolve().parents[1]
 RECIPE_CONFIG = REPO / "recipes" / "dac" / "config.yaml"
@@ -138,8 +138,7 @@ def random_transitions(n: int, obs_dim: int, act_dim: int, absorbing: bool, seed
 
 class IlrlDAC:
     """The recipe's objects and its ``update()``, on pre-filled buffers: the recipe builds them
-    inside its training function (``recipes/dac/dac_sac.py``, whose wiring is moving to
-    ``ilrl.rl.dac.train_dac``), next to the env and collector; this repeats the minimal calls of
+    in its script (``recipes/dac/dac_sac.py``), next to the env and collector; this repeats the minimal calls of
     its ``method=gail`` path (a discriminator step on an expert sample and an agent sample, then
     the actor-critic update on a rewarded agent sample)."""
 
@@ -160,9 +159,10 @@ class IlrlDAC:
         self.buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(agent.shape[0]), batch_size=cfg.batch_size,
                                              transform=transform)
         self.buffer.extend(agent)
-        # The recipes' actor-critic batches: MixedBatches (DAC) and stored_sample (plain SAC).
-        self.batches = (MixedBatches(self.buffer, self.expert_buffer, transform, batch_size=cfg.batch_size,
-                                     expert_mix=float(cfg.get("expert_mix", 0.0)))
+        # The recipes' actor-critic batches: MixedBatchSampler (DAC) and stored_sample (plain SAC).
+        self.batches = (MixedBatchSampler(self.buffer, self.expert_buffer, batch_size=cfg.batch_size,
+                                          expert_fraction=float(cfg.get("expert_mix", 0.0)),
+                                          agent_reward=transform, expert_reward=transform)
                         if discriminator else None)
         self.actor = build_actor(cfg.policy, env)
         self.qvalue = build_state_action_value(cfg.critic, env)
@@ -420,7 +420,7 @@ def time_pieces(cfg, env, obs_dim: int, act_dim: int, agent: TensorDict, expert:
         "SAC update on a fixed batch, plain": lambda: plain_sac.update(*tensors),
         "discriminator step on a fixed pair, ilrl": lambda: optimizer_step(ilrl.disc_loss(pair), ilrl.disc_optimizer),
         "discriminator step on a fixed pair, plain": lambda: disc.step(*groups),
-        "agent sample + sample-time reward, ilrl (MixedBatches)": ilrl.batches.sample,
+        "agent sample + sample-time reward, ilrl (MixedBatchSampler)": ilrl.batches.sample,
         "agent sample, no transform, ilrl (stored_sample)": lambda: stored_sample(sacloss.buffer),
         "expert sample, ilrl (stored_sample)": lambda: stored_sample(ilrl.expert_buffer),
         "agent sample + sample-time reward, TensorDictReplayBuffer.sample()": ilrl.buffer.sample,
@@ -527,7 +527,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--plain-fused-adam", action="store_true",
                         help="the plain loop steps fused Adams (ilrl's default) instead of PyTorch's default")
     parser.add_argument("--no-before", action="store_true",
-                        help="skip the SACUpdater(direct=False) rows (torchrl's SACLoss.forward, the path before)")
+                        help="skip the SACUpdater(direct=False) rows (torchrl's SACLoss.forward, "
+                             "SACUpdater's general path)")
     parser.add_argument("--pieces", action="store_true",
                         help="then time an update's parts alone (SAC losses, SAC update, discriminator step, samples)")
     parser.add_argument("--config", default=str(RECIPE_CONFIG), help="the DAC recipe config to read sizes from")

@@ -15,7 +15,7 @@ collector batch = 4096 x 32 frames, one full episode of every grid).
 Each row is timed in chunks; repeats interleave the rows (the order rotates) and the table gives the
 median chunk. Two ratio columns, both from the same run: against the batch-1 random rollout (what
 batching buys) and against ``env.rollout`` of the same policy at the same batch size (what the
-hand-written loop saves or costs). One torch thread (DESIGN.md: collection runs single-threaded).
+hand-written loop saves or costs). One torch thread (ilrl's collection runs single-threaded).
 
     python benchmarks/doors_throughput.py            # a minute or two; markdown table + JSON
     python benchmarks/doors_throughput.py --quick    # smoke test, a few seconds
@@ -40,7 +40,7 @@ from ilrl.envs.doors import HORIZON
 from ilrl.experts import DoorsExpert
 
 REPO = Path(__file__).resolve().parents[1]
-# TorchRL steps per timed chunk at each batch size: about 0.1-0.3 s of work each on this machine.
+# TorchRL steps per timed chunk at each batch size: chunks of similar length at every batch size.
 DEFAULT_STEPS = {1: 512, 64: 256, 4096: 32}
 QUICK_STEPS = {1: 32, 64: 32}
 

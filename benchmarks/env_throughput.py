@@ -1,6 +1,6 @@
 """Simulator steps per second of ``make_env`` against raw gymnasium / dm-control, in one run.
 
-Random actions, no policy, one torch thread (DESIGN.md: collection runs single-threaded). Each
+Random actions, no policy, one torch thread (ilrl's collection runs single-threaded). Each
 TorchRL row is ``env.rollout`` over ``num_envs`` simulators; "steps" always counts simulator steps
 (TorchRL steps x num_envs). The ratio column divides by the raw single-env loop measured in the same
 run, so the table stays comparable across machines.

@@ -3,7 +3,7 @@ updates + reward rewrite + PPO update): ilrl's GAIL recipe beside ilrl's plain P
 discriminator's overhead) and beside HumanCompatibleAI/imitation's GAIL, plus the discriminator
 update with gradient penalty against a plain PyTorch loop, all measured side by side in one run.
 
-Sizes are imitation's (the adversarial-imitation issue's "matching settings"), put over
+Sizes are imitation's (its GAIL settings, matched), put over
 ``recipes/gail/config.yaml`` (read, never changed) for everything else: 4 envs x 1024 steps per
 round (``frames_per_batch`` 4096), PPO minibatch 64, 5 epochs, 8 discriminator updates per round
 on 1024 expert + 1024 policy transitions each (``demo_batch_size`` 1024: the default of imitation's
@@ -58,7 +58,7 @@ Every row is timed in chunks (``--rounds`` rounds, or ``--disc-updates`` discrim
 repeats interleave all rows (the order rotates each repeat), after one warm-up chunk each; the
 tables report medians. Each chunk also records its process's CPU time (``time.process_time``; the
 imitation worker reports its own), whose ratio moves less when other jobs preempt the benchmark.
-The issue's targets: ilrl GAIL-PPO >= 2x imitation's env steps/s (checked for the eager recipe and
+ilrl's targets: GAIL-PPO >= 2x imitation's env steps/s (checked for the eager recipe and
 for ``ppo.compile=true``), and ilrl's discriminator step >= 0.9x the plain loop's.
 
     python benchmarks/gail_throughput.py                    # ~2-3 min; markdown tables + JSON
@@ -103,7 +103,7 @@ ENV = "gym:HalfCheetah-v5"
 REPO = Path(__file__).resolve().parents[1]
 RECIPE_CONFIG = REPO / "recipes" / "gail" / "config.yaml"
 IMITATION_PYTHON = REPO / "benchmarks" / ".venv-imitation" / "bin" / "python"
-# imitation's sizes (the "matching settings"); demo_batch_size: its train_adversarial default
+# imitation's sizes (its GAIL settings, matched); demo_batch_size: its train_adversarial default
 SIZES = {"num_envs": 4, "steps_per_env": 1024, "minibatch_size": 64, "epochs": 5, "disc_updates": 8,
          "disc_batch_size": 1024, "n_trajectories": 10}
 QUICK_SIZES = {"num_envs": 4, "steps_per_env": 64, "minibatch_size": 64, "epochs": 2, "disc_updates": 2,

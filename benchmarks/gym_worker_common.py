@@ -29,7 +29,8 @@ def versions() -> dict:
 
 
 def raw_step_cpu_us(env_id: str, steps: int = 1000) -> float:
-    """CPU microseconds per raw ``env.step`` (one fixed random action; the resets included)."""
+    """CPU time per raw ``env.step`` in units of 1e-6 s, the name's ``us`` (one fixed random action;
+    the resets included)."""
     env = gym.make(env_id)
     env.reset(seed=0)
     action = env.action_space.sample()

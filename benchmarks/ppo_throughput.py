@@ -37,8 +37,8 @@ Every row is timed in chunks of ``--iterations`` PPO iterations; the repeats int
 order alternates each repeat), the table reports medians and each chunk's split into collection
 and update time; ratios divide by the plain loop's median from the same run. Each chunk also
 records this process's CPU time (``time.process_time``; everything runs in this one process, one
-torch thread), whose ratio moves less when other jobs preempt the benchmark. The issue's target:
-ilrl at >= 0.9x the plain loop.
+torch thread), whose ratio moves less when other jobs preempt the benchmark. ilrl's target:
+>= 0.9x the plain loop.
 
     python benchmarks/ppo_throughput.py                   # ~1 min; markdown table + JSON
     python benchmarks/ppo_throughput.py --num-envs 8 64   # also the config's num_envs

@@ -3,7 +3,7 @@
 1. The VAIL LP (``ilrl.tabular.vail``: the matching LP and the best / worst LPs over its optimal
    set) on Reset Cliff and Standard Imitation, split into build / solver LP / best LP / worst LP,
    for N in {10, 100, 1000} and a uniform or the lower-bound rho. ``--before`` adds the
-   formulation this replaced (d - target = u - v on the matched entries, one flow row per
+   plain formulation (d - target = u - v on the matched entries, one flow row per
    state and step with dense reset rows, the optimal set as a loss cap): minutes on Reset Cliff.
 2. TAIL (``ilrl.tabular.tail``, no-regret iterations) against the MIMIC-MD LP it approximates
    (``ilrl.tabular.mimic_md``) on a random MDP of that size (dense random transitions, where no
@@ -16,7 +16,7 @@ Times are wall-clock seconds with one thread (median of ``--repeats`` runs) and,
 CPU seconds of this process (less sensitive to other jobs on the machine).
 
     python benchmarks/tabular_speed.py                    # VAIL grid + TAIL vs LP, a few minutes
-    python benchmarks/tabular_speed.py --before --recipe  # + the old formulation and the figure set
+    python benchmarks/tabular_speed.py --before --recipe  # + the plain formulation and the figure set
     python benchmarks/tabular_speed.py --quick            # smoke test (small sizes, seconds)
 """
 
@@ -76,7 +76,7 @@ def vail_breakdown(mdp: FiniteMDP, data) -> dict:
 
 
 def plain_vail(mdp: FiniteMDP, data) -> dict:
-    """The formulation ``l1_matching`` used before: split slacks on the matched entries, every state's
+    """The plain formulation of ``l1_matching``'s LP: split slacks on the matched entries, every state's
     flow row (dense reset rows on Reset Cliff), the optimal set as a loss cap (one dense row)."""
     target = empirical_occupancy(data, mdp.n_states, mdp.n_actions).reshape(-1).numpy()
     start = time.perf_counter()
@@ -171,8 +171,8 @@ def markdown(report: dict) -> str:
                      f"| {r['nonzeros']} | {r['solver_gap']:.4f} / {r['best_gap']:.4f} / {r['worst_gap']:.4f} |")
     before = [r for r in report["vail"] if "before" in r]
     if before:
-        lines += ["", "Before (plain formulation, loss-cap optimal set), same datasets:", "",
-                  "| instance | N | total | build | solver LP | best LP | worst LP | non-zeros | loss before / after | worst gap before / after |",
+        lines += ["", "Plain formulation (split slacks, loss-cap optimal set), same datasets:", "",
+                  "| instance | N | total | build | solver LP | best LP | worst LP | non-zeros | loss plain / ilrl | worst gap plain / ilrl |",
                   "|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
         for r in before:
             b = r["before"]

@@ -1,7 +1,11 @@
-"""Behavioural cloning (BC, and BC with entropy) from demonstrations.
+"""Behavioural cloning (BC, and BC with entropy) from demonstrations. "Hands-On IL" is the blog
+"Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation Learning", whose
+Doors table the Doors defaults reproduce.
 
-    python recipes/bc/bc.py                                   # Doors, source 001's 240 pairs
-    python recipes/bc/bc.py loss.entropy_coef=0.5             # BC with entropy (source 001's MaxEnt row)
+    for each update: a minibatch of demonstrations; minimise -log π(a | s) (- entropy_coef · H(π))
+
+    python recipes/bc/bc.py                                   # Doors, 240 expert pairs (Hands-On IL's protocol)
+    python recipes/bc/bc.py loss.entropy_coef=0.5             # BC with entropy (Hands-On IL's MaxEnt row)
     python recipes/bc/bc.py env=gym:Hopper-v5 demos.path=... normalize=true demos.n_transitions=null
     python recipes/bc/bc.py env=gym:Pendulum-v1 demos.noise_rate=0.4 demos.n_transitions=null normalize=true
 """
@@ -24,12 +28,12 @@ from ilrl.builders import (
 )
 from ilrl.data import build_noisy_demonstrations, save_demonstrations
 from ilrl.data.noisy import NOISY_OPTIONS
+from ilrl.data.replay import stored_sample
 from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import reference_returns
 from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
-from ilrl.rl.offpolicy import stored_sample
 from ilrl.run import Run
 
 

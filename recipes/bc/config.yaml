@@ -8,7 +8,7 @@ seed: 0
 demos:
   path: null            # a set saved by ilrl.data.save_demonstrations; null = the zoo expert (Doors: scripted)
   n_trajectories: null
-  n_transitions: 240    # source 001's low-data protocol: the first 240 pairs of the 15 ordered trajectories
+  n_transitions: 240    # the Hands-On Imitation Learning blog's protocol: the first 240 pairs of the 15 ordered trajectories
   # Noisy demonstrations (ilrl.data.build_noisy_demonstrations, the keys of recipes/rilco's demos.*):
   # noise_rate null = the clean set above; a rate in [0, 1) = the zoo expert's first n_expert_samples
   # transitions mixed with its weaker snapshots (or Gaussian action noise) at that rate, saved under
@@ -27,9 +27,9 @@ policy:
   hidden_sizes: [64, 64]
   activation: tanh
   distribution: null    # null = categorical (discrete) / tanh_normal (bounded continuous)
-  encoding: grid        # Doors only: grid (source 001's flat grid) | egocentric
+  encoding: grid        # Doors only: grid (the blog's flat grid) | egocentric
 loss:
-  entropy_coef: 0.0     # > 0: "BC with entropy" (source 001 used 0.5)
+  entropy_coef: 0.0     # > 0: "BC with entropy" (the blog used 0.5)
 optim:
   name: adam
   lr: 0.001

@@ -1,27 +1,160 @@
-"""DAC on SAC: adversarial imitation off-policy, with the discriminator reward computed when the
-replay buffer is sampled (never stale) and absorbing states after termination. The wiring is
-``ilrl.rl.dac.train_dac`` (shared with ``dac_td3.py``); the options are in ``config.yaml``.
+"""DAC on SAC (Kostrikov et al. 2019, "Discriminator-Actor-Critic: Addressing Sample Inefficiency and
+Reward Bias in Adversarial Imitation Learning", Algorithm 1, with SAC as the actor-critic).
+
+    absorbing states: after a termination (never a truncation) the episode enters an absorbing
+        state that loops forever, in the agent's transitions and the expert's alike
+    every frames_per_batch env steps: collect with π into the replay buffer
+        for each update owed at utd_ratio:
+            every discriminator_optim.every updates: one D step, expert against replay samples
+            one SAC update on a replay batch rewarded by D as it is now (the reward is computed
+                when the batch is sampled, never stored), expert_mix of it expert transitions
+        every eval_every env steps: evaluate π (deterministic, the same start states every time)
 
     python recipes/dac/dac_sac.py                                    # InvertedPendulum-v5, zoo demos
     python recipes/dac/dac_sac.py absorbing=false reward.form=log_d  # the termination-biased variant
     python recipes/dac/dac_sac.py method=airl reward.form=airl       # off-policy AIRL, reward f(s, a, s')
     python recipes/dac/dac_sac.py expert_mix=0.25 bc_warm_start.updates=2000
+
+Every option is in ``config.yaml`` (shared with ``dac_td3.py``). The run machinery (seeding, run
+folder, logger, checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl.run.Run`.
 """
 
 from __future__ import annotations
 
+import math
+
 import hydra
 import torch
 from omegaconf import DictConfig
+from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
+from ilrl.builders import (
+    build_actor,
+    build_airl_loss,
+    build_collector,
+    build_demonstrations,
+    build_discriminator,
+    build_normalizer,
+    build_state_action_value,
+    register_env_state,
+)
+from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.data.replay import MixedBatchSampler
+from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
+from ilrl.evaluation import evaluate
+from ilrl.experts import reference_returns
+from ilrl.objectives import DiscriminatorLoss
+from ilrl.objectives.training import adam, optimizer_step
 from ilrl.recipes import print_result
-from ilrl.rl.dac import train_dac
-from ilrl.run import Run
+from ilrl.rewards import DiscriminatorReward
+from ilrl.rl.dac import (
+    bc_warm_start,
+    build_dac_env,
+    check_dac_config,
+    discriminator_batch,
+    expert_transitions,
+)
+from ilrl.rl.sac import SACUpdater
+from ilrl.run import Run, UpdateBudget
 
 
 def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
-    return train_dac(cfg, Run(cfg, algo="dac"), generator="sac")
+    check_dac_config(cfg, "sac")
+    run = Run(cfg, algo="dac")  # seeds every generator, makes the run folder and the logger
+
+    # Demonstrations, the one observation normalizer, envs with the absorbing indicator.
+    demos = build_demonstrations(cfg.env, cfg.demos)
+    normalizer = build_normalizer(demos, cfg.normalize)
+    absorbing = AbsorbingStateTransform(indicator=cfg.absorbing_indicator) if cfg.absorbing else None
+    indicator = cfg.absorbing_indicator if cfg.absorbing else None
+    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
+    env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
+                        max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
+    eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
+                             max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
+    # The demonstrations as the actor sees them (observed) and with absorbing transitions (expert).
+    observed, expert = expert_transitions(demos, normalizer=normalizer, absorbing=absorbing)
+    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]),
+                                           batch_size=cfg.discriminator_optim.batch_size)
+    expert_buffer.extend(expert)
+
+    # The discriminator: a classifier D(s, a) (method=gail) or AIRL's f = g + γ h(s') - h(s).
+    if cfg.method == "airl":
+        disc_loss = build_airl_loss(cfg.airl, cfg.discriminator_loss, env, gamma=cfg.sac.gamma)
+        # The reward reads f(s, a, s') or g(s, a), never the logit f - log π (the replay buffer's
+        # log π is the behaviour policy's); its parameters are the loss's g and h.
+        discriminator = disc_loss.reward_module(cfg.airl.reward)
+    else:
+        discriminator = build_discriminator(cfg.discriminator, env)
+        disc_loss = DiscriminatorLoss(discriminator, **cfg.discriminator_loss)
+    disc_optimizer = adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
+    # The replay buffer rewards each sampled batch with D as it is at that update (DAC).
+    reward = DiscriminatorReward(discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
+    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size,
+                                    transform=reward)
+
+    # SAC's actor and twin critic (which ignores the action in the absorbing state).
+    actor = build_actor(cfg.policy, env)
+    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
+    warm = cfg.bc_warm_start
+    if warm.updates and not run.will_resume():  # a resumed run restores the cloned actor instead
+        bc_warm_start(actor, observed, env, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size)
+    # No entropy bonus in the absorbing state: it would pay the policy for terminating.
+    no_entropy_key = NEXT_ABSORBING if absorbing is not None and not cfg.absorbing_entropy else None
+    sac = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched,
+                                 no_entropy_key=no_entropy_key)
+    # Actor-critic batches: agent rows and a fraction expert_mix of expert rows, both rewarded by D now.
+    actor_critic_batches = MixedBatchSampler(buffer, expert_buffer, batch_size=cfg.batch_size,
+                                             expert_fraction=cfg.expert_mix, agent_reward=reward, expert_reward=reward)
+    budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
+
+    # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
+    run.register(actor=actor, sac=sac, discriminator=discriminator, disc_optimizer=disc_optimizer, buffer=buffer,
+                 **register_env_state(env, normalizer), budget=budget)
+
+    collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
+                                init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
+    # Episodes in flight at a checkpoint restart from a seeded reset, in the killed run and the full one.
+    restart_episodes_at_checkpoints(run, collector, cfg.seed)
+    collected = batches(collector)
+    eval_period = max(1, cfg.eval_every // cfg.frames_per_batch)
+    # GAIL's D reads its in_keys alone; AIRL's pair also holds what the current log π reads.
+    disc_keys, log_prob_policy = (None, actor) if cfg.method == "airl" else (discriminator.in_keys, None)
+    stats = {}
+    for iteration in run.steps(math.ceil(cfg.total_frames / cfg.frames_per_batch)):
+        # 1. Collect with π (uniform random actions for the first init_random_frames); store the
+        #    transitions with an absorbing self-loop after each termination.
+        transitions = next(collected).reshape(-1)
+        buffer.extend(absorbing.absorb(transitions) if absorbing is not None else transitions)
+        run.counters["env_steps"] += transitions.numel()
+
+        if run.counters["env_steps"] >= cfg.init_random_frames:
+            for _ in range(budget.take(transitions.numel())):
+                # 2. A D step on expert against replay samples, every discriminator_optim.every updates.
+                disc_stats = {}
+                if run.counters["updates"] % cfg.discriminator_optim.every == 0:
+                    pair = discriminator_batch(expert_buffer, buffer, disc_keys, policy=log_prob_policy)
+                    disc_stats = optimizer_step(disc_loss(pair), disc_optimizer)
+                # 3. A SAC update on a batch rewarded by the D just updated.
+                stats = {**sac.update(actor_critic_batches.sample()), **disc_stats}
+                run.counters["updates"] += 1
+        sync_weights(collector)  # the collector's workers act with the new weights
+
+        # 4. Evaluate and log.
+        if (iteration + 1) % eval_period == 0:
+            evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+            run.log({"eval/return_mean": evaluated["return_mean"],
+                     **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
+    collector.shutdown()
+
+    if cfg.method == "airl":  # the recovered rewards, as recipes/airl/airl_ppo.py saves them
+        torch.save({"g": disc_loss.reward_module("g").state_dict(), "f": disc_loss.reward_module("f").state_dict()},
+                   run.dir / "airl_reward.pt")
+    # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
+    reference = {} if cfg.demos.path else reference_returns(cfg.env)
+    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+    return run.finish(metrics, n_demo_transitions=len(demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

@@ -8,7 +8,7 @@ seed: 0
 demos:
   path: null
   n_trajectories: null
-  n_transitions: 240    # start from source 001's low-data set
+  n_transitions: 240    # start from the Hands-On blog's low-data set
 normalize: false
 policy:
   hidden_sizes: [64, 64]

@@ -1,6 +1,6 @@
 """DAgger: dataset aggregation with a scripted or trained expert labelling the learner's states.
 
-    python recipes/dagger/dagger.py                          # Doors, from source 001's 240 pairs
+    python recipes/dagger/dagger.py                          # Doors, from 240 expert pairs
     python recipes/dagger/dagger.py dagger.beta.kind=linear dagger.rounds=6
 """
 

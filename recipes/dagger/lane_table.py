@@ -1,4 +1,5 @@
-"""Source 002's BC-vs-DAgger table on ``lane`` (keep the right lane): mean score against the number of
+"""The BC-vs-DAgger table of "Comparison of Control Methods Based on Imitation Learning for Autonomous
+Driving" on ``lane`` (keep the right lane): mean score against the number of
 trajectories, expert demonstrations for BC, one expert demonstration plus relabelled ones for DAgger.
 
     python recipes/dagger/lane_table.py                      # seeds 0 1 2, k = 1 2 3 5 10 20

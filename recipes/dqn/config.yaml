@@ -1,7 +1,8 @@
 defaults:
   - _self_
   - override hydra/job_logging: stdout
-# DQN with the environment's reward (source 001's off-policy forward-RL baseline on Doors).
+# DQN with the environment's reward (the off-policy forward-RL baseline on Doors of
+# "Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation Learning").
 env: doors
 seed: 0
 num_envs: 64                  # envs stepped together

@@ -8,7 +8,7 @@ seed: 0
 demos:
   path: null
   n_trajectories: null
-  n_transitions: 240           # source 001's low-data protocol on Doors
+  n_transitions: 240           # the Hands-On Imitation Learning blog's low-data protocol on Doors
 normalize: false               # fit the one observation normalizer on the demonstrations
 num_envs: 64
 frames_per_batch: 2048

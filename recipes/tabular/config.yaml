@@ -1,7 +1,7 @@
 defaults:
   - _self_
   - override hydra/job_logging: stdout
-# Sample complexity of tabular imitation (source 000). Every key is read by
+# Sample complexity of tabular imitation ("Imitation Learning: An Introduction", lecture). Every key is read by
 # recipes/tabular/sample_complexity.py; override on the command line, e.g.
 # `python recipes/tabular/sample_complexity.py n_draws=40 instances=[reset_cliff]`.
 seed: 0

@@ -1,4 +1,5 @@
-"""Imitation gap against N and H for BC, VAIL, FEM, GTAL, MIMIC-MD and TAIL on source 000's instances.
+"""Imitation gap against N and H for BC, VAIL, FEM, GTAL, MIMIC-MD and TAIL on the instances of
+"Imitation Learning: An Introduction" (lecture).
 
 Also the exact estimation error ``sum_h ||d_est_h - d_h^E||_1`` of the two occupancy estimates
 the AIL methods match: the empirical one (eq. (2): VAIL, FEM, GTAL) and MIMIC-MD's split
