@@ -67,11 +67,11 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from ilrl.builders import build_actor, build_discriminator, build_env, build_state_action_value
 from ilrl.data.replay import MixedBatchSampler, stored_sample
 from ilrl.envs.transforms import AbsorbingStateTransform
+from ilrl.imitation.dac import discriminator_batch
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rewards import DiscriminatorReward
 from ilrl.rl import SACUpdater
-from ilrl.rl.dac import discriminator_batch
 
 REPO = Path(__file__).resolve().parents[1]
 RECIPE_CONFIG = REPO / "recipes" / "dac" / "config.yaml"

@@ -93,10 +93,10 @@ from torch import nn
 
 from ilrl.builders import build_actor, build_collector, build_demonstrations, build_discriminator, build_value
 from ilrl.collectors.backends import batches, collector_options, sync_weights
+from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import optimizer_step
 from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.adversarial import DiscriminatorTrainer, ImitationSetup
 from ilrl.rl.ppo import PPOUpdater
 
 ENV = "gym:HalfCheetah-v5"
@@ -156,7 +156,7 @@ class IlrlGAIL:
         self.setup = setup = ImitationSetup.from_config(cfg)
         self.discriminator = build_discriminator(cfg.discriminator, setup.env)
         loss = DiscriminatorLoss(self.discriminator, **cfg.discriminator_loss)
-        # ilrl.rl.adversarial.train_adversarial_ppo
+        # ilrl.imitation.adversarial.train_adversarial_ppo
         self.reward = DiscriminatorReward(self.discriminator, reward=cfg.reward.form, clip=cfg.reward.clip,
                                           env_reward_coef=cfg.reward.get("env_coef", 0.0))
         self.actor, critic = build_actor(cfg.policy, setup.env), build_value(cfg.critic, setup.env)

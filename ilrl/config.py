@@ -97,7 +97,8 @@ TYPES: dict[str, Any] = {
     "candidate_ratio": "number",
 }
 # Keys that take null although their default is not null.
-NULLABLE = frozenset({"key_metric", "divergence_factor", "divergence_warmup", "max_grad_norm"})
+NULLABLE = frozenset({"key_metric", "divergence_factor", "divergence_warmup", "max_grad_norm", "n_trajectories",
+                      "n_transitions"})
 
 
 def _at_least(low: float, *, strict: bool = False) -> tuple[Callable[[float], bool], str]:

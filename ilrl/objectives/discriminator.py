@@ -84,7 +84,7 @@ class DiscriminatorLoss(LossModule):
             given, the discriminator's in_keys must be the keys it names (after ``set_keys``);
             ``None`` takes whatever the discriminator reads.
         expert_weight, policy_weight: the balanced-risk weights.
-        diagnostics: compute the detached diagnostics (an attribute; :class:`~ilrl.rl.DiscriminatorTrainer`
+        diagnostics: compute the detached diagnostics (an attribute; :class:`~ilrl.imitation.DiscriminatorTrainer`
             turns it off for the steps it does not report).
 
     Raises (on a call): ``KeyError`` naming a missing group or a discriminator input missing from

@@ -4,8 +4,9 @@ optimiser step."""
 
 from ilrl.data.replay import MixedBatchSampler, mixed_batch, stored_sample
 from ilrl.objectives.training import optimizer_step
+from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.rl.sac import SACUpdater, TD3Updater
 
-__all__ = ["MixedBatchSampler", "PPOUpdater", "SACUpdater", "TD3Updater", "mixed_batch", "optimizer_step",
+__all__ = ["MixedBatchSampler", "PPOUpdater", "PolicyAverage", "SACUpdater", "TD3Updater", "mixed_batch", "optimizer_step",
            "stored_sample"]

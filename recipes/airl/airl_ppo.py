@@ -37,17 +37,17 @@ from ilrl.builders import (
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.data import keys
 from ilrl.evaluation import reward_correlation
-from ilrl.objectives.bc import pretrain_bc
-from ilrl.objectives.training import adam
-from ilrl.recipes import print_result
-from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.adversarial import (
+from ilrl.imitation.adversarial import (
     DiscriminatorTrainer,
     ImitationSetup,
     eval_curves,
     iteration_metrics,
     policy_log_prob,
 )
+from ilrl.objectives.bc import pretrain_bc
+from ilrl.objectives.training import adam
+from ilrl.recipes import print_result
+from ilrl.rewards import DiscriminatorReward
 from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import Run

@@ -45,17 +45,17 @@ from ilrl.data.replay import MixedBatchSampler
 from ilrl.envs.transforms import AbsorbingStateTransform
 from ilrl.evaluation import evaluate
 from ilrl.experts import reference_returns
-from ilrl.objectives import DiscriminatorLoss
-from ilrl.objectives.training import adam, optimizer_step
-from ilrl.recipes import print_result
-from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.dac import (
+from ilrl.imitation.dac import (
     bc_warm_start,
     build_dac_env,
     check_dac_config,
     discriminator_batch,
     expert_transitions,
 )
+from ilrl.objectives import DiscriminatorLoss
+from ilrl.objectives.training import adam, optimizer_step
+from ilrl.recipes import print_result
+from ilrl.rewards import DiscriminatorReward
 from ilrl.rl.sac import TD3Updater
 from ilrl.run import Run, UpdateBudget
 

@@ -34,12 +34,12 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
+from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import adam
 from ilrl.recipes import print_result
 from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import Run

@@ -38,18 +38,18 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.envs.render import render_code_rollouts
-from ilrl.objectives import DiscriminatorLoss, InfoGAILPosteriorLoss
-from ilrl.objectives.bc import pretrain_bc
-from ilrl.objectives.training import adam
-from ilrl.recipes import print_result
-from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
-from ilrl.rl.adversarial import (
+from ilrl.imitation.adversarial import (
     DiscriminatorTrainer,
     ImitationSetup,
     PosteriorTrainer,
     eval_curves,
     iteration_metrics,
 )
+from ilrl.objectives import DiscriminatorLoss, InfoGAILPosteriorLoss
+from ilrl.objectives.bc import pretrain_bc
+from ilrl.objectives.training import adam
+from ilrl.recipes import print_result
+from ilrl.rewards import DiscriminatorReward, MutualInformationBonus
 from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import GeneratorState, Run

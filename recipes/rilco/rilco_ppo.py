@@ -42,6 +42,7 @@ from ilrl.data import build_noisy_demonstrations, save_demonstrations, source_of
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import evaluate, ranking_auc
 from ilrl.experts import reference_returns
+from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
 from ilrl.objectives.bc import pretrain_bc
@@ -49,7 +50,6 @@ from ilrl.objectives.rilco import CoTrainingBatches, candidate_pool, pseudo_labe
 from ilrl.objectives.training import adam
 from ilrl.recipes import print_result
 from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.rl.averaging import PolicyAverage
 from ilrl.rl.ppo import PPOUpdater
 from ilrl.run import Run

@@ -1,4 +1,4 @@
-"""ilrl.rl.dac's pieces: expert transitions mixed into the actor-critic batches (rewarded by the
+"""ilrl.imitation.dac's pieces: expert transitions mixed into the actor-critic batches (rewarded by the
 sample-time transform), the BC warm start, and the config checks."""
 
 import pytest
@@ -8,8 +8,8 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, LazyMemmapStorage, LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.data.replay import MixedBatchSampler, mixed_batch, stored_sample
+from ilrl.imitation.dac import bc_warm_start, check_dac_config, discriminator_batch
 from ilrl.modules import make_actor, make_deterministic_actor
-from ilrl.rl.dac import bc_warm_start, check_dac_config, discriminator_batch
 
 
 def transitions(n, value, **extra):
@@ -216,7 +216,7 @@ def test_bc_warm_start_rejects_bad_input():
 
 def test_expert_transitions_add_the_indicator_and_the_absorbing_loops():
     from ilrl.envs.transforms import AbsorbingStateTransform
-    from ilrl.rl.dac import expert_transitions
+    from ilrl.imitation.dac import expert_transitions
 
     demos = transitions(5, 2.0)
     demos["next", "terminated"][-1] = True
@@ -236,7 +236,7 @@ def test_expert_transitions_add_the_indicator_and_the_absorbing_loops():
 
 
 def test_build_dac_env_appends_the_absorbing_indicator():
-    from ilrl.rl.dac import build_dac_env
+    from ilrl.imitation.dac import build_dac_env
 
     plain = build_dac_env("gym:InvertedPendulum-v5", num_envs=1, seed=0)
     marked = build_dac_env("gym:InvertedPendulum-v5", num_envs=1, seed=0, absorbing_indicator=10.0)
@@ -246,7 +246,7 @@ def test_build_dac_env_appends_the_absorbing_indicator():
 
 
 def test_discriminator_batch_with_a_policy_carries_its_current_log_prob():
-    from ilrl.rl.adversarial import policy_log_prob
+    from ilrl.imitation.adversarial import policy_log_prob
 
     actor = make_actor(3, BoxEnv.action_spec_unbatched, hidden_sizes=[8], distribution="tanh_normal")
     agent, expert = buffers(ObservationReward())

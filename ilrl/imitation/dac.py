@@ -120,7 +120,7 @@ def discriminator_batch(expert: TensorDictReplayBuffer, agent: TensorDictReplayB
     the other fields would be random reads of a large buffer for nothing, BENCHMARKS.md, DAC).
     ``policy`` (a stochastic actor, off-policy AIRL): each group also gets the actor's current
     log π(a | s) of its stored actions under ``"action_log_prob"``
-    (:func:`~ilrl.rl.adversarial.policy_log_prob`), which :class:`~ilrl.objectives.AIRLLoss` reads.
+    (:func:`~ilrl.imitation.adversarial.policy_log_prob`), which :class:`~ilrl.objectives.AIRLLoss` reads.
 
     Example:
         >>> buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(8), batch_size=4)
@@ -136,7 +136,7 @@ def discriminator_batch(expert: TensorDictReplayBuffer, agent: TensorDictReplayB
     pair = TensorDict({"expert": stored_sample(expert, keys=row_keys), "policy": stored_sample(agent, keys=row_keys)},
                       [])
     if policy is not None:
-        from ilrl.rl.adversarial import policy_log_prob
+        from ilrl.imitation.adversarial import policy_log_prob
 
         for group in (keys.EXPERT, keys.POLICY):
             pair[group, keys.SAMPLE_LOG_PROB] = policy_log_prob(policy, pair[group])

@@ -6,10 +6,10 @@ import torch
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModule
 
+from ilrl.imitation.adversarial import DiscriminatorTrainer, PosteriorTrainer
 from ilrl.modules import make_discriminator, make_posterior
 from ilrl.objectives import DiscriminatorLoss, InfoGAILPosteriorLoss
 from ilrl.rewards import DiscriminatorReward
-from ilrl.rl.adversarial import DiscriminatorTrainer, PosteriorTrainer
 
 
 def transitions(n, offset=0.0):
@@ -72,7 +72,7 @@ def test_posterior_trainer_steps_on_the_fresh_batch():
 def test_bc_warm_start_codes_are_constant_per_demonstration():
     from ilrl.envs import make_env
     from ilrl.experts import expert_demonstrations
-    from ilrl.rl.adversarial import ImitationSetup
+    from ilrl.imitation.adversarial import ImitationSetup
 
     demos = expert_demonstrations("doors-multimodal")
     setup = ImitationSetup(demos, None, demos[:], make_env("doors-multimodal", num_envs=2),
@@ -157,7 +157,7 @@ def test_discriminator_trainer_rejects_bad_input():
 
 
 def test_iteration_metrics_and_eval_curves_name_what_a_recipe_logs():
-    from ilrl.rl.adversarial import eval_curves, iteration_metrics
+    from ilrl.imitation.adversarial import eval_curves, iteration_metrics
 
     done = torch.tensor([[False, True, False, True]]).unsqueeze(-1)
     batch = TensorDict({"scale": torch.full((1, 4, 1), 0.5),

@@ -1,0 +1,25 @@
+"""The wiring of adversarial imitation that the recipes share: on-policy (GAIL, AIRL, InfoGAIL,
+RIL-Co on PPO, :mod:`ilrl.imitation.adversarial`) and off-policy, DAC-style (on SAC or TD3,
+:mod:`ilrl.imitation.dac`). The losses are in :mod:`ilrl.objectives`, the rewards in
+:mod:`ilrl.rewards`, the forward-RL updates in :mod:`ilrl.rl`; these parts connect them to the
+data, the envs and the evaluation, and each recipe writes its loop with them."""
+
+from ilrl.imitation.adversarial import (
+    DiscriminatorTrainer,
+    ImitationSetup,
+    PosteriorTrainer,
+    eval_curves,
+    iteration_metrics,
+    policy_log_prob,
+)
+from ilrl.imitation.dac import (
+    bc_warm_start,
+    build_dac_env,
+    check_dac_config,
+    discriminator_batch,
+    expert_transitions,
+)
+
+__all__ = ["DiscriminatorTrainer", "ImitationSetup", "PosteriorTrainer", "bc_warm_start", "build_dac_env",
+           "check_dac_config", "discriminator_batch", "eval_curves", "expert_transitions", "iteration_metrics",
+           "policy_log_prob"]
