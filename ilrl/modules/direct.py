@@ -21,6 +21,7 @@ from torchrl.modules import MLP
 from torchrl.modules.distributions.continuous import TanhNormal, safetanh_noeps
 
 from ilrl.data import keys
+from ilrl.modules.distributions import tanh_log_abs_det_jacobian
 
 _LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob writes it
 
@@ -196,8 +197,7 @@ def _normal_rsample(loc: torch.Tensor, scale: torch.Tensor, noise: torch.Tensor 
 
 def _unit_tanh_normal_log_prob_of_preimage(preimage: torch.Tensor, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
     log_prob = (-((preimage - loc) ** 2) / (2 * scale**2) - scale.log() - _LOG_SQRT_2PI).sum(-1)
-    log_det = 2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))
-    return log_prob - log_det.sum(-1)
+    return log_prob - tanh_log_abs_det_jacobian(preimage).sum(-1)
 
 
 def categorical_sample(logits: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

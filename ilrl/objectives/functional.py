@@ -9,6 +9,8 @@ from collections.abc import Callable
 import torch
 from torch.nn import functional as F
 
+from ilrl.modules.distributions import tanh_log_abs_det_jacobian
+
 _LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 
 
@@ -47,7 +49,7 @@ def tanh_normal_log_prob(
 
     Expert actions on (or beyond) the bounds have no finite pre-image, so they are first pulled
     inside by ``eps`` (in the [-1, 1] scale) rather than producing infinite losses.
-    log|d tanh(u)/du| = log(1 - tanh²u) = 2(log 2 - u - softplus(-2u)), the stable form.
+    The Jacobian term is :func:`tanh_log_abs_det_jacobian`.
     """
     if low is None and high is None:
         unit, log_half_range = action, None
@@ -58,7 +60,7 @@ def tanh_normal_log_prob(
         unit = (action - low) / half_range - 1
         log_half_range = torch.log(half_range).to(loc).expand_as(loc)
     pre_tanh = torch.atanh(unit.clamp(-1 + eps, 1 - eps))
-    log_det = 2 * (math.log(2) - pre_tanh - F.softplus(-2 * pre_tanh))
+    log_det = tanh_log_abs_det_jacobian(pre_tanh)
     if log_half_range is not None:
         log_det = log_det + log_half_range
     return normal_log_prob(loc, scale, pre_tanh) - log_det.sum(-1)
@@ -68,7 +70,7 @@ def tanh_normal_entropy_estimate(loc: torch.Tensor, scale: torch.Tensor) -> torc
     """One-sample reparameterised estimate of the tanh-Gaussian entropy in the [-1, 1] scale
     (it has no closed form): H = E[-log p(tanh u)] = H_normal + E[log(1 - tanh² u)]."""
     pre_tanh = loc + scale * torch.randn_like(loc)
-    log_det = 2 * (math.log(2) - pre_tanh - F.softplus(-2 * pre_tanh))
+    log_det = tanh_log_abs_det_jacobian(pre_tanh)
     return normal_entropy(scale) + log_det.sum(-1)
 
 

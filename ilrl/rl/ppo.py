@@ -14,7 +14,6 @@ same random numbers and leaves parameters, optimizer and ``state_dict`` in the C
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Mapping
 
@@ -38,6 +37,7 @@ from ilrl.modules.direct import (
     safe_atanh_forward,
     unit_tanh_normal_rsample_log_prob,
 )
+from ilrl.modules.distributions import tanh_log_abs_det_jacobian
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.rl.ppo_compiled import CompiledPPOStep
 
@@ -235,7 +235,7 @@ def _unit_tanh_normal_log_prob(action: torch.Tensor, loc: torch.Tensor, scale: t
     resolution) first; the collector's pre-tanh draw is not kept), then the Jacobian term, then
     ``Normal.log_prob`` of the pre-image, each summed over the action dimension."""
     preimage = safe_atanh_forward(action)  # stored actions: DirectPPOLoss hands grad-carrying ones to ClipPPOLoss
-    log_prob = 0.0 - (2.0 * (math.log(2.0) - preimage - F.softplus(-2.0 * preimage))).sum(-1)
+    log_prob = 0.0 - tanh_log_abs_det_jacobian(preimage).sum(-1)
     var = scale**2
     log_scale = scale.log()
     return log_prob + (-((preimage - loc) ** 2) / (2 * var) - log_scale - _LOG_SQRT_2PI).sum(-1)
