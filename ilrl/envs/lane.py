@@ -146,11 +146,13 @@ class LaneEnv(EnvBase):
         lane: pin the target lane (0 or 1) of a multi-modal env; ``None`` draws it uniformly.
         start_y: centre of the start lateral position; ``None``: the right lane's centre (-1.75 m),
             or the centre line (0) when ``multimodal``, so each style has to reach its lane.
-        start_y_noise, start_heading_noise: half-widths of the uniform start-pose noise (m, rad).
+        start_y_noise: half-width of the uniform start lateral-position noise (m).
+        start_heading_noise: half-width of the uniform start heading noise (rad).
         start_speed: (low, high) of the uniform start speed (m/s).
         steer_bias: half-width of the uniform per-episode steering bias (rad).
         drift: half-width of the uniform per-episode lateral drift (m sideways per m driven).
-        gust_y, gust_heading: std of the per-step lateral (m) and heading (rad) gusts.
+        gust_y: std of the per-step lateral gusts (m).
+        gust_heading: std of the per-step heading gusts (rad).
         barrier_offset: distance of the barriers beyond the road edges (m).
         device: torch device of the tensors.
         seed: seed of the env's own generator.

@@ -92,7 +92,7 @@ def make_env(
         from_pixels: also return rendered frames under ``"pixels"`` (gym and dm-control only). This
             path uses TorchRL's own single envs in a ``SerialEnv``: rendering dominates its cost.
             Needs a headless GL, e.g. ``MUJOCO_GL=egl``.
-        **kwargs: forwarded to the env: ``DoorsEnv`` (``start_column``), ``LaneEnv`` (``drivable``,
+        **kwargs (Any): forwarded to the env: ``DoorsEnv`` (``start_column``), ``LaneEnv`` (``drivable``,
             ``lane``, ``horizon``, the noise options), ``gymnasium.make``
             (e.g. ``forward_reward_weight``) or the dm-control task (e.g. ``time_limit`` in seconds).
 

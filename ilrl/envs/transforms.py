@@ -74,7 +74,7 @@ class AbsorbingStateTransform(Transform):
     room to rate it below them (recipes/dac/README.md). Pass ``indicator=1.0`` for the paper's value.
 
     Args:
-        in_keys: the observation entries the env transform extends.
+        in_keys (Sequence[NestedKey]): the observation entries the env transform extends.
         indicator: the absorbing state's last feature (> 0).
 
     Example:

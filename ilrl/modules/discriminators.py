@@ -181,8 +181,9 @@ def make_discriminator(
         action_spec_or_dim: the env's unbatched action spec (``Categorical`` actions are one-hot
             encoded inside) or a continuous action width; unused for ``"state"``/``"state_next"``.
         input: ``"state"``, ``"state_action"``, ``"state_next"`` or ``"state_action_next"``.
-        hidden_sizes, activation: the MLP (2 x 64 tanh by default, as in
-            "Robust Imitation Learning from Noisy Demonstrations" (Tangkaratt et al.)).
+        hidden_sizes: the MLP's hidden widths (2 x 64 by default, as in "Robust Imitation
+            Learning from Noisy Demonstrations" (Tangkaratt et al.)).
+        activation: the MLP's activation (tanh by default).
         encoder: optional ``nn.Module`` with ``out_features`` applied to s (and s').
 
     Example:

@@ -48,7 +48,13 @@ class AIRLLoss(DiscriminatorLoss):
             (:func:`ilrl.modules.make_airl_shaping_net`).
         gamma: the discount of the shaping term, the RL algorithm's γ.
         state_only: declares that g reads no action (checked against the reward net's in_keys).
-        loss, gradient_penalty, gp_target, gp_mode, entropy_bonus, weight_decay, expert_weight,
+        loss: as in :class:`DiscriminatorLoss`.
+        gradient_penalty: as in :class:`DiscriminatorLoss`.
+        gp_target: as in :class:`DiscriminatorLoss`.
+        gp_mode: as in :class:`DiscriminatorLoss`.
+        entropy_bonus: as in :class:`DiscriminatorLoss`.
+        weight_decay: as in :class:`DiscriminatorLoss`.
+        expert_weight: as in :class:`DiscriminatorLoss`.
         policy_weight: as in :class:`DiscriminatorLoss`.
 
     Example:

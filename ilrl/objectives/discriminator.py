@@ -78,12 +78,18 @@ class DiscriminatorLoss(LossModule):
         loss: the margin loss: a name of ``functional.MARGIN_LOSSES`` or a callable mapping the
             margins m [...] to the per-sample losses ℓ(m) [...] (as ``DiscriminatorReward``
             accepts a callable reward).
-        gradient_penalty, gp_target, gp_mode: see above.
-        entropy_bonus, weight_decay: see above.
+        gradient_penalty: the coefficient of ``loss_gradient_penalty`` (0 turns it off).
+        gp_target: the gradient norm the penalty pulls towards (1 for WGAN-GP; 0 with
+            ``gp_mode="expert"`` for R1).
+        gp_mode: ``"interpolate"`` (points between expert and policy samples) or ``"expert"``
+            (the expert inputs themselves).
+        entropy_bonus: the coefficient of ``loss_entropy`` (0 turns it off).
+        weight_decay: the coefficient of ``loss_weight_decay`` (0 turns it off).
         input: ``"state"``, ``"state_action"``, ``"state_next"`` or ``"state_action_next"``; when
             given, the discriminator's in_keys must be the keys it names (after ``set_keys``);
             ``None`` takes whatever the discriminator reads.
-        expert_weight, policy_weight: the balanced-risk weights.
+        expert_weight: the weight of the expert risk in the balanced risk.
+        policy_weight: the weight of the policy risk in the balanced risk.
         diagnostics: compute the detached diagnostics (an attribute; :class:`~ilrl.imitation.DiscriminatorTrainer`
             turns it off for the steps it does not report).
 

@@ -164,17 +164,23 @@ class RILCoLoss(LossModule):
     code rewards ℓ(-g1(x)) of classifier 1 alone.
 
     Args:
-        classifier1, classifier2: TensorDictModules writing ``logits`` [..., 1] from the same
-            keys (:func:`ilrl.modules.make_discriminator`, two independent initialisations).
+        classifier1: a TensorDictModule writing ``logits`` [..., 1]
+            (:func:`ilrl.modules.make_discriminator`).
+        classifier2: a second one reading the same keys, initialised independently.
         loss: the margin loss (``ap`` default; ``unhinged``, ``sigmoid``, ``ramp``,
             ``normalized_logistic``; ``logistic``, not symmetric, is the paper's ablation; or a
             callable m -> ℓ(m), as in :class:`DiscriminatorLoss`).
-        mixture, mixture_warmup_updates: λ and its warm-up (above).
+        mixture: λ (above).
+        mixture_warmup_updates: the warm-up of λ (above).
         pseudo_label_size: the most pseudo-labels per classifier and step (default: the expert
             rows' size n, the code's batch size).
         pseudo_label_threshold: the logit below which a candidate counts as non-expert.
-        gradient_penalty, gp_target, gp_mode, input, expert_weight, policy_weight: as in
-            :class:`DiscriminatorLoss` (the paper: gradient penalty 10).
+        gradient_penalty: as in :class:`DiscriminatorLoss` (the paper: 10).
+        gp_target: as in :class:`DiscriminatorLoss`.
+        gp_mode: as in :class:`DiscriminatorLoss`.
+        input: as in :class:`DiscriminatorLoss`.
+        expert_weight: as in :class:`DiscriminatorLoss`.
+        policy_weight: as in :class:`DiscriminatorLoss`.
 
     Example:
         >>> from ilrl.modules import make_discriminator

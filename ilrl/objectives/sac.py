@@ -42,8 +42,12 @@ class AbsorbingSACLoss(SACLoss):
     A batch without them raises a ``KeyError`` naming the key.
 
     Args:
-        actor_network, qvalue_network, **kwargs: as ``torchrl.objectives.SACLoss``, except that a
-            ``value_network`` (SAC version 1) and ``skip_done_states=True`` are not supported.
+        actor_network (TensorDictModule): the policy, as in ``torchrl.objectives.SACLoss``.
+        qvalue_network (TensorDictModule): the Q-network, as in ``torchrl.objectives.SACLoss``.
+        value_network (None): not supported (SAC version 1's value network): anything but
+            ``None`` raises ``ValueError``.
+        **kwargs (Any): the other options of ``torchrl.objectives.SACLoss``, except
+            ``skip_done_states=True`` (not supported).
 
     Example:
         >>> import torch
