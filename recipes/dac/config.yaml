@@ -96,6 +96,6 @@ hydra:
   output_subdir: null
   run:
     dir: .
-  sweep:                      # `-m` multiruns: one folder per job (ilrl.run.Run uses it; docs/sweeps.md)
+  sweep:                      # `-m` multiruns: one folder per job (ilrl.run.Run uses it; docs/guides/sweeps.md)
     dir: ${runs_root}/multirun/${hydra.job.name}/${now:%Y%m%d-%H%M%S}
     subdir: ${hydra.job.num}-seed${seed}
