@@ -39,8 +39,6 @@ plugins:
           options:
             extensions:
               - docs/hooks/griffe_ilrl.py:IlrlDocstrings
-            docstring_options:
-              returns_multiple_items: false
             docstring_style: google
             show_source: false
             members_order: source
@@ -53,7 +51,7 @@ plugins:
             show_symbol_type_heading: true
             show_symbol_type_toc: true
             merge_init_into_class: true
-            show_if_no_docstring: true
+            show_if_no_docstring: false
 
 validation:
   omitted_files: warn

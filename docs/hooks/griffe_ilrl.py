@@ -6,6 +6,8 @@ touched):
 
 - a line ``Example:`` starts griffe's ``Examples`` section (griffe only knows the plural), so the
   doctests render as code;
+- a ``Returns:`` or ``Yields:`` section is one item, written as prose over several lines: its
+  continuation lines are indented one more level, as griffe's Google parser expects;
 - reStructuredText simple tables (columns framed by ``=====  =====`` lines) become Markdown tables;
 - Sphinx roles (``:class:`~ilrl.objectives.DiscriminatorLoss```, ``:func:``, ``:meth:``,
   ``:mod:``, ``:data:``, ...) become code spans that link to the object when the API reference
@@ -22,6 +24,7 @@ import griffe
 
 EXAMPLE_HEADING = re.compile(r"^(\s*)Example:\s*$", re.MULTILINE)
 TABLE_BORDER = re.compile(r"^(\s*)=+(?: +=+)+\s*$")
+RETURNS_HEADING = re.compile(r"^(\s*)(Returns|Yields):\s*$")
 ROLE = re.compile(r":(?:py:)?(class|func|meth|mod|data|attr|exc|obj|const):`(~?)([^`]+)`")
 
 
@@ -87,6 +90,36 @@ def rst_tables_to_markdown(text: str) -> str:
     return "\n".join(out)
 
 
+def indent_returns(text: str) -> str:
+    """Indent the continuation lines of each ``Returns:``/``Yields:`` section's single item.
+
+    >>> print(indent_returns("Returns:\\n    a buffer\\n    of rows.\\n\\nMore."))
+    Returns:
+        a buffer
+            of rows.
+    <BLANKLINE>
+    More.
+    """
+    lines = text.split("\n")
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        out.append(lines[i])
+        heading = RETURNS_HEADING.match(lines[i])
+        i += 1
+        if not heading or i >= len(lines):
+            continue
+        item_indent = len(lines[i]) - len(lines[i].lstrip())
+        if not lines[i].strip() or item_indent <= len(heading.group(1)):
+            continue
+        out.append(lines[i])
+        i += 1
+        while i < len(lines) and lines[i].strip() and len(lines[i]) - len(lines[i].lstrip()) == item_indent:
+            out.append("    " + lines[i])
+            i += 1
+    return "\n".join(out)
+
+
 def _identifier(target: str, kind: str, obj: griffe.Object) -> str:
     """The full dotted path a role names, qualified with the object's class or module if it is bare."""
     target = target.strip().lstrip(".").removesuffix("()")
@@ -115,6 +148,7 @@ def sphinx_roles_to_refs(text: str, obj: griffe.Object) -> str:
 
 def rewrite(text: str, obj: griffe.Object) -> str:
     text = EXAMPLE_HEADING.sub(r"\1Examples:", text)
+    text = indent_returns(text)
     text = rst_tables_to_markdown(text)
     return sphinx_roles_to_refs(text, obj)
 
