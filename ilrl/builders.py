@@ -11,6 +11,7 @@ from torchrl.envs import EnvBase
 
 from ilrl.collectors.backends import build_collector  # noqa: F401  (the recipes' collector builder)
 from ilrl.data import ObservationNormalizer, load_demonstrations, subset_trajectories
+from ilrl.data.validate import DemonstrationError, validate_demonstrations
 from ilrl.envs import make_env
 from ilrl.envs.doors import DoorsEnv
 from ilrl.evaluation import base_env
@@ -26,17 +27,33 @@ from ilrl.modules import (
 
 def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
     """``demos.path`` (a saved set) or, when null, the zoo expert's demonstrations for ``env_id``;
-    then the first ``demos.n_trajectories`` trajectories and the first ``demos.n_transitions`` rows."""
+    then the first ``demos.n_trajectories`` trajectories and the first ``demos.n_transitions`` rows.
+
+    Before anything trains, the set is checked against ``env_id``'s env (one copy, built and
+    closed here): a set recorded on another env (its ``metadata.json`` ``env_name``), observations
+    of another shape or dtype, actions of another shape or dtype, discrete actions outside the
+    env's range and continuous actions outside its bounds (beyond the tolerance of
+    :mod:`ilrl.data.validate`) raise a :class:`~ilrl.data.DemonstrationError` naming the set, the
+    field, the first transition that breaks it and what the env expects.
+    """
     from ilrl.experts import expert_demonstrations
 
     demos = dict(demos)
     unknown = set(demos) - {"path", "n_trajectories", "n_transitions"}
     if unknown:
         raise ValueError(f"unknown demos option(s) {sorted(unknown)}: expected path, n_trajectories, n_transitions")
-    if demos.get("path"):
-        buffer = load_demonstrations(demos["path"])
-    else:
-        buffer = expert_demonstrations(env_id)
+    env = make_env(env_id)
+    try:
+        if demos.get("path"):
+            buffer = load_demonstrations(demos["path"], env=env, env_id=env_id)
+        else:
+            buffer = expert_demonstrations(env_id)
+            try:
+                validate_demonstrations(buffer, env)
+            except DemonstrationError as error:
+                raise DemonstrationError(f"the zoo's demonstrations for {env_id}: {error}") from None
+    finally:
+        env.close()
     return subset_trajectories(buffer, n_trajectories=demos.get("n_trajectories"), n_transitions=demos.get("n_transitions"))
 
 

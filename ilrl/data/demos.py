@@ -366,6 +366,7 @@ def load_demonstrations(
     *,
     scratch_dir: str | Path | None = None,
     float64_to_float32: bool = False,
+    env_id: str | None = None,
 ) -> TensorDictReplayBuffer:
     """Load a set saved by :func:`save_demonstrations`, check it and return its buffer.
 
@@ -384,7 +385,12 @@ def load_demonstrations(
     shape, dtype and range, with the bound tolerance stated there); float64 actions for an env
     with float32 actions are cast when float32 holds every value exactly (recorded in
     ``metadata["cast_on_load"]``), otherwise only with ``float64_to_float32=True``. With
-    ``n_trajectories`` only the first that many episodes (by id) are kept.
+    ``n_trajectories`` only the first that many episodes (by id) are kept. With ``env_id`` (the
+    id the set is meant for, e.g. ``"gym:Hopper-v5"``) a set whose metadata names another env
+    (``env_name``; ``"gym:"`` may be left out) is refused before its data is compared with ``env``:
+    two envs can share observation and action shapes (dm-control's cheetah and gymnasium's
+    HalfCheetah do), so only the name tells them apart. A set without an ``env_name`` is not
+    refused on that account.
 
     Raises:
         DemonstrationError: naming the set and the file or field: the folder is not a set, a file
@@ -403,6 +409,8 @@ def load_demonstrations(
     """
     path = Path(path)
     td, metadata = read_demonstration_set(path)
+    if env_id is not None:
+        check_env_name(metadata, env_id, path / METADATA_FILE)
     try:
         if env is not None:
             td, casts = match_env_dtypes(td, env, float64_to_float32=float64_to_float32)
@@ -416,6 +424,26 @@ def load_demonstrations(
     if n_trajectories is not None:
         buffer = subset_trajectories(buffer, n_trajectories=n_trajectories, scratch_dir=scratch_dir)
     return buffer
+
+
+def _bare_env_name(name: str) -> str:
+    return name.removeprefix("gym:")
+
+
+def check_env_name(metadata: dict, env_id: str, metadata_file: str | Path = METADATA_FILE) -> None:
+    """Raise a :class:`DemonstrationError` if ``metadata["env_name"]`` names an env other than
+    ``env_id`` (``"gym:Hopper-v5"`` and ``"Hopper-v5"`` are the same); no ``env_name``: no check."""
+    recorded = metadata.get("env_name")
+    if recorded is None:
+        return
+    if not isinstance(recorded, str):
+        raise DemonstrationError(f"{metadata_file} field 'env_name' must be a string or null, got {recorded!r}")
+    if _bare_env_name(recorded) != _bare_env_name(env_id):
+        raise DemonstrationError(
+            f"{metadata_file} field 'env_name' is {recorded!r}: the set was recorded on another env than "
+            f"{env_id!r}; use a set recorded on {env_id!r} (if the set is meant for it, save it again with "
+            f"save_demonstrations(load_demonstrations(path), path, metadata={{'env_name': {env_id!r}}}))"
+        )
 
 
 def read_demonstration_set(path: str | Path, *, check_digest: bool = True) -> tuple[TensorDictBase, dict]:
