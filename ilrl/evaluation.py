@@ -33,6 +33,19 @@ def doors_eval_env(env: EnvBase) -> tuple[EnvBase, TensorDict]:
 
 
 @torch.no_grad()
+def episode_quotas(n_episodes: int, width: int) -> torch.Tensor:
+    """Episodes each of ``width`` envs contributes to ``n_episodes``: ``n_episodes // width`` each,
+    one more for the first ``n_episodes % width`` envs.
+
+    Example:
+        >>> episode_quotas(10, 4).tolist()
+        [3, 3, 2, 2]
+    """
+    quota = torch.full((width,), n_episodes // width, dtype=torch.int64)
+    quota[: n_episodes % width] += 1
+    return quota
+
+
 def rollout_returns(
     policy: TensorDictModuleBase,
     env: EnvBase,
@@ -41,15 +54,28 @@ def rollout_returns(
     reset_tensordict: TensorDict | None = None,
     max_steps: int = 100_000,
 ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Undiscounted returns and lengths of the first ``n_episodes`` episodes that end (done) in a
-    batched env, in order of completion (env index order within a step)."""
+    """Undiscounted returns and lengths of ``n_episodes`` episodes of a batched env, a fixed number
+    from each env (:func:`episode_quotas`: env ``i`` gives its first ``quota[i]`` episodes), in env
+    order, each env's episodes in the order they ended.
+
+    Counting per env, rather than the first ``n_episodes`` to end across the batch, keeps short
+    episodes from being over-represented: with 10 envs and 10 episodes every env gives exactly one
+    episode (one per start state, e.g. Doors' start columns), however long each one lasts.
+
+    Raises:
+        RuntimeError: an env had not ended its episodes within ``max_steps`` steps.
+    """
+    if n_episodes < 1:
+        raise ValueError(f"n_episodes must be at least 1, got {n_episodes}")
     if len(env.batch_size) > 1:
         raise ValueError(f"evaluation takes envs with at most one batch dimension, got {env.batch_size}")
     td = env.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
     width = env.batch_size[0] if env.batch_size else 1
+    quota = episode_quotas(n_episodes, width)
     running = torch.zeros(width)
     length = torch.zeros(width, dtype=torch.int64)
-    returns, lengths = [], []
+    returns: list[list[float]] = [[] for _ in range(width)]
+    lengths: list[list[int]] = [[] for _ in range(width)]
     for _ in range(max_steps):
         td = policy(td)
         td, next_td = env.step_and_maybe_reset(td)
@@ -57,16 +83,20 @@ def rollout_returns(
         length += 1
         done = td[keys.NEXT, keys.DONE].reshape(width).cpu()
         for i in done.nonzero().flatten().tolist():
-            returns.append(running[i].item())
-            lengths.append(length[i].item())
+            if len(returns[i]) < quota[i]:
+                returns[i].append(running[i].item())
+                lengths[i].append(length[i].item())
         running[done] = 0
         length[done] = 0
-        if len(returns) >= n_episodes:
+        if all(len(r) >= q for r, q in zip(returns, quota.tolist())):
             break
         td = next_td
     else:
-        raise RuntimeError(f"only {len(returns)} of {n_episodes} episodes ended within {max_steps} steps")
-    return torch.tensor(returns[:n_episodes]), torch.tensor(lengths[:n_episodes])
+        missing = {i: int(q) - len(r) for i, (r, q) in enumerate(zip(returns, quota.tolist())) if len(r) < q}
+        raise RuntimeError(f"within {max_steps} steps, envs {sorted(missing)} had not ended their episodes "
+                           f"({sum(missing.values())} of {n_episodes} episodes missing)")
+    return (torch.tensor([r for env_returns in returns for r in env_returns]),
+            torch.tensor([n for env_lengths in lengths for n in env_lengths]))
 
 
 def evaluate(
@@ -85,7 +115,8 @@ def evaluate(
     On a Doors env with ``n_episodes=None`` it runs one episode per start column (the evaluation of
     the blog "Hands-On Imitation Learning: From Behaviour Cloning to Multi-Modal Imitation
     Learning"), and fills in the scripted expert's and a uniform random policy's returns.
-    Elsewhere ``n_episodes`` defaults to 10. With both reference returns known, the dict holds
+    Elsewhere ``n_episodes`` defaults to 10, taken as a fixed number per env of the batch
+    (:func:`rollout_returns`), so short episodes count no more than long ones. With both reference returns known, the dict holds
     ``normalized_return`` = (return - random) / (expert - random) and ``imitation_gap`` =
     expert - return. The std is the population std (over the episodes run). ``seed`` reseeds
     the env first, so that every evaluation of a run starts from the same states (and a resumed
