@@ -12,6 +12,7 @@ train it or how to pass your own demonstrations (``demos.path=...``)."""
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 from pathlib import Path
 
@@ -37,11 +38,15 @@ LANE_DEMO_SEED = 1000  # the env seed of those sets, apart from the seeds that r
 
 
 MANIFEST = "manifest.json"  # every file of a zoo entry: its size and SHA-256, checked when it is read
-_verified: set = set()  # (file, size, mtime) already checked in this process
+# Files already checked in this process, by (path, size, mtime, ctime, inode): a file written
+# since (its ctime changes even when its mtime is set back) is hashed again.
+_verified: set = set()
+_SHA256_HEX = frozenset("0123456789abcdef")
 
 
 class ZooIntegrityError(RuntimeError):
-    """A zoo file is missing, truncated or corrupted (its size or SHA-256 is not the manifest's)."""
+    """A zoo file is missing, truncated or corrupted (its size or SHA-256 is not the manifest's),
+    or the entry's manifest itself is malformed."""
 
 
 def _sha256(path: Path) -> str:
@@ -64,39 +69,111 @@ def write_manifest(folder: str | Path) -> dict:
     return manifest
 
 
-def verify_files(folder: str | Path, *prefixes: str) -> None:
-    """Check the files of the zoo entry ``folder`` whose path starts with one of ``prefixes`` (every
-    file when none is given) against its manifest: each must exist with the recorded size and SHA-256 (files already checked in this
-    process, unchanged since, are not hashed again).
+def _how_to_fix(folder: Path) -> str:
+    return f"reinstall ilrl, or retrain the entry with `ilrl zoo train {folder.name.replace('_', ':', 1)}`"
+
+
+def read_manifest(folder: str | Path) -> dict[str, dict]:
+    """The ``files`` of the zoo entry's ``manifest.json``, each entry checked: a JSON object with a
+    non-negative integer ``bytes`` and a 64-digit lowercase hex ``sha256``.
+
+    Raises:
+        ZooIntegrityError: the manifest is missing, not JSON, not an object with a ``files``
+            object, or has an entry of another form; the message names the file and the entry.
+    """
+    folder = Path(folder)
+    path = folder / MANIFEST
+    fix = _how_to_fix(folder)
+    if not path.is_file():
+        raise ZooIntegrityError(f"{folder} has no {MANIFEST}, so its files cannot be checked; {fix}")
+    try:
+        manifest = json.loads(path.read_bytes())
+    except (ValueError, UnicodeDecodeError) as error:
+        raise ZooIntegrityError(f"{path} is not valid JSON ({error}); {fix}") from None
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("files"), dict):
+        got = type(manifest.get("files") if isinstance(manifest, dict) else manifest).__name__
+        raise ZooIntegrityError(f"{path} must be a JSON object with a 'files' object of file entries, "
+                                f"got {got}; {fix}")
+    files = manifest["files"]
+    for name, entry in files.items():
+        where = f"{path} entry {name!r}"
+        if not isinstance(entry, dict):
+            raise ZooIntegrityError(f"{where} must be an object with 'bytes' and 'sha256', got {entry!r}; {fix}")
+        size, digest = entry.get("bytes"), entry.get("sha256")
+        if not isinstance(size, int) or isinstance(size, bool) or size < 0:
+            raise ZooIntegrityError(f"{where} field 'bytes' must be a non-negative integer, got {size!r}; {fix}")
+        if not isinstance(digest, str) or len(digest) != 64 or not set(digest) <= _SHA256_HEX:
+            raise ZooIntegrityError(f"{where} field 'sha256' must be 64 lowercase hex digits, got {digest!r}; {fix}")
+        if name.startswith("/") or ".." in name.split("/"):
+            raise ZooIntegrityError(f"{where}: not a relative path inside the entry; {fix}")
+    return files
+
+
+def _check_entry(folder: Path, name: str, files: dict) -> dict:
+    if name not in files:
+        raise ZooIntegrityError(f"{folder / MANIFEST} has no entry for {name}; {_how_to_fix(folder)}")
+    return files[name]
+
+
+def read_file(folder: str | Path, name: str) -> bytes:
+    """The bytes of the zoo entry's file ``name``, read once and checked against the manifest
+    (size and SHA-256) before they are returned: what the caller uses is exactly what was checked.
 
     Raises:
         ZooIntegrityError: naming the file and what is wrong with it.
     """
     folder = Path(folder)
-    how_to_fix = (f"reinstall ilrl, or retrain the entry with `ilrl zoo train "
-                  f"{folder.name.replace('_', ':', 1)}`")
-    manifest_path = folder / MANIFEST
-    if not manifest_path.is_file():
-        raise ZooIntegrityError(f"{folder} has no {MANIFEST}, so its files cannot be checked; {how_to_fix}")
+    expected = _check_entry(folder, name, read_manifest(folder))
+    path, fix = folder / name, _how_to_fix(folder)
     try:
-        files = json.loads(manifest_path.read_text())["files"]
-    except (ValueError, KeyError) as error:
-        raise ZooIntegrityError(f"{manifest_path} is not a zoo manifest ({error}); {how_to_fix}") from None
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise ZooIntegrityError(f"{path} is missing; {fix}") from None
+    if len(data) != expected["bytes"]:
+        raise ZooIntegrityError(f"{path} is truncated or damaged: {len(data)} bytes, the manifest says "
+                                f"{expected['bytes']}; {fix}")
+    if hashlib.sha256(data).hexdigest() != expected["sha256"]:
+        raise ZooIntegrityError(f"{path} is corrupted: its SHA-256 is not the manifest's; {fix}")
+    return data
+
+
+def verify_files(folder: str | Path, *prefixes: str) -> None:
+    """Check the files of the zoo entry ``folder`` whose path starts with one of ``prefixes`` (every
+    file when none is given) against its manifest: each must exist with the recorded size and
+    SHA-256. A file checked before in this process is hashed again unless its size, mtime, ctime
+    and inode are unchanged (a write in place changes its ctime).
+
+    Raises:
+        ZooIntegrityError: naming the file and what is wrong with it (or with the manifest).
+    """
+    folder = Path(folder)
+    fix = _how_to_fix(folder)
+    files = read_manifest(folder)
+    if prefixes and not any(name.startswith(prefixes) for name in files):
+        raise ZooIntegrityError(f"{folder / MANIFEST} lists no file under {', '.join(prefixes)}; {fix}")
     for name, expected in files.items():
         if prefixes and not name.startswith(prefixes):
             continue
         path = folder / name
         if not path.is_file():
-            raise ZooIntegrityError(f"{path} is missing; {how_to_fix}")
+            raise ZooIntegrityError(f"{path} is missing; {fix}")
         stat = path.stat()
         if stat.st_size != expected["bytes"]:
             raise ZooIntegrityError(f"{path} is truncated or damaged: {stat.st_size} bytes, the manifest says "
-                                    f"{expected['bytes']}; {how_to_fix}")
-        key = (str(path), stat.st_size, stat.st_mtime_ns)
+                                    f"{expected['bytes']}; {fix}")
+        key = (str(path), stat.st_size, stat.st_mtime_ns, stat.st_ctime_ns, stat.st_ino, expected["sha256"])
         if key not in _verified:
             if _sha256(path) != expected["sha256"]:
-                raise ZooIntegrityError(f"{path} is corrupted: its SHA-256 is not the manifest's; {how_to_fix}")
+                raise ZooIntegrityError(f"{path} is corrupted: its SHA-256 is not the manifest's; {fix}")
             _verified.add(key)
+
+
+def _json_file(folder: Path, name: str):
+    data = read_file(folder, name)
+    try:
+        return json.loads(data)
+    except (ValueError, UnicodeDecodeError) as error:
+        raise ZooIntegrityError(f"{folder / name} is not valid JSON ({error}); {_how_to_fix(folder)}") from None
 
 
 def shipped_envs() -> list[str]:
@@ -115,9 +192,7 @@ def zoo_folder(env_id: str) -> Path:
 
 def zoo_metadata(env_id: str) -> dict:
     """The zoo entry's metadata: expert and snapshot returns, env steps, normalizer statistics."""
-    folder = zoo_folder(env_id)
-    verify_files(folder, "metadata.json")
-    return json.loads((folder / "metadata.json").read_text())
+    return _json_file(zoo_folder(env_id), "metadata.json")
 
 
 def reference_returns(env_id: str) -> dict:
@@ -158,10 +233,10 @@ def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
     if not weights.exists():
         names = ["expert"] + sorted(p.stem for p in (folder / "snapshots").glob("*.pt"))
         raise KeyError(f"{env_id} has no {quality!r} in the zoo; available: {names}")
-    verify_files(folder, "policy.json", weights.relative_to(folder).as_posix())
-    policy = json.loads((folder / "policy.json").read_text())
+    policy = _json_file(folder, "policy.json")
+    data = read_file(folder, weights.relative_to(folder).as_posix())  # torch.load reads the checked bytes
     actor = build_zoo_actor(policy, make_env(env_id))
-    actor.load_state_dict(torch.load(weights, weights_only=True))
+    actor.load_state_dict(torch.load(io.BytesIO(data), weights_only=True))
     return actor
 
 

@@ -93,3 +93,37 @@ def test_damaged_zoo_files_give_a_clear_error(zoo_copy):
     (zoo_copy / zoo.MANIFEST).unlink()
     with pytest.raises(zoo.ZooIntegrityError, match="no manifest.json"):
         load_expert("gym:Pendulum-v1", quality="snapshot2")
+
+
+@pytest.mark.parametrize("manifest, named", [
+    ([], "must be a JSON object"),
+    ({"files": []}, "must be a JSON object"),
+    ({}, "must be a JSON object"),
+    ({"files": {"expert.pt": "abc"}}, "entry 'expert.pt' must be an object"),
+    ({"files": {"expert.pt": {"bytes": "12", "sha256": "0" * 64}}}, "'expert.pt' field 'bytes'"),
+    ({"files": {"expert.pt": {"bytes": 12, "sha256": 7}}}, "'expert.pt' field 'sha256'"),
+    ("{not json", "not valid JSON"),
+])
+def test_malformed_manifest_is_a_zoo_integrity_error(zoo_copy, manifest, named):
+    text = manifest if isinstance(manifest, str) else json.dumps(manifest)
+    (zoo_copy / zoo.MANIFEST).write_text(text)
+    for load in (lambda: load_expert("gym:Pendulum-v1"), lambda: expert_demonstrations("gym:Pendulum-v1")):
+        with pytest.raises(zoo.ZooIntegrityError, match=named):
+            load()
+
+
+def test_a_file_changed_in_place_is_checked_again(zoo_copy):
+    import os
+
+    load_expert("gym:Pendulum-v1")
+    expert_demonstrations("gym:Pendulum-v1", n_trajectories=1)
+    for path in (zoo_copy / "expert.pt", zoo_copy / "demos" / "expert" / "buffer" / "storage" / "action.memmap"):
+        before = path.stat()
+        data = bytearray(path.read_bytes())
+        data[len(data) // 2] ^= 0x55  # same size; the mtime is set back below
+        path.write_bytes(bytes(data))
+        os.utime(path, ns=(before.st_atime_ns, before.st_mtime_ns))
+    with pytest.raises(zoo.ZooIntegrityError, match="expert.pt is corrupted"):
+        load_expert("gym:Pendulum-v1")
+    with pytest.raises(zoo.ZooIntegrityError, match="action.memmap is corrupted"):
+        expert_demonstrations("gym:Pendulum-v1")
