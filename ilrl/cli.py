@@ -5,16 +5,64 @@
     ilrl run bc env=doors seed=3 ...             # a recipe with hydra overrides
     ilrl gather runs/multirun/bc/<time> --by demos.noise_rate [--x demos.noise_rate] [--out DIR]
     ilrl --version                               # prints ilrl.__version__ (also -V)
+
+``ilrl run`` checks the composed config against the recipe's ``config.yaml``
+(:func:`ilrl.config.validate_config`: types, ranges, unknown keys, the env id) before the recipe
+and its heavy imports are loaded, and before anything is written. An input error (a bad config,
+an unknown env id, a broken demonstration set, a damaged zoo file, a run folder in use) prints
+one ``error: ...`` line on stderr and exits with status 2; ``ILRL_TRACEBACK=1`` shows the
+traceback instead.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+from pathlib import Path
 
 import ilrl
+from ilrl.config import ConfigError, check_env_id, closest_key, recipe_schema, user_errors, validate_config
 
 
+def compose_checked(name: str, overrides: list[str]):
+    """Recipe ``name``'s config with ``overrides``, validated; a ConfigError names a bad override.
+
+    Hydra's own hint for a key the recipe does not define (append it with ``+key=value``) is not
+    repeated: a key the recipe does not read would be ignored, so the closest known key is named.
+    """
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    from ilrl.recipes import available_recipes, compose_config
+
+    recipes = available_recipes()
+    if name not in recipes:
+        hint = closest_key(name, recipes)
+        raise ConfigError(f"unknown recipe {name!r}{f' (did you mean {hint}?)' if hint else ''}; "
+                          f"available: {', '.join(sorted(recipes))}")
+    schema_path = recipes[name].parent / "config.yaml"
+    try:
+        cfg = compose_config(name, overrides)
+    except (HydraException, OmegaConfBaseException) as error:
+        message = str(error)
+        missing = re.match(r"Could not override '([^']+)'", message)
+        if missing:
+            key = missing.group(1)
+            hint = closest_key(key, recipe_schema(schema_path))
+            raise ConfigError(f"invalid config for recipe {name}:\n  {key}: unknown key"
+                              f"{f' (did you mean {hint}?)' if hint else ''}", [key]) from None
+        raise ConfigError(f"invalid override for recipe {name}: {message.splitlines()[0]}") from None
+    validate_config(cfg, schema_path, recipe=name)
+    path = (cfg.get("demos") or {}).get("path") if hasattr(cfg.get("demos"), "get") else None
+    if path and not (Path(path) / "metadata.json").is_file():
+        raise ConfigError(f"invalid config for recipe {name}:\n  demos.path: {path} is not a demonstration set "
+                          "(a folder written by ilrl.data.save_demonstrations, with its metadata.json)",
+                          ["demos.path"])
+    return cfg
+
+
+@user_errors
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="ilrl", description="ilrl: imitation learning on TorchRL")
     parser.add_argument("-V", "--version", action="version", version=ilrl.__version__,
@@ -89,6 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         elif args.env_id is None:
             parser.error("ilrl zoo train needs an env id, e.g. gym:Pendulum-v1")
         else:
+            check_env_id(args.env_id)
             meta = train_expert(args.env_id, out_root=args.out, seed=args.seed, n_demos=args.n_demos,
                                 n_snapshot_demos=args.n_snapshot_demos, overrides=args.overrides)
             print(f"expert {meta['expert']['demo_return_mean']:.1f}; snapshots "
@@ -126,9 +175,10 @@ def main(argv: list[str] | None = None) -> int:
         for name, path in available_recipes().items():
             print(f"{name:20s} {path}")
     else:
-        from ilrl.recipes import run_recipe
+        cfg = compose_checked(args.name, args.overrides)
+        from ilrl.recipes import load_recipe
 
-        metrics = run_recipe(args.name, args.overrides)
+        metrics = load_recipe(args.name).train(cfg)
         print(f"return {metrics['return_mean']:.2f} ± {metrics['return_std']:.2f}  ->  {metrics['run_dir']}")
     return 0
 
