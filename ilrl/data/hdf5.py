@@ -119,23 +119,48 @@ def import_hdf5(
         >>> len(demos), demos.metadata["n_episodes"]
         (64, 2)
     """
-    with h5py.File(path, "r") as file:
-        for name in REQUIRED_DATASETS:
-            if name not in file:
-                raise DemonstrationError(
-                    f"{path} has no dataset '{name}' (D4RL-style keys: {', '.join(REQUIRED_DATASETS)})"
-                )
-        arrays = {name: file[name][()] for name in REQUIRED_DATASETS}
-        extras = _read_group(file["infos"]) if "infos" in file else {}
-        metadata = json.loads(file.attrs.get(METADATA_ATTR, "{}"))
-    td = _from_d4rl_arrays(arrays)
-    with_extras(td, extras)
-    if keys.EPISODE not in td.keys():
-        td.set(keys.EPISODE, episode_ids_from_done(td.get((keys.NEXT, keys.DONE))))
-    if float64_to_float32:
-        td = cast_float64(td)
-    validate_demonstrations(td, env)
+    path = Path(path)
+    try:
+        file = h5py.File(path, "r")
+    except FileNotFoundError:
+        raise DemonstrationError(f"{path} is missing") from None
+    except OSError as error:
+        raise DemonstrationError(f"{path} is not a readable HDF5 file ({error})") from None
+    try:
+        with file:
+            for name in REQUIRED_DATASETS:
+                if not isinstance(file.get(name), h5py.Dataset):
+                    raise DemonstrationError(
+                        f"{path} has no dataset '{name}' (D4RL-style keys: {', '.join(REQUIRED_DATASETS)})"
+                    )
+            arrays = {name: file[name][()] for name in REQUIRED_DATASETS}
+            extras = _read_group(file["infos"]) if "infos" in file else {}
+            metadata = _metadata(path, file.attrs.get(METADATA_ATTR, "{}"))
+    except OSError as error:  # a damaged dataset inside a file that opened
+        raise DemonstrationError(f"{path} is damaged: {error}") from None
+    try:
+        td = _from_d4rl_arrays(arrays)
+        with_extras(td, extras)
+        if keys.EPISODE not in td.keys():
+            td.set(keys.EPISODE, episode_ids_from_done(td.get((keys.NEXT, keys.DONE))))
+        if float64_to_float32:
+            td = cast_float64(td)
+        validate_demonstrations(td, env)
+    except DemonstrationError as error:
+        raise DemonstrationError(f"{path}: {error}") from None
     return demonstration_buffer(td, metadata, scratch_dir=scratch_dir)
+
+
+def _metadata(path: Path, text) -> dict:
+    """The file's ``ilrl_metadata`` attribute as a dict; a DemonstrationError names the file."""
+    try:
+        metadata = json.loads(text)
+    except (TypeError, ValueError) as error:
+        raise DemonstrationError(f"{path} attribute '{METADATA_ATTR}' is not valid JSON ({error})") from None
+    if not isinstance(metadata, dict):
+        raise DemonstrationError(f"{path} attribute '{METADATA_ATTR}' must be a JSON object, got "
+                                 f"{type(metadata).__name__}")
+    return metadata
 
 
 def _read_group(group: h5py.Group) -> dict[str, np.ndarray]:
@@ -151,10 +176,20 @@ def _read_group(group: h5py.Group) -> dict[str, np.ndarray]:
 
 
 def _from_d4rl_arrays(arrays: dict[str, np.ndarray]) -> TensorDictBase:
+    for name, array in arrays.items():
+        if np.ndim(array) == 0:
+            raise DemonstrationError(f"dataset '{name}' is a scalar, expected one row per transition")
     n = len(arrays["rewards"])
     for name, array in arrays.items():
         if len(array) != n:
             raise DemonstrationError(f"'{name}' has {len(array)} rows but 'rewards' has {n}")
+    for name in ("rewards", "terminals", "timeouts"):
+        if arrays[name].size != n:
+            raise DemonstrationError(f"dataset '{name}' has shape {arrays[name].shape}, expected ({n},): one value "
+                                     "per transition")
+    for name in ("terminals", "timeouts"):
+        if arrays[name].dtype != np.bool_ and not np.isin(arrays[name], (0, 1)).all():
+            raise DemonstrationError(f"dataset '{name}' holds values other than 0 and 1 ({arrays[name].dtype})")
     terminated = torch.as_tensor(arrays["terminals"]).reshape(n, 1).bool()
     truncated = torch.as_tensor(arrays["timeouts"]).reshape(n, 1).bool()
     return TensorDict(

@@ -239,17 +239,27 @@ def import_minari(
                     f"no Minari dataset {dataset!r} under {root} (looked for {data_path})"
                 )
             dataset = minari.MinariDataset(data_path)
-    episodes = [
-        _episode_tensordict(episode, index) for index, episode in enumerate(dataset.iterate_episodes())
-    ]
-    if not episodes:
-        raise DemonstrationError(f"Minari dataset {dataset.id!r} is empty: 0 episodes")
-    td = torch.cat(episodes)
-    if float64_to_float32:
-        td = cast_float64(td)
-    validate_demonstrations(td, env)
-    stored = dataset.storage.metadata.get(METADATA_KEY)
-    metadata = {**(json.loads(stored) if stored else {}), "minari_dataset_id": dataset.id}
+    try:
+        episodes = [
+            _episode_tensordict(episode, index) for index, episode in enumerate(dataset.iterate_episodes())
+        ]
+        if not episodes:
+            raise DemonstrationError("it is empty: 0 episodes")
+        td = torch.cat(episodes)
+        if float64_to_float32:
+            td = cast_float64(td)
+        validate_demonstrations(td, env)
+        stored = dataset.storage.metadata.get(METADATA_KEY)
+        try:
+            metadata = json.loads(stored) if stored else {}
+        except (TypeError, ValueError) as error:
+            raise DemonstrationError(f"its metadata '{METADATA_KEY}' is not valid JSON ({error})") from None
+        if not isinstance(metadata, dict):
+            raise DemonstrationError(f"its metadata '{METADATA_KEY}' must be a JSON object, got "
+                                     f"{type(metadata).__name__}")
+    except DemonstrationError as error:
+        raise DemonstrationError(f"Minari dataset {dataset.id!r}: {error}") from None
+    metadata = {**metadata, "minari_dataset_id": dataset.id}
     return demonstration_buffer(td, metadata, scratch_dir=scratch_dir)
 
 
@@ -265,6 +275,13 @@ def _episode_tensordict(episode, index: int) -> TensorDictBase:
         raise DemonstrationError(
             f"episode {episode.id}: {len(observations)} observations for {length} actions, expected {length + 1}"
         )
+    for name in ("actions", "terminations", "truncations"):
+        value = np.asarray(getattr(episode, name))
+        if value.ndim == 0 or len(value) != length or (name != "actions" and value.size != length):
+            raise DemonstrationError(
+                f"episode {episode.id}: '{name}' has shape {value.shape} for {length} rewards, expected "
+                f"{length} rows" + ("" if name == "actions" else f" of one flag ({length},)")
+            )
     terminated = torch.as_tensor(episode.terminations).reshape(length, 1).bool()
     truncated = torch.as_tensor(episode.truncations).reshape(length, 1).bool()
     td = TensorDict(
