@@ -236,7 +236,12 @@ def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
     policy = _json_file(folder, "policy.json")
     data = read_file(folder, weights.relative_to(folder).as_posix())  # torch.load reads the checked bytes
     actor = build_zoo_actor(policy, make_env(env_id))
-    actor.load_state_dict(torch.load(io.BytesIO(data), weights_only=True))
+    try:
+        state = torch.load(io.BytesIO(data), weights_only=True)  # weights only: no code runs
+        actor.load_state_dict(state)
+    except Exception as error:  # noqa: BLE001 - any failure here is the file's
+        raise ZooIntegrityError(f"{weights} is not the policy's weights ({type(error).__name__}: "
+                                f"{str(error).splitlines()[0] if str(error) else ''}); {_how_to_fix(folder)}") from None
     return actor
 
 
