@@ -47,18 +47,20 @@ def test_killed_run_resumes_to_the_same_weights(tmp_path, killed_and_resumed, co
 
 
 def test_sigterm_checkpoints_and_exits_130(tmp_path, recipe_process):
+    # No clock: the signal is sent once the loop has written its first periodic checkpoint (so the
+    # handler is in place however slow the start), and the waits have no deadline a loaded
+    # machine could miss; a stuck process fails the test run's own timeout, not a guess here.
     run_dir = tmp_path / "term"
-    process = recipe_process("bc/bc.py", run_dir, "updates=100000", "checkpoint_every=1000000", "eval_every=100000")
-    deadline = time.time() + 120
-    while not (run_dir / "config.yaml").exists() and time.time() < deadline:
+    process = recipe_process("bc/bc.py", run_dir, "updates=100000", "checkpoint_every=200", "eval_every=100000")
+    while not list((run_dir / "checkpoints").glob("checkpoint-*")) and process.poll() is None:
         time.sleep(0.05)
-    time.sleep(2.0)
+    assert process.poll() is None, process.stderr.read().decode()[-2000:]
     process.send_signal(signal.SIGTERM)
-    assert process.wait(timeout=60) == 130, process.stderr.read().decode()[-2000:]
-    checkpoints = sorted((run_dir / "checkpoints").glob("checkpoint-*"))
-    assert len(checkpoints) == 1
-    step = Checkpoint.manifest(checkpoints[0])["metadata"]["step"]
-    assert 0 < step < 100_000
+    assert process.wait() == 130, process.stderr.read().decode()[-2000:]
+    steps = sorted(Checkpoint.manifest(path)["metadata"]["step"] for path in (run_dir / "checkpoints").glob("checkpoint-*"))
+    assert not (run_dir / "metrics.json").exists()
+    # the periodic checkpoints, then the one written on SIGTERM at the end of the step it arrived in
+    assert all(step % 200 == 0 for step in steps[:-1]) and 200 < steps[-1] < 100_000
 
 
 def test_wandb_logger_offline_by_config(tmp_path, monkeypatch):
