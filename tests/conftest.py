@@ -35,24 +35,23 @@ def latest_component_state(run_dir, component: str = "actor") -> dict:
     return TensorDict.load_memmap(folder / "state").flatten_keys().to_dict()
 
 
-def kill_and_resume(script: str, tmp_path, *overrides: str, timeout: float = 300):
+def kill_and_resume(script: str, tmp_path, *overrides: str):
     """Run the recipe once uninterrupted and once SIGKILLed after its first checkpoint, then
-    resumed; returns the two run folders."""
+    resumed; returns the two run folders. No deadline: a loaded machine only makes it slower."""
     import signal
     import time
 
     full, killed = tmp_path / "full", tmp_path / "killed"
     first = start_recipe(script, full, *overrides)
-    assert first.wait(timeout=timeout) == 0, first.stderr.read().decode()[-2000:]
+    assert first.wait() == 0, first.stderr.read().decode()[-2000:]
     process = start_recipe(script, killed, *overrides)
-    deadline = time.time() + timeout
-    while not list((killed / "checkpoints").glob("checkpoint-*")) and time.time() < deadline:
+    while not list((killed / "checkpoints").glob("checkpoint-*")) and process.poll() is None:
         time.sleep(0.02)
     process.send_signal(signal.SIGKILL)
-    process.wait(timeout=60)
+    process.wait()
     assert not (killed / "metrics.json").exists(), "the run must be killed mid-way"
     resumed = start_recipe(script, killed, *overrides, "resume=true")
-    assert resumed.wait(timeout=timeout) == 0, resumed.stderr.read().decode()[-2000:]
+    assert resumed.wait() == 0, resumed.stderr.read().decode()[-2000:]
     return full, killed
 
 

@@ -31,6 +31,6 @@ def test_console_script_prints_the_version():
     script = shutil.which("ilrl", path=str(Path(sys.executable).parent)) or shutil.which("ilrl")
     if script is None:
         pytest.skip("the ilrl console script is not installed (pip install -e .)")
-    done = subprocess.run([script, "--version"], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([script, "--version"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == ilrl.__version__

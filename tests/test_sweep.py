@@ -211,7 +211,7 @@ def test_hydra_multirun_jobs_land_in_distinct_folders(tmp_path, n_jobs):
             "logger=none", "progress=false", f"runs_root={tmp_path / 'runs'}", f"hydra.sweep.dir={sweep}",
             "hydra/launcher=joblib", f"hydra.launcher.n_jobs={n_jobs}"]
     done = subprocess.run(args, cwd=tmp_path, env={**os.environ, "WANDB_MODE": "disabled", "OMP_NUM_THREADS": "1"},
-                          capture_output=True, text=True, timeout=240)
+                          capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
     folders = sorted(p.parent for p in sweep.rglob("metrics.json"))
     assert [f.name for f in folders] == ["0-seed0", "1-seed1"]

@@ -35,6 +35,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.data import keys
 from ilrl.evaluation import reward_correlation
 from ilrl.imitation.adversarial import (
@@ -154,6 +155,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

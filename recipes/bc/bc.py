@@ -26,6 +26,7 @@ from ilrl.builders import (
     eval_episodes,
     register_env_state,
 )
+from ilrl.config import user_errors
 from ilrl.data import build_noisy_demonstrations, save_demonstrations
 from ilrl.data.noisy import NOISY_OPTIONS
 from ilrl.data.replay import stored_sample
@@ -99,6 +100,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

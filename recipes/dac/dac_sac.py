@@ -39,6 +39,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.data.replay import MixedBatchSampler
 from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
 from ilrl.evaluation import evaluate
@@ -158,6 +159,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

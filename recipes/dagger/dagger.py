@@ -28,6 +28,7 @@ from ilrl.collectors import (
     beta_schedule,
     dagger_round,
 )
+from ilrl.config import user_errors
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.experts import load_expert
@@ -80,6 +81,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

@@ -15,6 +15,7 @@ from torchrl.objectives import DQNLoss, SoftUpdate
 
 from ilrl.builders import build_collector, build_env, build_q_values, eval_episodes, register_env_state
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.data import keys
 from ilrl.evaluation import evaluate
 from ilrl.objectives.training import adam, optimizer_step
@@ -79,6 +80,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

@@ -34,6 +34,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.bc import pretrain_bc
@@ -131,6 +132,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

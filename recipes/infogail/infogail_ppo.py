@@ -37,6 +37,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.envs.render import render_code_rollouts
 from ilrl.imitation.adversarial import (
     DiscriminatorTrainer,
@@ -155,6 +156,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

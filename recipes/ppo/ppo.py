@@ -22,6 +22,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.evaluation import evaluate
 from ilrl.recipes import print_result
 from ilrl.rewards import DiscriminatorReward
@@ -72,6 +73,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

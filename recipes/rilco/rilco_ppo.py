@@ -38,6 +38,7 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.data import build_noisy_demonstrations, save_demonstrations, source_of_transitions
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import evaluate, ranking_auc
@@ -212,6 +213,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

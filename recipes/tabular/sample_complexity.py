@@ -24,6 +24,7 @@ import torch
 from omegaconf import DictConfig, OmegaConf
 from tqdm.auto import tqdm
 
+from ilrl.config import user_errors
 from ilrl.io import atomic_write_json, atomic_write_text
 from ilrl.run import Run
 from ilrl.tabular.experiments import (
@@ -218,6 +219,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     metrics = train(cfg)
     print(f"run folder: {metrics['run_dir']}")

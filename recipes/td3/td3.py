@@ -29,6 +29,7 @@ from torchrl.modules import AdditiveGaussianModule
 
 from ilrl.builders import build_collector, build_deterministic_actor, build_env, build_state_action_value
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
 from ilrl.data.replay import stored_sample
 from ilrl.evaluation import evaluate
 from ilrl.recipes import print_result
@@ -88,6 +89,7 @@ def train(cfg: DictConfig) -> dict:
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
 def main(cfg: DictConfig) -> None:
     print_result(train(cfg))
 

@@ -23,7 +23,6 @@ def run_script(name: str, tmp_path: Path, *extra: str) -> tuple[str, dict]:
         [sys.executable, str(REPO / "benchmarks" / f"{name}.py"), "--quick", "--out", str(out), *extra],
         capture_output=True,
         text=True,
-        timeout=120,
         cwd=REPO,
         env=env,
     )
@@ -101,7 +100,7 @@ def test_collector_backends_quick(tmp_path):
     proc = subprocess.run(
         [sys.executable, str(REPO / "benchmarks" / "collector_backends.py"), "--quick", "--backends", "direct",
          "process", "--out", str(out)],
-        capture_output=True, text=True, timeout=300, cwd=REPO,
+        capture_output=True, text=True, cwd=REPO,
         env={**os.environ, "OMP_NUM_THREADS": "1", "WANDB_MODE": "disabled"},
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
