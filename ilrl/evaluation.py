@@ -273,7 +273,7 @@ def mode_recovery(modes_per_code: list[torch.Tensor], n_modes: int, *, threshold
     (mode indices in [0, n_modes), -1 for none; a sample is an episode or a step, as the caller's
     mode function defines).
 
-    Returns ``mode_share`` [n_codes][n_modes] (the fraction of each code's samples in each mode),
+    Returns ``mode_share`` of shape ``[n_codes, n_modes]`` (the fraction of each code's samples in each mode),
     ``assignment`` (the code -> mode matching maximising the matched share, Hungarian algorithm;
     each mode used once), ``mode_accuracy`` (the fraction of all samples in their code's assigned
     mode), and ``modes_recovered``: the number of codes whose assigned mode holds at least

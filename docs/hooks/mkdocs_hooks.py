@@ -11,15 +11,7 @@ from __future__ import annotations
 import logging
 
 # (file, fragment of the warning): both must appear in the message for it to be tolerated.
-TOLERATED = [
-    # "noise_rate, counts:" and "unit, segment_length:" document two parameters in one entry.
-    ("ilrl/data/noisy.py:", "does not appear in the function signature"),
-    ("ilrl/data/noisy.py:", "No type or annotation for parameter"),
-    # expert_demonstrations has a Returns section but no return annotation.
-    ("ilrl/experts/zoo.py:", "No type or annotation for returned value"),
-    # mode_recovery's prose "[n_codes][n_modes]" reads as a Markdown reference link.
-    ("ilrl/evaluation.py:", "Could not find cross-reference target 'n_modes'"),
-]
+TOLERATED: list[tuple[str, str]] = []
 LOGGERS = ("mkdocs.plugins.griffe", "mkdocs.plugins.mkdocs_autorefs._internal.references",
            "mkdocs.plugins.mkdocs_autorefs._internal.plugin")
 

@@ -151,8 +151,10 @@ def mix_demonstrations(
         expert: the expert set; its first ``n_expert_samples`` transitions (all by default).
         non_expert: the non-expert sources; ``n_noise`` is split evenly over them (the first
             ones take one more when it does not divide).
-        noise_rate, counts: the fraction of non-expert samples and how it is counted.
-        unit, segment_length: how non-expert samples are drawn.
+        noise_rate: the fraction of non-expert samples.
+        counts: how that fraction is counted (module docstring).
+        unit: how non-expert samples are drawn (``UNITS``: segments, whole trajectories or transitions).
+        segment_length: the length of a drawn segment.
         seed: the draw's and the shuffle's seed.
         metadata: extra metadata (e.g. the env id) for the buffer.
     """

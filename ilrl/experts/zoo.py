@@ -15,6 +15,7 @@ import hashlib
 import io
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 from tensordict import TensorDict
@@ -24,6 +25,9 @@ from ilrl.data import keys
 from ilrl.envs.doors import SIZE, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainExpert
 from ilrl.experts.scripted import DoorsExpert, LaneExpert
+
+if TYPE_CHECKING:
+    from torchrl.data import TensorDictReplayBuffer
 
 ZOO_DIR = Path(__file__).parent / "zoo"
 SCRIPTED = {
@@ -246,7 +250,7 @@ def load_expert(env_id: str, quality: str = "expert") -> TensorDictModuleBase:
 
 
 def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, quality: str = "expert",
-                          multimodal_doors_per_start: int = 1):
+                          multimodal_doors_per_start: int = 1) -> TensorDictReplayBuffer:
     """Demonstrations of the zoo expert for ``env_id`` as a TED replay buffer.
 
     Args:
