@@ -13,15 +13,13 @@ from ilrl.collectors.backends import build_collector  # noqa: F401  (the recipes
 from ilrl.data import ObservationNormalizer, load_demonstrations, subset_trajectories
 from ilrl.data.validate import DemonstrationError, validate_demonstrations
 from ilrl.envs import make_env
-from ilrl.envs.doors import DoorsEnv
-from ilrl.evaluation import base_env
-from ilrl.modules import (
-    make_actor,
-    make_deterministic_actor,
-    make_doors_encoder,
-    make_q_values,
-    make_state_action_value,
-    make_value,
+from ilrl.envs.make import base_env
+from ilrl.modules import make_q_values, make_state_action_value, make_value
+from ilrl.modules.from_config import (
+    actor_from_config,
+    deterministic_actor_from_config,
+    encoder_from_config,
+    observation_dim,
 )
 
 
@@ -66,48 +64,31 @@ def build_env(env_id: str, *, num_envs: int = 1, seed: int | None = None, normal
     return make_env(env_id, num_envs=num_envs, seed=seed, normalizer=normalizer, **kwargs)
 
 
-def _encoder(network: dict, env: EnvBase):
-    """Pop ``encoding``/``radius`` from a network sub-config and build the Doors encoder."""
-    encoding = network.pop("encoding", "grid")
-    radius = network.pop("radius", 3)
-    if isinstance(base_env(env), DoorsEnv):
-        return make_doors_encoder(encoding, **({"radius": radius} if encoding.startswith("egocentric") else {}))
-    if encoding != "grid":
-        raise ValueError(f"encoding={encoding!r} is for Doors envs only")
-    return None
-
-
-def observation_dim(env: EnvBase) -> int:
-    return env.observation_spec["observation"].shape[-1]
-
-
 def build_actor(policy: Mapping, env: EnvBase, *, latent_dim: int = 0):
     """``policy``: ``hidden_sizes``, ``activation``, ``distribution`` and, on Doors, ``encoding``
     (``grid``, ``egocentric`` or ``egocentric_position``) and ``radius``; ``latent_dim`` > 0 for
-    π(a | s, c)."""
-    policy = dict(policy)
-    encoder = _encoder(policy, env)
-    return make_actor(observation_dim(env), env.action_spec_unbatched, encoder=encoder, latent_dim=latent_dim,
-                      **policy)
+    π(a | s, c) (:func:`ilrl.modules.actor_from_config`, which the expert zoo uses too)."""
+    return actor_from_config(policy, env, latent_dim=latent_dim)
 
 
 def build_deterministic_actor(policy: Mapping, env: EnvBase):
-    """A deterministic (TD3) actor from a ``policy`` sub-config (``hidden_sizes``, ``activation``)."""
-    return make_deterministic_actor(observation_dim(env), env.action_spec_unbatched, **dict(policy))
+    """A deterministic (TD3) actor from a ``policy`` sub-config (``hidden_sizes``, ``activation``;
+    :func:`ilrl.modules.deterministic_actor_from_config`)."""
+    return deterministic_actor_from_config(policy, env)
 
 
 def build_value(critic: Mapping, env: EnvBase, *, latent_dim: int = 0):
     """V(s) (V(s, c) with ``latent_dim``) from a ``critic`` sub-config (``hidden_sizes``,
     ``activation``, ``encoding``)."""
     critic = dict(critic)
-    encoder = _encoder(critic, env)
+    encoder = encoder_from_config(critic, env)
     return make_value(observation_dim(env), encoder=encoder, latent_dim=latent_dim, **critic)
 
 
 def build_q_values(critic: Mapping, env: EnvBase):
     """Q(s, ·) for a discrete-action env from a ``critic`` sub-config."""
     critic = dict(critic)
-    encoder = _encoder(critic, env)
+    encoder = encoder_from_config(critic, env)
     return make_q_values(observation_dim(env), env.action_spec_unbatched.space.n, encoder=encoder, **critic)
 
 
@@ -125,7 +106,7 @@ def build_discriminator(discriminator: Mapping, env: EnvBase):
     from ilrl.modules.discriminators import make_discriminator
 
     discriminator = dict(discriminator)
-    encoder = _encoder(discriminator, env)
+    encoder = encoder_from_config(discriminator, env)
     return make_discriminator(observation_dim(env), env.action_spec_unbatched, encoder=encoder, **discriminator)
 
 
@@ -135,7 +116,7 @@ def build_posterior(posterior: Mapping, env: EnvBase, latent_dim: int, kind: str
     from ilrl.modules.posteriors import make_posterior
 
     posterior = dict(posterior)
-    encoder = _encoder(posterior, env)
+    encoder = encoder_from_config(posterior, env)
     return make_posterior(observation_dim(env), env.action_spec_unbatched, latent_dim, kind=kind, encoder=encoder,
                           **posterior)
 
@@ -150,9 +131,9 @@ def build_airl_loss(airl: Mapping, loss: Mapping, env: EnvBase, *, gamma: float)
     encoding = {"encoding": airl.pop("encoding", "grid"), "radius": airl.pop("radius", 3)}
     g = make_airl_reward_net(observation_dim(env), env.action_spec_unbatched, state_only=airl["state_only"],
                              hidden_sizes=airl["reward_hidden_sizes"], activation=airl["activation"],
-                             encoder=_encoder(dict(encoding), env))
+                             encoder=encoder_from_config(dict(encoding), env))
     h = make_airl_shaping_net(observation_dim(env), hidden_sizes=airl["shaping_hidden_sizes"],
-                              activation=airl["activation"], encoder=_encoder(dict(encoding), env))
+                              activation=airl["activation"], encoder=encoder_from_config(dict(encoding), env))
     return AIRLLoss(g, h, gamma=gamma, state_only=airl["state_only"], **dict(loss))
 
 

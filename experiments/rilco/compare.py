@@ -61,7 +61,8 @@ def slug(env: str) -> str:
 
 def build_data(env: str, noise_rate: float, seed: int, overrides: list[str], out: Path) -> Path:
     """The noisy set of (env, noise rate, seed), from rilco_ppo's ``demos`` config, built once."""
-    from ilrl.data import build_noisy_demonstrations, save_demonstrations
+    from ilrl.data import save_demonstrations
+    from ilrl.experts import build_noisy_demonstrations
     from ilrl.recipes import compose_config
 
     path = out / "data" / slug(env) / f"noise{noise_rate:g}" / f"seed{seed}"

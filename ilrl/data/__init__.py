@@ -9,14 +9,7 @@ from ilrl.data.demos import (
 )
 from ilrl.data.hdf5 import export_hdf5, import_hdf5
 from ilrl.data.minari import export_minari, import_minari
-from ilrl.data.noisy import (
-    build_noisy_demonstrations,
-    gaussian_action_noise,
-    mix_demonstrations,
-    noise_count,
-    noisy_demonstrations,
-    source_of_transitions,
-)
+from ilrl.data.noisy import gaussian_action_noise, mix_demonstrations, noise_count, source_of_transitions
 from ilrl.data.normalize import ObservationNormalizer
 from ilrl.data.rows import gather_rows
 from ilrl.data.validate import DemonstrationError, validate_demonstrations
@@ -24,7 +17,6 @@ from ilrl.data.validate import DemonstrationError, validate_demonstrations
 __all__ = [
     "DemonstrationError",
     "ObservationNormalizer",
-    "build_noisy_demonstrations",
     "collect_demonstrations",
     "demonstration_buffer",
     "export_hdf5",
@@ -36,7 +28,6 @@ __all__ = [
     "load_demonstrations",
     "mix_demonstrations",
     "noise_count",
-    "noisy_demonstrations",
     "save_demonstrations",
     "source_of_transitions",
     "subset_trajectories",

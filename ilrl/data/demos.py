@@ -648,3 +648,9 @@ def episode_ids_from_done(done: torch.Tensor) -> torch.Tensor:
     """int64 [N] episode ids 0, 1, ... from a done flag per transition (each episode ends on done)."""
     done = done.reshape(-1).long()
     return torch.cumsum(done, 0) - done
+
+
+def first_episode_mask(rollout: TensorDict) -> torch.Tensor:
+    """[B, T] True on the steps of each env's first episode of a rollout (one that auto-resets)."""
+    done = rollout[keys.NEXT, keys.DONE].reshape(*rollout.batch_size).long()
+    return (done.cumsum(-1) - done) == 0

@@ -28,6 +28,9 @@ stays small). A collision (touching a barrier) terminates the episode; the time 
 (``horizon``, 150 steps by default) truncates it.
 
 The batch is stepped as tensors: ``LaneEnv(batch_size=4096)`` drives 4096 cars in one TorchRL step.
+
+The task's scripted drivers (:class:`LaneExpert`, :func:`lane_expert_action`) are defined here,
+with the task; :mod:`ilrl.experts` exports them beside the expert zoo.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ import math
 
 import torch
 from tensordict import TensorDict, TensorDictBase
+from tensordict.nn import TensorDictModuleBase
 from torchrl.data import Bounded, Composite, Unbounded
 from torchrl.envs import EnvBase
 
@@ -325,3 +329,66 @@ class LaneEnv(EnvBase):
         out.set(keys.TRUNCATED, truncated)
         out.set(keys.DONE, terminated | truncated)
         return out
+
+
+# -- the scripted drivers -----------------------------------------------------------------------
+
+
+def lane_expert_action(observation: torch.Tensor, target_lane: torch.Tensor | int = RIGHT, *,
+                       frequency: float = 2.5, damping: float = 1.0, speed_gain: float = 0.5,
+                       target_speed: float = TARGET_SPEED) -> torch.Tensor:
+    """A lane-keeping driver's action, float32 [..., 2], from raw :class:`~ilrl.envs.LaneEnv`
+    observations ``[..., 8]`` and the target lane (0 left, 1 right; an int or a tensor [...]).
+
+    Steering is a PD law on the lateral error e (to the lane centre) and the heading error psi,
+    ``delta = -(k_e e + k_psi psi)``, with the gains scheduled on the speed v so that the linearised
+    closed loop ``e'' = v^2 / L (delta + b)`` has natural ``frequency`` (rad/s) and ``damping``:
+    ``k_e = frequency^2 L / v^2``, ``k_psi = 2 damping frequency L / v``. The episode's steering bias
+    b and drift kappa leave a steady offset of (b + k_psi kappa) / k_e (at most 0.36 m with the
+    defaults, at 10 m/s: the car stays 0.5 m inside its lane). Throttle holds
+    ``target_speed`` (P control plus the drag feed-forward). Both are clipped to [-1, 1].
+    """
+    y = observation[..., OBS_LATERAL]
+    heading = observation[..., OBS_HEADING]
+    speed = observation[..., OBS_SPEED]
+    centres = torch.tensor(LANE_CENTRES, dtype=observation.dtype, device=observation.device)
+    target_lane = torch.as_tensor(target_lane, device=observation.device).long()
+    error = y - centres[target_lane]
+    v = speed.clamp_min(1.0)
+    k_e = frequency**2 * WHEELBASE / v**2
+    k_psi = 2 * damping * frequency * WHEELBASE / v
+    steer = -(k_e * error + k_psi * heading) / MAX_STEER
+    throttle = (speed_gain * (target_speed - speed) + DRAG * speed) / MAX_ACCEL
+    return torch.stack([steer, throttle], -1).clamp(-1.0, 1.0)
+
+
+class LaneExpert(TensorDictModuleBase):
+    """The lane-keeping driver of "Comparison of Control Methods Based on Imitation Learning for
+    Autonomous Driving" for :class:`~ilrl.envs.LaneEnv`, batched: a speed-scheduled
+    PD steering law on the lateral and heading errors plus speed control
+    (:func:`lane_expert_action`). Reads the raw ``observation`` and writes ``action``.
+
+    With ``lane=0`` (left) or ``lane=1`` (right, the default: the paper's lane keeping) it keeps that
+    lane; with ``lane=None`` it reads the multi-modal env's ``"lane"`` key (InfoGAIL's two styles).
+
+    Example:
+        >>> from ilrl.envs import LaneEnv
+        >>> from ilrl.evaluation import evaluate
+        >>> evaluate(LaneExpert(), LaneEnv(batch_size=10), 10)["return_mean"]  # 1.5 x 150 steps
+        225.0
+    """
+
+    out_keys = [keys.ACTION]
+
+    def __init__(self, lane: int | None = RIGHT, **gains):
+        super().__init__()
+        if lane is not None and lane not in (0, 1):
+            raise ValueError(f"lane must be None (read the env's 'lane'), 0 (left) or 1 (right), got {lane!r}")
+        self.lane = lane
+        self.gains = gains
+        self.in_keys = [keys.OBSERVATION] if lane is not None else [keys.OBSERVATION, keys.LANE]
+
+    def forward(self, tensordict):
+        target = self.lane if self.lane is not None else tensordict[keys.LANE]
+        tensordict.set(keys.ACTION, lane_expert_action(tensordict[keys.OBSERVATION], target, **self.gains))
+        return tensordict

@@ -40,6 +40,7 @@ from torchrl.envs import (
     CatTensors,
     DMControlEnv,
     DoubleToFloat,
+    EnvBase,
     GymEnv,
     SerialEnv,
     StepCounter,
@@ -200,3 +201,15 @@ def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kw
         return _pixel_env(TransformedEnv(env, CatTensors(state_keys, "observation", sort=False)), max_episode_steps)
     vector = sync_vector_env(partial(DMControlGymEnv, domain, task, **kwargs), num_envs)
     return LeanTransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
+
+
+def base_env(env: EnvBase) -> EnvBase:
+    """The env inside every ``TransformedEnv`` layer of ``env`` (``env`` itself when it has none).
+
+    Example:
+        >>> type(base_env(make_env("doors"))).__name__
+        'DoorsEnv'
+    """
+    while isinstance(env, TransformedEnv):
+        env = env.base_env
+    return env

@@ -10,6 +10,7 @@ import torch
 from tensordict import TensorDictBase
 
 from ilrl.data import keys
+from ilrl.data.demos import first_episode_mask
 from ilrl.envs.doors import SIZE, START_ROW, goal_of, wall_mask
 from ilrl.envs.lane import CAR_WIDTH, LANE_WIDTH
 
@@ -172,8 +173,6 @@ def render_doors_paths(rollout: TensorDictBase, path: str | Path, *, title: str 
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from ilrl.evaluation import first_episode_mask
 
     path = Path(path)
     first = first_episode_mask(rollout)

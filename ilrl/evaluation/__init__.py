@@ -1,9 +1,12 @@
 """Evaluation: returns over episodes (on Doors, one episode per start column), expert-normalised
-score and imitation gap. Every recipe's ``metrics.json`` is built from :func:`evaluate`'s dict."""
+score and imitation gap, and mode recovery for multi-modal imitation. Every recipe's
+``metrics.json`` is built from :func:`evaluate`'s dict.
+
+The generic part is here; :mod:`ilrl.evaluation.rollouts` counts the episodes of a batched env,
+:mod:`ilrl.evaluation.doors` and :mod:`ilrl.evaluation.lane` hold what is specific to the Doors
+grid and the two-lane road. Every name is exported from ``ilrl.evaluation``."""
 
 from __future__ import annotations
-
-import functools
 
 import torch
 from tensordict import TensorDict
@@ -12,91 +15,34 @@ from torchrl.envs import Compose, EnvBase, TransformedEnv
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 from ilrl.data import keys
+from ilrl.data.demos import first_episode_mask
 from ilrl.envs.doors import HORIZON, SIZE, DoorsEnv
+from ilrl.envs.make import base_env
+from ilrl.envs.transforms import LatentCodeTransform
+from ilrl.evaluation.doors import doors_door_modes, doors_eval_env, doors_reference_returns
+from ilrl.evaluation.lane import lane_step_modes
+from ilrl.evaluation.rollouts import UniformRandomPolicy, episode_quotas, rollout_returns
 
-
-def base_env(env: EnvBase) -> EnvBase:
-    while isinstance(env, TransformedEnv):
-        env = env.base_env
-    return env
-
-
-def doors_eval_env(env: EnvBase) -> tuple[EnvBase, TensorDict]:
-    """A 15-wide copy of a Doors env (same variant, same transforms) and the reset TensorDict
-    that starts episode i in column i."""
-    doors = base_env(env)
-    if doors.batch_size[0] != SIZE:
-        copy = DoorsEnv(batch_size=SIZE, multimodal=doors.multimodal, device=doors.device)
-        env = TransformedEnv(copy, env.transform.clone()) if isinstance(env, TransformedEnv) else copy
-    reset = TensorDict({keys.START_COLUMN: torch.arange(SIZE, device=doors.device)}, [SIZE])
-    return env, reset
-
-
-@torch.no_grad()
-def episode_quotas(n_episodes: int, width: int) -> torch.Tensor:
-    """Episodes each of ``width`` envs contributes to ``n_episodes``: ``n_episodes // width`` each,
-    one more for the first ``n_episodes % width`` envs.
-
-    Example:
-        >>> episode_quotas(10, 4).tolist()
-        [3, 3, 2, 2]
-    """
-    quota = torch.full((width,), n_episodes // width, dtype=torch.int64)
-    quota[: n_episodes % width] += 1
-    return quota
-
-
-def rollout_returns(
-    policy: TensorDictModuleBase,
-    env: EnvBase,
-    n_episodes: int,
-    *,
-    reset_tensordict: TensorDict | None = None,
-    max_steps: int = 100_000,
-) -> tuple[torch.Tensor, torch.Tensor]:
-    """Undiscounted returns and lengths of ``n_episodes`` episodes of a batched env, a fixed number
-    from each env (:func:`episode_quotas`: env ``i`` gives its first ``quota[i]`` episodes), in env
-    order, each env's episodes in the order they ended.
-
-    Counting per env, rather than the first ``n_episodes`` to end across the batch, keeps short
-    episodes from being over-represented: with 10 envs and 10 episodes every env gives exactly one
-    episode (one per start state, e.g. Doors' start columns), however long each one lasts.
-
-    Raises:
-        RuntimeError: an env had not ended its episodes within ``max_steps`` steps.
-    """
-    if n_episodes < 1:
-        raise ValueError(f"n_episodes must be at least 1, got {n_episodes}")
-    if len(env.batch_size) > 1:
-        raise ValueError(f"evaluation takes envs with at most one batch dimension, got {env.batch_size}")
-    td = env.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
-    width = env.batch_size[0] if env.batch_size else 1
-    quota = episode_quotas(n_episodes, width)
-    running = torch.zeros(width)
-    length = torch.zeros(width, dtype=torch.int64)
-    returns: list[list[float]] = [[] for _ in range(width)]
-    lengths: list[list[int]] = [[] for _ in range(width)]
-    for _ in range(max_steps):
-        td = policy(td)
-        td, next_td = env.step_and_maybe_reset(td)
-        running += td[keys.NEXT, keys.REWARD].reshape(width).cpu()
-        length += 1
-        done = td[keys.NEXT, keys.DONE].reshape(width).cpu()
-        for i in done.nonzero().flatten().tolist():
-            if len(returns[i]) < quota[i]:
-                returns[i].append(running[i].item())
-                lengths[i].append(length[i].item())
-        running[done] = 0
-        length[done] = 0
-        if all(len(r) >= q for r, q in zip(returns, quota.tolist())):
-            break
-        td = next_td
-    else:
-        missing = {i: int(q) - len(r) for i, (r, q) in enumerate(zip(returns, quota.tolist())) if len(r) < q}
-        raise RuntimeError(f"within {max_steps} steps, envs {sorted(missing)} had not ended their episodes "
-                           f"({sum(missing.values())} of {n_episodes} episodes missing)")
-    return (torch.tensor([r for env_returns in returns for r in env_returns]),
-            torch.tensor([n for env_lengths in lengths for n in env_lengths]))
+__all__ = [
+    "MODES",
+    "UniformRandomPolicy",
+    "base_env",
+    "dip_and_recovery",
+    "doors_door_modes",
+    "doors_eval_env",
+    "doors_reference_returns",
+    "episode_quotas",
+    "evaluate",
+    "evaluate_modes",
+    "evaluate_with_modes",
+    "first_episode_mask",
+    "lane_step_modes",
+    "mode_recovery",
+    "normalized_return",
+    "ranking_auc",
+    "reward_correlation",
+    "rollout_returns",
+]
 
 
 def evaluate(
@@ -202,48 +148,6 @@ def dip_and_recovery(values, *, recovered: float) -> tuple[int, int | None]:
     return lowest, (later[0] if later else None)
 
 
-class UniformRandomPolicy(TensorDictModuleBase):
-    """Uniform random actions from an env's action spec (random_return baseline)."""
-
-    in_keys: list = []
-    out_keys = [keys.ACTION]
-
-    def __init__(self, action_spec, generator: torch.Generator | None = None):
-        super().__init__()
-        self.action_spec = action_spec
-        self.generator = generator
-
-    def forward(self, tensordict):
-        spec = self.action_spec
-        if hasattr(spec.space, "n"):
-            shape = tensordict.batch_size
-            action = torch.randint(spec.space.n, shape, generator=self.generator, device=spec.device)
-        else:
-            low, high = spec.space.low, spec.space.high
-            noise = torch.rand(tensordict.batch_size + spec.shape[-1:], generator=self.generator, device=spec.device)
-            action = low + (high - low) * noise
-        tensordict.set(keys.ACTION, action)
-        return tensordict
-
-
-@functools.cache
-def doors_reference_returns(multimodal: bool = False, random_episodes_per_start: int = 20) -> dict:
-    """The scripted expert's return over the 15 starts and a uniform random policy's mean return
-    (``random_episodes_per_start`` episodes per start, fixed seed) on the Doors grid."""
-    from ilrl.experts import DoorsExpert
-
-    expert_env = DoorsEnv(batch_size=SIZE, multimodal=multimodal)
-    start = TensorDict({keys.START_COLUMN: torch.arange(SIZE)}, [SIZE])
-    door = "from_env" if multimodal else None
-    expert, _ = rollout_returns(DoorsExpert(door=door), expert_env, SIZE, reset_tensordict=start)
-    width = SIZE * random_episodes_per_start
-    random_env = DoorsEnv(batch_size=width, multimodal=multimodal, seed=0)
-    random_start = TensorDict({keys.START_COLUMN: torch.arange(width) % SIZE}, [width])
-    policy = UniformRandomPolicy(random_env.action_spec, torch.Generator().manual_seed(0))
-    random, _ = rollout_returns(policy, random_env, width, reset_tensordict=random_start)
-    return {"expert_return": expert.mean().item(), "random_return": random.mean().item()}
-
-
 @torch.no_grad()
 def reward_correlation(reward_module: TensorDictModuleBase, transitions: TensorDict,
                        true_reward_key=(keys.NEXT, keys.REWARD), out_key: str = keys.LOGITS) -> float:
@@ -307,31 +211,8 @@ def mode_recovery(modes_per_code: list[torch.Tensor], n_modes: int, *, threshold
     }
 
 
-def first_episode_mask(rollout: TensorDict) -> torch.Tensor:
-    """[B, T] True on the steps of each env's first episode of a rollout (one that auto-resets)."""
-    done = rollout[keys.NEXT, keys.DONE].reshape(*rollout.batch_size).long()
-    return (done.cumsum(-1) - done) == 0
-
-
-def doors_door_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
-    """The door (0, 1, 2 for columns 4, 9, 14) each env's first episode passes, -1 if none: the
-    column at its first visit of the wall row."""
-    from ilrl.envs.doors import DOOR_COLUMNS, WALL_ROW
-
-    position = rollout[keys.NEXT, keys.POSITION]  # [B, T, 2]
-    on_wall = (position[..., 0] == WALL_ROW) & mask
-    first = on_wall.float().argmax(-1)
-    column = position[torch.arange(position.shape[0]), first, 1]
-    door = torch.full_like(column, -1)
-    for index, door_column in enumerate(DOOR_COLUMNS):
-        door[column == door_column] = index
-    return torch.where(on_wall.any(-1), door, torch.full_like(door, -1))
-
-
 def _latent_transform(env: EnvBase):
     """The env's LatentCodeTransform, or None."""
-    from ilrl.envs.transforms import LatentCodeTransform
-
     transform = env.transform if isinstance(env, TransformedEnv) else None
     transforms = list(transform) if isinstance(transform, Compose) else [transform]
     found = [t for t in transforms if isinstance(t, LatentCodeTransform)]
@@ -363,8 +244,6 @@ def evaluate_modes(
     ``n_codes`` codes, default ``n_modes``, are added to a wrapper): its codes all follow the same
     modes, so at most one is recovered (mode collapse, in numbers).
     """
-    from ilrl.envs.transforms import LatentCodeTransform
-
     reset = None
     if isinstance(base_env(env), DoorsEnv):
         env, reset = doors_eval_env(env)
@@ -398,15 +277,6 @@ def evaluate_modes(
     if keep_rollouts:
         out["rollouts"] = rollouts
     return out
-
-
-def lane_step_modes(rollout: TensorDict, mask: torch.Tensor) -> torch.Tensor:
-    """The lane (0 left, 1 right) of every first-episode step: a code "keeps its lane" when at
-    least the threshold share of its steps are in one lane (the two driving styles of "Comparison
-    of Control Methods Based on Imitation Learning for Autonomous Driving")."""
-    from ilrl.envs.lane import lane_index
-
-    return lane_index(rollout[keys.NEXT, keys.POSE])[mask]
 
 
 # Multi-modal env ids: how a rollout's mode is read, and how many modes there are.

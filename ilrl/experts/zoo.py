@@ -22,9 +22,10 @@ from tensordict import TensorDict
 from tensordict.nn import TensorDictModuleBase
 
 from ilrl.data import keys
-from ilrl.envs.doors import SIZE, DoorsEnv
+from ilrl.envs.doors import SIZE, DoorsEnv, DoorsExpert
 from ilrl.envs.goal_chain import GoalChainExpert
-from ilrl.experts.scripted import DoorsExpert, LaneExpert
+from ilrl.envs.lane import LaneExpert
+from ilrl.modules.from_config import actor_from_config, deterministic_actor_from_config
 
 if TYPE_CHECKING:
     from torchrl.data import TensorDictReplayBuffer
@@ -211,10 +212,9 @@ def reference_returns(env_id: str) -> dict:
 
 
 def build_zoo_actor(policy: dict, env):
-    """Rebuild a zoo actor from its ``policy.json`` (recipe name and policy sub-config)."""
-    from ilrl.builders import build_actor, build_deterministic_actor
-
-    build = build_deterministic_actor if policy["recipe"] == "td3" else build_actor
+    """Rebuild a zoo actor from its ``policy.json`` (recipe name and policy sub-config), as the
+    recipe built it (:func:`ilrl.modules.actor_from_config`, or the deterministic one for TD3)."""
+    build = deterministic_actor_from_config if policy["recipe"] == "td3" else actor_from_config
     return build(policy["policy"], env)
 
 

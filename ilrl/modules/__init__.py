@@ -1,5 +1,6 @@
 """Networks as TensorDictModules: actors and critics (optionally latent-conditioned),
-discriminators, AIRL reward nets, InfoGAIL posteriors and Doors encoders."""
+discriminators, AIRL reward nets, InfoGAIL posteriors and Doors encoders, and actors from a
+recipe's ``policy`` sub-config."""
 
 from ilrl.modules.actors import actor_distribution, make_actor, make_deterministic_actor, make_mlp
 from ilrl.modules.critics import make_q_values, make_state_action_value, make_value
@@ -10,6 +11,7 @@ from ilrl.modules.discriminators import (
     make_discriminator,
 )
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
+from ilrl.modules.from_config import actor_from_config, deterministic_actor_from_config, encoder_from_config
 from ilrl.modules.posteriors import make_posterior
 
 __all__ = [
@@ -19,6 +21,9 @@ __all__ = [
     "make_discriminator",
     "DoorsEgocentricEncoder",
     "actor_distribution",
+    "actor_from_config",
+    "deterministic_actor_from_config",
+    "encoder_from_config",
     "make_actor",
     "make_deterministic_actor",
     "make_doors_encoder",

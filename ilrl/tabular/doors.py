@@ -74,7 +74,7 @@ def _all_states() -> tuple[torch.Tensor, torch.Tensor]:
 @functools.cache
 def doors_mdp() -> FiniteMDP:
     """The Doors grid as a :class:`~ilrl.envs.tabular.FiniteMDP` (3375 states, 5 actions, ``H = 32``),
-    with the scripted expert (:func:`ilrl.experts.scripted.doors_expert_action`) as ``expert_policy``.
+    with the scripted expert (:func:`ilrl.envs.doors.doors_expert_action`) as ``expert_policy``.
 
     Wall cells are states too (unreachable: no move enters the wall). Cached: treat it as read-only.
 
@@ -85,8 +85,6 @@ def doors_mdp() -> FiniteMDP:
         >>> round(mdp.value(mdp.expert_policy), 2)  # the scripted expert's mean return over the 15 starts
         16.33
     """
-    from ilrl.experts.scripted import doors_expert_action
-
     position, start = _all_states()
     n_actions = doors.N_ACTIONS
     actions = torch.arange(n_actions).expand(N_STATES, n_actions)
@@ -97,7 +95,7 @@ def doors_mdp() -> FiniteMDP:
     rewards = before - (moved.to(DTYPE) - goal).norm(dim=-1)  # [S, A]: the decrease of the distance to the goal
     rho = torch.zeros(N_STATES, dtype=DTYPE)
     rho[start_states()] = 1.0 / SIZE
-    expert = torch.nn.functional.one_hot(doors_expert_action(position, start), n_actions).to(DTYPE)
+    expert = torch.nn.functional.one_hot(doors.doors_expert_action(position, start), n_actions).to(DTYPE)
     return FiniteMDP.deterministic(next_state, rewards, rho, doors.HORIZON, expert)
 
 

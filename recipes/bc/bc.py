@@ -27,11 +27,11 @@ from ilrl.builders import (
     register_env_state,
 )
 from ilrl.config import user_errors
-from ilrl.data import build_noisy_demonstrations, save_demonstrations
-from ilrl.data.noisy import NOISY_OPTIONS
+from ilrl.data import save_demonstrations
 from ilrl.data.replay import stored_sample
 from ilrl.evaluation import evaluate_with_modes, normalized_return
-from ilrl.experts import reference_returns
+from ilrl.experts import build_noisy_demonstrations, reference_returns
+from ilrl.experts.noisy import NOISY_OPTIONS
 from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result

@@ -9,7 +9,7 @@ demos:
   path: null            # a set saved by ilrl.data.save_demonstrations; null = the zoo expert (Doors: scripted)
   n_trajectories: null
   n_transitions: 240    # the Hands-On Imitation Learning blog's protocol: the first 240 pairs of the 15 ordered trajectories
-  # Noisy demonstrations (ilrl.data.build_noisy_demonstrations, the keys of recipes/rilco's demos.*):
+  # Noisy demonstrations (ilrl.experts.build_noisy_demonstrations, the keys of recipes/rilco's demos.*):
   # noise_rate null = the clean set above; a rate in [0, 1) = the zoo expert's first n_expert_samples
   # transitions mixed with its weaker snapshots (or Gaussian action noise) at that rate, saved under
   # <run_dir>/demos, then cut by n_trajectories / n_transitions (set demos.n_transitions=null).

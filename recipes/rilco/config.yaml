@@ -7,7 +7,7 @@ env: gym:InvertedPendulum-v5
 seed: 0
 method: rilco                  # rilco | gail (BC: the bc recipe on demos.path, see experiments/rilco/compare.py)
 loss: ap                       # margin loss of the classifier(s): ap | unhinged | sigmoid | ramp | normalized_logistic | logistic
-demos:                         # ilrl.data.build_noisy_demonstrations
+demos:                         # ilrl.experts.build_noisy_demonstrations
   path: null                   # a saved set (a sweep's shared data): the keys below are then ignored
   noise_rate: 0.4              # fraction of non-expert samples (counts: fraction | ril_co)
   n_expert_samples: 10000      # the paper: 10,000 expert samples

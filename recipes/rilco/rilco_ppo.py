@@ -39,10 +39,10 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.data import build_noisy_demonstrations, save_demonstrations, source_of_transitions
+from ilrl.data import save_demonstrations, source_of_transitions
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import evaluate, ranking_auc
-from ilrl.experts import reference_returns
+from ilrl.experts import build_noisy_demonstrations, reference_returns
 from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss

@@ -1,0 +1,66 @@
+"""Networks from a recipe's sub-configs: the mapping from a ``policy`` sub-config (YAML keys equal
+:func:`~ilrl.modules.make_actor`'s keyword arguments, plus the Doors ``encoding``) and an env's specs
+to an actor. The recipes' builders (:mod:`ilrl.builders`) and the expert zoo
+(:func:`ilrl.experts.load_expert`) both build their actors here, so a zoo policy's ``policy.json``
+rebuilds the very network it was trained as."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from torch import nn
+from torchrl.envs import EnvBase
+
+from ilrl.envs.doors import DoorsEnv
+from ilrl.envs.make import base_env
+from ilrl.modules.actors import make_actor, make_deterministic_actor
+from ilrl.modules.doors import make_doors_encoder
+
+
+def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
+    """Pop ``encoding`` (``grid`` by default) and ``radius`` (3) from a network sub-config ``network``
+    (a dict, changed in place) and build the Doors observation encoder they name
+    (:func:`~ilrl.modules.make_doors_encoder`); ``None`` for the raw observation. Elsewhere than on
+    Doors only ``grid`` is accepted.
+
+    Example:
+        >>> from ilrl.envs import make_env
+        >>> network = {"hidden_sizes": [64], "encoding": "egocentric", "radius": 2}
+        >>> encoder_from_config(network, make_env("doors")).out_features, network
+        (27, {'hidden_sizes': [64]})
+    """
+    encoding = network.pop("encoding", "grid")
+    radius = network.pop("radius", 3)
+    if isinstance(base_env(env), DoorsEnv):
+        return make_doors_encoder(encoding, **({"radius": radius} if encoding.startswith("egocentric") else {}))
+    if encoding != "grid":
+        raise ValueError(f"encoding={encoding!r} is for Doors envs only")
+    return None
+
+
+def observation_dim(env: EnvBase) -> int:
+    """The width of the env's flat ``observation``."""
+    return env.observation_spec["observation"].shape[-1]
+
+
+def actor_from_config(policy: Mapping, env: EnvBase, *, latent_dim: int = 0):
+    """A stochastic actor (:func:`~ilrl.modules.make_actor`) for ``env`` from a ``policy`` sub-config:
+    ``hidden_sizes``, ``activation``, ``distribution``, ``max_scale`` and, on Doors, ``encoding``
+    (``grid``, ``egocentric`` or ``egocentric_position``) and ``radius``; ``latent_dim`` > 0 for
+    π(a | s, c).
+
+    Example:
+        >>> from ilrl.envs import make_env
+        >>> actor_from_config({"hidden_sizes": [64, 64], "activation": "tanh"}, make_env("doors")).distribution_name
+        'categorical'
+    """
+    policy = dict(policy)
+    encoder = encoder_from_config(policy, env)
+    return make_actor(observation_dim(env), env.action_spec_unbatched, encoder=encoder, latent_dim=latent_dim,
+                      **policy)
+
+
+def deterministic_actor_from_config(policy: Mapping, env: EnvBase):
+    """A deterministic (TD3) actor (:func:`~ilrl.modules.make_deterministic_actor`) for ``env`` from a
+    ``policy`` sub-config (``hidden_sizes``, ``activation``)."""
+    return make_deterministic_actor(observation_dim(env), env.action_spec_unbatched, **dict(policy))
