@@ -61,9 +61,9 @@ from torchrl.data import Bounded, LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.modules import MLP
 
 from ilrl.data.replay import stored_sample
+from ilrl.fast.compiled import CompiledStep
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
-from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import adam, optimizer_step
 
 OBS_DIM, ACT_DIM, HIDDEN = 17, 6, (256, 256)

@@ -22,7 +22,7 @@ GAIL reward softplus(logit), PPO gamma 0.99, lambda 0.95, clip 0.2, entropy 0.01
   ``discriminator.step()``, ``reward(batch)``, ``ppo.update(batch)``, ``sync_weights`` (its
   logging and evaluation left out, as ``ppo_throughput.py`` leaves out the PPO recipe's).
 - ilrl GAIL-PPO, ppo.compile=true: the same recipe objects with ``ppo.compile=true``: each PPO
-  minibatch step is one ``torch.compile``'d function (``ilrl.rl.ppo_compiled``), compiled during
+  minibatch step is one ``torch.compile``'d function (``ilrl.fast.compiled``), compiled during
   the warm-up chunk (``--no-compiled`` skips the row).
 - ilrl PPO: ``ppo_throughput.py``'s ilrl row (``build_env``, ``build_actor`` / ``build_value``,
   ``PPOUpdater.from_config``, ``build_collector``) with the same sizes and the env's reward; row 1

@@ -26,7 +26,7 @@ config's own 64 is sized for Doors). Rows:
 - with ``--clipppoloss-row``, also ilrl PPO with ``direct=False``: the same, with torchrl's
   ``ClipPPOLoss`` itself called on every minibatch (what the direct path replaces);
 - with ``--compiled-row``, also ilrl PPO with ``ppo.compile=true``: each minibatch step compiled
-  (``ilrl.rl.ppo_compiled``), against the plain loop's eager steps: context, not the target's row.
+  (``ilrl.fast.compiled``), against the plain loop's eager steps: context, not the target's row.
 
 A consistency check runs first: with ilrl's weights copied into the plain networks, on one batch
 collected by ilrl, the plain loop's advantages and value targets, and its objective, entropy and

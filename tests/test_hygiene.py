@@ -69,7 +69,7 @@ HISTORY_AND_TIMINGS = re.compile(HISTORY.pattern + r"|on this machine|µs|micros
 # The parts of the library and the benchmark scripts already clean; each must stay at zero hits.
 CLEAN = ["ilrl/__main__.py", "ilrl/cli.py", "ilrl/evaluation.py", "ilrl/builders.py",
          "ilrl/run.py", "ilrl/config.py", "ilrl/sweep.py", "ilrl/io.py", "ilrl/recipes.py", "ilrl/doors_table.py",
-         "ilrl/envs", "ilrl/rewards", "ilrl/experts", "ilrl/data", "ilrl/modules", "ilrl/collectors",
+         "ilrl/envs", "ilrl/rewards", "ilrl/experts", "ilrl/data", "ilrl/modules", "ilrl/collectors", "ilrl/fast",
          "ilrl/tabular", "benchmarks"]
 
 

@@ -55,8 +55,8 @@ from ilrl.data import source_of_transitions
 from ilrl.data.rows import gather_rows
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import ranking_auc
+from ilrl.fast.direct import module_output
 from ilrl.imitation.adversarial import ImitationSetup
-from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.rilco import pseudo_label_quality
 from ilrl.recipes import available_recipes, load_script

@@ -27,7 +27,7 @@ from tensordict.nn import TensorDictModuleBase
 from torchrl.collectors import Collector
 from torchrl.envs import EnvBase, TransformedEnv
 
-from ilrl.modules.direct import DirectSampler
+from ilrl.fast.direct import DirectSampler
 from ilrl.rewards.transforms import SharedNetworkTransform
 
 BACKENDS = ("direct", "process", "ray")
@@ -123,7 +123,7 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     policy's on every :func:`sync_weights`. Iterate with :func:`batches`.
 
     ``direct_sampler``: a ``make_actor`` policy is collected through
-    :class:`~ilrl.modules.direct.DirectSampler` (the same draws, without the actor's per-step
+    :class:`~ilrl.fast.direct.DirectSampler` (the same draws, without the actor's per-step
     dispatch); ``False`` collects with the policy as given.
     """
     options = collector_options(options)

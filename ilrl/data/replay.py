@@ -10,7 +10,7 @@ from tensordict import NestedKey, TensorDictBase
 from torchrl.data import TensorDictReplayBuffer
 
 from ilrl.data import keys as K
-from ilrl.data.rows import gather_rows
+from ilrl.fast.replay import stored_rows
 
 NEXT_REWARD = (K.NEXT, K.REWARD)
 # What an actor-critic update reads from a transition; a mixed batch must keep each of them.
@@ -21,13 +21,15 @@ Reward = float | Callable[[TensorDictBase], TensorDictBase] | None
 
 
 def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
-                  keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
+                  keys: Sequence[NestedKey] | None = None, direct: bool = True) -> TensorDictBase:
     """``batch_size`` rows (default: the buffer's) drawn by the buffer's own sampler and read from
     its storage, **without its transform**: for a batch that needs no sample-time reward (a
     discriminator's batch read from a buffer whose transform is a
     :class:`~ilrl.rewards.DiscriminatorReward`) or a buffer with none. It draws the indices
     ``buffer.sample()`` would. ``keys``: only these entries of the rows (cheaper reads of a large
-    buffer, :func:`~ilrl.data.rows.gather_rows`). Returns a TensorDict [batch_size].
+    buffer, :func:`~ilrl.data.rows.gather_rows`). ``direct`` (default): the rows are read from the
+    storage's TensorDict (:func:`~ilrl.fast.replay.stored_rows`); ``False``: by TorchRL's
+    ``buffer.storage[index]`` (the same rows). Returns a TensorDict [batch_size].
 
     Example:
         >>> import torch
@@ -42,9 +44,10 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
     if size is None or size < 1:
         raise ValueError(f"batch_size must be >= 1 (or the buffer's own batch_size), got {size}")
     index, _ = buffer.sampler.sample(buffer.storage, size)
-    stored = getattr(buffer.storage, "_storage", None)
-    if isinstance(stored, TensorDictBase) and isinstance(index, torch.Tensor):
-        return gather_rows(stored, index, keys)  # the rows storage[index] returns, without its indexing cost
+    if direct:
+        rows = stored_rows(buffer.storage, index, keys)
+        if rows is not None:
+            return rows
     rows = buffer.storage[index]
     return rows if keys is None else rows.select(*keys)
 

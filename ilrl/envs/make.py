@@ -50,7 +50,8 @@ from ilrl.data.normalize import ObservationNormalizer
 from ilrl.envs.doors import HORIZON, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainEnv
 from ilrl.envs.lane import LaneEnv
-from ilrl.envs.vector import DMControlGymEnv, LeanTransformedEnv, VectorGymEnv, sync_vector_env
+from ilrl.envs.vector import DMControlGymEnv, VectorGymEnv, sync_vector_env
+from ilrl.fast.envs import LeanTransformedEnv
 
 ACCEPTED_IDS = (
     '"doors"',
@@ -72,6 +73,7 @@ def make_env(
     normalizer: ObservationNormalizer | None = None,
     max_episode_steps: int | None = None,
     from_pixels: bool = False,
+    lean: bool = True,
     **kwargs,
 ) -> TransformedEnv:
     """Build the environment ``env_id`` with ``num_envs`` simulators behind one TorchRL env.
@@ -92,6 +94,9 @@ def make_env(
         from_pixels: also return rendered frames under ``"pixels"`` (gym and dm-control only). This
             path uses TorchRL's own single envs in a ``SerialEnv``: rendering dominates its cost.
             Needs a headless GL, e.g. ``MUJOCO_GL=egl``.
+        lean: gym and dm-control envs (without pixels) come in a
+            :class:`~ilrl.fast.envs.LeanTransformedEnv`, which steps an empty transform without its
+            machinery; ``False``: in TorchRL's ``TransformedEnv`` itself (the same TensorDicts).
         **kwargs: forwarded to the env: ``DoorsEnv`` (``start_column``), ``LaneEnv`` (``drivable``,
             ``lane``, ``horizon``, the noise options), ``gymnasium.make``
             (e.g. ``forward_reward_weight``) or the dm-control task (e.g. ``time_limit`` in seconds).
@@ -133,10 +138,10 @@ def make_env(
         # No StepCounter: GoalChainEnv writes step_count and truncates at its horizon itself.
         env = TransformedEnv(GoalChainEnv(batch_size=num_envs, device=grid_device, seed=seed, **kwargs))
     elif env_id.startswith("gym:") and len(env_id) > len("gym:"):
-        env = _make_gym(env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, kwargs)
+        env = _make_gym(env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, lean, kwargs)
     elif env_id.startswith("dmc:") and "-" in env_id:
         domain, task = env_id.removeprefix("dmc:").split("-", 1)
-        env = _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kwargs)
+        env = _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs)
     else:
         raise ValueError(f"unknown env id {env_id!r}; accepted forms: {', '.join(ACCEPTED_IDS)}")
     if normalizer is not None:
@@ -178,7 +183,7 @@ def _pixel_env(env: TransformedEnv, max_episode_steps) -> TransformedEnv:
     return env
 
 
-def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
+def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:
     if max_episode_steps is not None:
         # Match gymnasium's TimeLimit to ours, so that neither cuts an episode before the other.
         kwargs = {**kwargs, "max_episode_steps": max_episode_steps}
@@ -186,10 +191,10 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, kwargs) ->
         make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs)
         return _pixel_env(TransformedEnv(SerialEnv(num_envs, make_one)), max_episode_steps)
     vector = sync_vector_env(partial(gym.make, name, **kwargs), num_envs)
-    return LeanTransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
+    return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, max_episode_steps, device=device))
 
 
-def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kwargs) -> TransformedEnv:
+def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:
     if from_pixels:
         make_one = partial(
             DMControlEnv, domain, task, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs
@@ -199,4 +204,4 @@ def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, kw
         state_keys = [key for key in env.observation_spec.keys() if key != "pixels"]
         return _pixel_env(TransformedEnv(env, CatTensors(state_keys, "observation", sort=False)), max_episode_steps)
     vector = sync_vector_env(partial(DMControlGymEnv, domain, task, **kwargs), num_envs)
-    return LeanTransformedEnv(VectorGymEnv(vector, max_episode_steps, device=device))
+    return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, max_episode_steps, device=device))

@@ -37,8 +37,8 @@ from torch.nn import functional as F
 from torchrl.data import Categorical, OneHot, TensorSpec
 
 from ilrl.data import keys
+from ilrl.fast.direct import module_output
 from ilrl.modules.actors import make_mlp
-from ilrl.modules.direct import module_output
 
 NEXT_OBSERVATION = (keys.NEXT, keys.OBSERVATION)
 # The roles each input name reads, in the order the network concatenates them.

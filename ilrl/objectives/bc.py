@@ -11,7 +11,7 @@ from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
 
 from ilrl.data import keys
-from ilrl.modules.direct import module_outputs, parameter_module
+from ilrl.fast.direct import module_outputs, parameter_module
 from ilrl.objectives import functional as Fn
 
 DISTRIBUTIONS = ("categorical", "normal", "tanh_normal")
@@ -111,7 +111,7 @@ class BCLoss(LossModule):
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
         # The parameter network only (sampling an action would be wasted work), called directly on
-        # tensors where that is exact (ilrl.modules.direct: TensorDictModule's per-call overhead).
+        # tensors where that is exact (ilrl.fast.direct: TensorDictModule's per-call overhead).
         params_module = parameter_module(self.actor_network) or self.actor_network
         params = module_outputs(params_module, tensordict)
         action = tensordict.get(self.tensor_keys.action)

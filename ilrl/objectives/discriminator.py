@@ -11,7 +11,7 @@ from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
 
 from ilrl.data import keys
-from ilrl.modules.direct import direct_network
+from ilrl.fast.direct import direct_network
 from ilrl.modules.discriminators import INPUTS, NEXT_OBSERVATION, DiscriminatorNet, input_keys, one_hot_action
 from ilrl.objectives import functional as Fn
 

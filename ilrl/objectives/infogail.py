@@ -12,7 +12,7 @@ from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
 
 from ilrl.data import keys
-from ilrl.modules.direct import module_output
+from ilrl.fast.direct import module_output
 from ilrl.objectives import functional as Fn
 
 

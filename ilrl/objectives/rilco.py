@@ -13,7 +13,7 @@ from torchrl.objectives import LossModule
 
 from ilrl.data import keys
 from ilrl.data.rows import gather_rows
-from ilrl.modules.direct import module_output
+from ilrl.fast.direct import module_output
 from ilrl.modules.discriminators import NEXT_OBSERVATION
 from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.functional import MarginLoss

@@ -13,7 +13,7 @@ from torchrl.data import Composite, Unbounded
 from torchrl.envs import Transform
 
 from ilrl.data import keys
-from ilrl.modules.direct import direct_network, module_output
+from ilrl.fast.direct import direct_network, module_output
 from ilrl.objectives.functional import posterior_log_prob
 from ilrl.rewards.functional import Clip, _clip, reward_function
 

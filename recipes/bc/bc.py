@@ -31,7 +31,7 @@ from ilrl.data.noisy import NOISY_OPTIONS
 from ilrl.data.replay import stored_sample
 from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import reference_returns
-from ilrl.objectives.compiled import CompiledStep
+from ilrl.fast.compiled import CompiledStep
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run

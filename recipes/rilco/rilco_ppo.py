@@ -42,8 +42,8 @@ from ilrl.data import build_noisy_demonstrations, save_demonstrations, source_of
 from ilrl.data.validate import as_tensordict
 from ilrl.evaluation import evaluate, ranking_auc
 from ilrl.experts import reference_returns
+from ilrl.fast.direct import module_output
 from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
-from ilrl.modules.direct import module_output
 from ilrl.objectives import DiscriminatorLoss, RILCoLoss
 from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.rilco import CoTrainingBatches, candidate_pool, pseudo_label_quality

@@ -98,26 +98,3 @@ def test_stepping_the_sub_envs_equals_the_vector_step():
     assert rollouts[0]["next", "done"].any()  # terminations and partial resets were covered
     for key in rollouts[1].keys(True, True):
         assert torch.equal(rollouts[0][key], rollouts[1][key]), key
-
-
-@pytest.mark.parametrize("appended", [False, True])
-def test_lean_transformed_env_equals_transformed_env(appended):
-    """make_env's wrapper skips an empty transform's machinery; with a transform it is TransformedEnv."""
-    from torchrl.envs import RewardScaling, TransformedEnv
-
-    from ilrl.envs.vector import LeanTransformedEnv
-
-    rollouts = []
-    for lean in (True, False):
-        env = make_env("gym:Hopper-v5", num_envs=3, seed=2)
-        assert isinstance(env, LeanTransformedEnv)
-        if not lean:
-            env = TransformedEnv(env.base_env, env.transform.clone())
-        if appended:
-            env.append_transform(RewardScaling(loc=1.0, scale=2.0))
-        torch.manual_seed(0)
-        rollouts.append(env.rollout(80, break_when_any_done=False))  # through step_and_maybe_reset
-    assert rollouts[0]["next", "done"].any()
-    assert set(rollouts[0].keys(True, True)) == set(rollouts[1].keys(True, True))
-    for key in rollouts[1].keys(True, True):
-        assert torch.equal(rollouts[0][key], rollouts[1][key]), key

@@ -5,7 +5,7 @@ import pytest
 import torch
 from omegaconf import OmegaConf
 from tensordict import TensorDict
-from torchrl.data import Bounded, LazyMemmapStorage, LazyTensorStorage, TensorDictReplayBuffer
+from torchrl.data import Bounded, LazyTensorStorage, TensorDictReplayBuffer
 
 from ilrl.data.replay import MixedBatchSampler, mixed_batch, stored_sample
 from ilrl.imitation.dac import bc_warm_start, check_dac_config, discriminator_batch
@@ -145,23 +145,6 @@ def test_config_checks():
         check_dac_config(config(method="airl", airl={"reward": "logits"}), "sac")
     with pytest.raises(ValueError, match="expert_mix"):
         check_dac_config(config(expert_mix=-0.1), "sac")
-
-
-@pytest.mark.parametrize("storage", [LazyTensorStorage, LazyMemmapStorage])
-def test_stored_sample_equals_storage_indexing(storage):
-    buffer = TensorDictReplayBuffer(storage=storage(40), batch_size=16)
-    data = transitions(30, 0.0)  # a partly filled storage: only stored rows can be drawn
-    data["observation"] = torch.randn(30, 3)
-    buffer.extend(data)
-    torch.manual_seed(5)
-    index, _ = buffer.sampler.sample(buffer.storage, 16)
-    torch.manual_seed(5)
-    gathered = stored_sample(buffer)
-    expected = buffer.storage[index]
-    assert set(gathered.keys(True, True)) == set(expected.keys(True, True))
-    for key in expected.keys(True, True):
-        assert gathered[key].dtype == expected[key].dtype and torch.equal(gathered[key], expected[key]), key
-    assert gathered.batch_size == expected.batch_size
 
 
 def test_discriminator_batch_holds_the_same_rows_with_only_the_keys_asked_for():

@@ -99,8 +99,8 @@ def test_max_scale_caps_the_gaussian_actors_scale():
     from tensordict.nn import InteractionType, set_interaction_type
     from torchrl.data import Bounded, Categorical
 
+    from ilrl.fast.direct import DirectSampler
     from ilrl.modules import make_actor
-    from ilrl.modules.direct import DirectSampler
 
     spec = Bounded(-1.0, 1.0, shape=(2,))
     obs = TensorDict({"observation": torch.randn(256, 3) * 10, "latent_code": torch.randn(256, 2)}, [256])

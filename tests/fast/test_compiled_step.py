@@ -8,9 +8,9 @@ import torch
 from tensordict import TensorDict
 from torchrl.data import Bounded
 
+from ilrl.fast.compiled import CompiledStep
 from ilrl.modules import make_actor
 from ilrl.objectives import BCLoss
-from ilrl.objectives.compiled import CompiledStep
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.run import NonFiniteLossError
 

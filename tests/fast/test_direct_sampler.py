@@ -10,8 +10,8 @@ from torchrl.data import Bounded, Categorical
 
 from ilrl.builders import build_collector
 from ilrl.envs import DoorsEnv
+from ilrl.fast.direct import DirectSampler
 from ilrl.modules import make_actor
-from ilrl.modules.direct import DirectSampler
 
 OBS = 6
 
@@ -85,7 +85,7 @@ def test_the_actor_network_runs_as_plain_layer_calls(activation):
     """DirectSampler calls a make_actor network's layers one by one; the draws above stay bitwise."""
     from torch import nn
 
-    from ilrl.modules.direct import layer_calls, run_layer_calls
+    from ilrl.fast.direct import layer_calls, run_layer_calls
 
     actor = make_actor(OBS, Bounded(-1.0, 1.0, shape=(2,)), distribution="tanh_normal", activation=activation)
     policy = DirectSampler.wrap(actor)

@@ -1,5 +1,7 @@
-"""SACUpdater's direct path computes what torchrl's SACLoss computes: same losses, gradients and
-updates (same seed), and it falls back to SACLoss for layouts or batches it does not handle."""
+"""SACUpdater's direct path computes what torchrl's SACLoss computes (``SACUpdater(direct=False)``):
+same losses, gradients and updates (same seed), and it falls back to SACLoss for layouts or batches
+it does not handle. The Polyak target update's fast path (ForeachSoftUpdate) moves the targets as
+SoftUpdate.step() does, for SAC and TD3."""
 
 from __future__ import annotations
 
@@ -12,9 +14,9 @@ from tensordict.nn import TensorDictModule
 from torchrl.data import Bounded
 from torchrl.modules import MLP, ValueOperator
 
+from ilrl.fast.sac import DirectSACLoss
 from ilrl.modules import make_actor, make_state_action_value
 from ilrl.rl import SACUpdater
-from ilrl.rl.sac import DirectSACLoss
 
 OBS, ACT, N = 5, 3, 64
 
@@ -171,7 +173,7 @@ def test_actor_with_a_wrapped_parameter_module_falls_back():
 def test_unit_tanh_normal_rsample_is_torchrl_tanh_normal_bitwise():
     from torchrl.modules import TanhNormal
 
-    from ilrl.modules.direct import unit_tanh_normal_rsample
+    from ilrl.fast.direct import unit_tanh_normal_rsample
 
     loc = (3 * torch.randn(50, ACT)).requires_grad_(True)
     scale = (torch.rand(50, ACT) + 0.05).requires_grad_(True)
@@ -186,7 +188,7 @@ def test_unit_tanh_normal_rsample_is_torchrl_tanh_normal_bitwise():
 
 
 def test_rsample_log_prob_alone_is_the_rsample_log_prob():
-    from ilrl.modules.direct import unit_tanh_normal_rsample, unit_tanh_normal_rsample_log_prob
+    from ilrl.fast.direct import unit_tanh_normal_rsample, unit_tanh_normal_rsample_log_prob
 
     loc = (3 * torch.randn(50, ACT)).requires_grad_(True)
     scale = (torch.rand(50, ACT) + 0.05).requires_grad_(True)
@@ -202,19 +204,23 @@ def test_rsample_log_prob_alone_is_the_rsample_log_prob():
 
 @pytest.mark.parametrize("kind", ["sac", "td3"])
 def test_target_step_is_softupdate_step(kind):
+    """ForeachSoftUpdate (direct=True) moves the targets as SoftUpdate.step() (direct=False) does, bitwise."""
+    from ilrl.fast.targets import ForeachSoftUpdate
     from ilrl.modules import make_deterministic_actor
     from ilrl.rl import TD3Updater
 
-    def build():
+    def build(direct):
         torch.manual_seed(0)
         spec = Bounded(-1.0, 1.0, shape=(ACT,))
         qvalue = make_state_action_value(OBS, ACT, hidden_sizes=(16,))
         if kind == "sac":
             actor = make_actor(OBS, spec, hidden_sizes=(16,), activation="relu", distribution="tanh_normal")
-            return SACUpdater(actor, qvalue, action_spec=spec)
-        return TD3Updater(make_deterministic_actor(OBS, spec, hidden_sizes=(16,)), qvalue, action_spec=spec)
+            return SACUpdater(actor, qvalue, action_spec=spec, direct=direct)
+        return TD3Updater(make_deterministic_actor(OBS, spec, hidden_sizes=(16,)), qvalue, action_spec=spec,
+                          direct=direct)
 
-    ours, reference = build(), build()
+    ours, reference = build(True), build(False)
+    assert isinstance(ours.foreach_target, ForeachSoftUpdate) and reference.foreach_target is None
     with torch.no_grad():
         for p in ours.loss.parameters():
             p.add_(torch.randn_like(p))
@@ -223,10 +229,31 @@ def test_target_step_is_softupdate_step(kind):
     assert start
     for _ in range(3):
         ours._target_step()
-        reference.target.step()
+        reference._target_step()
     assert_close_states(ours.loss.state_dict(), reference.loss.state_dict(), rtol=0, atol=0)
     after = ours.loss.state_dict()
     assert any(not torch.equal(after[k], v) for k, v in start.items())  # the targets moved
+
+
+def test_td3_updates_follow_the_stock_path_bitwise():
+    """TD3Updater's only fast path is the target update: its updates equal direct=False's, bitwise."""
+    from ilrl.modules import make_deterministic_actor
+    from ilrl.rl import TD3Updater
+
+    def build(direct):
+        torch.manual_seed(0)
+        spec = Bounded(-1.0, 1.0, shape=(ACT,))
+        return TD3Updater(make_deterministic_actor(OBS, spec, hidden_sizes=(16,)),
+                          make_state_action_value(OBS, ACT, hidden_sizes=(16,)), action_spec=spec, direct=direct)
+
+    ours, reference = build(True), build(False)
+    for step in range(4):
+        data = batch(seed=step)
+        torch.manual_seed(10 + step)
+        stats = ours.update(data.clone())
+        torch.manual_seed(10 + step)
+        assert stats == reference.update(data.clone())
+    assert_close_states(ours.loss.state_dict(), reference.loss.state_dict(), rtol=0, atol=0)
 
 
 def test_a_value_estimator_set_later_falls_back_to_sacloss():

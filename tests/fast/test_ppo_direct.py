@@ -15,10 +15,10 @@ from torchrl.modules import ValueOperator
 from torchrl.objectives import ClipPPOLoss
 
 from ilrl.envs import DoorsEnv, LaneEnv, LatentCodeTransform
+from ilrl.fast.ppo import DirectPPOLoss
 from ilrl.modules import make_actor, make_value
 from ilrl.modules.doors import DoorsEgocentricEncoder
 from ilrl.rl import PPOUpdater
-from ilrl.rl.ppo import DirectPPOLoss
 
 warnings.filterwarnings("ignore", category=UserWarning, module="torchrl")
 

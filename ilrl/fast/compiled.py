@@ -1,9 +1,13 @@
 """An optimisation step as one ``torch.compile``'d function: a loss's ``loss_*`` terms, their
-gradient, gradient-norm clipping and Adam's update (``PPOUpdater(compile=True)``, the BC recipe's
-``compile=true``).
+gradient, gradient-norm clipping and Adam's update (:class:`CompiledStep`, the BC recipe's
+``compile=true``), and PPO's minibatch step on it (:class:`CompiledPPOStep`,
+``PPOUpdater(compile=True)``). The stock path is the eager step: ``compile=False`` (the default of
+both), where ``optimizer_step`` runs the loss, ``backward()``, ``clip_grad_norm_`` and
+``optimizer.step()``; ``tests/fast/test_compiled_step.py`` and ``tests/fast/test_ppo_compiled.py``
+compare the two.
 
 At these networks' sizes on a CPU an eager step is mostly op dispatch: every op of the loss, of
-its backward pass and of Adam's per-tensor update costs a few microseconds of Python and dispatcher
+its backward pass and of Adam's per-tensor update costs a fixed share of Python and dispatcher work
 for little arithmetic (BENCHMARKS.md). Compiled, the loss, its gradient (``torch.func.grad_and_value``
 on the parameters, so dynamo traces the backward pass too), the clipping and the optimizer's update
 become a few fused C++ kernels. The step function is module-level and takes everything it reads
@@ -16,6 +20,13 @@ on every call (a schedule needs no recompilation). One difference from ``optimiz
 terms are checked after the step, not before (the step is one function), so a non-finite loss
 stops the run as before, naming the term, but the in-memory parameters have taken the step; the
 last checkpoint has not.
+
+PPO's compiled step computes the direct loss's terms (:class:`~ilrl.fast.ppo.DirectPPOLoss`,
+ClipPPOLoss's formulas). The tanh-Gaussian entropy estimate's normal draw is made outside the
+compiled function, from torch's generator, where the eager path draws it, so that a compiled
+update follows the eager one up to floating-point rounding (fused kernels sum in another order).
+The parameters and optimizer state stay those of the ClipPPOLoss and its optimizer, so checkpoints
+are the same.
 """
 
 from __future__ import annotations
@@ -141,3 +152,32 @@ class CompiledStep:
                              self.max_grad_norm, beta1, beta2, group["eps"])
         check_finite(out, step)
         return {name: value.item() for name, value in out.items() if value.numel() == 1}
+
+
+class CompiledPPOStep:
+    """One PPO minibatch step on the direct loss's terms (:class:`CompiledStep`, whose optimizer
+    rules apply: a plain Adam over exactly the actor's and critic's parameters)."""
+
+    def __init__(self, direct, optimizer: torch.optim.Optimizer, max_grad_norm: float | None):
+        self.direct = direct
+        networks = nn.ModuleDict({"actor": direct.actor_network})
+        if direct.critic_network is not None:
+            networks["critic"] = direct.critic_network
+        self.step = CompiledStep(networks, self._terms, optimizer, max_grad_norm)
+        self.tanh_normal_entropy = not direct.categorical and direct.loss.entropy_bonus
+
+    def _terms(self, batch: dict, entropy_noise, diagnostics: bool) -> dict:
+        out = self.direct.terms(batch, diagnostics, entropy_noise, fallback=False)
+        if out is None:
+            raise ValueError("the actor's log-probability does not have the stored log-probability's shape")
+        return out
+
+    def __call__(self, batch: dict, diagnostics: bool = True, critic_only: bool = False) -> dict[str, float]:
+        """One step on a minibatch ``{in_key: tensor}`` (the direct loss's ``in_keys``); returns the
+        scalar entries as floats, as ``optimizer_step`` does."""
+        action = batch[self.direct.action_key]
+        noise = None
+        if self.tanh_normal_entropy:  # the draw ClipPPOLoss's entropy estimate makes, from the same stream
+            noise = torch.empty(action.shape, dtype=action.dtype, device=action.device).normal_()
+        exclude = ("loss_objective", "loss_entropy") if critic_only else ()
+        return self.step(batch, noise, diagnostics, exclude=exclude)

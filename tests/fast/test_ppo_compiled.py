@@ -12,9 +12,9 @@ import torch
 from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical
 
+from ilrl.fast.compiled import CompiledPPOStep
 from ilrl.modules import make_actor, make_value
 from ilrl.rl import PPOUpdater
-from ilrl.rl.ppo_compiled import CompiledPPOStep
 from ilrl.run import NonFiniteLossError
 
 warnings.filterwarnings("ignore", category=UserWarning, module="torchrl")

@@ -3,7 +3,11 @@
 tensordict 0.14's ``TensorDictModule`` passes every output through ``TensorDict.from_any``, which
 runs ``importlib.util.find_spec("pandas")`` on each call, a fixed cost that is a sizeable share of a
 small network's update (BENCHMARKS.md); the losses and reward transforms skip that round trip on
-their hot paths.
+their hot paths (:func:`module_outputs`, :func:`direct_network`; ``tests/fast/test_direct_calls.py``
+compares them with the module's own call). :class:`DirectSampler` does the same for a collector's
+policy; its stock path is ``build_collector(..., direct_sampler=False)``, the actor itself
+(``tests/fast/test_direct_sampler.py``). These read private attributes of tensordict's modules
+(``_kwargs``, the hook dictionaries) and write with ``TensorDict._set_str``, which is why they live here.
 """
 
 from __future__ import annotations
