@@ -85,6 +85,7 @@ nav:
       - ilrl.tabular: api/tabular.md
       - ilrl.config: api/config.md
       - ilrl.run: api/run.md
+      - ilrl.fast: api/fast.md
   - Results:
       - Doors (Hands-On Imitation Learning): results/doors.md
       - Tabular rates: results/tabular.md

@@ -32,7 +32,7 @@ from ilrl.data.replay import stored_sample
 from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import build_noisy_demonstrations, reference_returns
 from ilrl.experts.noisy import NOISY_OPTIONS
-from ilrl.objectives.compiled import CompiledStep
+from ilrl.fast.compiled import CompiledStep
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
