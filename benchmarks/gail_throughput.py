@@ -15,10 +15,9 @@ GAIL reward softplus(logit), PPO gamma 0.99, lambda 0.95, clip 0.2, entropy 0.01
 3e-4, gradient norm 0.5. Rows:
 
 - ilrl GAIL-PPO: ``recipes/gail/gail_ppo.py``'s objects (``ImitationSetup.from_config``,
-  ``build_discriminator``, ``DiscriminatorLoss``) and ``train_adversarial_ppo``'s
-  (``DiscriminatorReward``, ``build_actor`` / ``build_value``, ``PPOUpdater.from_config``, Adam,
-  ``DiscriminatorTrainer``, ``build_collector`` + ``batches``); one round is
-  ``adversarial_ppo_loop``'s body: ``next(batch)``, ``discriminator.observe(batch)``, 8 x
+  ``build_discriminator``, ``DiscriminatorLoss``, ``DiscriminatorReward``, ``build_actor`` /
+  ``build_value``, ``PPOUpdater.from_config``, Adam, ``DiscriminatorTrainer``, ``build_collector`` +
+  ``batches``); one round is the body of the recipe's loop: ``next(batch)``, ``discriminator.observe(batch)``, 8 x
   ``discriminator.step()``, ``reward(batch)``, ``ppo.update(batch)``, ``sync_weights`` (its
   logging and evaluation left out, as ``ppo_throughput.py`` leaves out the PPO recipe's).
 - ilrl GAIL-PPO, ppo.compile=true: the same recipe objects with ``ppo.compile=true``: each PPO
@@ -143,11 +142,11 @@ def recipe_config(path: Path, sizes: dict):
     return cfg
 
 
-# -- ilrl GAIL-PPO, wired as recipes/gail/gail_ppo.py + train_adversarial_ppo ---------------------
+# -- ilrl GAIL-PPO, wired as recipes/gail/gail_ppo.py -----------------------------------------------
 
 
 class IlrlGAIL:
-    """The recipe's objects and ``adversarial_ppo_loop``'s body; ``iteration()`` returns each part's
+    """The recipe's objects and its loop's body; ``iteration()`` returns each part's
     (wall, CPU) seconds."""
 
     def __init__(self, cfg, iterations: int):
@@ -156,7 +155,6 @@ class IlrlGAIL:
         self.setup = setup = ImitationSetup.from_config(cfg)
         self.discriminator = build_discriminator(cfg.discriminator, setup.env)
         loss = DiscriminatorLoss(self.discriminator, **cfg.discriminator_loss)
-        # ilrl.imitation.adversarial.train_adversarial_ppo
         self.reward = DiscriminatorReward(self.discriminator, reward=cfg.reward.form, clip=cfg.reward.clip,
                                           env_reward_coef=cfg.reward.get("env_coef", 0.0))
         self.actor, critic = build_actor(cfg.policy, setup.env), build_value(cfg.critic, setup.env)
@@ -175,7 +173,7 @@ class IlrlGAIL:
         batch = next(self.collected)
         marks.append((time.perf_counter(), time.process_time()))
         self.trainer.observe(batch)
-        for update in range(self.updates):  # as adversarial_ppo_loop: the last step's diagnostics are logged
+        for update in range(self.updates):  # as the recipe: the last step's diagnostics are logged
             self.trainer.step(diagnostics=update == self.updates - 1)
         marks.append((time.perf_counter(), time.process_time()))
         self.reward(batch)

@@ -52,7 +52,6 @@ def test_scanned_files_exist():
     assert {"README.md", "ilrl", "recipes", "benchmarks"} <= names
 
 
-@pytest.mark.xfail(strict=False, reason="cleanup in progress")
 def test_no_development_history():
     offending = {}
     for path in scanned_files():

@@ -206,8 +206,7 @@ class DirectSACLoss:
                 entropy_bonus = entropy_bonus.masked_fill(no_bonus.reshape(entropy_bonus.shape), 0.0)
             next_value = (next_q + entropy_bonus).min(0)[0]
             reward = tensordict.get(self.reward_key)
-            done = tensordict.get(self.done_key)
-            terminated = tensordict.get(self.terminated_key, default=done)
+            terminated = tensordict.get(self.terminated_key)  # SACUpdater checks it is there
             if not (next_value.shape == reward.shape == terminated.shape):
                 return loss(tensordict)  # SACLoss raises its own shape error
             estimator = loss.value_estimator

@@ -59,6 +59,15 @@ class _OffPolicyUpdater:
         self._target_step()
         return stats
 
+    def _check_batch(self, batch: TensorDictBase) -> None:
+        """A batch without ``("next", "terminated")`` is an error: the target would otherwise read
+        ``done``, and a time limit would then cut the bootstrap."""
+        key = ("next", self.loss.tensor_keys.terminated)
+        if batch.get(key, None) is None:
+            raise KeyError(f"the batch has no {key!r}: the critic's target bootstraps unless the episode "
+                           f"terminated, which a time limit ('truncated') does not; the batch holds "
+                           f"{sorted(map(str, batch.keys(True, True)))}")
+
     def _target_step(self) -> None:
         """``SoftUpdate.step()``'s Polyak update, target ← target + (1 - eps)(source - target)."""
         if self.foreach_target is None:
@@ -111,6 +120,7 @@ class SACUpdater(_OffPolicyUpdater):
     def losses(self, batch: TensorDictBase) -> TensorDictBase:
         """SACLoss's output on ``batch`` (``loss_actor``, ``loss_qvalue``, ``loss_alpha``, ``alpha``,
         ``entropy``), through the direct path when it applies to the batch."""
+        self._check_batch(batch)
         if self.direct is not None and self.direct.applies_to(batch):
             return self.direct(batch)
         if self.no_entropy_key is not None:
@@ -151,5 +161,6 @@ class TD3Updater(_OffPolicyUpdater):
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         self.updates += 1
         groups = ("critic", "actor") if self.updates % self.policy_delay == 0 else ("critic",)
+        self._check_batch(batch)
         losses = self.loss(batch)
         return self._step(losses, groups)
