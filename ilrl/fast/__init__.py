@@ -44,6 +44,10 @@ Not here, because they use TorchRL's public API only: :func:`~ilrl.data.replay.s
 (rows drawn by the buffer's own ``sampler.sample`` and read without the buffer's transform; only
 its read from the storage's TensorDict, :func:`~ilrl.fast.replay.stored_rows`, is a fast path) and
 :func:`~ilrl.data.rows.gather_rows` (``td[index]`` by ``index_select``, ``tests/data/test_rows.py``).
+``ilrl.envs.vector.VectorGymEnv`` is an environment of its own, not a replacement of a TorchRL
+path, and stays with the environments: it gives the TensorDicts of TorchRL's ``GymWrapper`` +
+``DoubleToFloat`` + ``StepCounter`` (``ilrl.envs.vector.torchrl_vector_env``,
+``tests/envs/test_vector.py``) and builds its step's TensorDict with ``TensorDict._new_unsafe``.
 
 The names below import on first use, so that ``ilrl.modules``, ``ilrl.envs`` and ``ilrl.data`` can
 read the submodules they need while they are being imported themselves.
