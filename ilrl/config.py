@@ -458,10 +458,19 @@ def input_error_types() -> tuple[type[BaseException], ...]:
     return tuple(found)
 
 
+# Called, newest first, with the error when :func:`user_errors` catches an input error: a run
+# folder made before the input was found bad is removed if nothing but its config was written
+# (:class:`ilrl.run.Run` registers this for the folders it creates).
+INPUT_ERROR_HOOKS: list[Callable[[BaseException], None]] = []
+
+
 def user_errors(function: Callable) -> Callable:
     """Decorate a command's entry point (a recipe's hydra ``main``, the ``ilrl`` command): an
     input error (:func:`input_error_types`) prints ``error: <message>`` on stderr and exits with
     status 2, with no traceback; ``ILRL_TRACEBACK=1`` in the environment re-raises it instead.
+    Either way, a run folder the command created holds nothing afterwards: the hooks of
+    ``INPUT_ERROR_HOOKS`` remove one that holds only its config (the demonstrations, say, were
+    found not to match the env after the run had started).
 
     Example:
         >>> @user_errors
@@ -479,6 +488,8 @@ def user_errors(function: Callable) -> Callable:
         try:
             return function(*args, **kwargs)
         except input_error_types() as error:
+            for hook in reversed(INPUT_ERROR_HOOKS):
+                hook(error)
             if os.environ.get("ILRL_TRACEBACK", "") not in ("", "0"):
                 raise
             message = str(error) if not isinstance(error, KeyError) else str(error.args[0] if error.args else error)

@@ -42,11 +42,13 @@ What a run guards against:
 
 from __future__ import annotations
 
+import functools
 import inspect
 import json
 import math
 import os
 import random
+import shutil
 import signal
 import socket
 import statistics
@@ -64,7 +66,7 @@ from omegaconf import DictConfig, OmegaConf
 from torchrl.checkpoint import Checkpoint, CheckpointRotation, GlobalRNGState
 from tqdm.auto import tqdm
 
-from ilrl.config import LOGGERS, RUN_DEFAULTS, ConfigError, flatten, validate_config
+from ilrl.config import INPUT_ERROR_HOOKS, LOGGERS, RUN_DEFAULTS, ConfigError, flatten, validate_config
 from ilrl.io import atomic_write_json, atomic_write_text
 
 try:
@@ -216,6 +218,17 @@ def _lock_run_dir(folder: Path) -> str:
     return key
 
 
+def _discard_untouched(folder: Path, release, error: BaseException | None = None) -> None:
+    """Remove ``folder`` (a run folder this process created) if it holds nothing but its lock,
+    its ``config.yaml`` and empty files; release its lock first."""
+    release()
+    if not folder.exists():
+        return
+    files = [p for p in folder.rglob("*") if p.is_file()]
+    if all(p.name in (".lock", "config.yaml") or p.stat().st_size == 0 for p in files):
+        shutil.rmtree(folder, ignore_errors=True)
+
+
 def _unlock_run_dir(key: str) -> None:
     held = _LOCKS.get(key)
     if held is None:
@@ -334,9 +347,12 @@ class Run:
         self.seed = int(self.options["seed"])
         self.env_name = env_name or str(self.config.get("env", "env"))
         self.dir = self._resolve_dir()
+        fresh = not self.dir.exists() or not any(self.dir.iterdir())
         self.dir.mkdir(parents=True, exist_ok=True)
         self._lock_key = _lock_run_dir(self.dir)
         self._release = weakref.finalize(self, _unlock_run_dir, self._lock_key)
+        if fresh:  # an input error before anything but the config is written leaves no folder behind
+            INPUT_ERROR_HOOKS.append(functools.partial(_discard_untouched, self.dir, self._release))
         self.rotation = CheckpointRotation(self.dir / "checkpoints", keep_last=int(self.options["keep_checkpoints"]))
         try:
             self.config_path = self._write_config()

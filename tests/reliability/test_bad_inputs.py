@@ -12,11 +12,11 @@ One parametrised case per bad input, by class:
     data against the env                    12
     HDF5 and Minari imports                 12
     configs                                 18
-    run folders and resume                  5
+    run folders and resume                  6
     zoo integrity                           7
     silent fallbacks                        3
     divergence                              5
-    total                                   113
+    total                                   114
 
 Each case asserts the error's type and that its message names the field, file or key (the
 code-execution cases whose data is otherwise sound load it, with the pickle never opened); where
@@ -25,7 +25,7 @@ for every case, that a marker file which any pickled payload in this module woul
 exist. :func:`test_the_table_counts_the_cases` checks this table against the parametrisation
 lists, so the counts above are the cases run:
 
-    bad inputs tried 113, named clearly 113 (the sound sets with a planted pickle load with the
+    bad inputs tried 114, named clearly 114 (the sound sets with a planted pickle load with the
     pickle ignored: 4 of the 9 code-execution cases), silent 0, data changed 0, code executed 0.
 """
 
@@ -712,7 +712,25 @@ def test_resume_after_a_crash_logs_no_step_twice(tmp_path):
     assert len(steps) == len(set(steps)) == 6, steps
 
 
-RUNS = ["two-runs", "resume-another-lr", "resume-more-updates", "resume-two-changes", "crash-resume-logs"]
+def test_a_recipe_given_demonstrations_of_another_env_leaves_no_run_folder(tmp_path):
+    # The recipe makes its run folder before it loads the demonstrations; the error removes it.
+    folder = save(doors_td(), tmp_path / "set", env_name="doors")
+    before = snapshot(folder)
+    run_dir = tmp_path / "run"
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    env.pop("ILRL_TRACEBACK", None)
+    done = subprocess.run([sys.executable, "recipes/bc/bc.py", "env=gym:Pendulum-v1", f"demos.path={folder}",
+                           f"run_dir={run_dir}", "logger=none", "progress=false"],
+                          cwd=ROOT, env=env, capture_output=True, text=True)
+    assert done.returncode == 2, done.stderr[-2000:]
+    assert done.stderr.startswith("error: ") and "Traceback" not in done.stderr, done.stderr[-2000:]
+    assert "env_name" in done.stderr and str(folder) in done.stderr
+    assert not run_dir.exists()
+    assert snapshot(folder) == before
+
+
+RUNS = ["two-runs", "resume-another-lr", "resume-more-updates", "resume-two-changes", "crash-resume-logs",
+        "recipe-with-another-env's-demonstrations"]
 
 
 # --- zoo integrity --------------------------------------------------------------------------------
