@@ -52,7 +52,6 @@ from ilrl.envs.doors import HORIZON, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainEnv
 from ilrl.envs.lane import LaneEnv
 from ilrl.envs.vector import DMControlGymEnv, VectorGymEnv, sync_vector_env
-from ilrl.fast.envs import LeanTransformedEnv
 
 ACCEPTED_IDS = (
     '"doors"',
@@ -192,6 +191,8 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, lean, kwar
         make_one = partial(GymEnv, name, from_pixels=True, pixels_only=False, device=device or "cpu", **kwargs)
         return _pixel_env(TransformedEnv(SerialEnv(num_envs, make_one)), max_episode_steps)
     vector = sync_vector_env(partial(gym.make, name, **kwargs), num_envs)
+    from ilrl.fast.envs import LeanTransformedEnv  # here: ilrl.fast.envs reads ilrl.envs.vector as it loads
+
     return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, max_episode_steps, device=device))
 
 
@@ -205,6 +206,8 @@ def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, le
         state_keys = [key for key in env.observation_spec.keys() if key != "pixels"]
         return _pixel_env(TransformedEnv(env, CatTensors(state_keys, "observation", sort=False)), max_episode_steps)
     vector = sync_vector_env(partial(DMControlGymEnv, domain, task, **kwargs), num_envs)
+    from ilrl.fast.envs import LeanTransformedEnv  # here: ilrl.fast.envs reads ilrl.envs.vector as it loads
+
     return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, max_episode_steps, device=device))
 
 

@@ -57,9 +57,6 @@ from __future__ import annotations
 
 import importlib
 
-# ilrl.modules first: its discriminators read ilrl.fast.direct, which reads ilrl.modules.distributions.
-import ilrl.modules  # noqa: F401
-
 _EXPORTS = {
     "CompiledPPOStep": "ilrl.fast.compiled",
     "CompiledStep": "ilrl.fast.compiled",

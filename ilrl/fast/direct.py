@@ -25,7 +25,7 @@ from torchrl.modules import MLP
 from torchrl.modules.distributions.continuous import TanhNormal, safetanh_noeps
 
 from ilrl.data import keys
-from ilrl.modules.distributions import tanh_log_abs_det_jacobian
+from ilrl.distributions import tanh_log_abs_det_jacobian
 
 _LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob writes it
 

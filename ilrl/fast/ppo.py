@@ -27,6 +27,7 @@ from torchrl.modules import ValueOperator
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.utils import distance_loss
 
+from ilrl.distributions import tanh_log_abs_det_jacobian
 from ilrl.fast.direct import (
     _LOG_SQRT_2PI,
     direct_network,
@@ -35,7 +36,6 @@ from ilrl.fast.direct import (
     safe_atanh_forward,
     unit_tanh_normal_rsample_log_prob,
 )
-from ilrl.modules.distributions import tanh_log_abs_det_jacobian
 
 
 def _unit_tanh_normal_log_prob(action: torch.Tensor, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:

@@ -9,7 +9,7 @@ from collections.abc import Callable
 import torch
 from torch.nn import functional as F
 
-from ilrl.modules.distributions import tanh_log_abs_det_jacobian
+from ilrl.distributions import tanh_log_abs_det_jacobian
 
 _LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 
