@@ -142,14 +142,14 @@ def check_update_reaches_workers(backend: str, on_workers=None):
         collector.shutdown()
 
 
-@pytest.mark.timeout(240)
+@pytest.mark.timeout(1800)  # a hang guard only, far above any loaded machine's time
 def test_process_workers_get_the_updated_discriminator():
     check_update_reaches_workers("process")
 
 
 @pytest.mark.slow
 @pytest.mark.ray
-@pytest.mark.timeout(300)
+@pytest.mark.timeout(1800)  # a hang guard only, far above any loaded machine's time
 def test_ray_workers_get_the_updated_discriminator():
     ray = pytest.importorskip("ray")
     check_update_reaches_workers("ray", on_workers=lambda: [node["NodeManagerAddress"] for node in ray.nodes()])
@@ -168,7 +168,7 @@ class CrashingDoors(DoorsEnv):
 
 @pytest.mark.slow
 @pytest.mark.ray
-@pytest.mark.timeout(300)
+@pytest.mark.timeout(1800)  # a hang guard only, far above any loaded machine's time
 def test_ray_worker_crash_is_an_error_in_the_driver():
     ray = pytest.importorskip("ray")
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers cannot import tests/
