@@ -1,9 +1,11 @@
 """A new discriminator loss from DiscriminatorLoss's public building blocks: non-negative PU learning
 (nnPU; Kiryo, Niu, du Plessis & Sugiyama 2017, "Positive-Unlabeled Learning with Non-Negative Risk
 Estimator"). The expert samples are the positives; the policy samples are unlabelled, a known
-fraction ``prior`` of them expert-like. A toy: expert N((1, 1), I), policy a mix of the expert's
-Gaussian and N((-1, -1), I); the plain balanced (GAIL-style) classifier learns to call every policy
-sample non-expert, nnPU the expert-like ones expert.
+fraction ``prior`` of them expert-like: nnPU's negative risk estimates the non-expert class's risk
+from the unlabelled samples, clipped at zero so a flexible classifier cannot drive it negative. A
+toy: expert N((1, 1), I), policy a mix of the expert's Gaussian and N((-1, -1), I); the script
+trains nnPU and the plain balanced (GAIL-style) loss on the same stream and prints, for each, the
+held-out accuracy and AUC against every sample's true source.
 
     python examples/nnpu_discriminator.py              # 500 steps
     python examples/nnpu_discriminator.py --steps 50   # a smoke run

@@ -58,3 +58,19 @@ def test_bc_own_actor_reaches_the_expert():
 def test_gail_ppo_one_page_reaches_the_expert():
     output = run_example("gail_ppo_one_page.py")
     assert normalised(output, r"normalised (-?[\d.]+)") >= 0.9
+
+
+# nnPU (a new loss on DiscriminatorLoss's public building blocks): a toy, so its default budget runs in
+# the quick suite.
+def results(output: str) -> dict[str, tuple[float, float]]:
+    found = re.findall(r"^(.+?): accuracy ([\d.]+) .* AUC ([\d.]+) after", output, re.MULTILINE)
+    return {name: (float(accuracy), float(auc)) for name, accuracy, auc in found}
+
+
+def test_nnpu_example_runs():
+    assert set(results(run_example("nnpu_discriminator.py", "--steps", "30"))) == {"nnPU", "balanced (GAIL-style)"}
+
+
+def test_nnpu_example_separates_the_sources():
+    scores = results(run_example("nnpu_discriminator.py"))
+    assert scores["nnPU"][1] > 0.95 and scores["nnPU"][0] > 0.85, scores
