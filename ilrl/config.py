@@ -458,10 +458,10 @@ def input_error_types() -> tuple[type[BaseException], ...]:
     return tuple(found)
 
 
-# Called, newest first, with the error when :func:`user_errors` catches an input error: a run
-# folder made before the input was found bad is removed if nothing but its config was written
-# (:class:`ilrl.run.Run` registers this for the folders it creates).
 INPUT_ERROR_HOOKS: list[Callable[[BaseException], None]] = []
+"""Called, newest first, with the error when :func:`user_errors` catches an input error:
+:class:`ilrl.run.Run` registers one for each run folder it creates, which removes the folder if
+nothing but its config was written."""
 
 
 def user_errors(function: Callable) -> Callable:
