@@ -43,6 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ilrl.config import flatten
 from ilrl.io import atomic_write_text
 
 # run-machinery keys (ilrl.run.RUN_DEFAULTS) and the seed: never picked as group keys automatically
@@ -160,17 +161,6 @@ def config_value(config: Mapping, key: str):
     return node
 
 
-def _flatten(config: Mapping, prefix: str = "") -> dict:
-    flat = {}
-    for name, value in config.items():
-        key = f"{prefix}{name}"
-        if isinstance(value, Mapping) and value:
-            flat.update(_flatten(value, f"{key}."))
-        else:
-            flat[key] = value
-    return flat
-
-
 def _hashable(value):
     if isinstance(value, list):
         return tuple(_hashable(v) for v in value)
@@ -218,7 +208,7 @@ def load_runs(root: str | os.PathLike) -> list[dict]:
 def varying_keys(runs: Sequence[Mapping]) -> list[str]:
     """Config keys that every run has and whose values differ between runs (the seed and the
     run-machinery keys left out): the default group-by keys."""
-    flats = [_flatten(run["config"]) for run in runs]
+    flats = [flatten(run["config"]) for run in runs]
     keys = sorted(set(flats[0]).intersection(*flats[1:])) if flats else []
     return [key for key in keys if key not in NOT_GROUPED and len({repr(_hashable(flat[key])) for flat in flats}) > 1]
 
