@@ -68,3 +68,43 @@ def recipe_process():
 @pytest.fixture
 def component_state():
     return latest_component_state
+
+
+@pytest.fixture
+def steps_env():
+    """A TorchRL env class for evaluation tests: episodes of unequal length across the batch."""
+    from tensordict import TensorDict
+    from torchrl.data import Bounded, Composite, Unbounded
+    from torchrl.envs import EnvBase
+
+    class StepsEnv(EnvBase):
+        """Env ``i`` of the batch ends its episodes after ``lengths[i]`` steps, reward 1 per step (so an
+        episode's return is its length): episodes of unequal length across the batch."""
+
+        def __init__(self, lengths):
+            super().__init__(batch_size=[len(lengths)])
+            self.lengths = torch.tensor(lengths)
+            n = len(lengths)
+            self.observation_spec = Composite(observation=Unbounded((n, 1)), shape=(n,))
+            self.action_spec = Bounded(-1.0, 1.0, (n, 1))
+            self.reward_spec = Unbounded((n, 1))
+            self.t = torch.zeros(n, dtype=torch.int64)
+
+        def _reset(self, td):
+            mask = td.get("_reset").reshape(-1) if td is not None and "_reset" in td.keys() else torch.ones(len(self.t), dtype=torch.bool)
+            self.t[mask] = 0
+            done = torch.zeros(len(self.t), 1, dtype=torch.bool)
+            return TensorDict({"observation": self.t.float().unsqueeze(-1), "done": done, "terminated": done.clone(),
+                               "truncated": done.clone()}, self.batch_size)
+
+        def _step(self, td):
+            self.t += 1
+            done = (self.t >= self.lengths).unsqueeze(-1)
+            return TensorDict({"observation": self.t.float().unsqueeze(-1), "reward": torch.ones(len(self.t), 1),
+                               "done": done, "terminated": done.clone(), "truncated": torch.zeros_like(done)},
+                              self.batch_size)
+
+        def _set_seed(self, seed):
+            return seed
+
+    return StepsEnv

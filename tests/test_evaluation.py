@@ -2,8 +2,7 @@ import pytest
 import torch
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModule, TensorDictModuleBase
-from torchrl.data import Bounded, Composite, Unbounded
-from torchrl.envs import EnvBase, TransformedEnv
+from torchrl.envs import TransformedEnv
 
 from ilrl.envs import DoorsEnv, make_env
 from ilrl.envs.transforms import LatentCodeTransform
@@ -157,39 +156,8 @@ def test_dip_and_recovery_finds_the_lowest_point_and_the_first_climb_back_after_
 # -- a fixed number of episodes per env -------------------------------------------------------------
 
 
-class StepsEnv(EnvBase):
-    """Env ``i`` of the batch ends its episodes after ``lengths[i]`` steps, reward 1 per step (so an
-    episode's return is its length): episodes of unequal length across the batch."""
-
-    def __init__(self, lengths):
-        super().__init__(batch_size=[len(lengths)])
-        self.lengths = torch.tensor(lengths)
-        n = len(lengths)
-        self.observation_spec = Composite(observation=Unbounded((n, 1)), shape=(n,))
-        self.action_spec = Bounded(-1.0, 1.0, (n, 1))
-        self.reward_spec = Unbounded((n, 1))
-        self.t = torch.zeros(n, dtype=torch.int64)
-
-    def _reset(self, td):
-        mask = td.get("_reset").reshape(-1) if td is not None and "_reset" in td.keys() else torch.ones(len(self.t), dtype=torch.bool)
-        self.t[mask] = 0
-        done = torch.zeros(len(self.t), 1, dtype=torch.bool)
-        return TensorDict({"observation": self.t.float().unsqueeze(-1), "done": done, "terminated": done.clone(),
-                           "truncated": done.clone()}, self.batch_size)
-
-    def _step(self, td):
-        self.t += 1
-        done = (self.t >= self.lengths).unsqueeze(-1)
-        return TensorDict({"observation": self.t.float().unsqueeze(-1), "reward": torch.ones(len(self.t), 1),
-                           "done": done, "terminated": done.clone(), "truncated": torch.zeros_like(done)},
-                          self.batch_size)
-
-    def _set_seed(self, seed):
-        return seed
-
-
-def test_each_env_gives_a_fixed_number_of_episodes_whatever_their_length():
-    env = StepsEnv([1, 2, 5])
+def test_each_env_gives_a_fixed_number_of_episodes_whatever_their_length(steps_env):
+    env = steps_env([1, 2, 5])
     policy = UniformRandomPolicy(env.action_spec_unbatched)
     returns, lengths = rollout_returns(policy, env, 3)
     # the first three episodes to end would be env 0's twice and env 1's (1, 1, 2): short ones favoured
@@ -199,7 +167,7 @@ def test_each_env_gives_a_fixed_number_of_episodes_whatever_their_length():
     assert evaluate(policy, env, 3)["return_mean"] == pytest.approx(8 / 3)
 
 
-def test_an_env_that_never_ends_is_named():
-    env = StepsEnv([1, 10**6])
+def test_an_env_that_never_ends_is_named(steps_env):
+    env = steps_env([1, 10**6])
     with pytest.raises(RuntimeError, match=r"envs \[1\] had not ended"):
         rollout_returns(UniformRandomPolicy(env.action_spec_unbatched), env, 2, max_steps=50)

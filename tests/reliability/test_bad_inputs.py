@@ -45,9 +45,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from tensordict import TensorDict
-from torchrl.data import Bounded, Composite, Unbounded
-from torchrl.envs import EnvBase
 
 from ilrl.builders import build_demonstrations
 from ilrl.config import ConfigError, UnknownEnvError
@@ -783,40 +780,10 @@ def test_zoo_demonstration_file_truncated(zoo_copy):
 
 
 # --- silent fallbacks -----------------------------------------------------------------------------
-class StepsEnv(EnvBase):
-    """Env ``i`` ends its episodes after ``lengths[i]`` steps, reward 1 a step."""
-
-    def __init__(self, lengths):
-        super().__init__(batch_size=[len(lengths)])
-        n = len(lengths)
-        self.lengths = torch.tensor(lengths)
-        self.observation_spec = Composite(observation=Unbounded((n, 1)), shape=(n,))
-        self.action_spec = Bounded(-1.0, 1.0, (n, 1))
-        self.reward_spec = Unbounded((n, 1))
-        self.t = torch.zeros(n, dtype=torch.int64)
-
-    def _reset(self, td):
-        mask = td.get("_reset").reshape(-1) if td is not None and "_reset" in td.keys() else slice(None)
-        self.t[mask] = 0
-        done = torch.zeros(len(self.t), 1, dtype=torch.bool)
-        return TensorDict({"observation": self.t.float().unsqueeze(-1), "done": done, "terminated": done.clone(),
-                           "truncated": done.clone()}, self.batch_size)
-
-    def _step(self, td):
-        self.t += 1
-        done = (self.t >= self.lengths).unsqueeze(-1)
-        return TensorDict({"observation": self.t.float().unsqueeze(-1), "reward": torch.ones(len(self.t), 1),
-                           "done": done, "terminated": done.clone(), "truncated": torch.zeros_like(done)},
-                          self.batch_size)
-
-    def _set_seed(self, seed):
-        return seed
-
-
-def test_evaluation_counts_a_fixed_number_of_episodes_per_env():
+def test_evaluation_counts_a_fixed_number_of_episodes_per_env(steps_env):
     from ilrl.evaluation import UniformRandomPolicy, evaluate
 
-    env = StepsEnv([1, 3, 8])
+    env = steps_env([1, 3, 8])
     metrics = evaluate(UniformRandomPolicy(env.action_spec_unbatched), env, 6)
     assert metrics["returns"] == [1.0, 1.0, 3.0, 3.0, 8.0, 8.0]  # the first 6 to end would be 1, 1, 1, 3, 1, 1
 
@@ -829,10 +796,10 @@ def test_missing_terminated_is_an_error_not_done(tmp_path):
     assert not (tmp_path / "set").exists()
 
 
-def test_an_env_that_never_ends_an_episode_is_named():
+def test_an_env_that_never_ends_an_episode_is_named(steps_env):
     from ilrl.evaluation import UniformRandomPolicy, rollout_returns
 
-    env = StepsEnv([2, 10**9])
+    env = steps_env([2, 10**9])
     with pytest.raises(RuntimeError, match=r"envs \[1\]"):
         rollout_returns(UniformRandomPolicy(env.action_spec_unbatched), env, 2, max_steps=20)
 
