@@ -7,6 +7,7 @@ import pytest
 import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from linear_discriminator import linear  # tests/objectives, on pytest's path
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModule
 from torch import nn
@@ -155,18 +156,6 @@ def test_gradient_norm_is_per_sample():
 # -- the loss module ----------------------------------------------------------------------------
 
 
-class Linear(nn.Module):
-    """z = w·[s, a] + b with a chosen w."""
-
-    def __init__(self, w, b=0.0):
-        super().__init__()
-        self.w = nn.Parameter(torch.as_tensor(w, dtype=torch.float32))
-        self.b = nn.Parameter(torch.tensor(float(b)))
-
-    def forward(self, observation, action):
-        return (torch.cat([observation, action], -1) * self.w).sum(-1, keepdim=True) + self.b
-
-
 class Quadratic(nn.Module):
     """z = ½ c ‖s‖²: per-sample gradient norms c‖s_i‖."""
 
@@ -191,7 +180,7 @@ def data(expert, policy):
 @pytest.mark.parametrize("name", LOSSES)
 def test_loss_module_closed_form(name):
     # zero weights, bias b: every logit equals b
-    disc = TensorDictModule(Linear(torch.zeros(5), b=0.7), ["observation", "action"], ["logits"])
+    disc = linear(torch.zeros(5), b=0.7)
     out = DiscriminatorLoss(disc, loss=name)(data(group(4), group(6)))
     expected = naive(name, 0.7) + naive(name, -0.7)
     assert out["loss_discriminator"].item() == pytest.approx(expected, rel=1e-5, abs=1e-6)
@@ -205,7 +194,7 @@ def test_loss_module_closed_form(name):
 @pytest.mark.parametrize("target", [1.0, 0.0, 2.5])
 def test_gradient_penalty_on_a_linear_discriminator(mode, target):
     w = torch.tensor([3.0, 0.0, -4.0, 1.0, 2.0])  # ‖w‖² = 30
-    disc = TensorDictModule(Linear(w), ["observation", "action"], ["logits"])
+    disc = linear(w)
     loss = DiscriminatorLoss(disc, gradient_penalty=10.0, gp_target=target, gp_mode=mode)
     batch = data(group(7), group(5))
     with torch.no_grad():  # evaluation mode still reports the penalty, detached
@@ -267,15 +256,13 @@ def test_gradient_penalty_with_discrete_actions_interpolates_one_hots():
 
 
 def test_entropy_bonus_and_weight_decay():
-    disc = TensorDictModule(Linear(torch.zeros(5), b=0.0), ["observation", "action"], ["logits"])
+    disc = linear(torch.zeros(5), b=0.0)
     with torch.no_grad():
         disc.module.w.copy_(torch.zeros(5))
     out = DiscriminatorLoss(disc, entropy_bonus=0.1, weight_decay=0.0)(data(group(4), group(4)))
     assert out["loss_entropy"].item() == pytest.approx(-0.1 * math.log(2))
     assert out["entropy"].item() == pytest.approx(math.log(2))
-    disc = TensorDictModule(
-        Linear(torch.tensor([1.0, 2.0, 0.0, 0.0, 0.0]), b=3.0), ["observation", "action"], ["logits"]
-    )
+    disc = linear(torch.tensor([1.0, 2.0, 0.0, 0.0, 0.0]), b=3.0)
     out = DiscriminatorLoss(disc, weight_decay=0.2)(data(group(4), group(4)))
     assert out["loss_weight_decay"].item() == pytest.approx(0.5 * 0.2 * (1 + 4 + 9))
     out["loss_weight_decay"].backward()

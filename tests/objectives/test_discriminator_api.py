@@ -8,9 +8,8 @@ import re
 
 import pytest
 import torch
+from linear_discriminator import linear  # tests/objectives, on pytest's path
 from tensordict import TensorDict
-from tensordict.nn import TensorDictModule
-from torch import nn
 from torchrl.data import Categorical
 
 from ilrl.modules.discriminators import make_airl_reward_net, make_airl_shaping_net, make_discriminator
@@ -18,22 +17,6 @@ from ilrl.objectives import AIRLLoss, DiscriminatorLoss, RILCoLoss, rilco
 from ilrl.objectives import functional as Fn
 
 LOSSES = sorted(Fn.MARGIN_LOSSES)
-
-
-class Linear(nn.Module):
-    """z = w·[s, a] + b: logits and input gradients (w, for every sample) by hand."""
-
-    def __init__(self, w, b=0.0):
-        super().__init__()
-        self.w = nn.Parameter(torch.as_tensor(w, dtype=torch.float32))
-        self.b = nn.Parameter(torch.tensor(float(b)))
-
-    def forward(self, observation, action):
-        return (torch.cat([observation, action], -1) * self.w).sum(-1, keepdim=True) + self.b
-
-
-def linear(w, b=0.0):
-    return TensorDictModule(Linear(w, b), ["observation", "action"], ["logits"])
 
 
 def group(*shape, obs_dim=3, act_dim=2, shift=0.0):
