@@ -8,9 +8,11 @@ a tanh-Gaussian's loc and scale, Adam, one torch thread. Rows:
 
 - plain: ``nn.Sequential`` MLP -> loc, softplus scale (``softplus(x + b) + 0.01``, the mapping of
   ``make_actor``'s ``NormalParamExtractor``); the tanh-Gaussian NLL written inline (atanh of the
-  action, Gaussian log-density, log-det of tanh); batches by indexing two tensors; PyTorch's default
-  Adam (foreach). The baseline. A second plain row steps a fused Adam (``fused=True``), the optimizer
-  ilrl builds (``ilrl.objectives.training.adam``), so the optimizer's share can be read apart.
+  action, Gaussian log-density, log-det of tanh); batches by indexing two tensors; the same fused Adam
+  (``fused=True``) that ilrl builds (``ilrl.objectives.training.adam``). The baseline: same network,
+  same loss (checked equal on copied weights), same optimiser. A context row steps PyTorch's default
+  (foreach) Adam instead, what a plain loop and imitation's BC get without asking, so the optimiser's
+  share can be read apart.
 - ilrl: ``ilrl.modules.make_actor`` + ``ilrl.objectives.BCLoss(distribution="tanh_normal")``. The
   recipe's row is ``recipes/bc/bc.py``'s update: ``stored_sample`` of the loss's ``in_keys``, then
   ``optimizer_step``; a second recipe row is its ``compile=true`` update (``CompiledStep``: loss,
@@ -169,10 +171,10 @@ class PlainPolicy(nn.Module):
         return -log_prob.mean()
 
 
-def make_plain_update(fused: bool = False) -> tuple[Callable, PlainPolicy]:
+def make_plain_update(fused: bool = True) -> tuple[Callable, PlainPolicy]:
     torch.manual_seed(0)
     policy = PlainPolicy()
-    # fused=False: PyTorch's default Adam (foreach), what a plain loop and imitation's BC use.
+    # fused=True: the optimiser ilrl's rows use; False: PyTorch's default Adam (foreach).
     optim = torch.optim.Adam(policy.parameters(), lr=LR, fused=fused or None)
 
     def update(obs, action):
@@ -349,7 +351,7 @@ def main(argv: list[str] | None = None) -> dict:
         return torch.randint(n, (batch_size,))
 
     plain_update, _ = make_plain_update()
-    plain_fused_update, _ = make_plain_update(fused=True)
+    plain_default_adam_update, _ = make_plain_update(fused=False)
     ilrl_update, _ = make_ilrl_update()
     # (name, what is timed, baseline for its ratio, chunk function)
     rows: list[tuple[str, str, str | None, Callable[[int], tuple[float, float]]]] = [
@@ -366,10 +368,10 @@ def main(argv: list[str] | None = None) -> dict:
             timed(lambda: plain_update(fixed_obs, fixed_act)),
         ),
         (
-            "plain PyTorch loop, fused Adam",
+            "plain PyTorch loop, default Adam",
             "whole update, tensor indexing",
             "plain",
-            timed(lambda: plain_fused_update(*(lambda i: (obs[i], act[i]))(randidx()))),
+            timed(lambda: plain_default_adam_update(*(lambda i: (obs[i], act[i]))(randidx()))),
         ),
         (
             "ilrl BCLoss + TensorDictReplayBuffer",
@@ -497,7 +499,7 @@ def main(argv: list[str] | None = None) -> dict:
         "ilrl_rb_vs_plain": ("ilrl BCLoss + TensorDictReplayBuffer", "plain PyTorch loop"),
         "ilrl_tdindex_vs_plain": ("ilrl BCLoss + TensorDict indexing", "plain PyTorch loop"),
         "ilrl_recipe_vs_plain": (RECIPE_ROW, "plain PyTorch loop"),
-        "ilrl_recipe_vs_plain_fused": (RECIPE_ROW, "plain PyTorch loop, fused Adam"),
+        "ilrl_recipe_vs_plain_default_adam": (RECIPE_ROW, "plain PyTorch loop, default Adam"),
         "ilrl_recipe_vs_imitation": (RECIPE_ROW, IMITATION_ROW),
         "ilrl_recipe_compiled_vs_imitation": (COMPILED_ROW, IMITATION_ROW),
         "ilrl_recipe_compiled_vs_plain": (COMPILED_ROW, "plain PyTorch loop"),
@@ -510,9 +512,7 @@ def main(argv: list[str] | None = None) -> dict:
         "ilrl_tdindex_vs_imitation": ("ilrl BCLoss + TensorDict indexing", IMITATION_ROW),
         "ilrl_rb_vs_imitation_no_value_net": ("ilrl BCLoss + TensorDictReplayBuffer", IMITATION_NO_VF_ROW),
         "plain_vs_imitation": ("plain PyTorch loop", IMITATION_ROW),
-        "ilrl_rb_vs_plain_fused": ("ilrl BCLoss + TensorDictReplayBuffer", "plain PyTorch loop, fused Adam"),
-        "ilrl_tdindex_vs_plain_fused": ("ilrl BCLoss + TensorDict indexing", "plain PyTorch loop, fused Adam"),
-        "plain_fused_vs_imitation": ("plain PyTorch loop, fused Adam", IMITATION_ROW),
+        "plain_default_adam_vs_imitation": ("plain PyTorch loop, default Adam", IMITATION_ROW),
     }
     for path in args.candidate_bcloss:
         label, key = f"candidate {Path(path).stem}", Path(path).stem

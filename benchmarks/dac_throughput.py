@@ -15,7 +15,8 @@ update, GAIL reward -log(1 - D) = softplus(logit). Rows:
   two Q nets and two target copies (Polyak by ``lerp_``), learned log-alpha, three Adams and one
   backward over the three SAC terms (as ilrl's ``SACUpdater``); a discriminator MLP with the
   logistic loss and the interpolated gradient penalty; batches by indexing preallocated tensors;
-  the reward softplus(D(s, a)) computed under ``no_grad`` on the SAC batch. The baseline.
+  the reward softplus(D(s, a)) computed under ``no_grad`` on the SAC batch; fused Adams, as ilrl's
+  (``--plain-default-adam``: PyTorch's default foreach Adam). The baseline.
 - ilrl DAC: ``ilrl.builders`` (actor, critic, discriminator on the recipe's env spec),
   ``SACUpdater.from_config``, the agent ``TensorDictReplayBuffer`` with ``DiscriminatorReward`` as its
   sample-time transform, an expert buffer, ``DiscriminatorLoss`` and ``optimizer_step``; one update
@@ -194,9 +195,9 @@ def mlp(in_features: int, out_features: int, hidden: list[int], activation: str)
     return nn.Sequential(*layers, nn.Linear(width, out_features))
 
 
-# The plain loop's Adam: PyTorch's default (foreach), or fused with --plain-fused-adam (the kernel
-# ilrl.objectives.training.adam picks), to read the optimizer's share of a gap apart.
-PLAIN_ADAM: dict = {}
+# The plain loop's Adam: fused, the kernel ilrl.objectives.training.adam picks (the same optimiser on
+# both sides), or PyTorch's default (foreach) with --plain-default-adam, to read the optimiser's share apart.
+PLAIN_ADAM: dict = {"fused": True}
 
 
 class PlainSAC:
@@ -524,8 +525,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--updates", type=int, default=20, help="updates per timed chunk")
     parser.add_argument("--repeats", type=int, default=15, help="chunks per row, interleaved across rows")
     parser.add_argument("--threads", type=int, default=1)
-    parser.add_argument("--plain-fused-adam", action="store_true",
-                        help="the plain loop steps fused Adams (ilrl's default) instead of PyTorch's default")
+    parser.add_argument("--plain-default-adam", action="store_true",
+                        help="the plain loop steps PyTorch's default (foreach) Adams instead of ilrl's fused ones")
     parser.add_argument("--no-before", action="store_true",
                         help="skip the SACUpdater(direct=False) rows (torchrl's SACLoss.forward, "
                              "SACUpdater's general path)")
@@ -535,7 +536,7 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "dac_throughput.json"))
     args = parser.parse_args(argv)
     PLAIN_ADAM.clear()
-    PLAIN_ADAM.update({"fused": True} if args.plain_fused_adam else {})
+    PLAIN_ADAM.update({} if args.plain_default_adam else {"fused": True})
     # torchrl's LossModule warns about attributes its SACLoss never declares; not ours to fix.
     warnings.filterwarnings("ignore", message="The name target_")
     logging.getLogger("torchrl").setLevel(logging.WARNING)  # one "Initialized LazyTensorStorage" line per buffer
@@ -559,7 +560,7 @@ def main(argv: list[str] | None = None) -> dict:
         f"{machine['loadavg_start'][0]:.2f} at start, {machine['loadavg_end'][0]:.2f} at end; {args.repeats} "
         f"interleaved chunks of {args.updates} updates per row, medians; buffers of {args.n_agent} agent and "
         f"{args.n_expert} expert random transitions; ilrl's Adams fused, the plain loop's "
-        f"{'fused' if args.plain_fused_adam else 'PyTorch default (foreach)'}"
+        f"{'PyTorch default (foreach)' if args.plain_default_adam else 'fused too (the same optimiser)'}"
     )
     for block in blocks:
         print(

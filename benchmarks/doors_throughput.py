@@ -10,12 +10,15 @@
 - expert, ``step_and_maybe_reset`` loop with the expert computing each action;
 
 plus a TorchRL ``Collector`` over ``DoorsEnv(batch_size=4096)`` (random and expert policy; one
-collector batch = 4096 x 32 frames, one full episode of every grid).
+collector batch = 4096 x 32 frames, one full episode of every grid), and the baseline: the same rules
+written as a plain per-env numpy loop (:class:`NumpyDoors`, one grid stepped at a time, the way a
+gymnasium env is written; checked step by step against ``DoorsEnv`` before timing).
 
 Each row is timed in chunks; repeats interleave the rows (the order rotates) and the table gives the
-median chunk. Two ratio columns, both from the same run: against the batch-1 random rollout (what
-batching buys) and against ``env.rollout`` of the same policy at the same batch size (what the
-hand-written loop saves or costs). One torch thread (ilrl's collection runs single-threaded).
+median chunk. Three ratio columns, all from the same run: against the per-env numpy loop (the
+baseline), against the batch-1 random rollout (TorchRL's per-step overhead: what batching buys) and
+against ``env.rollout`` of the same policy at the same batch size (what the hand-written loop saves
+or costs). One torch thread (ilrl's collection runs single-threaded).
 
     python benchmarks/doors_throughput.py            # a minute or two; markdown table + JSON
     python benchmarks/doors_throughput.py --quick    # smoke test, a few seconds
@@ -30,21 +33,88 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import torch
 from reporting import command_line, machine_note, write_report
 from torchrl.collectors import Collector
 from torchrl.envs.utils import step_mdp
 
 from ilrl.envs import DoorsEnv
-from ilrl.envs.doors import HORIZON
+from ilrl.envs.doors import AGENT, DOOR_COLUMNS, EMPTY, HORIZON, SIZE, START, START_ROW, WALL, WALL_ROW
 from ilrl.experts import DoorsExpert
 
 REPO = Path(__file__).resolve().parents[1]
 # TorchRL steps per timed chunk at each batch size: chunks of similar length at every batch size.
 DEFAULT_STEPS = {1: 512, 64: 256, 4096: 32}
 QUICK_STEPS = {1: 32, 64: 32}
+NUMPY_STEPS = 4096  # per-env steps per chunk of the numpy baseline
+NUMPY_DELTAS = np.array([[0, 0], [0, 1], [1, 0], [0, -1], [-1, 0]])
 
 
+class NumpyDoors:
+    """One Doors grid with the same rules as ``DoorsEnv``, in plain numpy: the per-env baseline."""
+
+    def __init__(self):
+        self.wall = np.zeros((SIZE, SIZE), dtype=bool)
+        self.wall[WALL_ROW] = True
+        self.wall[WALL_ROW, list(DOOR_COLUMNS)] = False
+        self.background = np.where(self.wall, WALL, EMPTY).astype(np.float32).ravel()
+
+    def reset(self, start_column: int) -> np.ndarray:
+        self.start, self.row, self.col, self.t = start_column, START_ROW, start_column, 0
+        self.goal = np.array([0.0, SIZE - 1 - start_column])
+        return self.observe()
+
+    def observe(self) -> np.ndarray:
+        obs = self.background.copy()
+        obs[self.row * SIZE + self.col] = AGENT
+        obs[START_ROW * SIZE + self.start] = START
+        return obs
+
+    def step(self, action: int) -> tuple[np.ndarray, float, bool]:
+        before = np.hypot(self.row - self.goal[0], self.col - self.goal[1])
+        row, col = self.row + NUMPY_DELTAS[action, 0], self.col + NUMPY_DELTAS[action, 1]
+        if 0 <= row < SIZE and 0 <= col < SIZE and not self.wall[row, col]:
+            self.row, self.col = row, col
+        self.t += 1
+        reward = before - np.hypot(self.row - self.goal[0], self.col - self.goal[1])
+        return self.observe(), float(reward), self.t >= HORIZON
+
+
+def check_numpy_matches(episodes: int = 15) -> None:
+    """The baseline computes DoorsEnv's observations and rewards (random actions, every start)."""
+    from tensordict import TensorDict
+
+    env, plain = DoorsEnv(batch_size=1, seed=0), NumpyDoors()
+    gen = np.random.default_rng(0)
+    for start in range(episodes):
+        td = env.reset(TensorDict({"start_column": torch.tensor([start])}, [1]))
+        obs = plain.reset(start)
+        for _ in range(HORIZON):
+            assert np.array_equal(td["observation"][0].numpy(), obs), "observations differ"
+            action = int(gen.integers(5))
+            td["action"] = torch.tensor([action])
+            td = env.step(td)
+            obs, reward, truncated = plain.step(action)
+            assert abs(td["next", "reward"].item() - reward) < 1e-5, "rewards differ"
+            assert td["next", "truncated"].item() == truncated, "truncation differs"
+            td = step_mdp(td)
+
+
+def numpy_chunk(steps: int) -> Callable[[], float]:
+    env, gen = NumpyDoors(), np.random.default_rng(0)
+
+    def chunk() -> float:
+        actions = gen.integers(5, size=steps)
+        start = time.perf_counter()
+        env.reset(int(actions[0]) % SIZE)
+        for a in actions:
+            _, _, truncated = env.step(a)
+            if truncated:
+                env.reset(int(a) % SIZE)
+        return time.perf_counter() - start
+
+    return chunk
 
 
 def rollout_chunk(env: DoorsEnv, steps: int, policy=None) -> Callable[[], float]:
@@ -122,7 +192,12 @@ def main(argv: list[str] | None = None) -> dict:
     torch.set_num_threads(args.threads)
     load_start = os.getloadavg()
 
-    rows = []  # dicts: batch, policy, method, steps_per_chunk (TorchRL steps), chunk
+    check_numpy_matches()
+    numpy_steps = 256 if args.quick else NUMPY_STEPS
+    rows = [  # dicts: batch, policy, method, steps_per_chunk (TorchRL steps), chunk
+        {"batch": 1, "policy": "random", "method": "per-env numpy loop (baseline)", "steps": numpy_steps,
+         "chunk": numpy_chunk(numpy_steps)}
+    ]
     for batch in args.batch_sizes:
         steps = args.steps or steps_for.get(batch, 32)
         env = DoorsEnv(batch_size=batch, seed=0)
@@ -211,7 +286,9 @@ def main(argv: list[str] | None = None) -> dict:
     by_key = {(r["batch"], r["policy"], r["method"]): r["env_steps_per_s"] for r in results}
     base_batch = min(args.batch_sizes)
     base = by_key[(base_batch, "random", "env.rollout")]
+    numpy_base = by_key[(1, "random", "per-env numpy loop (baseline)")]
     for r in results:
+        r["ratio_vs_numpy_loop"] = r["env_steps_per_s"] / numpy_base
         r["ratio_vs_batch1_random_rollout"] = r["env_steps_per_s"] / base
         same = by_key.get((r["batch"], r["policy"], "env.rollout"))
         r["ratio_vs_rollout_same_batch"] = r["env_steps_per_s"] / same if same else None
@@ -225,14 +302,16 @@ def main(argv: list[str] | None = None) -> dict:
         f"{load_start[0]:.2f} at start, {load_end[0]:.2f} at end; {args.repeats} interleaved chunks per row, medians\n"
     )
     print(
-        f"| batch | policy | method | env steps/s (median) | min-max | vs batch-{base_batch} random rollout | vs rollout, same batch |"
+        f"| batch | policy | method | env steps/s (median) | min-max | vs per-env numpy loop "
+        f"| vs batch-{base_batch} random rollout | vs rollout, same batch |"
     )
-    print("|---:|---|---|---:|---:|---:|---:|")
+    print("|---:|---|---|---:|---:|---:|---:|---:|")
     for r in results:
         same = r["ratio_vs_rollout_same_batch"]
         print(
             f"| {r['batch']} | {r['policy']} | {r['method']} | {r['env_steps_per_s']:,.0f} | "
-            f"{r['env_steps_per_s_min']:,.0f}-{r['env_steps_per_s_max']:,.0f} | {r['ratio_vs_batch1_random_rollout']:.1f}x | "
+            f"{r['env_steps_per_s_min']:,.0f}-{r['env_steps_per_s_max']:,.0f} | {r['ratio_vs_numpy_loop']:.2f}x | "
+            f"{r['ratio_vs_batch1_random_rollout']:.1f}x | "
             f"{'-' if same is None else f'{same:.2f}x'} |"
         )
 

@@ -47,6 +47,8 @@ def test_bc_throughput_quick(tmp_path):
     assert report["ratios"]["ilrl_rb_vs_plain"]["wall"] > 0
     assert report["ratios"]["ilrl_rb_vs_plain"]["cpu"] > 0
     assert report["ratios"]["ilrl_recipe_vs_plain"]["wall"] > 0  # the recipe's own update
+    # The baseline steps ilrl's optimiser (fused Adam); PyTorch's default Adam is a context row.
+    assert "plain PyTorch loop, default Adam" in {r["row"] for r in report["rows"]}
     assert "imitation" in " ".join(report["notes"])
 
 
@@ -58,7 +60,8 @@ def test_doors_throughput_quick(tmp_path, script):
     methods = {(r["policy"], r["method"]) for r in report["rows"]}
     assert ("random", "env.rollout") in methods and ("expert", "env.rollout") in methods
     assert any(m.startswith("Collector") for _, m in methods)
-    assert all(r["env_steps_per_s"] > 0 for r in report["rows"])
+    assert ("random", "per-env numpy loop (baseline)") in methods
+    assert all(r["env_steps_per_s"] > 0 and r["ratio_vs_numpy_loop"] > 0 for r in report["rows"])
 
 
 def test_dac_throughput_quick(tmp_path):
