@@ -11,6 +11,8 @@ and imitation gap the MDP computes exactly.
 * :func:`gtal`: Syed and Schapire's game, by multiplicative weights or as an LP (L_inf matching).
 * :func:`mimic_md`: the split estimator of eq. (5) matched over BC-consistent policies, an LP.
 * :func:`tail`: the same problem as a game solved by no-regret dynamics (low memory).
+* :func:`valuedice`: offline ValueDICE, its Donsker-Varadhan saddle point solved exactly; it equals BC on
+  visited states (:func:`compare_valuedice_bc`).
 * :func:`maxent_irl`: Ziebart's maximum-entropy IRL, returning a reward and its soft-optimal policy.
 * :func:`maxent_doors`: MaxEnt IRL on the Doors grid of the "Hands-On Imitation Learning" blog as a
   3375-state tabular MDP (:func:`doors_mdp`), on the 240-pair protocol, evaluated exactly on the 15 start columns.
@@ -27,6 +29,13 @@ from ilrl.tabular.mimic_md import MimicTarget, mimic_md, mimic_md_estimator, spl
 from ilrl.tabular.occupancy_lp import OptimalSet, flow_constraints, l1_matching
 from ilrl.tabular.tail import TAILResult, tail
 from ilrl.tabular.vail import vail
+from ilrl.tabular.valuedice import (
+    ValueDICEComparison,
+    ValueDICEResult,
+    compare_valuedice_bc,
+    valuedice,
+    valuedice_objective,
+)
 
 __all__ = [
     "FEMResult",
@@ -35,7 +44,10 @@ __all__ = [
     "MimicTarget",
     "OptimalSet",
     "TAILResult",
+    "ValueDICEComparison",
+    "ValueDICEResult",
     "behavioral_cloning",
+    "compare_valuedice_bc",
     "doors_mdp",
     "empirical_occupancy",
     "feature_expectation_matching",
@@ -52,6 +64,8 @@ __all__ = [
     "split_dataset",
     "tail",
     "vail",
+    "valuedice",
+    "valuedice_objective",
     "visit_counts",
     "visited_states",
 ]
