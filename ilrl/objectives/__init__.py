@@ -6,5 +6,6 @@ from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.infogail import InfoGAILPosteriorLoss
 from ilrl.objectives.rilco import RILCoLoss
 from ilrl.objectives.sac import AbsorbingSACLoss
+from ilrl.objectives.valuedice import ValueDICELoss
 
-__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss", "RILCoLoss"]
+__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss", "RILCoLoss", "ValueDICELoss"]

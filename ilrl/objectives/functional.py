@@ -268,3 +268,65 @@ def gradient_penalty(logits: torch.Tensor, inputs: list[torch.Tensor], target: f
     the norm taken per sample (TorchRL's ``GAILLoss`` takes it per element). target=0 on expert
     inputs gives an R1-style penalty (Mescheder et al. 2018) without its ½ factor."""
     return (gradient_norm(logits, inputs) - target).pow(2).mean()
+
+
+# ---------------------------------------------------------------------------------------------
+# ValueDICE (Kostrikov, Nachum & Tompson 2020, "Imitation Learning via Off-Policy Distribution
+# Matching"): the Donsker-Varadhan form of KL(d^π || d^E) through a ν-function
+# ---------------------------------------------------------------------------------------------
+
+
+def bellman_difference(nu: torch.Tensor, next_nu: torch.Tensor, gamma: float,
+                       terminated: torch.Tensor | None = None) -> torch.Tensor:
+    """x = ν(s, a) - γ (1 - terminated) ν(s', a'), a' ~ π(s'): ValueDICE's ν - B^π ν on one sample
+    (no continuation after a termination, never after a truncation).
+
+    Example:
+        >>> bellman_difference(torch.tensor([1.0, 1.0]), torch.tensor([2.0, 2.0]), 0.5, torch.tensor([False, True]))
+        tensor([0., 1.])
+    """
+    if terminated is not None:
+        next_nu = torch.where(terminated.reshape(next_nu.shape), torch.zeros_like(next_nu), next_nu)
+    return nu - gamma * next_nu
+
+
+def valuedice_objective(expert_difference: torch.Tensor, initial_nu: torch.Tensor, gamma: float,
+                        alpha: float = 0.0, replay_difference: torch.Tensor | None = None) -> torch.Tensor:
+    """ValueDICE's J(π, ν) with replay regularisation α (eq. (16) of the paper):
+
+        J = log E_{(1-α) d^E + α d^RB}[e^x] - (1 - α)(1 - γ) E_{s0, a0 ~ π}[ν(s0, a0)] - α E_{d^RB}[x],
+
+    with x = :func:`bellman_difference` per sample ([n] each; the first term is a log-sum-exp with
+    weight (1 - α)/n_E per expert sample and α/n_RB per replay sample). At ν's minimum
+    J = -KL((1 - α) d^π + α d^RB || (1 - α) d^E + α d^RB): ν minimises J, π maximises it.
+    α = 0 needs no replay samples.
+
+    Example (x = 0 everywhere and ν(s0, a0) = 1: J = -(1 - γ)):
+        >>> round(valuedice_objective(torch.zeros(3), torch.ones(3), gamma=0.9).item(), 6)
+        -0.1
+    """
+    if not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"alpha must be in [0, 1], got {alpha!r}")
+    terms = [expert_difference + math.log((1 - alpha) / expert_difference.numel())] if alpha < 1 else []
+    linear = (1 - alpha) * (1 - gamma) * initial_nu.mean()
+    if alpha > 0:
+        if replay_difference is None:
+            raise ValueError("alpha > 0 mixes in replay samples: pass replay_difference")
+        terms.append(replay_difference + math.log(alpha / replay_difference.numel()))
+        linear = linear + alpha * replay_difference.mean()
+    return torch.logsumexp(torch.cat(terms), 0) - linear
+
+
+def orthogonal_regularization(weights: list[torch.Tensor]) -> torch.Tensor:
+    """Σ_W ‖(W Wᵀ) ⊙ (1 - I)‖²_F over weight matrices W [out, in]: the orthogonality penalty
+    (Brock et al. 2019, "Large Scale GAN Training") ValueDICE puts on its actor's hidden layers.
+
+    Example:
+        >>> orthogonal_regularization([torch.eye(2), torch.ones(2, 2)]).item()
+        8.0
+    """
+    total = torch.zeros((), device=weights[0].device if weights else None)
+    for weight in weights:
+        gram = weight @ weight.T
+        total = total + (gram * (1 - torch.eye(gram.shape[0], device=gram.device))).pow(2).sum()
+    return total

@@ -70,3 +70,39 @@ def optimizer_step(
             torch.nn.utils.clip_grad_norm_(params, max_grad_norm)
         opt.step()
     return {name: value.item() for name, value in losses.items() if value.numel() == 1}
+
+
+def optimizer_step_per_loss(
+    losses: TensorDictBase,
+    optimizers: dict[str, torch.optim.Optimizer],
+    *,
+    step: int | None = None,
+) -> dict[str, float]:
+    """One step of each optimizer on its own ``loss_*`` term, backpropagated into its own parameters only
+    (``optimizers`` maps a term's name to its optimizer): for min-max losses whose terms share a graph
+    with opposite signs, such as :class:`ilrl.objectives.ValueDICELoss` (``loss_nu`` for ν,
+    ``loss_actor`` for π). Every optimizer steps after all the backward passes. Returns the scalar
+    entries as floats.
+
+    Example:
+        >>> from tensordict import TensorDict
+        >>> x, y = torch.nn.Parameter(torch.ones(())), torch.nn.Parameter(torch.ones(()))
+        >>> opt_x, opt_y = torch.optim.SGD([x], lr=0.1), torch.optim.SGD([y], lr=0.1)
+        >>> game = x * y  # x minimises it, y maximises it
+        >>> _ = optimizer_step_per_loss(TensorDict({"loss_x": game, "loss_y": -game}, []),
+        ...                             {"loss_x": opt_x, "loss_y": opt_y})
+        >>> round(x.item(), 3), round(y.item(), 3)
+        (0.9, 1.1)
+    """
+    check_finite(losses, step)
+    names = list(optimizers)
+    for name in names:
+        if name not in losses.keys():
+            raise KeyError(f"optimizer for {name!r}, which the loss output lacks (it has {list(losses.keys())})")
+        optimizers[name].zero_grad(set_to_none=True)
+    for i, name in enumerate(names):
+        params = [p for group in optimizers[name].param_groups for p in group["params"]]
+        losses[name].backward(inputs=params, retain_graph=i + 1 < len(names))
+    for name in names:
+        optimizers[name].step()
+    return {name: value.item() for name, value in losses.items() if value.numel() == 1}

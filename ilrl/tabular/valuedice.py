@@ -177,7 +177,8 @@ def valuedice(
     nu = _best_nu(model, policy)
     objective = _objective(model, policy, nu)
     iterations = 0
-    for iterations in range(1, max_iterations + 1):
+    while iterations < max_iterations:
+        iterations += 1
         logits = np.where(allowed, np.log(np.maximum(policy, 1e-300)) - step_size * nu, -np.inf)
         logits -= logits.max(-1, keepdims=True)
         updated = np.exp(logits)

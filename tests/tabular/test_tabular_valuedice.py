@@ -4,7 +4,13 @@ import pytest
 import torch
 
 from ilrl.envs.tabular import ResetCliff, StandardImitation, Trajectories
-from ilrl.tabular import behavioral_cloning, compare_valuedice_bc, valuedice, valuedice_objective, visited_states
+from ilrl.tabular import (
+    behavioral_cloning,
+    compare_valuedice_bc,
+    valuedice,
+    valuedice_objective,
+    visited_states,
+)
 
 INSTANCES = {
     "reset_cliff": lambda: ResetCliff(n_states=6, n_actions=3, horizon=5),
