@@ -1,0 +1,131 @@
+"""ValueDICE (Kostrikov, Nachum & Tompson 2020, "Imitation Learning via Off-Policy Distribution Matching"):
+min_π KL(d^π || d^E) in its Donsker-Varadhan form through a ν-function, offline (expert data only, the
+default) or online (with a replay buffer of the agent's transitions).
+
+    offline: for each update:
+        expert = a batch of demonstrations; replay = a second, independent batch of demonstrations
+        one step of ν on loss_nu = J + 10 · gradient penalty, one of π on loss_actor = -J (+ orthogonal reg.)
+    online=true: every frames_per_batch env steps: collect with π into the replay buffer
+        for each update owed at utd_ratio: the same two steps, replay = a replay-buffer batch
+    every eval_every updates (offline) / env steps (online): evaluate π (deterministic)
+
+    python recipes/valuedice/valuedice.py                                   # offline, Hopper-v5, 10 zoo trajectories
+    python recipes/valuedice/valuedice.py demos.n_trajectories=1 seed=1
+    python recipes/valuedice/valuedice.py online=true total_frames=200000  # online, as DAC
+
+J is :class:`ilrl.objectives.ValueDICELoss`'s objective; ν minimises it, π maximises it. In the tabular case
+offline ValueDICE is BC (:func:`ilrl.tabular.valuedice`): the README compares it with regularised BC.
+"""
+
+from __future__ import annotations
+
+import math
+
+import hydra
+import torch
+from omegaconf import DictConfig
+from tensordict import TensorDict
+from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+
+from ilrl.builders import (
+    build_actor,
+    build_collector,
+    build_demonstrations,
+    build_env,
+    build_normalizer,
+    build_optimizer,
+    build_state_action_value,
+    register_env_state,
+)
+from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
+from ilrl.config import user_errors
+from ilrl.evaluation import evaluate
+from ilrl.experts import reference_returns
+from ilrl.imitation.dac import expert_transitions
+from ilrl.objectives import ValueDICELoss
+from ilrl.objectives.training import optimizer_step_per_loss
+from ilrl.recipes import print_result
+from ilrl.run import Run, UpdateBudget
+
+
+def train(cfg: DictConfig) -> dict:
+    torch.set_num_threads(1)
+    run = Run(cfg, algo="valuedice")  # seeds every generator, makes the run folder and the logger
+
+    # Demonstrations with the one observation normalizer fitted on them, as the actor sees them.
+    demos = build_demonstrations(cfg.env, cfg.demos)
+    normalizer = build_normalizer(demos, cfg.normalize)
+    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
+    eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer)
+    expert, _ = expert_transitions(demos, normalizer=normalizer)
+    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]), batch_size=cfg.batch_size)
+    expert_buffer.extend(expert)
+
+    # The actor π (tanh-Gaussian, reparameterised) and ν(s, a), each with its own optimizer.
+    actor = build_actor(cfg.policy, eval_env)
+    nu = build_state_action_value(cfg.nu, eval_env)
+    loss = ValueDICELoss(actor, nu, **cfg.loss)
+    actor_optimizer = build_optimizer(actor.parameters(), cfg.actor_optim)
+    nu_optimizer = build_optimizer(nu.parameters(), cfg.nu_optim)
+    optimizers = {"loss_nu": nu_optimizer, "loss_actor": actor_optimizer}
+    reference = {} if cfg.demos.path else reference_returns(cfg.env)
+
+    def update() -> dict:
+        # Offline the replay role is played by a second batch of expert data.
+        replay = buffer.sample() if cfg.online else expert_buffer.sample()
+        stats = optimizer_step_per_loss(loss(TensorDict({"expert": expert_buffer.sample(), "replay": replay}, [])),
+                                        optimizers, step=run.counters["updates"])
+        run.counters["updates"] += 1
+        return stats
+
+    def log(stats: dict, step: int) -> None:
+        evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+        run.log({"eval/return_mean": evaluated["return_mean"],
+                 **{f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}}, step)
+
+    stats = {}
+    if not cfg.online:
+        run.register(actor=actor, nu=nu, actor_optimizer=actor_optimizer, nu_optimizer=nu_optimizer,
+                     **register_env_state(eval_env, normalizer))
+        for step in run.steps(cfg.updates):
+            stats = update()
+            if (step + 1) % cfg.eval_every == 0:
+                log(stats, step + 1)
+    else:
+        env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer)
+        buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
+        budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
+        run.register(actor=actor, nu=nu, actor_optimizer=actor_optimizer, nu_optimizer=nu_optimizer, buffer=buffer,
+                     **register_env_state(env, normalizer), budget=budget)
+        collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
+                                    init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
+        restart_episodes_at_checkpoints(run, collector, cfg.seed)
+        collected = batches(collector)
+        eval_period = max(1, cfg.eval_every // cfg.frames_per_batch)
+        for iteration in run.steps(math.ceil(cfg.total_frames / cfg.frames_per_batch)):
+            # 1. Collect with π (uniform random actions for the first init_random_frames).
+            transitions = next(collected).reshape(-1)
+            buffer.extend(transitions)
+            run.counters["env_steps"] += transitions.numel()
+            # 2. The ν and π steps owed, expert batches against replay batches.
+            if run.counters["env_steps"] >= cfg.init_random_frames:
+                for _ in range(budget.take(transitions.numel())):
+                    stats = update()
+            sync_weights(collector)  # the collector's workers act with the new weights
+            if (iteration + 1) % eval_period == 0:
+                log(stats, run.counters["env_steps"])
+        collector.shutdown()
+
+    # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
+    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+    return run.finish(metrics, n_demo_transitions=len(demos))
+
+
+@hydra.main(config_path=".", config_name="config", version_base="1.3")
+@user_errors
+def main(cfg: DictConfig) -> None:
+    print_result(train(cfg))
+
+
+if __name__ == "__main__":
+    main()
