@@ -13,3 +13,13 @@ def test_valuedice_online_collects_and_updates(tmp_path):
     assert on_disk["env_steps"] == 96 and on_disk["updates"] == 96 - 48 + 8  # from the batch that reaches 48 on
     assert metrics["normalized_return"] is not None  # the zoo's Hopper demonstrations: expert-normalised
     assert (tmp_path / "logs" / "scalars" / "train" / "gradient_penalty.csv").exists()
+
+
+def test_regularised_bc_runs_on_the_same_zoo_data(tmp_path):
+    """The README's regularised BC (AdamW weight decay, ValueDICE's actor network) on Hopper's zoo trajectories."""
+    metrics = run_recipe("bc", ["env=gym:Hopper-v5", "demos.n_transitions=null", "demos.n_trajectories=2",
+                                "normalize=true", "policy.hidden_sizes=[256,256]", "policy.activation=relu",
+                                "policy.distribution=tanh_normal", "batch_size=32", "updates=20", "eval_every=20",
+                                "optim.name=adamw", "optim.weight_decay=0.01", "eval_episodes=1", "eval_num_envs=1",
+                                f"run_dir={tmp_path}", "progress=false"])
+    assert metrics["updates"] == 20 and metrics["normalized_return"] is not None
