@@ -136,14 +136,6 @@ class ValueDICELoss(LossModule):
                            batch_size=observation.shape[:1])
         return self.nu_network(batch).get(self.tensor_keys.nu).reshape(-1)
 
-    def _differences(self, group: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor]:
-        """x = ν(s, a) - γ (1 - terminated) ν(s', a') [n] and the sampled a' [n, ...] of one group."""
-        next_observation = group.get(self.tensor_keys.next_observation)
-        next_action = self._sample_action(next_observation)
-        terminated = group.get(self.tensor_keys.terminated).reshape(-1)
-        nu = self._nu(group.get(self.tensor_keys.observation), group.get(self.tensor_keys.action))
-        return Fn.bellman_difference(nu, self._nu(next_observation, next_action), self.gamma, terminated), next_action
-
     def _penalty(self, expert: TensorDictBase, replay: TensorDictBase, expert_next_action: torch.Tensor,
                  replay_next_action: torch.Tensor) -> torch.Tensor:
         """mean (‖∇ ν‖ - 1)² at interpolates of the expert and replay (s, a) and (s', a')."""
@@ -159,17 +151,30 @@ class ValueDICELoss(LossModule):
         return Fn.gradient_penalty(self._nu(observations, actions), [observations, actions])
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert = self._group(tensordict, self.tensor_keys.expert)
-        expert_difference, expert_next_action = self._differences(expert)
-        initial = tensordict.get(self.tensor_keys.initial, None)
-        initial_observation = (expert if initial is None else initial.reshape(-1)).get(self.tensor_keys.observation)
-        initial_nu = self._nu(initial_observation, self._sample_action(initial_observation))
-        replay_difference = penalty = None
+        k = self.tensor_keys
+        groups = [self._group(tensordict, k.expert)]
         if self.needs_replay:
-            replay = self._group(tensordict, self.tensor_keys.replay)
-            replay_difference, replay_next_action = self._differences(replay)
-            if self.gradient_penalty > 0:
-                penalty = self._penalty(expert, replay, expert_next_action, replay_next_action)
+            groups.append(self._group(tensordict, k.replay))
+        initial = tensordict.get(k.initial, None)
+        initial_observation = (groups[0] if initial is None else initial.reshape(-1)).get(k.observation)
+        # One actor call for every a' ~ π(s') and a0 ~ π(s0), one ν call for every pair: fewer,
+        # larger network calls than one per group (the update is dominated by per-call overhead).
+        next_observations = [group.get(k.next_observation) for group in groups]
+        sampled = self._sample_action(torch.cat([*next_observations, initial_observation]))
+        sampled = sampled.split([x.shape[0] for x in next_observations] + [initial_observation.shape[0]])
+        observations, actions = [], []
+        for group, next_observation, next_action in zip(groups, next_observations, sampled):
+            observations += [group.get(k.observation), next_observation]
+            actions += [group.get(k.action), next_action]
+        nu = self._nu(torch.cat([*observations, initial_observation]), torch.cat([*actions, sampled[-1]]))
+        nu = nu.split([x.shape[0] for x in observations] + [initial_observation.shape[0]])
+        differences = [Fn.bellman_difference(nu[2 * i], nu[2 * i + 1], self.gamma, group.get(k.terminated).reshape(-1))
+                       for i, group in enumerate(groups)]
+        expert_difference, initial_nu = differences[0], nu[-1]
+        replay_difference = differences[1] if self.needs_replay else None
+        penalty = None
+        if self.gradient_penalty > 0:
+            penalty = self._penalty(groups[0], groups[1], sampled[0], sampled[1])
         objective = Fn.valuedice_objective(expert_difference, initial_nu, self.gamma, self.alpha, replay_difference)
         zero = torch.zeros((), device=objective.device)
         orthogonal = Fn.orthogonal_regularization(self._hidden_weights) if self._hidden_weights else zero

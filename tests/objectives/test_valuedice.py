@@ -157,7 +157,8 @@ def test_it_learns_the_expert_action_offline():
         return (mean - 0.5 * probe).abs().mean().item()
 
     before = error()
-    for _ in range(400):
+    for _ in range(800):
         optimizer_step_per_loss(loss(TensorDict({"expert": expert_batch(), "replay": expert_batch()}, [])),
                                 {"loss_nu": nu_opt, "loss_actor": actor_opt})
-    assert error() < 0.5 * before
+    after = error()
+    assert after < 0.4 * before, (before, after)
