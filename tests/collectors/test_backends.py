@@ -62,7 +62,7 @@ def test_frames_per_batch_must_split_over_workers():
 
 def test_every_collecting_recipe_has_the_collector_options():
     for name in ("ppo", "dqn", "sac", "td3", "gail_ppo", "airl_ppo", "infogail_ppo", "rilco_ppo", "dac_sac", "dac_td3",
-                 "dagger"):
+                 "dagger", "valuedice"):
         cfg = compose_config(name, ["collector.backend=ray", "collector.num_workers=3"])
         assert collector_options(cfg.collector)["num_workers"] == 3, name
     for name in ("gail_ppo", "airl_ppo", "infogail_ppo", "rilco_ppo"):

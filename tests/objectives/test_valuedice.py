@@ -162,3 +162,11 @@ def test_it_learns_the_expert_action_offline():
                                 {"loss_nu": nu_opt, "loss_actor": actor_opt})
     after = error()
     assert after < 0.4 * before, (before, after)
+
+
+def test_set_keys_renames_the_groups():
+    loss = ValueDICELoss(HalfActor(), nu_network(linear_nu), gamma=0.9, alpha=0.0, gradient_penalty=0.0)
+    loss.set_keys(expert="demonstrations", initial="starts")
+    batch = TensorDict({"demonstrations": group(**EXPERT),
+                        "starts": TensorDict({"observation": torch.tensor([[1.0], [3.0]])}, [2])}, [])
+    assert loss(batch)["objective"].item() == pytest.approx(hand_objective(0.9, 0.0, initial=[1.0, 3.0]), rel=1e-5)
