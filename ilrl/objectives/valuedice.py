@@ -116,6 +116,14 @@ class ValueDICELoss(LossModule):
         pass
 
     @property
+    def in_keys(self) -> list:
+        """The nested keys the loss reads in its groups (the ``initial`` group is optional)."""
+        k = self.tensor_keys
+        fields = (k.observation, k.action, k.next_observation, k.terminated)
+        groups = (k.expert, k.replay) if self.needs_replay else (k.expert,)
+        return [(*keys.as_tuple(group), *keys.as_tuple(field)) for group in groups for field in fields]
+
+    @property
     def needs_replay(self) -> bool:
         """Whether the loss reads the ``replay`` group (``alpha > 0`` or a gradient penalty)."""
         return self.alpha > 0 or self.gradient_penalty > 0

@@ -7,7 +7,7 @@ largest policy difference on visited states, the visited fraction, and the exact
 the best and worst policies of ValueDICE's optimal set (free on unvisited states). Then one small dataset
 state by state.
 
-    python recipes/tabular/valuedice_vs_bc.py            # about a minute on one core
+    python recipes/tabular/valuedice_vs_bc.py
 """
 
 from __future__ import annotations
