@@ -28,6 +28,7 @@ parser.add_argument("--seed", type=int, default=0)
 parser.add_argument("--eval-every", type=int, default=2000)
 args = parser.parse_args()
 torch.manual_seed(args.seed)
+torch.set_num_threads(1)  # small networks gain nothing from a second thread; a busy CPU makes it slower
 random_steps, batch_size, frames = min(1000, args.steps // 2), 256, 8
 
 absorbing = AbsorbingStateTransform()  # indicator 10: far enough from every real state (its docstring)
