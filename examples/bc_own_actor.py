@@ -25,6 +25,7 @@ parser.add_argument("--updates", type=int, default=20_000)
 parser.add_argument("--seed", type=int, default=0)
 args = parser.parse_args()
 torch.manual_seed(args.seed)
+torch.set_num_threads(1)  # small networks gain nothing from a second thread; a busy CPU makes it slower
 
 demos = expert_demonstrations(args.env, args.trajectories)  # a TorchRL replay buffer of transitions
 env = make_env(args.env, num_envs=5, seed=args.seed + 1000)

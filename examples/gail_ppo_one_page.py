@@ -27,6 +27,7 @@ parser.add_argument("--frames", type=int, default=200_000)
 parser.add_argument("--seed", type=int, default=0)
 args = parser.parse_args()
 torch.manual_seed(args.seed)
+torch.set_num_threads(1)  # small networks gain nothing from a second thread; a busy CPU makes it slower
 frames_per_batch, minibatch, epochs = 2048, 256, 4
 
 env, eval_env = make_env(args.env, num_envs=8, seed=args.seed), make_env(args.env, num_envs=5, seed=args.seed + 1000)
