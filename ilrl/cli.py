@@ -34,14 +34,14 @@ def compose_checked(name: str, overrides: list[str]):
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
-    from ilrl.recipes import available_recipes, compose_config
+    from ilrl.recipes import available_recipes, compose_config, recipe_config
 
     recipes = available_recipes()
     if name not in recipes:
         hint = closest_key(name, recipes)
         raise ConfigError(f"unknown recipe {name!r}{f' (did you mean {hint}?)' if hint else ''}; "
                           f"available: {', '.join(sorted(recipes))}")
-    schema_path = recipes[name].parent / "config.yaml"
+    schema_path = recipe_config(recipes[name])
     try:
         cfg = compose_config(name, overrides)
     except (HydraException, OmegaConfBaseException) as error:

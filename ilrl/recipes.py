@@ -22,13 +22,22 @@ def recipes_root() -> Path:
 
 def available_recipes() -> dict[str, Path]:
     """Recipe name -> script: every ``recipes/<algo>/<name>.py`` beside a ``config.yaml`` that
-    defines ``train(cfg)`` (sweeps and tables over a recipe, such as ``rilco/compare.py``, do not)."""
+    defines ``train(cfg)`` (sweeps and tables over a recipe, such as ``rilco/compare.py``, do not).
+    A script reads ``<name>.yaml`` beside it when there is one (a folder whose scripts need
+    different defaults, such as ``sqil/sqil_dqn.py`` on Doors beside ``sqil_sac.py`` on MuJoCo),
+    else the folder's ``config.yaml`` (:func:`recipe_config`)."""
     found = {}
     for config in sorted(recipes_root().glob("*/config.yaml")):
         for script in sorted(config.parent.glob("*.py")):
             if "\ndef train(" in script.read_text():
                 found[script.stem] = script
     return found
+
+
+def recipe_config(script: Path) -> Path:
+    """The config file a recipe script reads: ``<script>.yaml`` beside it, else ``config.yaml``."""
+    own = script.with_suffix(".yaml")
+    return own if own.is_file() else script.parent / "config.yaml"
 
 
 def load_script(path: Path, module_name: str) -> ModuleType:
@@ -51,10 +60,10 @@ def compose_config(name: str, overrides: list[str] | tuple = ()) -> DictConfig:
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    config_dir = available_recipes()[name].parent
+    config = recipe_config(available_recipes()[name])
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(config_dir.resolve()), version_base="1.3"):
-        return compose(config_name="config", overrides=list(overrides))
+    with initialize_config_dir(config_dir=str(config.parent.resolve()), version_base="1.3"):
+        return compose(config_name=config.stem, overrides=list(overrides))
 
 
 def run_recipe(name: str, overrides: list[str] | tuple = ()) -> dict:

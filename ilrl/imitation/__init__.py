@@ -19,7 +19,8 @@ from ilrl.imitation.dac import (
     discriminator_batch,
     expert_transitions,
 )
+from ilrl.imitation.sqil import sqil_sampler
 
 __all__ = ["DiscriminatorTrainer", "ImitationSetup", "PosteriorTrainer", "bc_warm_start", "build_dac_env",
            "check_dac_config", "discriminator_batch", "eval_curves", "expert_transitions", "iteration_metrics",
-           "policy_log_prob"]
+           "policy_log_prob", "sqil_sampler"]
