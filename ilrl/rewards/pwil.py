@@ -47,10 +47,20 @@ def greedy_coupling(points: torch.Tensor, atoms: torch.Tensor, weights: torch.Te
         >>> round(cost.item(), 4), [round(w, 4) for w in left[0].tolist()]  # 1/3 at 0.1, then 1/6 at 0.9
         (0.1833, [0.1667, 0.0, 0.3333])
     """
-    distance = torch.cdist(points.to(atoms.dtype), atoms)  # [B, N]
-    # Atoms already used up are never nearest: sort them after every atom with weight left.
-    order = torch.where(weights > 0, distance, torch.inf).argsort(-1)
-    sorted_weight = weights.gather(-1, order)
+    points = points.to(atoms.dtype)
+    distance = (points.unsqueeze(-2) - atoms).pow(2).sum(-1).sqrt()  # [B, N], exact (cdist's matmul form is not)
+    # Atoms already used up are never nearest: they sort after every atom with weight left.
+    available = torch.where(weights > 0, distance, torch.inf)
+    # Only the nearest few atoms can receive the step's weight: sort k of them (full atoms hold
+    # 1/N each), more while they hold too little, all of them at the end of an episode.
+    n = atoms.shape[0]
+    k = min(n, math.ceil(step_weight * n) + 2)
+    while True:
+        order = available.topk(k, largest=False, sorted=True).indices
+        sorted_weight = weights.gather(-1, order)
+        if k == n or bool((sorted_weight.sum(-1) >= step_weight).all()):
+            break
+        k = min(n, 2 * k)
     taken_before = sorted_weight.cumsum(-1) - sorted_weight
     moved = torch.minimum(sorted_weight, (step_weight - taken_before).clamp_min(0.0))
     cost = (moved * distance.gather(-1, order)).sum(-1)

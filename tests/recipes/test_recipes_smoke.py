@@ -30,6 +30,8 @@ SMOKE = {
     "sqil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
                  "batch_size=16", "demos.n_trajectories=2"],
     "sqil_dqn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
+    "pwil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+                 "batch_size=16", "demos.n_trajectories=2", "max_episode_steps=20"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
