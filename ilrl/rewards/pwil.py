@@ -97,10 +97,13 @@ class PWILReward(Transform):
         expert: a TensorDict [N] of the expert's transitions with ``observation`` and ``action``.
         horizon: T, the agent's episode length (1000 on Gym MuJoCo); an episode that runs past T
             steps raises a ``RuntimeError`` (its weight would have nothing to move to).
-        alpha, beta: the reward's scale and sharpness (the paper's 5 and 5).
+        alpha: the reward's scale α (the paper's 5).
+        beta: the reward's sharpness β (the paper's 5).
         state_only: couple states only, no actions (the paper's variant for learning from
             observations).
-        observation_key, action_key: where a step's state and action are read.
+        observation_key: where a step's state is read.
+        action_key: where a step's action is read.
+        out_key: where the reward is written (under ``"next"``).
 
     Example:
         >>> import torch
