@@ -4,7 +4,8 @@ from ilrl.objectives.airl import AIRLLoss
 from ilrl.objectives.bc import BCLoss
 from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.infogail import InfoGAILPosteriorLoss
+from ilrl.objectives.iq_learn import IQLearnLoss
 from ilrl.objectives.rilco import RILCoLoss
 from ilrl.objectives.sac import AbsorbingSACLoss
 
-__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "InfoGAILPosteriorLoss", "RILCoLoss"]
+__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "IQLearnLoss", "InfoGAILPosteriorLoss", "RILCoLoss"]
