@@ -2,8 +2,8 @@
 Multi-Modal Imitation Learning" (a blog post), reproduced and extended.
 
 Runs, on the Doors grid with no download, the scripted expert, BC and BC with entropy (the blog's
-flat-grid encoding and the egocentric encoding) and DAgger (``--all``: also forward RL, SQIL and
-the adversarial methods) on the blog's low-data protocol (the
+flat-grid encoding and the egocentric encoding) and DAgger (``--all``: also forward RL, SQIL, IQ-Learn
+and the adversarial methods) on the blog's low-data protocol (the
 first 240 expert state-action pairs of the 15 trajectories ordered by start column; evaluation on
 all 15 start columns), each over several seeds; prints a table beside the blog's figures, and
 writes ``table.md``, ``table.json`` and ``table.png`` to the output folder. A row is a
@@ -73,6 +73,7 @@ ROWS = [
     Row("DQN, env reward (300k steps)", "dqn", [], "DQN (forward RL)", default=False),
     Row("SQIL-DQN, grid (100k steps)", "sqil_dqn", [], default=False),
     Row("SQIL-DQN, egocentric (100k steps)", "sqil_dqn", ["critic.encoding=egocentric"], default=False),
+    Row("IQ-Learn (discrete), egocentric (100k steps)", "iq_learn", ["critic.encoding=egocentric"], default=False),
     Row("GAIL-PPO, grid", "gail_ppo", [], "GAIL", default=False),
     Row("AIRL-PPO, grid", "airl_ppo", [], "AIRL", default=False),
     Row("GAIL-PPO, egocentric + BC warm start", "gail_ppo", EGOCENTRIC_WARM + ["discriminator.encoding=egocentric"],

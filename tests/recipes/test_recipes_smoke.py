@@ -32,11 +32,12 @@ SMOKE = {
     "sqil_dqn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
     "pwil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
                  "batch_size=16", "demos.n_trajectories=2", "max_episode_steps=20"],
+    "iq_learn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
 
-DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo", "sqil_dqn"}
+DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo", "sqil_dqn", "iq_learn"}
 
 
 # Recipes whose output is not one policy's return have smoke tests of their own.
