@@ -119,3 +119,18 @@ def test_bc_with_the_compiled_update(tmp_path):
     eager = run_recipe("bc", [*common, f"run_dir={tmp_path / 'eager'}"])
     assert compiled["updates"] == 300
     assert compiled["return_mean"] == pytest.approx(eager["return_mean"], abs=1.0)
+
+
+def test_a_script_reads_its_own_yaml_beside_the_folder_config():
+    """recipes/sqil: sqil_sac.py reads config.yaml (MuJoCo), sqil_dqn.py its own sqil_dqn.yaml (Doors),
+    for ilrl run's checks as for the recipe's own run."""
+    from ilrl.cli import compose_checked
+    from ilrl.config import ConfigError
+    from ilrl.recipes import compose_config, recipe_config
+
+    recipes = available_recipes()
+    assert recipe_config(recipes["sqil_dqn"]).name == "sqil_dqn.yaml"
+    assert recipe_config(recipes["sqil_sac"]).name == "config.yaml"
+    assert compose_config("sqil_dqn")["env"] == "doors" and compose_config("sqil_sac")["env"].startswith("gym:")
+    with pytest.raises(ConfigError, match="did you mean dqn.lr"):
+        compose_checked("sqil_dqn", ["dqn.lrr=1"])
