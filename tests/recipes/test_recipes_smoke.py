@@ -29,11 +29,17 @@ SMOKE = {
                   "eval_num_envs=1", "demos.n_expert_samples=2000"],
     "valuedice": ["updates=60", "eval_every=30", "batch_size=32", "eval_episodes=1", "eval_num_envs=1",
                   "demos.n_trajectories=2"],
+    "sqil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+                 "batch_size=16", "demos.n_trajectories=2"],
+    "sqil_dqn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
+    "pwil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
+                 "batch_size=16", "demos.n_trajectories=2", "max_episode_steps=20"],
+    "iq_learn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
 
-DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo"}
+DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo", "sqil_dqn", "iq_learn"}
 
 
 # Recipes whose output is not one policy's return have smoke tests of their own.
@@ -115,3 +121,18 @@ def test_bc_with_the_compiled_update(tmp_path):
     eager = run_recipe("bc", [*common, f"run_dir={tmp_path / 'eager'}"])
     assert compiled["updates"] == 300
     assert compiled["return_mean"] == pytest.approx(eager["return_mean"], abs=1.0)
+
+
+def test_a_script_reads_its_own_yaml_beside_the_folder_config():
+    """recipes/sqil: sqil_sac.py reads config.yaml (MuJoCo), sqil_dqn.py its own sqil_dqn.yaml (Doors),
+    for ilrl run's checks as for the recipe's own run."""
+    from ilrl.cli import compose_checked
+    from ilrl.config import ConfigError
+    from ilrl.recipes import compose_config, recipe_config
+
+    recipes = available_recipes()
+    assert recipe_config(recipes["sqil_dqn"]).name == "sqil_dqn.yaml"
+    assert recipe_config(recipes["sqil_sac"]).name == "config.yaml"
+    assert compose_config("sqil_dqn")["env"] == "doors" and compose_config("sqil_sac")["env"].startswith("gym:")
+    with pytest.raises(ConfigError, match="did you mean dqn.lr"):
+        compose_checked("sqil_dqn", ["dqn.lrr=1"])
