@@ -1,9 +1,10 @@
 """The ``ilrl`` command.
 
-    ilrl main [--seeds 5] [--out runs/main]      # the Doors table (README's first command)
+    ilrl main [--seeds 5] [--out runs/main] [--keep-checkpoints]   # the Doors table (README's first command)
     ilrl list                                    # recipes
     ilrl run bc env=doors seed=3 ...             # a recipe with hydra overrides
     ilrl gather runs/multirun/bc/<time> --by demos.noise_rate [--x demos.noise_rate] [--out DIR]
+    ilrl curves out.png --group GAIL runs/gail/... --group DAC runs/dac/...   # one env-steps axis
     ilrl --version                               # prints ilrl.__version__ (also -V)
 
 ``ilrl run`` checks the composed config against the recipe's ``config.yaml``
@@ -74,6 +75,8 @@ def main(argv: list[str] | None = None) -> int:
     table.add_argument("--out", default="runs/main")
     table.add_argument("--row", action="append", help="only this row (repeatable)")
     table.add_argument("--all", action="store_true", help="also the forward-RL and adversarial rows (slow)")
+    table.add_argument("--keep-checkpoints", action="store_true",
+                       help="keep each run's checkpoints (by default only what the table needs is kept)")
     table.add_argument("overrides", nargs="*", help="key=value overrides for every recipe run")
     sub.add_parser("list", help="list the recipes")
     zoo = sub.add_parser("zoo", help="the expert zoo: `ilrl zoo list`, `ilrl zoo train <env_id>`")
@@ -100,12 +103,12 @@ def main(argv: list[str] | None = None) -> int:
     gather.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
     gather.add_argument("--stratify", nargs="*", default=None,
                         help="config keys to resample within (e.g. env, when a group spans envs)")
-    curves = sub.add_parser("curves", help="learning curves of runs, grouped: ilrl curves OUT.png "
-                            "--group LABEL ENV_STEPS_PER_STEP RUN_DIR [RUN_DIR ...] [--group ...]")
+    curves = sub.add_parser("curves", help="learning curves of runs, grouped, against the env steps their logs "
+                            "carry (BC: demonstration samples seen): ilrl curves OUT.png --group LABEL RUN_DIR "
+                            "[RUN_DIR ...] [--group ...]")
     curves.add_argument("out", help="the picture to write (PNG)")
     curves.add_argument("--group", nargs="+", action="append", required=True, metavar="ARG",
-                        help="a label, the env steps per logged step (on-policy recipes: frames_per_batch; "
-                             "off-policy: 1), then the run folders")
+                        help="a label, then the run folders")
     curves.add_argument("--metric", default="eval/return_mean")
     curves.add_argument("--hline", nargs=2, action="append", default=[], metavar=("NAME", "LEVEL"),
                         help="a labelled reference level, e.g. --hline expert 3314.3")
@@ -127,7 +130,8 @@ def main(argv: list[str] | None = None) -> int:
 
         if args.seeds < 1:
             parser.error("--seeds must be at least 1")
-        doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides, everything=args.all)
+        doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides, everything=args.all,
+                    keep_checkpoints=args.keep_checkpoints)
     elif args.command == "zoo":
         from ilrl.experts import shipped_envs
         from ilrl.experts.train import train_expert
@@ -157,12 +161,9 @@ def main(argv: list[str] | None = None) -> int:
 
         groups = {}
         for group in args.group:
-            if len(group) < 3:
-                parser.error(f"--group needs a label, env steps per step and run folders, got {group}")
-            try:
-                groups[group[0]] = (float(group[1]), group[2:])
-            except ValueError:
-                parser.error(f"--group {group[0]}: env steps per step must be a number, got {group[1]!r}")
+            if len(group) < 2:
+                parser.error(f"--group needs a label and run folders, got {group}")
+            groups[group[0]] = group[1:]
         try:
             path = plot_curves(groups, args.out, metric=args.metric, title=args.title,
                                hlines={name: float(level) for name, level in args.hline})

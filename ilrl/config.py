@@ -52,6 +52,13 @@ RUN_DEFAULTS = {
     "resume": False,
     "logger": "csv",
     "wandb_mode": "offline",
+    # how the run is named in the experiment tracker (wandb, mlflow); run_name null: <algo>-<env>-seed<N>
+    "project": "ilrl",
+    "group": None,
+    "tags": [],
+    "run_name": None,
+    # MuJoCo / dm-control: an evaluation episode of the final policy as a GIF in the run folder and the logger
+    "record_video": False,
     "checkpoint_every": 1000,
     "keep_checkpoints": 2,
     "progress": True,
@@ -61,7 +68,11 @@ RUN_DEFAULTS = {
     "divergence_warmup": 10,
     "return_collapse": None,
 }
-LOGGERS = ("csv", "wandb", "none")
+# What a run's logs are logged against (a counter of ``ilrl.run.Run.counters``, also logged as
+# ``train/<axis>``) and how a plot's axis names it.
+AXIS_LABELS = {"env_steps": "env steps", "samples_seen": "demonstration samples seen"}
+LOGGERS = ("csv", "wandb", "tensorboard", "mlflow", "none")
+WANDB_MODES = ("offline", "online", "disabled")
 # Env ids make_env builds itself (gymnasium and dm-control ids are checked in their registries).
 LOCAL_ENV_IDS = ("doors", "doors-multimodal", "lane", "lane-multimodal", "goal-chain")
 
@@ -72,6 +83,8 @@ TYPES: dict[str, Any] = {
     "seed": "int",
     "run_dir": "str",
     "key_metric": "str",
+    "group": "str",
+    "run_name": "str",
     "resume": ("bool", "'force'"),
     "divergence_factor": "number",
     "divergence_warmup": "int",
@@ -143,7 +156,7 @@ RANGES: dict[str, tuple[Callable[[float], bool], str]] = {
                      "beta0", "beta.decay", "tau", "target_update_tau"], _UNIT),
     **dict.fromkeys(["noise_rate", "policy_average_decay"], _between(0, 1, open_high=True)),
 }
-CHOICES: dict[str, tuple] = {"logger": LOGGERS}
+CHOICES: dict[str, tuple] = {"logger": LOGGERS, "wandb_mode": WANDB_MODES}
 _TYPE_WORDS = {"bool": "true or false", "int": "an integer", "number": "a number", "str": "a string",
                "list": "a list", "any": "any value"}
 

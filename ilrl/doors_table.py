@@ -12,6 +12,8 @@ blog's figure for the row, or ``None``.
 
 from __future__ import annotations
 
+import math
+import shutil
 import statistics
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -85,7 +87,36 @@ ROWS = [
 ]
 
 
-def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict:
+def run_dir_of(row: Row, seed: int, out_dir: Path) -> Path:
+    name = row.label.replace(",", "").replace(" ", "_").replace("(", "").replace(")", "")
+    return out_dir / "runs" / name / f"seed{seed}"
+
+
+def overrides_of(row: Row, seed: int, out_dir: Path, extra: list[str]) -> list[str]:
+    return [*row.overrides, f"seed={seed}", f"run_dir={run_dir_of(row, seed, out_dir)}", "progress=false", *extra]
+
+
+def planned_steps(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> int:
+    """The loop steps (:meth:`ilrl.run.Run.steps`) of the row's recipe runs, for the job's bar."""
+    from ilrl.recipes import compose_config
+
+    if row.recipe is None:
+        return 0
+    total = 0
+    for seed in seeds:
+        cfg = compose_config(row.recipe, overrides_of(row, seed, out_dir, extra))
+        if row.recipe == "bc":
+            total += cfg.updates
+        elif row.recipe == "dagger":
+            total += (cfg.dagger.rounds + 1) * cfg.dagger.updates_per_round
+        else:  # the env-stepping recipes: one step per collected batch
+            total += math.ceil(cfg.total_frames / cfg.frames_per_batch)
+    return total
+
+
+def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str], *, keep_checkpoints: bool = False) -> dict:
+    """The row's runs over ``seeds``; each run's ``checkpoints/`` is removed after it ends
+    unless ``keep_checkpoints`` (the table needs only the final metrics)."""
     from ilrl.envs import DoorsEnv
     from ilrl.evaluation import evaluate
     from ilrl.experts import DoorsExpert
@@ -99,10 +130,9 @@ def run_row(row: Row, seeds: list[int], out_dir: Path, extra: list[str]) -> dict
         if row.recipe is None:
             runs.append(evaluate(DoorsExpert(), DoorsEnv()))
             continue
-        name = row.label.replace(",", "").replace(" ", "_").replace("(", "").replace(")", "")
-        overrides = [*row.overrides, f"seed={seed}", f"run_dir={out_dir / 'runs' / name / f'seed{seed}'}",
-                     "progress=false", *extra]
-        runs.append(run_recipe(row.recipe, overrides))
+        runs.append(run_recipe(row.recipe, overrides_of(row, seed, out_dir, extra)))
+        if not keep_checkpoints:
+            shutil.rmtree(run_dir_of(row, seed, out_dir) / "checkpoints", ignore_errors=True)
     means = [r["return_mean"] for r in runs]
     return {
         "label": row.label,
@@ -160,18 +190,26 @@ def plot_table(results: list[dict], path: Path) -> None:
 
 
 def main(seeds: int = 5, out_dir: str | Path = "runs/main", rows: list[str] | None = None, extra: list[str] = (),
-         everything: bool = False) -> list[dict]:
+         everything: bool = False, keep_checkpoints: bool = False) -> list[dict]:
     """Run the table (``rows``: labels to keep; ``everything``: also the forward-RL and adversarial
-    rows, minutes per seed each; ``extra``: overrides for every recipe run)."""
+    rows, minutes per seed each; ``extra``: overrides for every recipe run), with one progress bar
+    over the training steps of all its runs. The runs' checkpoints are removed as each run ends
+    unless ``keep_checkpoints``."""
     import torch
+
+    from ilrl.run import shared_progress
 
     torch.set_num_threads(1)
     out_dir = Path(out_dir)
     selected = [r for r in ROWS if (r.label in rows if rows is not None else r.default or everything)]
+    seed_list = list(range(seeds))
+    total = sum(planned_steps(row, seed_list, out_dir, list(extra)) for row in selected)
     results = []
-    for row in tqdm(selected, desc="doors table", unit="row"):
-        results.append(run_row(row, list(range(seeds)), out_dir, list(extra)))
-        tqdm.write(f"{row.label:45s} {results[-1]['return_mean']:6.2f} ± {results[-1]['return_std_over_seeds']:.2f}")
+    with (tqdm(total=total, desc=f"doors table ({len(selected)} rows)", unit="step", dynamic_ncols=True) as bar,
+          shared_progress(bar)):
+        for row in selected:
+            results.append(run_row(row, seed_list, out_dir, list(extra), keep_checkpoints=keep_checkpoints))
+            tqdm.write(f"{row.label:45s} {results[-1]['return_mean']:6.2f} ± {results[-1]['return_std_over_seeds']:.2f}")
     table = markdown_table(results)
     atomic_write_text(out_dir / "table.md", table)
     atomic_write_json(out_dir / "table.json", results)

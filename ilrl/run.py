@@ -42,6 +42,7 @@ What a run guards against:
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import inspect
 import json
@@ -54,6 +55,7 @@ import socket
 import statistics
 import sys
 import time
+import uuid
 import weakref
 from collections import deque
 from collections.abc import Iterator, Mapping
@@ -66,7 +68,15 @@ from omegaconf import DictConfig, OmegaConf
 from torchrl.checkpoint import Checkpoint, CheckpointRotation, GlobalRNGState
 from tqdm.auto import tqdm
 
-from ilrl.config import INPUT_ERROR_HOOKS, LOGGERS, RUN_DEFAULTS, ConfigError, flatten, validate_config
+from ilrl.config import (
+    AXIS_LABELS,
+    INPUT_ERROR_HOOKS,
+    LOGGERS,
+    RUN_DEFAULTS,
+    ConfigError,
+    flatten,
+    validate_config,
+)
 from ilrl.io import atomic_write_json, atomic_write_text
 
 try:
@@ -75,11 +85,11 @@ except ImportError:  # not on POSIX: runs are not locked
     fcntl = None
 
 __all__ = ["LOGGERS", "RUN_DEFAULTS", "RESUME_IGNORED", "Run", "RunDirLockedError", "DivergenceError",
-           "DivergenceGuard", "NonFiniteLossError", "check_finite"]
+           "DivergenceGuard", "NonFiniteLossError", "check_finite", "shared_progress"]
 
 # Keys that may change on resume: where the run is, how it is shown and stored, not what it computes.
 RESUME_IGNORED = frozenset({"resume", "run_dir", "runs_root", "progress", "logger", "wandb_mode", "key_metric",
-                            "keep_checkpoints"})
+                            "keep_checkpoints", "project", "group", "tags", "run_name", "record_video"})
 
 
 class RunDirLockedError(RuntimeError):
@@ -189,6 +199,36 @@ class DivergenceGuard:
                     self.returns.append(value)
 
 
+# Progress bars that every run's steps also advance (a job of many runs: shared_progress).
+_SHARED_BARS: list = []
+
+
+@contextlib.contextmanager
+def shared_progress(bar):
+    """Within the block, every step of every :class:`Run` (its ``steps()`` loop) also advances
+    ``bar`` by one: a job of many runs (``ilrl main``) shows one bar over all their steps.
+
+    Example:
+        >>> import tempfile
+        >>> class Bar:  # anything with tqdm's update(n)
+        ...     n = 0
+        ...     def update(self, k):
+        ...         self.n += k
+        >>> with shared_progress(Bar()) as bar:
+        ...     for n in (2, 3):
+        ...         run = Run({"seed": 0, "run_dir": tempfile.mkdtemp(), "logger": "none", "progress": False},
+        ...                   algo="toy")
+        ...         _ = list(run.steps(n))
+        >>> bar.n
+        5
+    """
+    _SHARED_BARS.append(bar)
+    try:
+        yield bar
+    finally:
+        _SHARED_BARS.remove(bar)
+
+
 # Run-folder locks this process holds: resolved folder -> [file descriptor, holders].
 _LOCKS: dict[str, list] = {}
 
@@ -225,7 +265,7 @@ def _discard_untouched(folder: Path, release, error: BaseException | None = None
     if not folder.exists():
         return
     files = [p for p in folder.rglob("*") if p.is_file()]
-    if all(p.name in (".lock", "config.yaml") or p.stat().st_size == 0 for p in files):
+    if all(p.name in (".lock", "config.yaml", "tracker.json") or p.stat().st_size == 0 for p in files):
         shutil.rmtree(folder, ignore_errors=True)
 
 
@@ -336,7 +376,7 @@ class Run:
           seed: expects an integer, got 'abc' (str)
     """
 
-    def __init__(self, cfg, *, algo: str, env_name: str | None = None, schema=None):
+    def __init__(self, cfg, *, algo: str, env_name: str | None = None, schema=None, axis: str = "env_steps"):
         if schema is None:
             schema = _caller_schema(inspect.currentframe().f_back)
         self.config = validate_config(cfg, schema or None, recipe=algo) if schema is not False else _as_dict(cfg)
@@ -371,7 +411,9 @@ class Run:
         self._stop_signal: int | None = None
         self._started = time.time()
         self._elapsed_before = 0.0
-        self.counters = {"env_steps": 0, "updates": 0}
+        self.axis = axis
+        self.counters = {"env_steps": 0, "updates": 0, axis: 0}
+        self._axis_logged: int | None = None
         # Called with the step after each periodic checkpoint, and at the start step of a resumed
         # run: what a loop must put in a reproducible state there (restart in-flight episodes,
         # ilrl.collectors.backends.restart_episodes_at_checkpoints), the same in both runs.
@@ -445,17 +487,60 @@ class Run:
         return root / f"{stamp}-seed{self.seed}"
 
     def _make_logger(self):
+        """The TorchRL logger that ``logger`` names (``torchrl.record.loggers``), or ``None``.
+
+        ``csv``: ``logs/scalars/<namespace>/<name>.csv`` (step, value); ``tensorboard``: event files
+        under ``tensorboard/``, the flattened config and the final metrics as its hparams table; ``mlflow``: a SQLite store
+        ``mlflow.db`` in the run folder, experiment ``project``, the flattened config as params;
+        ``wandb``: ``wandb/`` in the run folder, with the resolved config, ``project``, ``group``,
+        ``tags`` and ``run_name``, in the mode the ``WANDB_MODE`` environment variable gives
+        (else ``wandb_mode``; ``disabled``: no logger, nothing written). The wandb run's id is
+        kept in ``tracker.json`` in the run folder, so ``resume=true`` continues the same run."""
         kind = self.options["logger"]
+        name = self.options["run_name"] or f"{self.algo}-{self.env_name}-seed{self.seed}"
         if kind == "none":
             return None
         if kind == "csv":
             from torchrl.record.loggers import CSVLogger
 
             return CSVLogger(exp_name="logs", log_dir=str(self.dir))
+        if kind == "tensorboard":
+            from torchrl.record.loggers import TensorboardLogger
+
+            # the config goes in with the final metrics (TensorBoard's hparams table), at the end
+            return TensorboardLogger(exp_name="tensorboard", log_dir=str(self.dir))
+        if kind == "mlflow":
+            import mlflow
+            from torchrl.record.loggers import MLFlowLogger
+
+            logger = MLFlowLogger(exp_name=str(self.options["project"]),
+                                  tracking_uri=f"sqlite:///{(self.dir / 'mlflow.db').resolve()}",
+                                  artifact_location=(self.dir / "mlartifacts").resolve().as_uri())
+            mlflow.set_tags({"mlflow.runName": name, "group": self.options["group"] or "",
+                             **{f"tag.{tag}": "true" for tag in self.options["tags"] or ()}})
+            logger.log_hparams(_hparams(self.config))
+            return logger
+        mode = os.environ.get("WANDB_MODE") or self.options["wandb_mode"]
+        if mode == "disabled":
+            return None
         from torchrl.record.loggers import WandbLogger
 
-        offline = self.options["wandb_mode"] != "online"
-        return WandbLogger(exp_name=f"{self.algo}-{self.env_name}-seed{self.seed}", offline=offline, save_dir=str(self.dir))
+        extra = {"log_env_packages": False} if "log_env_packages" in inspect.signature(WandbLogger.__init__).parameters else {}
+        return WandbLogger(
+            exp_name=name, save_dir=str(self.dir), id=self._tracker_id("wandb"), project=self.options["project"],
+            group=self.options["group"], tags=list(self.options["tags"] or []), config=self.config,
+            # the mode as wandb.init takes it (TorchRL's offline=True would set WANDB_MODE for the whole process)
+            mode="offline" if mode == "dryrun" else mode, resume="allow", **extra)
+
+    def _tracker_id(self, tracker: str) -> str:
+        """The id of this run in ``tracker``: the one in ``tracker.json`` when the run resumes,
+        else a new one (drawn from the OS, not from the seeded generators), saved there."""
+        path = self.dir / "tracker.json"
+        ids = json.loads(path.read_text()) if path.exists() else {}
+        if not (self.will_resume() and ids.get(tracker)):
+            ids[tracker] = uuid.uuid4().hex[:16]
+            atomic_write_json(path, ids)
+        return ids[tracker]
 
     def register(self, **components) -> Run:
         """Register what a checkpoint must hold (modules, optimizers, buffers, env generators...)."""
@@ -515,12 +600,16 @@ class Run:
             total=total, initial=start, desc=desc or self.algo, disable=not self.options["progress"], dynamic_ncols=True
         )
         self.bar = bar
+        for shared in _SHARED_BARS:
+            shared.update(start)
         try:
             for step in range(start, total):
                 self.step = step
                 yield step
                 done = step + 1
                 bar.update(1)
+                for shared in _SHARED_BARS:
+                    shared.update(1)
                 if self._stop_signal is not None:
                     path = self.save_checkpoint(done)
                     bar.close()
@@ -556,18 +645,85 @@ class Run:
 
     def log(self, metrics: Mapping[str, float], step: int | None = None) -> None:
         """Log scalars (``train/``, ``eval/``, ``loss/``, ``time/`` namespaces) to the logger,
-        the history and the progress bar's postfix."""
+        the history and the progress bar's postfix.
+
+        The logger's step is the run's axis, ``counters[axis]`` (env steps collected; BC:
+        demonstration samples seen), so that the curves of any two recipes share an x axis;
+        ``step`` (the loop's own step, default the current one) is kept in the history and named
+        by the divergence guard. With the first values at each axis value go ``train/<axis>``
+        (the axis as a column of its own), ``time/wall_s`` and ``time/steps_per_s`` (axis units
+        per second of wall time since the run began, resumed runs included)."""
         step = self.step if step is None else step
         values = {k: float(v) for k, v in metrics.items()}
         self.guard.check(values, step)
-        self.history.rows.append({"step": step, **values})
+        x = int(self.counters[self.axis])
+        self.history.rows.append({"step": step, "x": x, **values})
         if self.logger is not None:
-            for name, value in values.items():
-                self.logger.log_scalar(name, value, step=step)
+            logged = values
+            if x != self._axis_logged:
+                self._axis_logged = x
+                wall = self.wall_time()
+                logged = {f"train/{self.axis}": float(x), "time/wall_s": wall,
+                          "time/steps_per_s": x / wall if wall > 0 else 0.0, **values}
+            self.logger.log_metrics(logged, step=x)  # one row per call in wandb's history
         key = self.options["key_metric"]
         shown = {k: v for k, v in values.items() if key is None or k == key}
         if shown and getattr(self, "bar", None) is not None:
             self.bar.set_postfix({k.split("/")[-1]: f"{v:.3g}" for k, v in list(shown.items())[:3]}, refresh=False)
+
+    def record_video(self, policy, make_env, *, name: str = "eval/video", max_steps: int = 1000,
+                     fps: float = 30) -> Path | None:
+        """With ``record_video=true``: one deterministic episode of ``policy`` on
+        ``make_env(num_envs=1, from_pixels=True)`` (a gym or dm-control env, e.g.
+        ``functools.partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=normalizer)``) as
+        ``videos/<name>.gif`` in the run folder and, where the logger takes videos (wandb,
+        TensorBoard and MLflow, given their video packages), through its ``log_video`` at the
+        current axis value; returns the GIF's path (``None`` when off). The episode runs on
+        forked random generators: a run records the same numbers with and without a video."""
+        if not self.options["record_video"]:
+            return None
+        from ilrl.envs.render import record_episode, write_gif
+
+        states = random.getstate(), np.random.get_state()
+        try:
+            with torch.random.fork_rng(devices=[]):
+                env = make_env(num_envs=1, from_pixels=True)
+                frames = record_episode(policy, env, max_steps=max_steps)
+                env.close()
+        except (ValueError, ImportError) as error:  # an env without pixel frames (Doors, Lane), a renderer missing
+            tqdm.write(f"record_video: no video ({type(error).__name__}: {error})")
+            return None
+        finally:
+            random.setstate(states[0])
+            np.random.set_state(states[1])
+        path = write_gif(frames, self.dir / "videos" / f"{name.replace('/', '_')}.gif", fps=fps)
+        if self.logger is not None and self.options["logger"] != "csv":  # csv: the GIF is the video
+            video = torch.from_numpy(frames).permute(0, 3, 1, 2).unsqueeze(0)  # [1, T, C, H, W]
+            try:
+                self.logger.log_video(name, video, step=int(self.counters[self.axis]), fps=fps)
+            except ImportError as error:  # wandb and TensorBoard encode with moviepy, MLflow with torchcodec
+                tqdm.write(f"record_video: {path} written, not sent to the {self.options['logger']} logger ({error})")
+        return path
+
+    def _close_logger(self, metrics: Mapping) -> None:
+        """Give the tracker the final metrics (the numbers and strings of ``metrics.json``): the
+        wandb run's summary, TensorBoard's hparams table, MLflow metrics ``final/<key>``; end its run."""
+        if self.logger is None:
+            return
+        final = {k: v for k, v in metrics.items() if isinstance(v, (int, float, str)) and not isinstance(v, bool)}
+        kind = self.options["logger"]
+        if kind == "wandb":
+            self.logger.experiment.summary.update(final)
+            self.logger.experiment.finish()
+        elif kind == "tensorboard":
+            numbers = {f"final/{k}": float(v) for k, v in final.items() if not isinstance(v, str)}
+            self.logger.experiment.add_hparams(_hparams(self.config), numbers, run_name=".")
+            self.logger.experiment.flush()
+        elif kind == "mlflow":
+            import mlflow
+
+            mlflow.log_metrics({f"final/{k}": float(v) for k, v in final.items() if not isinstance(v, str)})
+            mlflow.end_run()
 
     def finish(self, evaluation: Mapping, **extra) -> dict:
         """Write ``metrics.json`` (the ``evaluation`` entries, the step counters, ``wall_time_s``,
@@ -582,11 +738,17 @@ class Run:
             **extra,
         }
         atomic_write_json(self.dir / "metrics.json", metrics)
-        plot_history(self.history.rows, self.dir / "learning_curve.png", title=f"{self.algo} on {self.env_name}")
-        if self.logger is not None and hasattr(self.logger, "experiment") and self.options["logger"] == "wandb":
-            self.logger.experiment.finish()
+        plot_history(self.history.rows, self.dir / "learning_curve.png", title=f"{self.algo} on {self.env_name}",
+                     xlabel=AXIS_LABELS.get(self.axis, self.axis))
+        self._close_logger(metrics)
         self.close()
         return metrics
+
+
+def _hparams(config: Mapping) -> dict:
+    """The config flattened to dotted keys, lists as strings: what TensorBoard and MLflow take."""
+    return {key: value if isinstance(value, (bool, int, float, str)) else str(value)
+            for key, value in flatten(config).items()}
 
 
 def threading_is_main() -> bool:
@@ -595,14 +757,15 @@ def threading_is_main() -> bool:
     return threading.current_thread() is threading.main_thread()
 
 
-def plot_history(rows: list[dict], path: Path, *, title: str = "") -> Path | None:
-    """One panel per ``eval/`` and ``loss/`` series against the step, saved as a PNG."""
+def plot_history(rows: list[dict], path: Path, *, title: str = "", xlabel: str = "step") -> Path | None:
+    """One panel per ``eval/``, ``loss/`` and ``train/`` series against the run's axis (a row's
+    ``x``; its ``step`` in rows without one), saved as a PNG."""
     series: dict[str, tuple[list, list]] = {}
     for row in rows:
         for name, value in row.items():
-            if name != "step" and name.split("/")[0] in ("eval", "loss", "train") and math.isfinite(value):
+            if name not in ("step", "x") and name.split("/")[0] in ("eval", "loss", "train") and math.isfinite(value):
                 series.setdefault(name, ([], []))
-                series[name][0].append(row["step"])
+                series[name][0].append(row.get("x", row["step"]))
                 series[name][1].append(value)
     if not series:
         return None
@@ -617,7 +780,7 @@ def plot_history(rows: list[dict], path: Path, *, title: str = "") -> Path | Non
         steps, values = series[name]
         ax.plot(steps, values, marker="o" if len(steps) < 30 else None)
         ax.set_title(name)
-        ax.set_xlabel("step")
+        ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()

@@ -43,12 +43,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ilrl.config import flatten
+from ilrl.config import AXIS_LABELS, flatten
 from ilrl.io import atomic_write_text
 
 # run-machinery keys (ilrl.run.RUN_DEFAULTS) and the seed: never picked as group keys automatically
 NOT_GROUPED = frozenset({"seed", "demos.seed", "run_dir", "runs_root", "resume", "logger", "wandb_mode",
-                         "checkpoint_every", "keep_checkpoints", "progress", "key_metric"})
+                         "checkpoint_every", "keep_checkpoints", "progress", "key_metric", "project", "group",
+                         "tags", "run_name", "record_video"})
 SECOND_METRIC = "normalized_return"
 
 
@@ -469,7 +470,8 @@ def report(
 
 # --- learning curves -----------------------------------------------------------------------------
 def read_curve(run_dir: str | os.PathLike, metric: str = "eval/return_mean") -> tuple[np.ndarray, np.ndarray]:
-    """A run's logged ``metric`` (the CSV logger's ``logs/scalars/<metric>.csv``: step, value)."""
+    """A run's logged ``metric`` against the run's axis (the CSV logger's
+    ``logs/scalars/<metric>.csv``: axis value, value; see :func:`run_axis`)."""
     path = Path(run_dir) / "logs" / "scalars" / f"{metric}.csv"
     if not path.exists():
         raise SweepError(f"{path} not found: was {run_dir} run with logger=csv?")
@@ -477,34 +479,59 @@ def read_curve(run_dir: str | os.PathLike, metric: str = "eval/return_mean") -> 
     return np.array([float(r[0]) for r in rows]), np.array([float(r[1]) for r in rows])
 
 
-def plot_curves(groups: Mapping[str, tuple[float, Sequence[str | os.PathLike]]], path: str | os.PathLike, *,
+def run_axis(run_dir: str | os.PathLike) -> str:
+    """What a run's CSV logs are logged against: the counter whose own column
+    ``logs/scalars/train/<axis>.csv`` the run wrote, ``"env_steps"`` (env steps collected) or
+    ``"samples_seen"`` (BC: demonstration samples read)."""
+    folder = Path(run_dir) / "logs" / "scalars" / "train"
+    for axis in AXIS_LABELS:
+        if (folder / f"{axis}.csv").exists():
+            return axis
+    raise SweepError(f"{run_dir}: its logs have no {' or '.join(f'train/{a}' for a in AXIS_LABELS)} column, so "
+                     "their axis is unknown (a run logged with logger=csv writes one)")
+
+
+def plot_curves(groups: Mapping[str, Sequence[str | os.PathLike]], path: str | os.PathLike, *,
                 metric: str = "eval/return_mean", hlines: Mapping[str, float] | None = None,
                 title: str = "") -> Path:
-    """Learning curves, one colour per group: ``groups`` maps a label to (env steps per logged
-    step, run folders); each run is a thin line, the groups' mean over the steps all its runs
-    logged a thick one. Recipes log on-policy evaluations per iteration (``frames_per_batch`` env
-    steps each) and off-policy ones per env step (1). ``hlines``: labelled reference levels
-    (expert, 0.9 of expert)."""
+    """Learning curves, one colour per group: ``groups`` maps a label to run folders; each run
+    is a thin line, the groups' mean over the axis values all its runs logged a thick one. The
+    x axis is what the runs' logs are logged against (:func:`run_axis`: env steps collected for
+    every recipe but BC, demonstration samples seen for BC), read from the logs and named on the
+    axis. ``hlines``: labelled reference levels (expert, 0.9 of expert).
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> run = Path(tempfile.mkdtemp())
+        >>> for name, rows in {"eval/return_mean": "1000,1.5\\n2000,3.0\\n", "train/env_steps": "1000,1000\\n"}.items():
+        ...     (run / "logs" / "scalars" / name).parent.mkdir(parents=True, exist_ok=True)
+        ...     _ = (run / "logs" / "scalars" / f"{name}.csv").write_text(rows)
+        >>> plot_curves({"gail": [run]}, run / "curves.png").name
+        'curves.png'
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    for label, (scale, run_dirs) in groups.items():
+    axes = []
+    for label, run_dirs in groups.items():
         curves = [read_curve(run_dir, metric) for run_dir in run_dirs]
+        axes += [run_axis(run_dir) for run_dir in run_dirs]
         color = None
         for steps, values in curves:
-            (line,) = ax.plot(steps * scale, values, linewidth=0.8, alpha=0.45, color=color)
+            (line,) = ax.plot(steps, values, linewidth=0.8, alpha=0.45, color=color)
             color = line.get_color()
         common = sorted(set.intersection(*(set(steps.tolist()) for steps, _ in curves)))
         if common:
             mean = [np.mean([values[list(steps).index(s)] for steps, values in curves]) for s in common]
-            ax.plot(np.array(common) * scale, mean, linewidth=2.2, color=color, label=f"{label} ({len(curves)} runs)")
+            ax.plot(common, mean, linewidth=2.2, color=color, label=f"{label} ({len(curves)} runs)")
     for name, level in (hlines or {}).items():
         ax.axhline(level, linestyle="--", linewidth=0.9, color="grey")
         ax.annotate(name, (ax.get_xlim()[0], level), fontsize=7, va="bottom", color="grey")
-    ax.set_xlabel("env steps")
+    ax.set_xlabel(" / ".join(AXIS_LABELS[axis] for axis in dict.fromkeys(axes)))
     ax.set_ylabel(metric)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)

@@ -224,23 +224,41 @@ def test_hydra_multirun_jobs_land_in_distinct_folders(tmp_path, n_jobs):
     assert [(r["seed"], r["n"]) for r in rows] == [(0, 1), (1, 1)]
 
 
-def fake_curve(folder, steps, values):
-    path = folder / "logs" / "scalars" / "eval"
-    path.mkdir(parents=True)
-    (path / "return_mean.csv").write_text("".join(f"{s},{v}\n" for s, v in zip(steps, values)))
+def fake_curve(folder, steps, values, axis="env_steps"):
+    scalars = folder / "logs" / "scalars"
+    for name, rows in {"eval/return_mean": zip(steps, values), f"train/{axis}": zip(steps, steps)}.items():
+        (scalars / name).parent.mkdir(parents=True, exist_ok=True)
+        (scalars / f"{name}.csv").write_text("".join(f"{s},{v}\n" for s, v in rows))
     return folder
 
 
-def test_curves_are_read_scaled_and_plotted(tmp_path):
-    from ilrl.cli import main
-    from ilrl.sweep import plot_curves, read_curve
+def _xlabels(monkeypatch):
+    """The x labels of the figures ilrl.sweep saves from now on."""
+    import ilrl.sweep
 
-    on_policy = [fake_curve(tmp_path / f"ppo{i}", [1, 2, 3], [1.0 + i, 2.0, 3.0]) for i in range(2)]
+    labels, save = [], ilrl.sweep._save_figure
+    monkeypatch.setattr(ilrl.sweep, "_save_figure", lambda fig, *a, **k: (labels.append(fig.axes[0].get_xlabel()),
+                                                                         save(fig, *a, **k))[1])
+    return labels
+
+
+def test_curves_are_read_from_the_logged_axis_and_plotted(tmp_path, monkeypatch):
+    from ilrl.cli import main
+    from ilrl.sweep import plot_curves, read_curve, run_axis
+
+    on_policy = [fake_curve(tmp_path / f"ppo{i}", [2048, 4096, 6144], [1.0 + i, 2.0, 3.0]) for i in range(2)]
     off_policy = fake_curve(tmp_path / "dac", [1000, 2000], [5.0, 6.0])
     steps, values = read_curve(on_policy[0])
-    assert steps.tolist() == [1, 2, 3] and values.tolist() == [1.0, 2.0, 3.0]
-    out = plot_curves({"ppo": (2048, on_policy), "dac": (1, [off_policy])}, tmp_path / "c.png", hlines={"expert": 6})
-    assert out.exists() and out.stat().st_size > 0
-    assert main(["curves", str(tmp_path / "d.png"), "--group", "dac", "1", str(off_policy)]) == 0
+    assert steps.tolist() == [2048, 4096, 6144] and values.tolist() == [1.0, 2.0, 3.0]
+    assert run_axis(off_policy) == "env_steps"
+    labels = _xlabels(monkeypatch)
+    out = plot_curves({"ppo": on_policy, "dac": [off_policy]}, tmp_path / "c.png", hlines={"expert": 6})
+    assert out.exists() and out.stat().st_size > 0 and labels == ["env steps"]
+    bc = fake_curve(tmp_path / "bc", [64, 128], [1.0, 2.0], axis="samples_seen")
+    assert main(["curves", str(tmp_path / "d.png"), "--group", "bc", str(bc)]) == 0
+    assert labels[-1] == "demonstration samples seen"
+    (off_policy / "logs" / "scalars" / "train" / "env_steps.csv").unlink()
+    with pytest.raises(SweepError, match="train/env_steps"):
+        run_axis(off_policy)
     with pytest.raises(SweepError, match="logger=csv"):
         read_curve(tmp_path / "missing")

@@ -94,7 +94,7 @@ def sweep(envs, methods, noise_rates, seeds, out: Path, rilco_overrides, bc_over
 
 
 def evaluation_log(run_dir: Path, name: str) -> list[tuple[int, float]]:
-    """A run's periodic evaluations of ``eval/<name>``: (PPO iteration, value); empty without the log."""
+    """A run's periodic evaluations of ``eval/<name>``: (env steps, value); empty without the log."""
     path = run_dir / "logs" / "scalars" / "eval" / f"{name}.csv"
     if not path.exists():
         return []

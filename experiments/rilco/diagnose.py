@@ -167,11 +167,10 @@ def draw_curves(run_dirs: list[Path], folder: Path) -> list[Path]:
     by method; x in env steps."""
     drawn = []
     for metric in CURVES:
-        groups: dict[str, tuple[int, list[Path]]] = {}
+        groups: dict[str, list[Path]] = {}
         for run in run_dirs:
             if (run / "logs" / "scalars" / f"{metric}.csv").exists():
-                cfg = OmegaConf.load(run / "config.yaml")
-                groups.setdefault(method_label(cfg), (cfg.frames_per_batch, []))[1].append(run)
+                groups.setdefault(method_label(OmegaConf.load(run / "config.yaml")), []).append(run)
         if groups:
             drawn.append(plot_curves(groups, folder / f"{metric.split('/')[-1]}.png", metric=metric))
     return drawn

@@ -1,5 +1,6 @@
 """Pictures of episodes: Doors as a GIF of every step or a PNG strip of every k-th step; lane
-keeping as a top-down PNG of the cars' paths on the road."""
+keeping as a top-down PNG of the cars' paths on the road; an episode of a pixel env (MuJoCo,
+dm-control) as a GIF (:func:`record_episode`, :func:`write_gif`: ``record_video=true``)."""
 
 from __future__ import annotations
 
@@ -208,3 +209,52 @@ def render_code_rollouts(rollouts: list[TensorDictBase], folder: str | Path, *, 
     draw = render_doors_paths if keys.POSITION in rollouts[0].keys() else render_lane
     return [draw(rollout, folder / f"{prefix}{code}.png", title=f"latent code {code}")
             for code, rollout in enumerate(rollouts)]
+
+
+def record_episode(policy, env, *, max_steps: int = 1000) -> np.ndarray:
+    """The frames ``[T + 1, H, W, 3]`` (uint8) of one episode of ``policy`` (deterministic, as
+    evaluation runs it) on ``env``, an env of batch size ``[1]`` built with ``from_pixels=True``
+    (:func:`ilrl.envs.make_env`: gym and dm-control ids), stopped at its end or ``max_steps``.
+
+    Example:
+        >>> import os
+        >>> os.environ.setdefault("MUJOCO_GL", "egl")
+        'egl'
+        >>> from ilrl.envs import make_env
+        >>> from ilrl.evaluation import UniformRandomPolicy
+        >>> env = make_env("gym:InvertedPendulum-v5", num_envs=1, seed=0, from_pixels=True, max_episode_steps=5)
+        >>> frames = record_episode(UniformRandomPolicy(env.action_spec_unbatched), env)
+        >>> frames.shape[0], frames.shape[-1], frames.dtype
+        (6, 3, dtype('uint8'))
+    """
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    with set_exploration_type(ExplorationType.DETERMINISTIC), torch.no_grad():
+        rollout = env.rollout(max_steps, policy, break_when_any_done=True)
+    episode = rollout[0] if rollout.batch_dims == 2 else rollout
+    frames = torch.cat([episode["pixels"], episode["next", "pixels"][-1:]])
+    return frames.to(torch.uint8).numpy()
+
+
+def write_gif(frames: np.ndarray, path: str | Path, *, fps: float = 30, max_side: int = 240,
+              max_frames: int = 300) -> Path:
+    """Frames ``[T, H, W, 3]`` as an animated GIF at ``path``, shrunk (by taking every k-th pixel)
+    to at most ``max_side`` pixels a side and (every k-th frame, the frame rate divided by k)
+    to at most ``max_frames`` frames, so that a 1000-step MuJoCo episode stays a few MB.
+
+    Example:
+        >>> import tempfile
+        >>> frames = np.zeros((4, 480, 480, 3), dtype=np.uint8)
+        >>> write_gif(frames, f"{tempfile.mkdtemp()}/episode.gif").suffix
+        '.gif'
+    """
+    import imageio.v3 as iio
+
+    stride = max(1, -(-max(frames.shape[1:3]) // max_side))
+    every = max(1, -(-len(frames) // max_frames))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    iio.imwrite(tmp, np.ascontiguousarray(frames[::every, ::stride, ::stride]), duration=1000 * every / fps, loop=0)
+    tmp.replace(path)
+    return path

@@ -57,8 +57,9 @@ def check_dac_config(cfg: Mapping, generator: str) -> None:
 
 
 def build_dac_env(env_id: str, *, num_envs: int, seed: int, normalizer=None, max_episode_steps: int | None = None,
-                  absorbing_indicator: float | None = None) -> EnvBase:
-    """:func:`~ilrl.builders.build_env` (``normalizer`` applied to its observations), followed by an
+                  absorbing_indicator: float | None = None, **kwargs) -> EnvBase:
+    """:func:`~ilrl.builders.build_env` (``normalizer`` applied to its observations; ``kwargs``
+    such as ``from_pixels`` passed on), followed by an
     :class:`~ilrl.envs.transforms.AbsorbingStateTransform` with ``absorbing_indicator`` when that is
     not ``None``: each observation then ends with a 0 indicator feature, and the absorbing state
     (:meth:`~ilrl.envs.transforms.AbsorbingStateTransform.absorb`) is zeros with the indicator there.
@@ -71,7 +72,8 @@ def build_dac_env(env_id: str, *, num_envs: int, seed: int, normalizer=None, max
     from ilrl.builders import build_env
     from ilrl.envs.transforms import AbsorbingStateTransform
 
-    env = build_env(env_id, num_envs=num_envs, seed=seed, normalizer=normalizer, max_episode_steps=max_episode_steps)
+    env = build_env(env_id, num_envs=num_envs, seed=seed, normalizer=normalizer, max_episode_steps=max_episode_steps,
+                    **kwargs)
     if absorbing_indicator is not None:
         env.append_transform(AbsorbingStateTransform(indicator=absorbing_indicator))
     return env

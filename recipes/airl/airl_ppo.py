@@ -21,6 +21,8 @@ with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl.run.Run`.
 
 from __future__ import annotations
 
+from functools import partial
+
 import hydra
 import torch
 from omegaconf import DictConfig
@@ -31,6 +33,7 @@ from ilrl.builders import (
     build_actor,
     build_airl_loss,
     build_collector,
+    build_env,
     build_value,
     register_env_state,
 )
@@ -151,6 +154,7 @@ def train(cfg: DictConfig) -> dict:
         data.set(keys.SAMPLE_LOG_PROB, policy_log_prob(final, data))
     recovery = {f"reward_correlation_{part}_{name}": reward_correlation(airl.reward_module(part), data)
                 for part in ("g", "f") for name, data in (("expert", expert), ("policy", rollout))}
+    run.record_video(final, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=setup.normalizer))
     return run.finish(setup.evaluate(final, cfg), n_demo_transitions=len(setup.demos), **recovery)
 
 

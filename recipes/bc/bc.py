@@ -12,6 +12,8 @@ Doors table the Doors defaults reproduce.
 
 from __future__ import annotations
 
+from functools import partial
+
 import hydra
 import torch
 from omegaconf import DictConfig
@@ -68,7 +70,7 @@ def with_reference(metrics: dict, cfg: DictConfig) -> dict:
 
 def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
-    run = Run(cfg, algo="bc")
+    run = Run(cfg, algo="bc", axis="samples_seen")  # BC collects no env steps: its axis is the demonstrations read
     demos = bc_demonstrations(cfg, run)
     normalizer = build_normalizer(demos, cfg.normalize)
     eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
@@ -90,10 +92,12 @@ def train(cfg: DictConfig) -> dict:
             batch = normalizer.apply_to(batch)
         stats = compiled(batch, step=step) if compiled is not None else optimizer_step(loss(batch), optimizer, step=step)
         run.counters["updates"] = step + 1
+        run.counters["samples_seen"] = (step + 1) * cfg.batch_size
         if (step + 1) % 50 == 0:
             run.log({f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}, step + 1)
         if (step + 1) % cfg.eval_every == 0:
             run.log({"eval/return_mean": evaluation()["return_mean"]}, step + 1)
+    run.record_video(actor, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=normalizer))  # record_video=true
     noise = demos.metadata.get("noise", {})
     return run.finish(with_reference(evaluation(), cfg), n_demo_transitions=len(demos),
                       noise_rate=noise.get("noise_rate"), realised_noise_rate=noise.get("realised_noise_rate"))

@@ -44,8 +44,13 @@ eval_num_envs: 10
 run_dir: null
 runs_root: runs
 resume: false
-logger: csv             # csv | wandb | none
-wandb_mode: offline
+logger: csv             # csv | wandb | tensorboard | mlflow | none
+wandb_mode: offline     # offline | online | disabled; the WANDB_MODE environment variable wins
+project: ilrl           # the tracker's project (wandb, mlflow); group, tags, run_name as wandb.init takes them
+group: null
+tags: []
+run_name: null          # null: <algo>-<env>-seed<N>
+record_video: false     # MuJoCo / dm-control: one evaluation episode of the final policy as a GIF (and to the logger)
 checkpoint_every: 500
 progress: true
 key_metric: eval/return_mean

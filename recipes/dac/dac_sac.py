@@ -22,6 +22,7 @@ folder, logger, checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :cla
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import hydra
 import torch
@@ -155,6 +156,8 @@ def train(cfg: DictConfig) -> dict:
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
     reference = {} if cfg.demos.path else reference_returns(cfg.env)
     metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+    run.record_video(actor, partial(build_dac_env, cfg.env, seed=eval_seed, normalizer=normalizer,
+                                    max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator))
     return run.finish(metrics, n_demo_transitions=len(demos))
 
 

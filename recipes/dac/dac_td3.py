@@ -23,6 +23,7 @@ checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl.run.Run
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import hydra
 import torch
@@ -146,6 +147,8 @@ def train(cfg: DictConfig) -> dict:
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
     reference = {} if cfg.demos.path else reference_returns(cfg.env)
     metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+    run.record_video(actor, partial(build_dac_env, cfg.env, seed=eval_seed, normalizer=normalizer,
+                                    max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator))
     return run.finish(metrics, n_demo_transitions=len(demos))
 
 

@@ -41,8 +41,12 @@ eval_num_envs: 10
 run_dir: null
 runs_root: runs
 resume: false
-logger: csv
-wandb_mode: offline
+logger: csv             # csv | wandb | tensorboard | mlflow | none
+wandb_mode: offline     # offline | online | disabled; the WANDB_MODE environment variable wins
+project: ilrl           # the tracker's project (wandb, mlflow); group, tags, run_name as wandb.init takes them
+group: null
+tags: []
+run_name: null          # null: <algo>-<env>-seed<N>
 checkpoint_every: 200
 progress: true
 key_metric: eval/return_mean

@@ -21,6 +21,8 @@ logger, checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl
 
 from __future__ import annotations
 
+from functools import partial
+
 import hydra
 import torch
 from omegaconf import DictConfig
@@ -30,6 +32,7 @@ from ilrl.builders import (
     build_actor,
     build_collector,
     build_discriminator,
+    build_env,
     build_value,
     register_env_state,
 )
@@ -128,6 +131,7 @@ def train(cfg: DictConfig) -> dict:
 
     # The final evaluation (the averaged policy's, with policy_average_decay) into metrics.json.
     final = actor if average is None else average.policy
+    run.record_video(final, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=setup.normalizer))
     return run.finish(setup.evaluate(final, cfg), n_demo_transitions=len(setup.demos))
 
 

@@ -8,6 +8,8 @@ python recipes/ppo/ppo.py reward_model=runs/airl/doors/<run>  # train on AIRL's 
 
 from __future__ import annotations
 
+from functools import partial
+
 import hydra
 import torch
 from omegaconf import DictConfig
@@ -69,6 +71,7 @@ def train(cfg: DictConfig) -> dict:
         if (iteration + 1) % cfg.eval_every == 0:
             run.log({"eval/return_mean": evaluation()["return_mean"]}, iteration + 1)
     collector.shutdown()
+    run.record_video(actor, partial(build_env, cfg.env, seed=cfg.seed + 1))  # record_video=true
     return run.finish(evaluation())
 
 

@@ -23,6 +23,7 @@ does it). Every option is in ``config.yaml``.
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import hydra
 import torch
@@ -33,6 +34,7 @@ from ilrl.builders import (
     build_actor,
     build_collector,
     build_discriminator,
+    build_env,
     build_value,
     eval_episodes,
     register_env_state,
@@ -204,6 +206,7 @@ def train(cfg: DictConfig) -> dict:
     collector.shutdown()
 
     final = actor if average is None else average.policy
+    run.record_video(final, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=setup.normalizer))
     noise = setup.demos.metadata.get("noise", {})
     return run.finish(
         {**evaluation(final), **demo_view()},

@@ -16,6 +16,7 @@ with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl.run.Run`.
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import hydra
 import torch
@@ -77,6 +78,7 @@ def train(cfg: DictConfig) -> dict:
             run.log({"eval/return_mean": evaluated["return_mean"],
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
+    run.record_video(actor, partial(build_env, cfg.env, seed=cfg.seed + 1000, max_episode_steps=cfg.max_episode_steps))
     return run.finish(evaluation())
 
 

@@ -50,6 +50,15 @@ def test_recipe_smoke(name, tmp_path):
     assert on_disk["return_mean"] == metrics["return_mean"]
     assert on_disk["n_episodes"] == (15 if name in DOORS_RECIPES else 1) and on_disk["updates"] > 0
     assert (tmp_path / "config.yaml").exists()
+    # every curve is logged against env steps collected (BC: demonstration samples seen), which
+    # is also a column of its own, beside the wall time and the throughput
+    axis = "samples_seen" if name == "bc" else "env_steps"
+    scalars = tmp_path / "logs" / "scalars"
+    column = [row.split(",") for row in (scalars / "train" / f"{axis}.csv").read_text().split()]
+    assert all(float(x) == float(value) for x, value in column)
+    evaluations = [row.split(",")[0] for row in (scalars / "eval" / "return_mean.csv").read_text().split()]
+    assert float(evaluations[-1]) == on_disk[axis] > 0 and set(evaluations) <= {x for x, _ in column}
+    assert (scalars / "time" / "wall_s.csv").exists() and (scalars / "time" / "steps_per_s.csv").exists()
     if name in ("ppo", "gail_ppo"):  # PPO's statistics are logged; a categorical policy has no scale
         train_curves = tmp_path / "logs" / "scalars" / "train"
         assert (train_curves / "ppo_kl_approx.csv").exists() and not (train_curves / "policy_scale_mean.csv").exists()

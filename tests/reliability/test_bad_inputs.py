@@ -610,7 +610,7 @@ CONFIGS = [
     pytest.param("bc", ["updates=null"], ConfigError, "updates: expects an integer, got null", id="updates=null"),
     pytest.param("bc", ["normalize=1"], ConfigError, "normalize: expects true or false", id="normalize=1"),
     pytest.param("bc", ["policy.hidden_sizes=[64,x]"], ConfigError, "policy.hidden_sizes[1]", id="list-item-type"),
-    pytest.param("bc", ["logger=tensorboard"], ConfigError, "logger: must be one of", id="logger-choice"),
+    pytest.param("bc", ["logger=neptune"], ConfigError, "logger: must be one of", id="logger-choice"),
     pytest.param("bc", ["optim=3"], ConfigError, "optim: expects a group of keys", id="group-given-a-value"),
     pytest.param("bc", ["polcy.encoding=egocentric"], ConfigError, "polcy.encoding: unknown key (did you mean "
                  "policy.encoding?)", id="typo-key"),
@@ -696,15 +696,17 @@ def test_resume_after_a_crash_logs_no_step_twice(tmp_path):
     run = _run(tmp_path / "run", updates=6)
     with pytest.raises(RuntimeError):
         for step in run.steps(6):
+            run.counters["env_steps"] = step + 1  # the logs' axis
             run.log({"loss/toy": float(step)}, step + 1)
             if step == 2:  # after the checkpoint at 2 and one more logged step: a crash
                 raise RuntimeError("crash")
     run.close()
     resumed = _run(tmp_path / "run", updates=6, resume=True)
     for step in resumed.steps(6):
+        resumed.counters["env_steps"] = step + 1
         resumed.log({"loss/toy": float(step)}, step + 1)
     resumed.finish({"return_mean": 0.0})
-    (log,) = (tmp_path / "run" / "logs").rglob("*.csv")
+    log = tmp_path / "run" / "logs" / "scalars" / "loss" / "toy.csv"
     steps = [row.split(",")[0] for row in log.read_text().splitlines() if row.strip()]
     assert len(steps) == len(set(steps)) == 6, steps
 
