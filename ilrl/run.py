@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import importlib.util
 import inspect
 import json
 import math
@@ -500,6 +501,9 @@ class Run:
         name = self.options["run_name"] or f"{self.algo}-{self.env_name}-seed{self.seed}"
         if kind == "none":
             return None
+        package = {"tensorboard": "tensorboard", "mlflow": "mlflow"}.get(kind)
+        if package is not None and importlib.util.find_spec(package) is None:
+            raise ConfigError(f"logger={kind} needs the {package} package: pip install 'ilrl[trackers]'", ["logger"])
         if kind == "csv":
             from torchrl.record.loggers import CSVLogger
 

@@ -15,6 +15,36 @@ def test_main_job_writes_table_json_and_plot(tmp_path):
     assert on_disk[1]["per_seed"] == results[1]["per_seed"]
     assert (tmp_path / "table.png").stat().st_size > 0
     assert "| BC, grid encoding |" in (tmp_path / "table.md").read_text()
+    # only what the table needs stays: the runs' metrics and logs, not their checkpoints
+    assert (tmp_path / "runs" / "BC_grid_encoding" / "seed1" / "metrics.json").exists()
+    assert not list((tmp_path / "runs").rglob("checkpoints"))
+
+
+def test_main_job_shows_one_bar_over_every_training_step_and_keeps_checkpoints_when_asked(tmp_path, monkeypatch):
+    import ilrl.doors_table
+
+    bars = []
+
+    class Bar:  # what the job's tqdm bar is given
+        def __init__(self, total, **kwargs):
+            self.total, self.n = total, 0
+            bars.append(self)
+
+        def update(self, n=1):
+            self.n += n
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+    monkeypatch.setattr(ilrl.doors_table, "tqdm", type("tqdm", (Bar,), {"write": staticmethod(lambda text: None)}))
+    main(seeds=2, out_dir=tmp_path, rows=["Expert (scripted)", "BC, grid encoding"],
+         extra=["updates=30", "eval_every=30", "logger=none"], keep_checkpoints=True)
+    (bar,) = bars
+    assert bar.total == bar.n == 2 * 30
+    assert len(list((tmp_path / "runs").rglob("checkpoints"))) == 2
 
 
 def test_default_rows_are_the_quick_ones():
