@@ -1,6 +1,11 @@
 """Run machinery shared by every recipe: seeding, run folder, resolved config, TorchRL logger,
 progress bar, periodic checkpoints with exact resume, clean interrupt, final metrics and a plot.
 
+Every logged metric goes to the logger against the run's axis, a counter of ``Run.counters``:
+the env steps collected (``axis="env_steps"``, every recipe that steps an env) or, for BC, the
+demonstration samples read (``axis="samples_seen"``), with ``time/wall_s`` and
+``time/steps_per_s`` beside it, so that the curves of any two recipes share an x axis.
+
 A recipe's loop::
 
     run = Run(cfg, algo="bc")
@@ -359,6 +364,9 @@ class _History:
 class Run:
     """One training run. ``cfg`` is the recipe's (hydra) config; the keys of ``RUN_DEFAULTS``
     are read from it when present (``seed``, ``run_dir``, ``resume``, ``logger``, ...).
+
+    ``axis``: the counter the logs are logged against (``"env_steps"``; BC: ``"samples_seen"``,
+    which it counts itself); see :meth:`log`.
 
     ``schema``: what ``cfg`` is validated against before anything is written (see
     :func:`ilrl.config.validate_config`): the path of a ``config.yaml`` or its flattened

@@ -102,7 +102,6 @@ project: ilrl           # the tracker's project (wandb, mlflow); group, tags, ru
 group: null
 tags: []
 run_name: null          # null: <algo>-<env>-seed<N>
-record_video: false     # MuJoCo / dm-control: one evaluation episode of the final policy as a GIF (and to the logger)
 checkpoint_every: 20
 progress: true
 key_metric: eval/modes_recovered
