@@ -498,9 +498,10 @@ class Run:
     def _make_logger(self):
         """The TorchRL logger that ``logger`` names (``torchrl.record.loggers``), or ``None``.
 
-        ``csv``: ``logs/scalars/<namespace>/<name>.csv`` (step, value); ``tensorboard``: event files
-        under ``tensorboard/``, the flattened config and the final metrics as its hparams table; ``mlflow``: a SQLite store
-        ``mlflow.db`` in the run folder, experiment ``project``, the flattened config as params;
+        ``csv``: ``logs/scalars/<namespace>/<name>.csv`` (step, value); ``tensorboard``: event
+        files under ``tensorboard/``, the flattened config and the final metrics as its hparams
+        table; ``mlflow``: a SQLite store ``mlflow.db`` in the run folder, experiment ``project``,
+        the flattened config as params;
         ``wandb``: ``wandb/`` in the run folder, with the resolved config, ``project``, ``group``,
         ``tags`` and ``run_name``, in the mode the ``WANDB_MODE`` environment variable gives
         (else ``wandb_mode``; ``disabled``: no logger, nothing written). The wandb run's id is
@@ -532,17 +533,21 @@ class Run:
                              **{f"tag.{tag}": "true" for tag in self.options["tags"] or ()}})
             logger.log_hparams(_hparams(self.config))
             return logger
+        # WANDB_MODE's older names too; the mode goes to wandb.init, read anew for each run (TorchRL's
+        # offline=True would set WANDB_MODE for the whole process)
         mode = os.environ.get("WANDB_MODE") or self.options["wandb_mode"]
+        mode = {"dryrun": "offline", "run": "online"}.get(mode, mode)
         if mode == "disabled":
             return None
         from torchrl.record.loggers import WandbLogger
 
-        extra = {"log_env_packages": False} if "log_env_packages" in inspect.signature(WandbLogger.__init__).parameters else {}
+        extra = {"mode": mode}
+        if "log_env_packages" in inspect.signature(WandbLogger.__init__).parameters:
+            extra["log_env_packages"] = False  # it would overwrite the config's env key
         return WandbLogger(
             exp_name=name, save_dir=str(self.dir), id=self._tracker_id("wandb"), project=self.options["project"],
-            group=self.options["group"], tags=list(self.options["tags"] or []), config=self.config,
-            # the mode as wandb.init takes it (TorchRL's offline=True would set WANDB_MODE for the whole process)
-            mode="offline" if mode == "dryrun" else mode, resume="allow", **extra)
+            group=self.options["group"], tags=list(self.options["tags"] or []), config=self.config, resume="allow",
+            **extra)
 
     def _tracker_id(self, tracker: str) -> str:
         """The id of this run in ``tracker``: the one in ``tracker.json`` when the run resumes,
