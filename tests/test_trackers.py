@@ -164,10 +164,12 @@ def test_record_video_writes_a_gif_of_an_evaluation_episode(tmp_path):
     import torch
 
     from ilrl.envs import make_env
-    from ilrl.evaluation import UniformRandomPolicy
 
     make = partial(make_env, "gym:InvertedPendulum-v5", seed=1, max_episode_steps=6)
-    policy = UniformRandomPolicy(make().action_spec_unbatched)
+
+    def policy(td):  # no push: the pole stays up for the 6 steps
+        return td.set("action", torch.zeros(1, 1))
+
     assert toy_run(tmp_path / "off", logger="none").record_video(policy, make) is None  # off by default
     run = toy_run(tmp_path / "run", logger="csv", record_video=True)
     before = torch.get_rng_state()

@@ -221,9 +221,8 @@ def record_episode(policy, env, *, max_steps: int = 1000) -> np.ndarray:
         >>> os.environ.setdefault("MUJOCO_GL", "egl")
         'egl'
         >>> from ilrl.envs import make_env
-        >>> from ilrl.evaluation import UniformRandomPolicy
         >>> env = make_env("gym:InvertedPendulum-v5", num_envs=1, seed=0, from_pixels=True, max_episode_steps=5)
-        >>> frames = record_episode(UniformRandomPolicy(env.action_spec_unbatched), env)
+        >>> frames = record_episode(lambda td: td.set("action", torch.zeros(1, 1)), env)  # no push: it stays up
         >>> frames.shape[0], frames.shape[-1], frames.dtype
         (6, 3, dtype('uint8'))
     """
