@@ -50,7 +50,8 @@ from ilrl.run import Run, UpdateBudget
 
 def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
-    run = Run(cfg, algo="valuedice")  # seeds every generator, makes the run folder and the logger
+    # Offline, no env is stepped: the axis is the expert samples read, as BC's.
+    run = Run(cfg, algo="valuedice", axis="env_steps" if cfg.online else "samples_seen")
 
     # Demonstrations with the one observation normalizer fitted on them, as the actor sees them.
     demos = build_demonstrations(cfg.env, cfg.demos)
@@ -76,6 +77,8 @@ def train(cfg: DictConfig) -> dict:
         stats = optimizer_step_per_loss(loss(TensorDict({"expert": expert_buffer.sample(), "replay": replay}, [])),
                                         optimizers, step=run.counters["updates"])
         run.counters["updates"] += 1
+        if not cfg.online:
+            run.counters["samples_seen"] += 2 * cfg.batch_size  # the expert batch and the one in the replay role
         return stats
 
     def log(stats: dict, step: int) -> None:

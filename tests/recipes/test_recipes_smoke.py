@@ -60,7 +60,7 @@ def test_recipe_smoke(name, tmp_path):
     assert (tmp_path / "config.yaml").exists()
     # every curve is logged against env steps collected (BC: demonstration samples seen), which
     # is also a column of its own, beside the wall time and the throughput
-    axis = "samples_seen" if name == "bc" else "env_steps"
+    axis = "samples_seen" if name in ("bc", "valuedice") else "env_steps"  # valuedice: offline by default
     scalars = tmp_path / "logs" / "scalars"
     column = [row.split(",") for row in (scalars / "train" / f"{axis}.csv").read_text().split()]
     assert all(float(x) == float(value) for x, value in column)
