@@ -18,6 +18,7 @@ receiver cannot address a model id with a ``"."`` in it, such as ``env.transform
 from __future__ import annotations
 
 import copy
+import inspect
 import os
 from collections.abc import Iterator, Mapping
 
@@ -133,6 +134,8 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     if frames_per_batch % (width * workers):
         raise ValueError(f"frames_per_batch={frames_per_batch} must be a multiple of num_envs={width}"
                          + (f" x collector.num_workers={workers}" if workers > 1 else ""))
+    # TorchRL 0.16's default, set now (0.15 warns without it): the env already holds every transform
+    # the policy needs, none is moved from the policy onto it.
     kwargs.setdefault("auto_register_policy_transforms", False)
     if direct_sampler and policy is not None:
         policy = DirectSampler.wrap(policy)
@@ -147,7 +150,8 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     common = dict(num_collectors=workers, sync=bool(options["sync"]), frames_per_batch=frames_per_batch)
     if backend == "process":
         collector = Collector(factories, carried, total_frames=total_frames, **common,
-                              backend_options={"collector_class": RewardSyncCollector}, **kwargs)
+                              backend_options={"collector_class": RewardSyncCollector},
+                              **{**atomic_weight_sync(), **kwargs})
     else:
         if options["ray_address"] is None:
             _local_ray_on_loopback()
@@ -162,6 +166,25 @@ def build_collector(env: EnvBase, policy, *, frames_per_batch: int, total_frames
     collector.synced_policy = carried
     sync_weights(collector)  # the workers start from the learner's weights
     return collector
+
+
+def atomic_weight_sync() -> dict:
+    """The process backend's weight sync: TorchRL's shared-memory scheme with ``atomic=True`` (each
+    worker keeps a private copy and takes new weights only at :func:`sync_weights`, between two
+    policy calls), which is TorchRL 0.16's default and what ilrl's loops need: they call
+    :func:`sync_weights` after each update, and a worker never acts on half-updated weights.
+    Passed explicitly on TorchRL 0.15 (which warns when it is left out); TorchRL 0.14 has no such
+    option (``{}``: its workers read the learner's weights in place).
+
+    Example:
+        >>> sorted(atomic_weight_sync()) in ([], ["weight_sync_schemes"])
+        True
+    """
+    from torchrl.weight_update import SharedMemWeightSyncScheme
+
+    if "atomic" not in inspect.signature(SharedMemWeightSyncScheme).parameters:
+        return {}
+    return {"weight_sync_schemes": {"policy": SharedMemWeightSyncScheme(atomic=True)}}
 
 
 def _local_ray_on_loopback() -> None:

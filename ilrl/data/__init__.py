@@ -8,6 +8,7 @@ from ilrl.data.demos import (
     subset_trajectories,
 )
 from ilrl.data.hdf5 import export_hdf5, import_hdf5
+from ilrl.data.logs import quiet_storage_logs
 from ilrl.data.minari import export_minari, import_minari
 from ilrl.data.noisy import gaussian_action_noise, mix_demonstrations, noise_count, source_of_transitions
 from ilrl.data.normalize import ObservationNormalizer
@@ -28,6 +29,7 @@ __all__ = [
     "load_demonstrations",
     "mix_demonstrations",
     "noise_count",
+    "quiet_storage_logs",
     "save_demonstrations",
     "source_of_transitions",
     "subset_trajectories",

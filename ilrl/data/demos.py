@@ -41,10 +41,10 @@ from ilrl.data.validate import (
     ROOT_DONE_FLAGS,
     DemonstrationError,
     as_tensordict,
+    cast_float64,
     episode_bounds,
     extra_keys,
     field_name,
-    match_env_dtypes,
     validate_demonstrations,
 )
 
@@ -368,29 +368,35 @@ def load_demonstrations(
     float64_to_float32: bool = False,
     env_id: str | None = None,
 ) -> TensorDictReplayBuffer:
-    """Load a set saved by :func:`save_demonstrations`, check it and return its buffer.
+    """Load a demonstration set, check it and return its buffer: an ilrl set (saved by
+    :func:`save_demonstrations`), an HDF5 file with D4RL keys (``.h5``/``.hdf5``,
+    :func:`~ilrl.data.import_hdf5`), ``"minari:<dataset-id>"`` (a dataset under Minari's
+    ``MINARI_DATASETS_PATH``, never downloaded) or a local Minari dataset folder (the one holding
+    ``data/``, or ``data/`` itself; :func:`~ilrl.data.import_minari`). Each goes through the same
+    checks against ``env`` and ``env_id`` and the same float64 cast policy.
 
-    Reading never unpickles and never writes: only the files that the set's ``manifest.json``
-    lists are opened, read-only, each once; any other file (a ``prefetch.pkl`` among them) is
-    ignored and never opened. Every file's size and SHA-256 must be the manifest's, and the
-    metadata (counts, shapes, dtypes, episode returns, the packing fields) must agree with the
-    data. Sets of format 1 and 2 (TorchRL's ``dumps`` layout, without checksums) are read from
-    their ``meta.json`` and memmap files the same way, their ``prefetch.pkl`` ignored; saving
-    such a set again gives it a manifest.
+    An ilrl set is read without unpickling and without writing: only the files that the set's
+    ``manifest.json`` lists are opened, read-only, each once; any other file (a ``prefetch.pkl``
+    among them) is ignored and never opened. Every file's size and SHA-256 must be the
+    manifest's, and the metadata (counts, shapes, dtypes, episode returns, the packing fields) must
+    agree with the data. Sets of format 1 and 2 (TorchRL's ``dumps`` layout, without checksums)
+    are read from their ``meta.json`` and memmap files the same way, their ``prefetch.pkl``
+    ignored; saving such a set again gives it a manifest.
 
     The data is copied into a fresh ``LazyMemmapStorage`` (in ``scratch_dir``, a temporary folder
     by default), so the files on disk can be replaced while the buffer is in use. The saved
-    metadata is ``buffer.metadata``. With ``env`` the data is checked against its specs
+    metadata is ``buffer.metadata``. float64 fields are cast to float32 where float32 holds them
+    (the cast policy of :mod:`ilrl.data.validate`: exact or within float32's precision, logged
+    and recorded in ``metadata["cast_on_load"]``); values beyond float32's range need
+    ``float64_to_float32=True``. With ``env`` the data is checked against its specs
     (:func:`~ilrl.data.validate.validate_demonstrations`: observation shape and dtype, action
-    shape, dtype and range, with the bound tolerance stated there); float64 actions for an env
-    with float32 actions are cast when float32 holds every value exactly (recorded in
-    ``metadata["cast_on_load"]``), otherwise only with ``float64_to_float32=True``. With
-    ``n_trajectories`` only the first that many episodes (by id) are kept. With ``env_id`` (the
-    id the set is meant for, e.g. ``"gym:Hopper-v5"``) a set whose metadata names another env
-    (``env_name``; ``"gym:"`` may be left out) is refused before its data is compared with ``env``:
-    two envs can share observation and action shapes (dm-control's cheetah and gymnasium's
-    HalfCheetah do), so only the name tells them apart. A set without an ``env_name`` is not
-    refused on that account.
+    shape, dtype and range, with the bound tolerance stated there). With ``n_trajectories`` only
+    the first that many episodes (by id) are kept. With ``env_id`` (the id the set is meant for,
+    e.g. ``"gym:Hopper-v5"``) a set whose metadata names another env (``env_name``, or a Minari
+    dataset's ``env_spec``; ``"gym:"`` may be left out) is refused before its data is compared
+    with ``env``: two envs can share observation and action shapes (dm-control's cheetah and
+    gymnasium's HalfCheetah do), so only the name tells them apart. A set without an env name is
+    not refused on that account.
 
     Raises:
         DemonstrationError: naming the set and the file or field: the folder is not a set, a file
@@ -407,22 +413,79 @@ def load_demonstrations(
         >>> len(demos), demos.metadata["n_episodes"]
         (64, 2)
     """
+    kind, source = demonstration_source(path)
+    options = {"env": env, "env_id": env_id, "float64_to_float32": float64_to_float32, "scratch_dir": scratch_dir}
+    if kind == "hdf5":
+        from ilrl.data.hdf5 import import_hdf5
+
+        buffer = import_hdf5(source, **options)
+    elif kind == "minari":
+        from ilrl.data.minari import import_minari
+
+        buffer = import_minari(source, **options)
+    else:
+        buffer = _load_set(source, **options)
+    if n_trajectories is not None:
+        buffer = subset_trajectories(buffer, n_trajectories=n_trajectories, scratch_dir=scratch_dir)
+    return buffer
+
+
+HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+HDF5_SUFFIXES = (".h5", ".hdf5")
+MINARI_PREFIX = "minari:"
+
+
+def demonstration_source(path: str | Path) -> tuple[str, object]:
+    """What ``demos.path`` names: ``("minari", dataset_id | MinariDataset folder)``,
+    ``("hdf5", file)`` or ``("ilrl", folder)`` (anything else is read as an ilrl set, whose
+    loader names what is missing).
+
+    Example:
+        >>> demonstration_source("minari:mujoco/hopper/expert-v0")
+        ('minari', 'mujoco/hopper/expert-v0')
+        >>> demonstration_source("runs/expert.hdf5")
+        ('hdf5', PosixPath('runs/expert.hdf5'))
+    """
+    if isinstance(path, str) and path.startswith(MINARI_PREFIX):
+        return "minari", path.removeprefix(MINARI_PREFIX)
     path = Path(path)
+    if path.is_file() or not path.exists():
+        if path.suffix.lower() in HDF5_SUFFIXES:
+            return "hdf5", path
+        if path.is_file():
+            with open(path, "rb") as file:
+                if file.read(len(HDF5_SIGNATURE)) == HDF5_SIGNATURE:
+                    return "hdf5", path
+        return "ilrl", path
+    if (path / "data" / METADATA_FILE).is_file():
+        return "minari", path / "data"
+    if _is_minari_data_folder(path):
+        return "minari", path
+    return "ilrl", path
+
+
+def _is_minari_data_folder(path: Path) -> bool:
+    """A Minari ``data/`` folder: a ``metadata.json`` of Minari's keys, not an ilrl set's."""
+    try:
+        metadata = json.loads((path / METADATA_FILE).read_text())
+    except (OSError, ValueError, UnicodeDecodeError):
+        return False
+    return isinstance(metadata, dict) and "format" not in metadata and {"dataset_id", "data_format"} <= set(metadata)
+
+
+def _load_set(path: Path, *, env, env_id, float64_to_float32, scratch_dir) -> TensorDictReplayBuffer:
     td, metadata = read_demonstration_set(path)
     if env_id is not None:
         check_env_name(metadata, env_id, path / METADATA_FILE)
     try:
-        if env is not None:
-            td, casts = match_env_dtypes(td, env, float64_to_float32=float64_to_float32)
-            if casts:
-                metadata["cast_on_load"] = casts
+        td, casts = cast_float64(td, env, float64_to_float32=float64_to_float32)
+        if casts:
+            metadata["cast_on_load"] = casts
         validate_demonstrations(td, env)
     except DemonstrationError as error:
         raise DemonstrationError(f"{path}: {error}") from None
     buffer = demonstration_buffer(td, scratch_dir=scratch_dir)
     buffer.metadata = metadata
-    if n_trajectories is not None:
-        buffer = subset_trajectories(buffer, n_trajectories=n_trajectories, scratch_dir=scratch_dir)
     return buffer
 
 
@@ -637,11 +700,6 @@ def with_extras(demonstrations: TensorDictBase, arrays: dict[str, np.ndarray]) -
             )
         demonstrations.set(tuple(name.split("/")), torch.as_tensor(array))
     return demonstrations
-
-
-def cast_float64(demonstrations: TensorDictBase) -> TensorDictBase:
-    """Cast every float64 field to float32: the explicit opt-in that importers offer for float64 files."""
-    return demonstrations.apply(lambda value: value.float() if value.dtype == torch.float64 else value)
 
 
 def episode_ids_from_done(done: torch.Tensor) -> torch.Tensor:

@@ -31,7 +31,7 @@ from torchrl.data import ReplayBuffer, TensorDictReplayBuffer
 
 from ilrl.data import keys
 from ilrl.data.demos import (
-    cast_float64,
+    check_env_name,
     demonstration_buffer,
     episode_ids_from_done,
     infos_as_numpy,
@@ -45,6 +45,7 @@ from ilrl.data.validate import (
     NEXT_TRUNCATED,
     DemonstrationError,
     as_tensordict,
+    cast_float64,
     validate_demonstrations,
 )
 
@@ -101,12 +102,16 @@ def import_hdf5(
     *,
     float64_to_float32: bool = False,
     scratch_dir: str | Path | None = None,
+    env_id: str | None = None,
 ) -> TensorDictReplayBuffer:
     """Read a D4RL-style HDF5 file into a validated demonstration buffer (``buffer.metadata`` restored).
 
-    ``float64_to_float32=True`` casts float64 fields explicitly; without it a float64 file fails
-    validation, naming the field. Datasets outside the layout (e.g. D4RL's ``metadata/``) are
-    ignored.
+    float64 fields (D4RL files are float64) are cast to float32 by the cast policy of
+    :mod:`ilrl.data.validate` (exact or within float32's precision, recorded in
+    ``metadata["cast_on_load"]``); values beyond float32's range need ``float64_to_float32=True``.
+    With ``env_id``, a file whose metadata names another env is refused
+    (:func:`~ilrl.data.demos.check_env_name`). Datasets outside the layout (e.g. D4RL's
+    ``metadata/``) are ignored.
 
     Example:
         >>> import tempfile
@@ -138,13 +143,16 @@ def import_hdf5(
             metadata = _metadata(path, file.attrs.get(METADATA_ATTR, "{}"))
     except OSError as error:  # a damaged dataset inside a file that opened
         raise DemonstrationError(f"{path} is damaged: {error}") from None
+    if env_id is not None:
+        check_env_name(metadata, env_id, f"{path} attribute '{METADATA_ATTR}'")
     try:
         td = _from_d4rl_arrays(arrays)
         with_extras(td, extras)
         if keys.EPISODE not in td.keys():
             td.set(keys.EPISODE, episode_ids_from_done(td.get((keys.NEXT, keys.DONE))))
-        if float64_to_float32:
-            td = cast_float64(td)
+        td, casts = cast_float64(td, env, float64_to_float32=float64_to_float32)
+        if casts:
+            metadata["cast_on_load"] = casts
         validate_demonstrations(td, env)
     except DemonstrationError as error:
         raise DemonstrationError(f"{path}: {error}") from None

@@ -27,7 +27,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, ReplayBuffer, TensorDictReplayBuffer, Unbounded
 
 from ilrl.data import keys
-from ilrl.data.demos import cast_float64, demonstration_buffer, infos_as_numpy, metadata_json, with_extras
+from ilrl.data.demos import check_env_name, demonstration_buffer, infos_as_numpy, metadata_json, with_extras
 from ilrl.data.validate import (
     NEXT_OBSERVATION,
     NEXT_REWARD,
@@ -35,6 +35,7 @@ from ilrl.data.validate import (
     NEXT_TRUNCATED,
     DemonstrationError,
     as_tensordict,
+    cast_float64,
     episode_bounds,
     validate_demonstrations,
 )
@@ -75,6 +76,16 @@ def gym_space(spec):
         bound = np.inf if spec.dtype.is_floating_point else np.iinfo(dtype).max
         return gym.spaces.Box(-bound, bound, shape=tuple(spec.shape), dtype=dtype)
     raise TypeError(f"no gymnasium space for {type(spec).__name__}; pass observation_space/action_space")
+
+
+def _registered_gym_id(env_name) -> str | None:
+    """``"gym:Pendulum-v1"`` -> ``"Pendulum-v1"`` when gymnasium has it registered, else None."""
+    import gymnasium as gym
+
+    if not isinstance(env_name, str) or not env_name.startswith("gym:"):
+        return None
+    gym_id = env_name.removeprefix("gym:")
+    return gym_id if gym_id in gym.registry else None
 
 
 def _data_spaces(td: TensorDictBase, metadata: dict):
@@ -125,9 +136,12 @@ def export_minari(
 ):
     """Create the Minari dataset ``dataset_id`` (under ``root``) from a demonstration set; returns it.
 
-    Spaces come from ``observation_space``/``action_space``, else from the TorchRL ``env``'s specs,
-    else from the data (an unbounded Box; Discrete for integer actions). ``gym_env`` (a gymnasium
-    env or id) is recorded as Minari's ``env``; ``dataset_kwargs`` go to
+    ``gym_env`` (a gymnasium env, id or ``EnvSpec``) is recorded as Minari's ``env_spec``, so that
+    ``minari.load_dataset(dataset_id).recover_environment()`` makes the env; by default it is the
+    set's ``metadata["env_name"]`` when that names a gymnasium env (``"gym:Pendulum-v1"``).
+    Spaces come from ``observation_space``/``action_space``, else from that gymnasium env (its
+    true bounds, e.g. Pendulum's), else from the TorchRL ``env``'s specs, else from the data (an
+    unbounded Box; Discrete for integer actions). ``dataset_kwargs`` go to
     ``minari.create_dataset_from_buffers`` (``author``, ``description``...). The buffer's metadata
     is stored in the dataset's metadata under ``"ilrl_metadata"``. A failed export removes what it
     created; an existing dataset is never overwritten (Minari raises).
@@ -149,6 +163,16 @@ def export_minari(
     validate_demonstrations(demonstrations, env)
     td = as_tensordict(demonstrations)
     metadata = getattr(demonstrations, "metadata", None) or {}
+    if gym_env is None:
+        gym_env = _registered_gym_id(metadata.get("env_name"))
+    if gym_env is not None and (observation_space is None or action_space is None):
+        import gymnasium as gym
+
+        made = gym.make(gym_env) if isinstance(gym_env, (str, gym.envs.registration.EnvSpec)) else gym_env
+        observation_space = observation_space or made.observation_space
+        action_space = action_space or made.action_space
+        if made is not gym_env:
+            made.close()
     if env is not None:
         observation_space = observation_space or gym_space(env.observation_spec_unbatched[keys.OBSERVATION])
         action_space = action_space or gym_space(env.action_spec_unbatched)
@@ -209,13 +233,20 @@ def import_minari(
     env=None,
     float64_to_float32: bool = False,
     scratch_dir: str | Path | None = None,
+    env_id: str | None = None,
 ) -> TensorDictReplayBuffer:
-    """Read a Minari dataset (an id under ``root``, or a ``MinariDataset``) into a validated demonstration buffer.
+    """Read a Minari dataset (an id, under ``root`` or Minari's ``MINARI_DATASETS_PATH``; a
+    dataset's ``data`` folder; or a ``MinariDataset``) into a validated demonstration buffer.
 
     Episodes come from Minari's ``iterate_episodes`` in id order; ``episode`` ids are the stored
     ones when ilrl wrote the dataset, else 0..n-1. ``buffer.metadata`` is the stored ilrl metadata
-    (if any) plus ``minari_dataset_id``. ``float64_to_float32=True`` casts float64 fields
-    explicitly (many Minari MuJoCo datasets are float64); without it they fail validation.
+    (if any) plus ``minari_dataset_id``, and ``env_name`` (``"gym:<id>"``) from the dataset's
+    ``env_spec`` when the stored metadata has none. float64 fields (Minari's ``DataCollector``
+    stores a gymnasium env's float64 rewards, MuJoCo datasets float64 observations) are cast to
+    float32 by the cast policy of :mod:`ilrl.data.validate` (exact or within float32's precision,
+    recorded in ``metadata["cast_on_load"]``); values beyond float32's range need
+    ``float64_to_float32=True``. With ``env_id``, a dataset recorded on another env is refused
+    (:func:`~ilrl.data.demos.check_env_name`). Nothing is downloaded.
 
     Example:
         >>> import tempfile
@@ -229,26 +260,8 @@ def import_minari(
         (64, 2, 'doors-v0')
     """
     minari = _minari()
-    if not isinstance(dataset, minari.MinariDataset):
-        if root is None:
-            dataset = minari.load_dataset(dataset)
-        else:
-            data_path = Path(root) / dataset / "data"
-            if not data_path.is_dir():
-                raise FileNotFoundError(
-                    f"no Minari dataset {dataset!r} under {root} (looked for {data_path})"
-                )
-            dataset = minari.MinariDataset(data_path)
+    dataset = _open_dataset(minari, dataset, root)
     try:
-        episodes = [
-            _episode_tensordict(episode, index) for index, episode in enumerate(dataset.iterate_episodes())
-        ]
-        if not episodes:
-            raise DemonstrationError("it is empty: 0 episodes")
-        td = torch.cat(episodes)
-        if float64_to_float32:
-            td = cast_float64(td)
-        validate_demonstrations(td, env)
         stored = dataset.storage.metadata.get(METADATA_KEY)
         try:
             metadata = json.loads(stored) if stored else {}
@@ -257,10 +270,39 @@ def import_minari(
         if not isinstance(metadata, dict):
             raise DemonstrationError(f"its metadata '{METADATA_KEY}' must be a JSON object, got "
                                      f"{type(metadata).__name__}")
+        spec = dataset.env_spec
+        if "env_name" not in metadata and spec is not None:
+            metadata["env_name"] = f"gym:{spec.id}"
+        if env_id is not None:
+            check_env_name(metadata, env_id, "its env (ilrl_metadata's env_name, else the dataset's env_spec)")
+        episodes = [
+            _episode_tensordict(episode, index) for index, episode in enumerate(dataset.iterate_episodes())
+        ]
+        if not episodes:
+            raise DemonstrationError("it is empty: 0 episodes")
+        td, casts = cast_float64(torch.cat(episodes), env, float64_to_float32=float64_to_float32)
+        if casts:
+            metadata["cast_on_load"] = casts
+        validate_demonstrations(td, env)
     except DemonstrationError as error:
         raise DemonstrationError(f"Minari dataset {dataset.id!r}: {error}") from None
     metadata = {**metadata, "minari_dataset_id": dataset.id}
     return demonstration_buffer(td, metadata, scratch_dir=scratch_dir)
+
+
+def _open_dataset(minari, dataset, root):
+    """A ``MinariDataset`` from one, from its ``data`` folder (a Path) or from its id, never downloading."""
+    if isinstance(dataset, minari.MinariDataset):
+        return dataset
+    if isinstance(dataset, Path):
+        return minari.MinariDataset(dataset)
+    folder = Path(root) / dataset if root is not None else Path(minari.storage.get_dataset_path(dataset))
+    data_path = folder / "data"
+    if not data_path.is_dir():
+        where = root if root is not None else "Minari's datasets folder (MINARI_DATASETS_PATH)"
+        raise FileNotFoundError(f"no Minari dataset {dataset!r} under {where} (looked for {data_path}); "
+                                f"ilrl never downloads: fetch it first with `minari download {dataset}`")
+    return minari.MinariDataset(data_path)
 
 
 def _episode_tensordict(episode, index: int) -> TensorDictBase:

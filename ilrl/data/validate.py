@@ -15,13 +15,22 @@ Against an env (``env=``), the policy for actions is:
   at the edge of its box can; such actions are kept as they are (a tanh-Gaussian BC loss clamps
   its targets inside the box). Anything further out is an error naming the transition, the
   action component, its value and the bound;
-- dtype: float64 actions for an env with float32 actions are cast by the loaders
-  (:func:`match_env_dtypes`) only when float32 holds every value exactly; otherwise the error
-  names the ``float64_to_float32=True`` option, which casts with rounding. Observations and
-  rewards must be float32 already (the schema).
+- float64 data (the cast policy of every loader: ``load_demonstrations`` for an ilrl set, an
+  HDF5 file or a Minari dataset, :func:`cast_float64`): each float64 field (observations,
+  rewards, actions, extras) is cast to float32 when float32 holds it, with a logged notice and a
+  record in ``metadata["cast_on_load"]``. "Holds" means the cast is exact, or rounds each value
+  to the nearest float32 within float32's precision (a relative change of at most 2**-24, as
+  for rewards computed in float64 by a gymnasium env); values beyond float32's range (above
+  about 3.4e38, or non-zero below its smallest normal number, about 1.2e-38) are not held, and
+  the error names the field, the first transition and the ``float64_to_float32`` option, which
+  casts them anyway (``demos.float64_to_float32=true`` in a recipe). Actions stay float64 for an
+  env whose actions are float64. :func:`validate_demonstrations` itself never casts: the schema
+  is float32 observations and rewards.
 """
 
 from __future__ import annotations
+
+import logging
 
 import torch
 from tensordict import TensorDictBase
@@ -45,6 +54,12 @@ ACTION_BOUND_TOLERANCE = 1e-6
 # Root-level done flags of a rollout describe the state before the step (always False inside a
 # TED episode); the transition's flags live under "next".
 ROOT_DONE_FLAGS = (keys.DONE, keys.TERMINATED, keys.TRUNCATED)
+# A float64 value rounded to the nearest float32 in float32's normal range moves by at most half
+# a float32 ulp, 2**-24 of its magnitude; a larger change is an overflow or an underflow.
+FLOAT32_ROUNDING = 2.0**-24
+CAST_OPTION = "float64_to_float32=True (demos.float64_to_float32=true in a recipe)"
+
+log = logging.getLogger("ilrl.data")
 
 
 class DemonstrationError(ValueError):
@@ -133,7 +148,7 @@ def _check_dtypes_and_shapes(td: TensorDictBase) -> None:
         if td.get(key).dtype != torch.float32:
             raise DemonstrationError(
                 f"{field_name(key)} has dtype {td.get(key).dtype}, expected torch.float32 "
-                "(cast explicitly, e.g. with TorchRL's DoubleToFloat; ilrl never casts silently)"
+                "(the loaders cast float64 by the cast policy of ilrl.data.validate; validation never casts)"
             )
     if td.get(NEXT_OBSERVATION).shape != td.get(keys.OBSERVATION).shape:
         raise DemonstrationError(
@@ -204,33 +219,59 @@ def _check_episodes(td: TensorDictBase) -> None:
         )
 
 
-def match_env_dtypes(td: TensorDictBase, env, *, float64_to_float32: bool = False) -> tuple[TensorDictBase, dict]:
-    """``td`` with float64 actions cast to float32 when the env's actions are float32 and the cast
-    is exact (or ``float64_to_float32`` allows rounding), and a record of the casts made.
+def cast_float64(td: TensorDictBase, env=None, *, float64_to_float32: bool = False) -> tuple[TensorDictBase, dict]:
+    """``td`` with its float64 fields cast to float32 by the cast policy (module docstring), and a
+    record of the casts made, ``{"next.reward": "float64 -> float32, exact" | "..., rounded" | "..., forced"}``.
+
+    Actions stay float64 when ``env``'s actions are float64. Each cast is logged (``ilrl.data``
+    logger: INFO for exact casts, WARNING for rounded or forced ones).
 
     Raises:
-        DemonstrationError: float64 actions that float32 cannot hold exactly, without
-            ``float64_to_float32=True``.
+        DemonstrationError: a float64 field with values float32 cannot hold (beyond its range),
+            without ``float64_to_float32=True``; the message names the field and the option.
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> td = TensorDict({"reward": torch.tensor([0.1, 1.5], dtype=torch.float64)}, [2])
+        >>> cast, casts = cast_float64(td)
+        >>> cast["reward"].dtype, casts
+        (torch.float32, {'reward': 'float64 -> float32, rounded'})
+        >>> cast_float64(TensorDict({"reward": torch.tensor([1e39], dtype=torch.float64)}, [1]))
+        Traceback (most recent call last):
+        ...
+        ilrl.data.validate.DemonstrationError: 'reward' is float64 and 1 value cannot be held by float32 (first at transition 0: 1e+39; float32 spans about 1.2e-38 to 3.4e38 in magnitude): pass float64_to_float32=True (demos.float64_to_float32=true in a recipe) to cast anyway
     """
-    spec = env.action_spec_unbatched
-    if keys.ACTION not in td.keys() or spec.dtype != torch.float32:
+    keep_action = env is not None and env.action_spec_unbatched.dtype == torch.float64
+    casts, cast_td = {}, None
+    for key, value in td.items(include_nested=True, leaves_only=True):
+        if value.dtype != torch.float64 or (keep_action and key == keys.ACTION):
+            continue
+        cast = value.to(torch.float32)
+        change = (cast.double() - value).abs()
+        finite = torch.isfinite(value)  # NaN and inf pass through; validation names them
+        outside = finite & (change > FLOAT32_ROUNDING * value.abs())
+        if outside.any() and not float64_to_float32:
+            rows = outside.reshape(len(value), -1).any(-1)
+            row = int(rows.nonzero()[0])
+            first = float(value[row][outside[row]].flatten()[0]) if value.dim() > 1 else float(value[row])
+            count = int(outside.sum())
+            raise DemonstrationError(
+                f"{field_name(key)} is float64 and {count} value{'s' if count > 1 else ''} cannot be held by "
+                f"float32 (first at transition {row}: {first:.3g}; float32 spans about 1.2e-38 to 3.4e38 in "
+                f"magnitude): pass {CAST_OPTION} to cast anyway"
+            )
+        kind = "forced" if outside.any() else "rounded" if (change[finite] > 0).any() else "exact"
+        casts[".".join(key) if isinstance(key, tuple) else key] = f"float64 -> float32, {kind}"
+        if cast_td is None:
+            cast_td = td.clone(recurse=False)
+        cast_td.set(key, cast)
+    if not casts:
         return td, {}
-    action = td.get(keys.ACTION)
-    if action.dtype != torch.float64:
-        return td, {}
-    cast = action.to(torch.float32)
-    changed = cast.to(torch.float64) != action
-    if changed.any() and not float64_to_float32:
-        row = int(changed.reshape(len(action), -1).any(-1).nonzero()[0])
-        error = float((cast.to(torch.float64) - action).abs().max())
-        raise DemonstrationError(
-            f"'action' is float64 and the env's actions are float32; {int(changed.sum())} values are not exact "
-            f"in float32 (first at transition {row}, largest change {error:.3g}): pass float64_to_float32=True "
-            "to cast them with rounding"
-        )
-    td = td.clone(recurse=False)
-    td.set(keys.ACTION, cast)
-    return td, {"action": "float64 -> float32, " + ("rounded" if changed.any() else "exact")}
+    exact = all(record.endswith("exact") for record in casts.values())
+    log.log(logging.INFO if exact else logging.WARNING, "demonstrations cast from float64 to float32 "
+            "(ilrl.data.validate's cast policy): %s", ", ".join(f"{k}: {v.split(', ')[1]}" for k, v in casts.items()))
+    return cast_td, casts
 
 
 def _check_against_env(td: TensorDictBase, env) -> None:
@@ -258,7 +299,7 @@ def _check_against_env(td: TensorDictBase, env) -> None:
             f"{_spec_range(action_spec)})"
         )
     if action.dtype != action_spec.dtype:
-        hint = "; pass float64_to_float32=True to cast" if action.dtype == torch.float64 else ""
+        hint = f"; pass {CAST_OPTION} to cast" if action.dtype == torch.float64 else ""
         raise DemonstrationError(
             f"'action' has dtype {action.dtype}, but the env's action spec expects {action_spec.dtype}{hint}"
         )

@@ -79,14 +79,28 @@ def test_d4rl_file_without_episode_ids_gets_them_from_the_flags(tmp_path):
     assert demos.metadata["n_episodes"] == 3
 
 
-def test_float64_file_is_an_error_unless_cast_explicitly(tmp_path):
+def test_float64_file_is_cast_within_float32_precision(tmp_path, caplog):
+    """The cast policy: float64 that float32 holds (rounded to the nearest float32) is cast, logged and recorded."""
     arrays = _chained_episodes([3, 3], dtype=np.float64)
     _write_d4rl(tmp_path / "f64.hdf5", **arrays)
-    with pytest.raises(DemonstrationError, match="'observation' has dtype torch.float64"):
+    with caplog.at_level("INFO", logger="ilrl.data"):
+        demos = import_hdf5(tmp_path / "f64.hdf5")
+    assert demos[:]["observation"].dtype == demos[:]["next", "reward"].dtype == torch.float32
+    torch.testing.assert_close(demos[:]["observation"], torch.from_numpy(arrays["observations"]).float())
+    assert demos.metadata["cast_on_load"]["next.reward"] == "float64 -> float32, rounded"
+    assert "cast from float64 to float32" in caplog.text
+
+
+def test_float64_beyond_float32_is_an_error_naming_the_option(tmp_path):
+    arrays = _chained_episodes([3, 3], dtype=np.float64)
+    arrays["rewards"][4] = 1e-46  # non-zero, below float32's smallest subnormal: it would become 0
+    _write_d4rl(tmp_path / "f64.hdf5", **arrays)
+    with pytest.raises(DemonstrationError, match=r"\('next', 'reward'\) is float64 .* transition 4: 1e-46.*"
+                                                 r"float64_to_float32=True"):
         import_hdf5(tmp_path / "f64.hdf5")
     demos = import_hdf5(tmp_path / "f64.hdf5", float64_to_float32=True)
-    assert demos[:]["observation"].dtype == torch.float32
-    torch.testing.assert_close(demos[:]["observation"], torch.from_numpy(arrays["observations"]).float())
+    assert demos[:]["next", "reward"][4].item() == 0.0
+    assert demos.metadata["cast_on_load"]["next.reward"] == "float64 -> float32, forced"
 
 
 def test_missing_dataset_is_named(tmp_path):

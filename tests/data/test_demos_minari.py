@@ -107,12 +107,13 @@ def test_foreign_dataset_with_reset_infos(tmp_path, monkeypatch):
     assert td["next", "terminated"].flatten().tolist() == [False] * 4 + [True] + [False] * 2 + [True]
 
 
-def test_float64_dataset_is_an_error_unless_cast_explicitly(tmp_path, monkeypatch):
-    _foreign_dataset(tmp_path, monkeypatch, np.float64)
-    with pytest.raises(DemonstrationError, match="'observation' has dtype torch.float64"):
-        import_minari("foreign-v0", root=tmp_path)
-    td = import_minari("foreign-v0", root=tmp_path, float64_to_float32=True)[:]
+def test_float64_dataset_is_cast_within_float32_precision(tmp_path, monkeypatch):
+    episodes = _foreign_dataset(tmp_path, monkeypatch, np.float64)
+    demos = import_minari("foreign-v0", root=tmp_path)
+    td = demos[:]
     assert td["observation"].dtype == td["next", "reward"].dtype == torch.float32
+    torch.testing.assert_close(td["observation"][:5], torch.from_numpy(episodes[0].observations[:-1]).float())
+    assert demos.metadata["cast_on_load"]["observation"] == "float64 -> float32, rounded"
 
 
 def test_gym_space_from_specs(doors_env):

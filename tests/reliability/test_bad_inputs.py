@@ -437,6 +437,13 @@ def _pendulum_action(scale=2.5, dtype=None):
     return _with(td, "action", action)
 
 
+def _pendulum_float64_action_beyond_float32():
+    td = pendulum_td()
+    action = td.get("action").double()
+    action[7] = 1e39
+    return _with(td, "action", action)
+
+
 def _pendulum_wide_observation():
     td = pendulum_td()
     observation = torch.cat([td.get("observation"), torch.zeros(len(td), 1)], -1)
@@ -467,9 +474,9 @@ DATA_VS_ENV = [
                  id="continuous-action-2.5x-the-bound"),
     pytest.param(_env_case(lambda: _pendulum_action(-1.00001), "gym:Pendulum-v1", ["'action'[7][0]", "below"]),
                  id="continuous-action-a-bit-beyond-the-tolerance"),
-    pytest.param(_env_case(lambda: _pendulum_action(0.5, torch.float64), "gym:Pendulum-v1",
-                           ["'action' is float64", "float64_to_float32=True"]),
-                 id="float64-actions-not-exact-in-float32"),
+    pytest.param(_env_case(_pendulum_float64_action_beyond_float32, "gym:Pendulum-v1",
+                           ["'action' is float64", "transition 7", "float64_to_float32=True"]),
+                 id="float64-actions-beyond-float32"),
     pytest.param(_env_case(_pendulum_wide_action, "gym:Pendulum-v1", ["'action' has shape (2,)", "(1,)"]),
                  id="action-of-the-wrong-shape"),
     pytest.param(_env_case(pendulum_td, "gym:InvertedPendulum-v5", ["env_name", "gym:Pendulum-v1",
@@ -511,6 +518,14 @@ def test_exact_float64_actions_are_cast_and_the_cast_recorded(tmp_path):
     assert demos[:]["action"].dtype == torch.float32 and demos.metadata["cast_on_load"]["action"].endswith("exact")
 
 
+def test_float64_actions_within_float32_precision_are_rounded_and_the_cast_recorded(tmp_path):
+    """Not a bad input: the cast policy rounds float64 that float32 holds to its nearest float32."""
+    td = _pendulum_action(0.5, torch.float64)  # 1 + 1e-9 at transition 7: below float32's precision
+    demos = build_demonstrations("gym:Pendulum-v1", {"path": str(save(td, tmp_path / "set"))})
+    assert demos[:]["action"][7].item() == 1.0
+    assert demos.metadata["cast_on_load"]["action"] == "float64 -> float32, rounded"
+
+
 # --- HDF5 and Minari imports ----------------------------------------------------------------------
 def _hdf5(change=None, *, env_id=None, named=(), raw=None):
     def make(tmp):
@@ -550,6 +565,12 @@ def _actions_times(scale):
     return array
 
 
+def _float64_beyond_float32(file):
+    observations = file["observations"][()].astype(np.float64)
+    observations[3, 0] = 1e39
+    return observations
+
+
 IMPORTS = [
     pytest.param(_hdf5(_drop("actions"), named=["no dataset 'actions'"]), id="hdf5-without-actions"),
     pytest.param(_hdf5(_drop("rewards"), named=["no dataset 'rewards'"]), id="hdf5-without-rewards"),
@@ -565,8 +586,9 @@ IMPORTS = [
                        named=["'action'[", "above"]), id="hdf5-actions-outside-the-bounds"),
     pytest.param(_hdf5(env_id="gym:InvertedPendulum-v5", named=["'observation' has shape (3,)"]),
                  id="hdf5-pendulum-for-inverted-pendulum"),
-    pytest.param(_hdf5(_replace("observations", lambda f: f["observations"][()].astype(np.float64)),
-                       named=["'observation' has dtype torch.float64"]), id="hdf5-float64-observations"),
+    pytest.param(_hdf5(_replace("observations", _float64_beyond_float32), named=["'observation' is float64",
+                                                                              "float64_to_float32=True"]),
+                 id="hdf5-float64-observations-beyond-float32"),
 ]
 
 
