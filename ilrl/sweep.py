@@ -12,20 +12,19 @@ unless asked for. Any folder tree works (a hydra multirun, ``recipes/rilco/compa
 ``runs/``, hand-made ones); folders without ``metrics.json`` (unfinished runs) are skipped.
 
 **IQM** (Agarwal et al. 2021, "Deep RL at the edge of the statistical precipice"): the mean of
-the middle 50% of the per-run values. With ``n`` not a multiple of 4 the 25% cut falls inside a
-run, so :func:`iqm` weights each sorted value by the share of its 1/n probability mass that lies
-between the 25% and 75% quantiles (n = 5: weights 0, 0.3, 0.4, 0.3, 0); n = 1, 2, 3 keep every
-value (weights 1/6, 2/3, 1/6 for n = 3), n = 4 averages the middle two. ``fractional=False``
-cuts ``floor(n / 4)`` whole runs from each end instead, as ``scipy.stats.trim_mean(x, 0.25)``,
-which the ``rliable`` library calls (the two agree when 4 divides n).
+the middle 50% of the per-run values, computed as the ``rliable`` library computes it:
+``scipy.stats.trim_mean(x, 0.25)``, which drops ``floor(n / 4)`` whole runs from each end (n = 3
+keeps all three, n = 5 drops one from each end).
 
-**Confidence interval**: a percentile bootstrap over runs (resampled with replacement, 2000
-resamples, seeded, so the same runs give the same interval), stratified when asked
-(``stratify=["env"]``: each env's runs resampled within that env, as rliable resamples runs
+**Confidence interval**: ``scipy.stats.bootstrap`` with ``method="percentile"`` (rliable's default
+method) over runs: resampled with replacement, 2000 resamples drawn from
+``numpy.random.default_rng(seed)``, so the same runs give the same interval (rliable draws 50,000
+by default; the endpoints of two bootstraps differ by their Monte Carlo error). Stratified when
+asked (``stratify=["env"]``: each env's runs resampled within that env, as rliable resamples runs
 within each task). What TorchRL lacks: TorchRL has no sweep gathering.
 
 Example:
-    >>> iqm([1.0, 2.0, 3.0, 4.0]), round(iqm([1.0, 2.0, 3.0, 4.0, 100.0]), 6)
+    >>> iqm([1.0, 2.0, 3.0, 4.0]), iqm([1.0, 2.0, 3.0, 4.0, 100.0])
     (2.5, 3.0)
     >>> low, high = bootstrap_ci([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0], seed=0)
     >>> bool(low <= iqm([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]) <= high)
@@ -42,6 +41,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
+from scipy.stats import bootstrap, trim_mean
 
 from ilrl.config import flatten
 from ilrl.io import atomic_write_text
@@ -57,43 +57,32 @@ class SweepError(ValueError):
 
 
 # --- statistics ----------------------------------------------------------------------------------
-def iqm_weights(n: int, *, fractional: bool = True) -> np.ndarray:
-    """Weights (summing to 1) of the ``n`` sorted values in their interquartile mean."""
-    if n < 1:
-        raise ValueError("the IQM of no values is undefined")
-    if fractional:
-        lower = np.arange(n) / n
-        overlap = np.clip(np.minimum(lower + 1.0 / n, 0.75) - np.maximum(lower, 0.25), 0.0, None)
-        return overlap / overlap.sum()
-    cut = n // 4
-    weights = np.zeros(n)
-    weights[cut:n - cut] = 1.0 / (n - 2 * cut)
-    return weights
-
-
-def iqm(values: Iterable[float], *, fractional: bool = True) -> float:
-    """Interquartile mean of ``values`` (see the module docstring for the fractional weights).
+def iqm(values: Iterable[float]) -> float:
+    """Interquartile mean of ``values``: ``scipy.stats.trim_mean(values, 0.25)``, rliable's IQM.
 
     Example:
-        >>> iqm([5.0]), iqm([4.0, 1.0, 3.0, 2.0]), round(iqm([1.0, 2.0, 3.0, 4.0, 5.0]), 6)
+        >>> iqm([5.0]), iqm([4.0, 1.0, 3.0, 2.0]), iqm([1.0, 2.0, 3.0, 4.0, 100.0])
         (5.0, 2.5, 3.0)
-        >>> round(iqm([0, 0, 10, 10, 10]), 6), round(iqm([0, 0, 10, 10, 10], fractional=False), 6)
-        (7.0, 6.666667)
     """
-    x = np.sort(np.asarray(list(values), dtype=float))
-    return float(x @ iqm_weights(len(x), fractional=fractional))
+    x = np.asarray(list(values), dtype=float)
+    if x.size == 0:
+        raise ValueError("the IQM of no values is undefined")
+    return float(trim_mean(x, IQM_CUT))
 
 
-def _rowwise(statistic: str | Callable, samples: np.ndarray, fractional: bool) -> np.ndarray:
-    """``statistic`` of every row of ``samples`` [resamples, n]."""
+IQM_CUT = 0.25  # the share of runs trimmed from each end
+
+
+def _statistic(statistic: str | Callable) -> Callable:
+    """``statistic`` as a function of an array [..., n] reducing the last axis."""
     if statistic == "iqm":
-        return np.sort(samples, axis=1) @ iqm_weights(samples.shape[1], fractional=fractional)
+        return lambda x: trim_mean(x, IQM_CUT, axis=-1)
     if statistic == "mean":
-        return samples.mean(axis=1)
+        return lambda x: np.mean(x, axis=-1)
     if statistic == "median":
-        return np.median(samples, axis=1)
+        return lambda x: np.median(x, axis=-1)
     if callable(statistic):
-        return np.array([statistic(row) for row in samples], dtype=float)
+        return lambda x: np.apply_along_axis(statistic, -1, x)
     raise ValueError(f"statistic must be 'iqm', 'mean', 'median' or a function, got {statistic!r}")
 
 
@@ -105,14 +94,15 @@ def bootstrap_ci(
     confidence: float = 0.95,
     seed: int = 0,
     strata: Sequence | None = None,
-    fractional: bool = True,
 ) -> tuple[float, float]:
-    """Percentile bootstrap confidence interval of ``statistic`` over the runs ``values``.
+    """Percentile bootstrap confidence interval of ``statistic`` over the runs ``values``
+    (``scipy.stats.bootstrap``, ``method="percentile"``, as rliable's interval estimates).
 
     Each resample draws, with replacement, as many runs as there are, from within each stratum
-    when ``strata`` (one label per value) is given; the interval is the (1 - confidence) / 2 and
-    (1 + confidence) / 2 quantiles of the statistic over ``n_resamples`` resamples drawn by
-    ``numpy.random.default_rng(seed)``.
+    when ``strata`` (one label per value) is given (the strata are scipy's independent samples);
+    the interval is the (1 - confidence) / 2 and (1 + confidence) / 2 percentiles of the statistic
+    over ``n_resamples`` resamples drawn by ``numpy.random.default_rng(seed)``. A stratum of one
+    run is the same run in every resample.
 
     Example:
         >>> bootstrap_ci([3.0])
@@ -129,15 +119,22 @@ def bootstrap_ci(
                                                                            return_inverse=True)[1]
     if len(labels) != len(x):
         raise ValueError(f"strata has {len(labels)} labels for {len(x)} values")
-    rng = np.random.default_rng(seed)
-    columns = []
-    for label in np.unique(labels):
-        members = np.flatnonzero(labels == label)
-        columns.append(members[rng.integers(0, len(members), size=(n_resamples, len(members)))])
-    samples = x[np.concatenate(columns, axis=1)]
-    stats = _rowwise(statistic, samples, fractional)
-    alpha = (1.0 - confidence) / 2.0
-    low, high = np.quantile(stats, [alpha, 1.0 - alpha])
+    reduce = _statistic(statistic)
+    groups = [x[labels == label] for label in np.unique(labels)]
+    fixed = np.concatenate([group for group in groups if len(group) == 1] or [np.empty(0)])
+    resampled = tuple(group for group in groups if len(group) > 1)
+    if not resampled:  # scipy resamples samples of two or more; one run per stratum never varies
+        value = float(reduce(x))
+        return value, value
+
+    def pooled(*samples, axis=-1):
+        runs = np.concatenate(samples, axis=axis)
+        constant = np.broadcast_to(fixed, (*runs.shape[:-1], len(fixed)))
+        return reduce(np.concatenate([runs, constant], axis=-1))
+
+    result = bootstrap(resampled, pooled, n_resamples=n_resamples, confidence_level=confidence,
+                       method="percentile", vectorized=True, rng=np.random.default_rng(seed))
+    low, high = result.confidence_interval
     return float(low), float(high)
 
 
@@ -457,8 +454,8 @@ def report(
     table = markdown_table(rows, by, metric)
     n_runs = sum(row["n"] for row in rows)
     note = (f"{n_runs} runs under `{runs_root}`, grouped by {', '.join(f'`{k}`' for k in by) or 'nothing'}; "
-            f"IQM = interquartile mean over runs (fractional at n not a multiple of 4), CI = percentile "
-            f"bootstrap over runs ({n_resamples} resamples, seed {seed}"
+            f"IQM = interquartile mean over runs (scipy's trim_mean(x, 0.25), as rliable), CI = percentile "
+            f"bootstrap over runs (scipy.stats.bootstrap, {n_resamples} resamples, seed {seed}"
             + (f", stratified by {', '.join(stratify)}" if stratify else "") + ").\n\n")
     csv_path = write_csv(rows, out / "sweep.csv", by, metric)
     md_path = atomic_write_text(out / "sweep.md", note + table)

@@ -49,6 +49,37 @@ def test_episode_count_on_generic_env():
     assert metrics["normalized_return"] is None
 
 
+def _returns_summed_step_by_step(policy, env, n_episodes, reset_tensordict=None):
+    """The reference: each env's first episodes, their rewards added one step at a time."""
+    td = env.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
+    width = env.batch_size[0]
+    running, returns = torch.zeros(width), [[] for _ in range(width)]
+    quota = [n_episodes // width + (i < n_episodes % width) for i in range(width)]
+    while any(len(r) < q for r, q in zip(returns, quota)):
+        td, next_td = env.step_and_maybe_reset(policy(td))
+        running += td["next", "reward"].reshape(width)
+        done = td["next", "done"].reshape(width)
+        for i in done.nonzero().flatten().tolist():
+            if len(returns[i]) < quota[i]:
+                returns[i].append(running[i].item())
+        running[done] = 0
+        td = next_td
+    return torch.tensor([r for env_returns in returns for r in env_returns])
+
+
+@pytest.mark.parametrize("env_id", ["gym:Pendulum-v1", "doors"])
+def test_returns_summed_by_reward_sum_are_the_step_by_step_sums(env_id):
+    def run(summed_by):
+        env = make_env(env_id, num_envs=3, seed=0, **({"max_episode_steps": 25} if env_id != "doors" else {}))
+        policy = UniformRandomPolicy(env.action_spec_unbatched, torch.Generator().manual_seed(2))
+        returns = summed_by(policy, env, 7)
+        return returns[0] if isinstance(returns, tuple) else returns, env
+
+    returns, env = run(rollout_returns)
+    assert torch.equal(returns, run(_returns_summed_step_by_step)[0])  # bit for bit
+    assert "episode_reward" not in env.observation_spec.keys(True)  # the env itself gets no RewardSum
+
+
 # -- mode recovery ---------------------------------------------------------------------------------
 
 

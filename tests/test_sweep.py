@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from ilrl.cli import main as cli
-from ilrl.sweep import SweepError, bootstrap_ci, gather, iqm, iqm_weights, varying_keys
+from ilrl.sweep import SweepError, bootstrap_ci, gather, iqm, varying_keys
 
 ROOT = Path(__file__).resolve().parents[1]
 BC = ROOT / "recipes" / "bc" / "bc.py"
@@ -23,27 +23,61 @@ def test_iqm_closed_forms():
     assert iqm([7.0]) == 7.0
     assert iqm([1.0, 9.0]) == 5.0
     assert iqm([4.0, 1.0, 3.0, 2.0]) == pytest.approx(2.5)  # the middle two of four
-    # n = 5: the 25% / 75% cuts fall inside the 2nd and 4th runs' 1/5 masses: weights 0, .3, .4, .3, 0
-    assert iqm([10.0, 0.0, 1.0, 2.0, 1000.0]) == pytest.approx(0.3 * 1.0 + 0.4 * 2.0 + 0.3 * 10.0)
-    np.testing.assert_allclose(iqm_weights(5), [0.0, 0.3, 0.4, 0.3, 0.0], atol=1e-12)
-    np.testing.assert_allclose(iqm_weights(3), [1 / 6, 2 / 3, 1 / 6], atol=1e-12)
-    np.testing.assert_allclose(iqm_weights(8), [0, 0, 0.25, 0.25, 0.25, 0.25, 0, 0], atol=1e-12)
+    assert iqm([1.0, 2.0, 3.0]) == pytest.approx(2.0)  # n = 3: floor(3 / 4) = 0 runs cut, the mean
+    assert iqm([10.0, 0.0, 1.0, 2.0, 1000.0]) == pytest.approx((1.0 + 2.0 + 10.0) / 3)  # one cut at each end
     assert iqm(range(1, 9)) == pytest.approx(4.5)
-
-
-@pytest.mark.parametrize("n", range(1, 14))
-def test_iqm_weights_sum_to_one_and_are_symmetric(n):
-    weights = iqm_weights(n)
-    assert weights.sum() == pytest.approx(1.0) and (weights >= 0).all()
-    np.testing.assert_allclose(weights, weights[::-1], atol=1e-12)
+    with pytest.raises(ValueError, match="no values"):
+        iqm([])
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 5, 6, 7, 9, 10])
-def test_whole_run_trimming_matches_scipy(n):
+def test_iqm_is_scipys_trim_mean(n):
     from scipy.stats import trim_mean
 
     values = np.random.default_rng(n).normal(size=n) ** 3
-    assert iqm(values, fractional=False) == pytest.approx(trim_mean(values, 0.25))
+    assert iqm(values) == pytest.approx(trim_mean(values, 0.25))
+
+
+# The sweeps guide's 3-seed BC returns on noisy Pendulum (docs/guides/sweeps.md), by noise rate, and all
+# nine together (where the IQM trims two runs from each end); rliable 1.2.0's IQM and 95% interval
+# (percentile, 50,000 resamples) on them, printed by (SCORES as GUIDE_SCORES):
+#   python -c 'import numpy as np; from rliable import library as rly, metrics; s = {k: np.array(v)[:, None]
+#   for k, v in SCORES.items()}; p, ci = rly.get_interval_estimates(s, metrics.aggregate_iqm, reps=50000,
+#   random_state=np.random.RandomState(0)); print({k: (float(p[k]), *map(float, np.ravel(ci[k]))) for k in s})'
+GUIDE_SCORES = {"0": [-154.5, -166.4, -166.8], "0.2": [-535.4, -200.9, -352.2], "0.4": [-436.1, -486.7, -648.3]}
+GUIDE_SCORES["all"] = [score for scores in GUIDE_SCORES.values() for score in scores]
+RLIABLE = {"0": (-162.5666666666667, -166.8, -154.5), "0.2": (-362.8333333333333, -535.4, -200.9),
+           "0.4": (-523.6999999999999, -648.3, -436.1000000000001), "all": (-328.54, -496.06000000000006, -177.9)}
+
+
+def _rliable_live(scores):
+    try:
+        from rliable import library as rly
+        from rliable import metrics
+    except ImportError:
+        pytest.skip("rliable is not installed")
+    except Exception as error:  # an arch release that breaks on this pandas, say
+        pytest.skip(f"rliable does not import here: {error}")
+    score_dict = {k: np.array(v)[:, None] for k, v in scores.items()}
+    try:
+        point, interval = rly.get_interval_estimates(score_dict, metrics.aggregate_iqm, reps=50000,
+                                                     random_state=np.random.RandomState(0))
+    except TypeError as error:  # an arch release whose API rliable does not follow
+        pytest.skip(f"rliable's interval estimates do not run here: {error}")
+    return {k: (float(point[k]), float(interval[k][0]), float(interval[k][1])) for k in scores}
+
+
+@pytest.mark.parametrize("live", [False, True], ids=["recorded", "live"])
+def test_iqm_and_interval_agree_with_rliable(live):
+    figures = _rliable_live(GUIDE_SCORES) if live else RLIABLE
+    for noise, scores in GUIDE_SCORES.items():
+        rliable_iqm, rliable_low, rliable_high = figures[noise]
+        assert iqm(scores) == pytest.approx(rliable_iqm, rel=1e-12)
+        low, high = bootstrap_ci(scores, n_resamples=50000, seed=0)
+        spread = max(scores) - min(scores)
+        # Two percentile bootstraps of the same runs: equal up to their Monte Carlo error.
+        assert low == pytest.approx(rliable_low, abs=0.02 * spread)
+        assert high == pytest.approx(rliable_high, abs=0.02 * spread)
 
 
 # --- bootstrap -----------------------------------------------------------------------------------

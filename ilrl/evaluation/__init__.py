@@ -114,7 +114,8 @@ def normalized_return(value: float, expert_return: float, random_return: float) 
 def ranking_auc(scores: torch.Tensor, positive: torch.Tensor) -> float | None:
     """ROC AUC of ``scores`` for the ``positive`` samples against the others: the probability that
     a random positive scores above a random negative (ties count ½); None if either group is
-    empty. 0.5: no ranking; 1: every positive above every negative.
+    empty. 0.5: no ranking; 1: every positive above every negative. Computed as the Mann-Whitney
+    U of the positives over ``n_pos * n_neg`` (``scipy.stats.mannwhitneyu``).
 
     Example:
         >>> ranking_auc(torch.tensor([0.9, 0.1, 0.4, 0.3]), torch.tensor([True, False, True, False]))
@@ -124,11 +125,10 @@ def ranking_auc(scores: torch.Tensor, positive: torch.Tensor) -> float | None:
     n_pos, n_neg = int(positive.sum()), int((~positive).sum())
     if n_pos == 0 or n_neg == 0:
         return None
-    # Mann-Whitney: the positives' rank sum, with tied scores given their mean rank.
-    _, inverse, counts = scores.unique(return_inverse=True, return_counts=True)
-    mean_rank = counts.cumsum(0).double() - (counts.double() - 1) / 2
-    rank_sum = mean_rank[inverse][positive].sum()
-    return float((rank_sum - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
+    from scipy.stats import mannwhitneyu
+
+    u = mannwhitneyu(scores[positive].numpy(), scores[~positive].numpy(), method="asymptotic").statistic
+    return float(u / (n_pos * n_neg))
 
 
 def dip_and_recovery(values, *, recovered: float) -> tuple[int, int | None]:

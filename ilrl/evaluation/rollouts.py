@@ -6,10 +6,11 @@ from __future__ import annotations
 import torch
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModuleBase
-from torchrl.envs import EnvBase
+from torchrl.envs import EnvBase, RewardSum, TransformedEnv
 
 from ilrl.data import keys
 
+EPISODE_REWARD = "episode_reward"  # RewardSum's default out_key
 
 @torch.no_grad()
 def episode_quotas(n_episodes: int, width: int) -> torch.Tensor:
@@ -41,6 +42,9 @@ def rollout_returns(
     episodes from being over-represented: with 10 envs and 10 episodes every env gives exactly one
     episode (one per start state, e.g. Doors' start columns), however long each one lasts.
 
+    Returns are summed by TorchRL's ``RewardSum`` (its ``episode_reward``, read where an episode
+    ends), on a ``TransformedEnv`` around ``env``; ``env`` itself is left as it is.
+
     Raises:
         RuntimeError: an env had not ended its episodes within ``max_steps`` steps.
     """
@@ -48,24 +52,23 @@ def rollout_returns(
         raise ValueError(f"n_episodes must be at least 1, got {n_episodes}")
     if len(env.batch_size) > 1:
         raise ValueError(f"evaluation takes envs with at most one batch dimension, got {env.batch_size}")
-    td = env.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
+    summed = TransformedEnv(env, RewardSum(), auto_unwrap=False)
+    td = summed.reset(reset_tensordict.clone() if reset_tensordict is not None else None)
     width = env.batch_size[0] if env.batch_size else 1
     quota = episode_quotas(n_episodes, width)
-    running = torch.zeros(width)
     length = torch.zeros(width, dtype=torch.int64)
     returns: list[list[float]] = [[] for _ in range(width)]
     lengths: list[list[int]] = [[] for _ in range(width)]
     for _ in range(max_steps):
         td = policy(td)
-        td, next_td = env.step_and_maybe_reset(td)
-        running += td[keys.NEXT, keys.REWARD].reshape(width).cpu()
+        td, next_td = summed.step_and_maybe_reset(td)
         length += 1
         done = td[keys.NEXT, keys.DONE].reshape(width).cpu()
+        episode_return = td[keys.NEXT, EPISODE_REWARD].reshape(width).cpu()
         for i in done.nonzero().flatten().tolist():
             if len(returns[i]) < quota[i]:
-                returns[i].append(running[i].item())
+                returns[i].append(episode_return[i].item())
                 lengths[i].append(length[i].item())
-        running[done] = 0
         length[done] = 0
         if all(len(r) >= q for r, q in zip(returns, quota.tolist())):
             break
