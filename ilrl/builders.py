@@ -24,8 +24,15 @@ from ilrl.modules.from_config import (
 
 
 def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
-    """``demos.path`` (a saved set) or, when null, the zoo expert's demonstrations for ``env_id``;
-    then the first ``demos.n_trajectories`` trajectories and the first ``demos.n_transitions`` rows.
+    """``demos.path`` or, when null, the zoo expert's demonstrations for ``env_id``; then the first
+    ``demos.n_trajectories`` trajectories and the first ``demos.n_transitions`` rows.
+
+    ``demos.path`` is an ilrl set (a folder saved by :func:`~ilrl.data.save_demonstrations`), an
+    HDF5 file with D4RL keys (``.h5``/``.hdf5``), ``minari:<dataset-id>`` (a dataset under
+    Minari's ``MINARI_DATASETS_PATH``) or a local Minari dataset folder
+    (:func:`~ilrl.data.load_demonstrations`). float64 data is cast by the cast policy of
+    :mod:`ilrl.data.validate`; ``demos.float64_to_float32=true`` also casts values beyond
+    float32's range.
 
     Before anything trains, the set is checked against ``env_id``'s env (one copy, built and
     closed here): a set recorded on another env (its ``metadata.json`` ``env_name``), observations
@@ -37,13 +44,15 @@ def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
     from ilrl.experts import expert_demonstrations
 
     demos = dict(demos)
-    unknown = set(demos) - {"path", "n_trajectories", "n_transitions"}
+    known = ("path", "n_trajectories", "n_transitions", "float64_to_float32")
+    unknown = set(demos) - set(known)
     if unknown:
-        raise ValueError(f"unknown demos option(s) {sorted(unknown)}: expected path, n_trajectories, n_transitions")
+        raise ValueError(f"unknown demos option(s) {sorted(unknown)}: expected {', '.join(known)}")
     env = make_env(env_id)
     try:
         if demos.get("path"):
-            buffer = load_demonstrations(demos["path"], env=env, env_id=env_id)
+            buffer = load_demonstrations(demos["path"], env=env, env_id=env_id,
+                                         float64_to_float32=bool(demos.get("float64_to_float32")))
         else:
             buffer = expert_demonstrations(env_id)
             try:

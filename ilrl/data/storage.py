@@ -196,6 +196,11 @@ def read_group(folder: Path, group: str, files: dict[str, dict], *, check_digest
     return _assemble(arrays)
 
 
+# Entries of a TorchRL/tensordict meta.json that describe the TensorDict, not a field
+# (tensordict 0.15 adds "_format_version" and "_class").
+LEGACY_META_KEYS = ("shape", "device", "_type", "batch_size", "names", "_format_version", "_class")
+
+
 def read_legacy_group(folder: Path) -> TensorDict:
     """A TorchRL ``dumps`` folder (``storage/meta.json`` and ``.memmap`` files) read as a TensorDict,
     without opening its ``prefetch.pkl`` and without a memmap that could write back."""
@@ -215,7 +220,7 @@ def _legacy_arrays(storage: Path, prefix: tuple, arrays: dict) -> None:
     if not isinstance(meta, dict):
         raise DemonstrationError(f"{meta_path} must be a JSON object, got {json_kind(meta)}")
     for name, entry in meta.items():
-        if name in ("shape", "device", "_type", "batch_size", "names"):
+        if name in LEGACY_META_KEYS:
             continue
         if not isinstance(entry, dict) or not _SAFE_PATH.fullmatch(name) or "/" in name:
             raise DemonstrationError(f"{meta_path} entry {name!r} is not a field description")

@@ -6,7 +6,8 @@ defaults:
 env: doors
 seed: 0
 demos:
-  path: null            # a set saved by ilrl.data.save_demonstrations; null = the zoo expert (Doors: scripted)
+  path: null            # an ilrl set, an .hdf5 file (D4RL keys) or minari:<dataset-id>; null = the zoo expert (Doors: scripted)
+  float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null
   n_transitions: 240    # the Hands-On Imitation Learning blog's protocol: the first 240 pairs of the 15 ordered trajectories
   # Noisy demonstrations (ilrl.experts.build_noisy_demonstrations, the keys of recipes/rilco's demos.*):

@@ -9,6 +9,7 @@ seed: 0
 method: gail                  # gail: a classifier D's logit -> reward.form | airl: AIRLLoss (off-policy AIRL; SAC only)
 demos:
   path: null                  # null = the zoo expert's demonstrations
+  float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: 10
   n_transitions: null
 normalize: false             # true standardises by the expert's statistics: on InvertedPendulum one expert feature has std 0.014, so the learner's falling states become inputs of ~70 (see README)

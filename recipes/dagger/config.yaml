@@ -7,6 +7,7 @@ env: doors
 seed: 0
 demos:
   path: null
+  float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null
   n_transitions: 240    # start from the Hands-On blog's low-data set
 normalize: false

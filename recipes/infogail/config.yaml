@@ -8,6 +8,7 @@ env: doors-multimodal
 seed: 0
 demos:
   path: null
+  float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null         # doors-multimodal: 45 trajectories, each start through each door
   n_transitions: null
 normalize: false

@@ -126,3 +126,93 @@ def test_without_minari_the_error_names_the_extra(monkeypatch, small_demos, tmp_
     monkeypatch.setitem(sys.modules, "minari", None)
     with pytest.raises(ImportError, match=r"ilrl\[minari\]"):
         export_minari(small_demos, "doors-v0", root=tmp_path)
+
+
+# --- demos.path: Minari's own DataCollector, local folders, the env's spaces ----------------------
+def _collected_pendulum(root, monkeypatch, dataset_id="pendulum/random-v0", episodes=2, steps=20):
+    """A dataset made by Minari's DataCollector (as a user would) on Pendulum-v1, seeded random actions."""
+    pytest.importorskip("jax", reason="minari.DataCollector needs jax (ilrl[minari])")
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(root))
+    env = minari.DataCollector(gym.make("Pendulum-v1", max_episode_steps=steps))
+    env.action_space.seed(0)
+    for episode in range(episodes):
+        env.reset(seed=episode)
+        done = False
+        while not done:
+            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+            done = terminated or truncated
+    env.create_dataset(dataset_id, algorithm_name="random", author="ilrl tests", author_email="none@example.com",
+                       code_permalink="https://example.com", description="random Pendulum-v1 actions")
+    env.close()
+    return dataset_id
+
+
+def test_data_collector_dataset_through_demos_path(tmp_path, monkeypatch, caplog):
+    from ilrl.builders import build_demonstrations
+
+    dataset_id = _collected_pendulum(tmp_path, monkeypatch)
+    raw = minari.load_dataset(dataset_id)
+    assert next(raw.iterate_episodes()).rewards.dtype == np.float64  # Pendulum's rewards: Python floats
+    with caplog.at_level("INFO", logger="ilrl.data"):
+        demos = build_demonstrations("gym:Pendulum-v1", {"path": f"minari:{dataset_id}", "n_transitions": None})
+    td = demos[:]
+    assert len(td) == 40 and td["episode"].unique().tolist() == [0, 1]
+    assert td["next", "reward"].dtype == torch.float32 and td["next", "truncated"][[19, 39]].all()
+    np.testing.assert_allclose(td["next", "reward"][:20, 0].numpy(), next(raw.iterate_episodes()).rewards,
+                               rtol=2.0**-24)
+    assert demos.metadata["cast_on_load"] == {"next.reward": "float64 -> float32, rounded"}
+    assert demos.metadata["env_name"] == "gym:Pendulum-v1"  # from the dataset's env_spec
+    assert "next.reward: rounded" in caplog.text
+    # the same dataset as a local folder, and as its data/ folder
+    for folder in (tmp_path / dataset_id, tmp_path / dataset_id / "data"):
+        again = build_demonstrations("gym:Pendulum-v1", {"path": str(folder), "n_transitions": None})
+        assert torch.equal(again[:]["next", "reward"], td["next", "reward"])
+
+
+def test_data_collector_dataset_for_another_env_is_refused(tmp_path, monkeypatch):
+    from ilrl.builders import build_demonstrations
+
+    dataset_id = _collected_pendulum(tmp_path, monkeypatch)
+    with pytest.raises(DemonstrationError, match=r"env_name.*'gym:Pendulum-v1'.*gym:InvertedPendulum-v5"):
+        build_demonstrations("gym:InvertedPendulum-v5", {"path": f"minari:{dataset_id}"})
+
+
+def test_missing_minari_id_is_named_and_never_downloaded(tmp_path, monkeypatch):
+    from ilrl.builders import build_demonstrations
+
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(tmp_path))
+    with pytest.raises(FileNotFoundError, match=r"no Minari dataset 'absent/none-v0'.*minari download"):
+        build_demonstrations("gym:Pendulum-v1", {"path": "minari:absent/none-v0"})
+
+
+def test_hdf5_file_through_demos_path(tmp_path):
+    from ilrl.builders import build_demonstrations
+    from ilrl.data import export_hdf5
+    from ilrl.experts import expert_demonstrations
+
+    demos = expert_demonstrations("gym:Pendulum-v1", n_trajectories=2)
+    path = export_hdf5(demos, tmp_path / "pendulum.h5")
+    loaded = build_demonstrations("gym:Pendulum-v1", {"path": str(path), "n_transitions": None})
+    assert torch.equal(loaded[:]["action"], demos[:]["action"])
+    with pytest.raises(DemonstrationError, match="env_name"):
+        build_demonstrations("gym:InvertedPendulum-v5", {"path": str(path)})
+
+
+def test_export_records_the_env_so_minari_recovers_it(tmp_path, monkeypatch):
+    from ilrl.envs import make_env
+    from ilrl.experts import expert_demonstrations
+
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(tmp_path))
+    demos = expert_demonstrations("gym:Pendulum-v1", n_trajectories=2)
+    export_minari(demos, "pendulum/zoo-expert-v0", env=make_env("gym:Pendulum-v1"))
+    dataset = minari.load_dataset("pendulum/zoo-expert-v0")
+    recovered = dataset.recover_environment()
+    assert recovered.spec.id == "Pendulum-v1"
+    truth = gym.make("Pendulum-v1")
+    assert dataset.observation_space == truth.observation_space == recovered.observation_space  # bounded
+    assert dataset.action_space == truth.action_space
+    assert np.isfinite(dataset.observation_space.high).all()
+    again = import_minari("pendulum/zoo-expert-v0", env=make_env("gym:Pendulum-v1"))
+    assert torch.equal(again[:]["observation"], demos[:]["observation"])
+    recovered.close()
+    truth.close()

@@ -117,7 +117,8 @@ def test_absorb_takes_a_collector_batch(num_envs):
     env = make_env("goal-chain", num_envs=num_envs, seed=0)
     env.append_transform(AbsorbingStateTransform())
     frames = 20 * num_envs
-    collector = Collector(env, GoalChainExpert(), frames_per_batch=frames, total_frames=frames)
+    collector = Collector(env, GoalChainExpert(), frames_per_batch=frames, total_frames=frames,
+                          auto_register_policy_transforms=False)
     batch = next(iter(collector))
     collector.shutdown()
     assert batch.batch_size == (num_envs, 20)  # [1, T] or [B, T]

@@ -41,7 +41,8 @@ def test_collected_batches_equal_torchrl_wrapper(env_id, max_episode_steps, trac
     weights = torch.randn(reference.observation_spec["observation"].shape[-1], reference.action_spec.shape[-1])
     policy = TensorDictModule(lambda obs: torch.tanh(0.7 * obs @ weights), ["observation"], ["action"])
     ends = 0
-    options = dict(frames_per_batch=150, total_frames=450, track_traj_ids=track_traj_ids)
+    options = dict(frames_per_batch=150, total_frames=450, track_traj_ids=track_traj_ids,
+                   auto_register_policy_transforms=False)
     generic_steps = []
     env.step = lambda tensordict: generic_steps.append(1) or type(env).step(env, tensordict)
     for expected, got in zip(Collector(reference, policy, **options), Collector(env, policy, **options), strict=True):

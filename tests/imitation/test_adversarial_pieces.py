@@ -96,7 +96,7 @@ def test_ppo_anneal_lr_falls_linearly_to_zero_and_resumes():
     env = DoorsEnv(4)
     actor, critic = make_actor(225, env.action_spec_unbatched), make_value(225)
     ppo = PPOUpdater(actor, critic, epochs=1, minibatch_size=64, lr=1e-3, anneal_lr=True, total_updates=4)
-    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1)))
+    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1, auto_register_policy_transforms=False)))
     lrs = []
     for _ in range(4):
         ppo.update(batch.clone())
@@ -119,7 +119,7 @@ def test_ppo_critic_only_update_leaves_the_policy_and_trains_the_critic():
     env = DoorsEnv(4)
     actor, critic = make_actor(225, env.action_spec_unbatched), make_value(225)
     ppo = PPOUpdater(actor, critic, epochs=2, minibatch_size=32, lr=1e-2)
-    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1)))
+    batch = next(iter(Collector(env, actor, frames_per_batch=64, total_frames=-1, auto_register_policy_transforms=False)))
     policy_before = [p.detach().clone() for p in actor.parameters()]
     critic_before = [p.detach().clone() for p in critic.parameters()]
     stats = ppo.update(batch.clone(), critic_only=True)
