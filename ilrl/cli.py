@@ -100,6 +100,20 @@ def main(argv: list[str] | None = None) -> int:
     gather.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
     gather.add_argument("--stratify", nargs="*", default=None,
                         help="config keys to resample within (e.g. env, when a group spans envs)")
+    repro = sub.add_parser("reproduce", help="re-run the results registry's rows (experiments/registry/*.yaml): "
+                           "--check compares them with the published figures, --update rewrites them")
+    repro.add_argument("--study", action="append", help="only this study (repeatable)")
+    repro.add_argument("--row", action="append", help="only this row, <study>:<id> or <id> (repeatable)")
+    repro.add_argument("--tag", action="append", help="only rows with this tag, e.g. cheap (repeatable: all of them)")
+    repro.add_argument("--jobs", type=int, default=1, help="runs at a time (default 1)")
+    repro.add_argument("--check", action="store_true", help="exit with status 1 when a row drifted or failed")
+    repro.add_argument("--update", action="store_true", help="write the re-runs into their rows, with the commit, "
+                       "and regenerate the pages' tables")
+    repro.add_argument("--list", action="store_true", help="list the selected rows and the time estimate; run nothing")
+    repro.add_argument("--tables", action="store_true", help="regenerate the pages' tables from the registry; run nothing")
+    repro.add_argument("--out", default="runs/reproduce", help="where the runs go (default runs/reproduce)")
+    repro.add_argument("--root", default=".", help="the repository root (default: the current folder)")
+    repro.add_argument("--no-progress", action="store_true", help="no progress bar")
     curves = sub.add_parser("curves", help="learning curves of runs, grouped: ilrl curves OUT.png "
                             "--group LABEL ENV_STEPS_PER_STEP RUN_DIR [RUN_DIR ...] [--group ...]")
     curves.add_argument("out", help="the picture to write (PNG)")
@@ -128,6 +142,16 @@ def main(argv: list[str] | None = None) -> int:
         if args.seeds < 1:
             parser.error("--seeds must be at least 1")
         doors_table(seeds=args.seeds, out_dir=args.out, rows=args.row, extra=args.overrides, everything=args.all)
+    elif args.command == "reproduce":
+        from ilrl.reproduce import RegistryError
+        from ilrl.reproduce import main as reproduce_main
+
+        if args.jobs < 1:
+            parser.error("--jobs must be at least 1")
+        try:
+            return reproduce_main(args)
+        except RegistryError as error:
+            parser.error(str(error))
     elif args.command == "zoo":
         from ilrl.experts import shipped_envs
         from ilrl.experts.train import train_expert

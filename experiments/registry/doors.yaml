@@ -1,0 +1,686 @@
+study: doors
+title: Doors (Hands-On Imitation Learning)
+rows:
+  expert:
+    label: Expert (scripted)
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: Expert (scripted)}
+      key: per_seed
+    value: {mean: 16.33, std: 0.0}
+    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: 16.33 ± 1.97}
+  expert.episode_std:
+    label: 'Expert (scripted): episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: Expert (scripted)}
+      key: episode_std
+    value: {mean: 1.97, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  expert.normalised:
+    label: 'Expert (scripted): normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: Expert (scripted)}
+      key: normalized_return
+    value: {mean: 1.0, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  bc-grid:
+    label: BC, grid encoding
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, grid encoding'}
+      key: per_seed
+    value: {mean: 11.334, std: 0.11908}
+    per_seed: [11.3, 11.3, 11.3, 11.23, 11.54]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: 11.49 ± 5.34, overrides: '(none: grid encoding)', blog_short: BC 11.49}
+  bc-grid.episode_std:
+    label: 'BC, grid encoding: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, grid encoding'}
+      key: episode_std
+    value: {mean: 5.4, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  bc-grid.normalised:
+    label: 'BC, grid encoding: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, grid encoding'}
+      key: normalized_return
+    value: {mean: 0.644, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ent-grid:
+    label: BC with entropy 0.5, grid
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, grid'}
+      key: per_seed
+    value: {mean: 10.84, std: 0.0}
+    per_seed: [10.84, 10.84, 10.84, 10.84, 10.84]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: 11.56 ± 5.32, overrides: '`loss.entropy_coef=0.5`', blog_short: BC+entropy 11.56}
+  bc-ent-grid.episode_std:
+    label: 'BC with entropy 0.5, grid: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, grid'}
+      key: episode_std
+    value: {mean: 5.77, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ent-grid.normalised:
+    label: 'BC with entropy 0.5, grid: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, grid'}
+      key: normalized_return
+    value: {mean: 0.61, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ego:
+    label: BC, egocentric encoding
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, egocentric encoding'}
+      key: per_seed
+    value: {mean: 14.754, std: 0.409976}
+    per_seed: [15.07, 14.11, 14.59, 15.07, 14.93]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: 11.49 ± 5.34, overrides: '`policy.encoding=egocentric`', blog_short: —}
+  bc-ego.episode_std:
+    label: 'BC, egocentric encoding: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, egocentric encoding'}
+      key: episode_std
+    value: {mean: 2.57, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ego.normalised:
+    label: 'BC, egocentric encoding: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC, egocentric encoding'}
+      key: normalized_return
+    value: {mean: 0.888, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ent-ego:
+    label: BC with entropy 0.5, egocentric
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, egocentric'}
+      key: per_seed
+    value: {mean: 12.188, std: 0.364376}
+    per_seed: [12.77, 12.3, 12.07, 11.9, 11.9]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells:
+      blog: 11.56 ± 5.32
+      overrides: '`policy.encoding=egocentric loss.entropy_coef=0.5`'
+      blog_short: —
+  bc-ent-ego.episode_std:
+    label: 'BC with entropy 0.5, egocentric: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, egocentric'}
+      key: episode_std
+    value: {mean: 4.94, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  bc-ent-ego.normalised:
+    label: 'BC with entropy 0.5, egocentric: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'BC with entropy 0.5, egocentric'}
+      key: normalized_return
+    value: {mean: 0.705, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  dagger-grid:
+    label: DAgger (6 rounds x 480 steps), grid
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'DAgger (6 rounds x 480 steps), grid'}
+      key: per_seed
+    value: {mean: 16.084, std: 0.136125}
+    per_seed: [15.98, 16.17, 15.94, 16.27, 16.06]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: —, overrides: '(none: grid encoding)', env_steps: '2880'}
+  dagger-grid.episode_std:
+    label: 'DAgger (6 rounds x 480 steps), grid: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'DAgger (6 rounds x 480 steps), grid'}
+      key: episode_std
+    value: {mean: 2.08, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  dagger-grid.normalised:
+    label: 'DAgger (6 rounds x 480 steps), grid: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'DAgger (6 rounds x 480 steps), grid'}
+      key: normalized_return
+    value: {mean: 0.982, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  dagger-ego:
+    label: DAgger (6 rounds x 480 steps), egocentric
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: DAgger (6 rounds x 480 steps), egocentric
+      key: per_seed
+    value: {mean: 16.33, std: 0.0}
+    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: —, overrides: '`policy.encoding=egocentric`', env_steps: '2880'}
+  dagger-ego.episode_std:
+    label: 'DAgger (6 rounds x 480 steps), egocentric: episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: DAgger (6 rounds x 480 steps), egocentric
+      key: episode_std
+    value: {mean: 1.97, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  dagger-ego.normalised:
+    label: 'DAgger (6 rounds x 480 steps), egocentric: normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: DAgger (6 rounds x 480 steps), egocentric
+      key: normalized_return
+    value: {mean: 1.0, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  maxent-goal:
+    label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
+      key: per_seed
+    value: {mean: 16.33, std: 0.0}
+    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: —}
+  maxent-goal.episode_std:
+    label: 'MaxEnt IRL (tabular, exact; cell + goal-offset features): episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
+      key: episode_std
+    value: {mean: 1.97, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  maxent-goal.normalised:
+    label: 'MaxEnt IRL (tabular, exact; cell + goal-offset features): normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
+      key: normalized_return
+    value: {mean: 1.0, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  maxent-cells:
+    label: MaxEnt IRL (tabular, exact; cell features)
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell features)
+      key: per_seed
+    value: {mean: 10.33, std: 0.0}
+    per_seed: [10.33, 10.33, 10.33, 10.33, 10.33]
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+    cells: {blog: —}
+  maxent-cells.episode_std:
+    label: 'MaxEnt IRL (tabular, exact; cell features): episode std'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell features)
+      key: episode_std
+    value: {mean: 3.69, std: 0.0}
+    tolerance: 0.05
+    commit: 98fc41d
+    tags: [cheap]
+  maxent-cells.normalised:
+    label: 'MaxEnt IRL (tabular, exact; cell features): normalised'
+    command: ilrl main --seeds 5
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where:
+        label: MaxEnt IRL (tabular, exact; cell features)
+      key: normalized_return
+    value: {mean: 0.573, std: 0.0}
+    tolerance: 0.005
+    commit: 98fc41d
+    tags: [cheap]
+  ppo:
+    label: PPO, env reward
+    command: python recipes/ppo/ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 15.612, std: 0.8171}
+    per_seed: [16.27, 16.13, 14.4, 16.13, 15.13]
+    robust: {k: 5}
+    tolerance: 0.8
+    commit: 9bb5b7d
+    tags: [slow]
+    cells: {blog: 15.26 ± 3.03, overrides: (none), method: 'PPO, env reward (`recipes/ppo/ppo.py`)', episode_std: '2.57'}
+  dqn:
+    label: DQN, env reward
+    command: python recipes/dqn/dqn.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 15.56, std: 0.2418}
+    per_seed: [15.53, 15.78, 15.17, 15.54, 15.74]
+    robust: {k: 5}
+    tolerance: 0.3
+    commit: 9bb5b7d
+    tags: [slow]
+    cells: {blog: 15.15 ± 4.42, overrides: (none), method: 'DQN, env reward (`recipes/dqn/dqn.py`)', episode_std: '2.27'}
+  gail-grid:
+    label: GAIL-PPO, flat grid
+    command: python recipes/gail/gail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 6.63, std: 0.0}
+    per_seed: [6.63]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 452d08a
+    tags: [slow]
+    cells:
+      blog: 12.07 ± 3.42
+      overrides: '(none: flat grid)'
+      method: GAIL-PPO (`recipes/gail/gail_ppo.py`)
+      readme_overrides: '(none: flat grid, logistic, no warm start)'
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+  gail-gp-warm:
+    label: GAIL-PPO, gradient penalty + BC warm start
+    command: python recipes/gail/gail_ppo.py discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 10.31, std: 0.0}
+    per_seed: [10.31]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 452d08a
+    tags: [slow]
+    cells:
+      blog: 12.07 ± 3.42
+      overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
+      method: GAIL-PPO, gradient penalty + BC warm start
+      readme_overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+  gail-ego-cold:
+    label: GAIL-PPO, egocentric
+    command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 10.89, std: 0.0}
+    per_seed: [10.89]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 452d08a
+    tags: [slow]
+    cells:
+      blog: 12.07 ± 3.42
+      overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
+      method: GAIL-PPO, egocentric
+      readme_overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+  gail-ego:
+    label: GAIL-PPO, egocentric + BC warm start
+    command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
+      bc_warm_start.updates=2000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 13.37, std: 0.9366}
+    per_seed: [14.54, 12.77, 13.8, 13.61, 12.13]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 29b7eeb
+    tags: [slow]
+    cells:
+      blog: 12.07 ± 3.42
+      overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
+      method: GAIL-PPO
+      readme_overrides: the same `+ bc_warm_start.updates=2000`
+    note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
+      10.56 at the end, 14.39 ten iterations earlier (row gail-ego-seed0).'
+  gail-ego-seed0:
+    label: GAIL-PPO, egocentric + BC warm start, seed 0 re-run
+    command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
+      bc_warm_start.updates=2000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 10.56, std: 0.0}
+    per_seed: [10.56]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 9dc9977
+    tags: [slow]
+    cells:
+      blog: 12.07 ± 3.42
+      overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
+      method: GAIL-PPO, seed 0 re-run
+    note: 'The re-run of seed 0 on main at 9dc9977: its last evaluation is 10.56, the evaluation ten iterations earlier 14.39,
+      and the last ten evaluations lie between 12 and 15.'
+  airl-grid:
+    label: AIRL-PPO, flat grid
+    command: python recipes/airl/airl_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 9.7967, std: 0.3612}
+    per_seed: [10.08, 9.39, 9.92]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: b15f37d
+    tags: [slow]
+    cells: {blog: 10.74 ± 4.27, overrides: '(none: flat grid)', method: AIRL-PPO (`recipes/airl/airl_ppo.py`)}
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+  airl-ego:
+    label: AIRL-PPO, egocentric + BC warm start
+    command: python recipes/airl/airl_ppo.py policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric
+      bc_warm_start.updates=2000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 13.124, std: 1.3342}
+    per_seed: [11.77, 11.65, 13.63, 14.0, 14.57]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 29b7eeb
+    tags: [slow]
+    cells:
+      blog: 10.74 ± 4.27
+      overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
+      method: AIRL-PPO
+    note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
+      14.93 (row airl-ego-seed0).'
+  airl-ego-seed0:
+    label: AIRL-PPO, egocentric + BC warm start, seed 0 re-run
+    command: python recipes/airl/airl_ppo.py policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric
+      bc_warm_start.updates=2000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 14.93, std: 0.0}
+    per_seed: [14.93]
+    robust: {k: 5}
+    tolerance: 2.0
+    commit: 9dc9977
+    tags: [slow]
+    cells:
+      blog: 10.74 ± 4.27
+      overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
+      method: AIRL-PPO, seed 0 re-run
+    note: The re-run of seed 0 on main at 9dc9977 (published 11.77 at 29b7eeb).
+  ppo-airl-g:
+    label: PPO on AIRL's learned g (seed 1's)
+    command: python recipes/ppo/ppo.py reward_model=runs/airl_ego/seed1 policy.encoding=egocentric critic.encoding=egocentric
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 9.33, std: 0.0}
+    per_seed: [9.33]
+    tolerance: 2.0
+    commit: 29b7eeb
+    tags: [slow]
+    cells:
+      blog: —
+      overrides: '`python recipes/ppo/ppo.py reward_model=runs/airl_ego/seed1 policy.encoding=egocentric critic.encoding=egocentric`'
+      method: PPO on AIRL's learned g (seed 1's)
+    note: Needs the AIRL egocentric run of seed 1 in runs/airl_ego/seed1 (row airl-ego), so ilrl reproduce does not run it
+      on its own.
+    reproducible: false
+tables:
+  bc-dagger:
+    columns:
+    - {header: method, field: label}
+    - {header: return (mean over seeds), field: mean, format: .2f, align: right}
+    - {header: std over seeds, field: std, format: .2f, align: right}
+    - header: episode std
+      field: mean
+      format: .2f
+      of: .episode_std
+      align: right
+    - header: normalised
+      field: mean
+      format: .3f
+      of: .normalised
+      align: right
+    - {header: seeds, field: n_seeds, align: right}
+    - {header: the blog post, field: cells.blog, align: right}
+    - {header: measured at, field: commit}
+    rows: [expert, bc-grid, bc-ent-grid, bc-ego, bc-ent-ego, dagger-grid, dagger-ego, maxent-goal, maxent-cells]
+  rl-adversarial:
+    columns:
+    - {header: method, field: cells.method}
+    - {header: overrides, field: cells.overrides}
+    - {header: seeds, field: seeds}
+    - {header: last evaluation (mean ± std over seeds), template: '**{mean:.2f}** ± {std:.2f}', align: right}
+    - {header: mean of the last 5 evaluations, template: '{robust.mean:.2f} ± {robust.std:.2f}', empty: not recorded, align: right}
+    - {header: the blog post, field: cells.blog, align: right}
+    - {header: measured at, field: commit}
+    rows: [ppo, dqn, gail-grid, gail-ego, gail-ego-seed0, airl-grid, airl-ego, airl-ego-seed0, ppo-airl-g]
+  bc-readme:
+    columns:
+    - {header: overrides, field: cells.overrides}
+    - {header: seeds 0–4, field: per_seed, format: .2f}
+    - {header: mean, field: mean, format: .2f, align: right}
+    - {header: the blog post, field: cells.blog_short, align: right}
+    - {header: measured at, field: commit}
+    rows: [bc-grid, bc-ent-grid, bc-ego, bc-ent-ego]
+  dagger-readme:
+    columns:
+    - {header: overrides, field: cells.overrides}
+    - {header: seeds 0–4, field: per_seed, format: .2f}
+    - {header: mean, field: mean, format: .2f, align: right}
+    - {header: env steps, field: cells.env_steps, align: right}
+    - {header: measured at, field: commit}
+    rows: [dagger-grid, dagger-ego]
+  ppo-readme:
+    columns:
+    - {header: seeds 0–4, field: per_seed, format: .2f}
+    - header: mean
+      field: mean
+      format: .2f
+      bold: true
+      align: right
+    - {header: std over seeds, field: std, format: .2f, align: right}
+    - {header: episode std, field: cells.episode_std, align: right}
+    - header: mean of the last 5 evaluations
+      field: robust.mean
+      format: .2f
+      empty: not recorded
+      align: right
+    - {header: measured at, field: commit}
+    rows: [ppo]
+  dqn-readme:
+    columns:
+    - {header: seeds 0–4, field: per_seed, format: .2f}
+    - header: mean
+      field: mean
+      format: .2f
+      bold: true
+      align: right
+    - {header: std over seeds, field: std, format: .2f, align: right}
+    - {header: episode std, field: cells.episode_std, align: right}
+    - header: mean of the last 5 evaluations
+      field: robust.mean
+      format: .2f
+      empty: not recorded
+      align: right
+    - {header: measured at, field: commit}
+    rows: [dqn]
+  gail-readme:
+    columns:
+    - {header: overrides, field: cells.readme_overrides}
+    - {header: seeds, field: seeds}
+    - {header: 'last evaluation, per seed', field: per_seed, format: .2f}
+    - {header: mean ± std, template: '**{mean:.2f}** ± {std:.2f}', align: right}
+    - header: mean of the last 5 evaluations
+      field: robust.mean
+      format: .2f
+      empty: not recorded
+      align: right
+    - {header: measured at, field: commit}
+    rows: [gail-grid, gail-gp-warm, gail-ego-cold, gail-ego, gail-ego-seed0]
+  airl-readme:
+    columns:
+    - {header: command, field: command}
+    - {header: seeds, field: seeds}
+    - {header: 'last evaluation, per seed', field: per_seed, format: .2f}
+    - {header: mean ± std, template: '**{mean:.2f}** ± {std:.2f}', align: right}
+    - header: mean of the last 5 evaluations
+      field: robust.mean
+      format: .2f
+      empty: not recorded
+      align: right
+    - {header: measured at, field: commit}
+    rows: [airl-grid, airl-ego, airl-ego-seed0, ppo-airl-g]

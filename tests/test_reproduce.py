@@ -1,0 +1,204 @@
+"""The results registry (experiments/registry/*.yaml) and ``ilrl reproduce``: the schema's errors,
+a drifted row failing ``--check``, a holding one passing, ``--update`` rewriting atomically, and the
+pages' tables equal to what the registry generates."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from ilrl import reproduce as rp
+from ilrl.cli import main as cli
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# A fake command: writes metrics.json with return_mean = seed + OFFSET (argv: OFFSET, seed, run_dir).
+FAKE = (f"{sys.executable} -c \"import json, pathlib, sys; o, s, d = sys.argv[1:]; "
+        "pathlib.Path(d, 'metrics.json').write_text(json.dumps({'return_mean': float(s) + float(o)}))\"")
+
+
+def _row(**change) -> dict:
+    row = {"label": "fake", "command": FAKE + " 10 {seed}", "run_args": "{run_dir}", "seeds": [0, 1],
+           "metric": {"key": "return_mean"}, "value": {"mean": 10.5, "std": 0.7071}, "per_seed": [10.0, 11.0],
+           "tolerance": 0.1, "commit": "abc1234", "tags": ["cheap"], "duration_s": 2.0}
+    row.update(change)
+    return row
+
+
+def _repo(tmp_path: Path, rows: dict, tables: dict | None = None, page: str | None = None) -> Path:
+    (tmp_path / "experiments" / "registry").mkdir(parents=True)
+    data = {"study": "toy", "rows": rows}
+    if tables:
+        data["tables"] = tables
+    (tmp_path / "experiments" / "registry" / "toy.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+    if page is not None:
+        (tmp_path / "docs").mkdir()
+        (tmp_path / "docs" / "page.md").write_text(page)
+    return tmp_path
+
+
+def _load_row(row: dict, tmp_path: Path):
+    return rp.load_study(_repo(tmp_path, {"r": row}) / "experiments" / "registry" / "toy.yaml")
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"tolerence": 0.1}, "unknown field 'tolerence' (did you mean 'tolerance'?)"),
+    ({"seeds": [0, 1.5]}, "seeds: expects a list of integers"),
+    ({"seeds": []}, "seeds: expects a list of integers"),
+    ({"per_seed": [1.0]}, "per_seed: 1 values for 2 seeds"),
+    ({"tolerance": -1}, "tolerance: expects a number >= 0"),
+    ({"metric": {"key": "x", "aggregate": "median"}}, "metric.aggregate: expects one of last, last_k"),
+    ({"metric": {"aggregate": "last_k"}}, "metric.k: expects an integer >= 1"),
+    ({"metric": {"kee": "x"}}, "metric.kee: unknown field (did you mean 'key'?)"),
+    ({"value": {"mean": "high"}}, "value: expects a mapping with a number mean"),
+    ({"robust": {"k": 0}}, "robust.k: expects an integer >= 1"),
+    ({"tags": "cheap"}, "tags: expects a list of strings"),
+    ({"reproducible": "no"}, "reproducible: expects true or false"),
+])
+def test_a_bad_field_is_named(tmp_path, change, message):
+    with pytest.raises(rp.RegistryError) as error:
+        _load_row(_row(**change), tmp_path)
+    assert "row 'r'" in str(error.value) and message in str(error.value)
+
+
+def test_a_missing_field_and_a_bad_table_are_named(tmp_path):
+    row = _row()
+    del row["commit"]
+    with pytest.raises(rp.RegistryError, match="row 'r': missing commit"):
+        _load_row(row, tmp_path / "a")
+    bad = {"t": {"columns": [{"header": "x", "field": "meen"}], "rows": ["r"]}}
+    with pytest.raises(rp.RegistryError, match="table 't': columns\\[0\\]: unknown field 'meen' \\(did you mean 'mean'"):
+        rp.load_study(_repo(tmp_path / "b", {"r": _row()}, bad) / "experiments" / "registry" / "toy.yaml")
+    missing = {"t": {"columns": [{"header": "x", "field": "mean"}], "rows": ["s"]}}
+    with pytest.raises(rp.RegistryError, match="table 't': rows: no row 's'"):
+        rp.load_study(_repo(tmp_path / "c", {"r": _row()}, missing) / "experiments" / "registry" / "toy.yaml")
+
+
+def _reproduce(repo: Path, *args: str) -> int:
+    return cli(["reproduce", "--root", str(repo), "--out", str(repo / "runs"), "--no-progress", *args])
+
+
+def test_a_holding_row_passes_the_check(tmp_path, capsys):
+    repo = _repo(tmp_path, {"r": _row()})
+    assert _reproduce(repo, "--check") == 0
+    out = capsys.readouterr().out
+    assert "| toy:r | 10.5 | 10.5 | +0 | 0.1 |" in out and "1 holds, 0 drifted, 0 failed" in out
+
+
+def test_a_drifted_row_fails_the_check(tmp_path, capsys):
+    repo = _repo(tmp_path, {"r": _row(command=FAKE + " 12 {seed}"), "ok": _row()})
+    assert _reproduce(repo, "--check") == 1
+    out = capsys.readouterr().out
+    assert "| toy:r | 10.5 | 12.5 | +2 | 0.1 |" in out and "drifted" in out and "1 holds, 1 drifted" in out
+    # without --check the table is printed and the exit status is 0
+    assert _reproduce(repo, "--row", "r") == 0
+
+
+def test_a_failing_command_fails_the_check(tmp_path, capsys):
+    repo = _repo(tmp_path, {"r": _row(command=f"{sys.executable} -c \"raise SystemExit(3)\" {{seed}}")})
+    assert _reproduce(repo, "--check") == 1
+    assert "failed: exit status 3" in capsys.readouterr().out
+
+
+def test_rows_are_selected_by_study_row_and_tag(tmp_path, capsys):
+    repo = _repo(tmp_path, {"a": _row(), "b": _row(tags=["slow"], duration_s=600.0)})
+    studies = rp.load_registry(repo)
+    assert [r.id for r in rp.select_rows(studies, tag=["slow"])] == ["b"]
+    assert [r.id for r in rp.select_rows(studies, row=["toy:a"])] == ["a"]
+    assert rp.estimate_s(rp.select_rows(studies), jobs=2) == 301.0
+    with pytest.raises(rp.RegistryError, match="--study dors: no such study"):
+        rp.select_rows(studies, study=["dors"])
+    assert _reproduce(repo, "--list", "--tag", "slow") == 0
+    assert "recorded wall time 10.0 min" in capsys.readouterr().out
+
+
+def test_update_rewrites_the_rows_it_ran_atomically(tmp_path, monkeypatch):
+    repo = _repo(tmp_path, {"r": _row(command=FAKE + " 12 {seed}"), "other": _row(tags=["slow"])},
+                 {"t": {"columns": [{"header": "m", "template": "{mean:.2f} ± {std:.2f} at {commit}"}], "rows": ["r"]}},
+                 page="# Page\n\n<!-- registry:toy:t -->\nstale\n<!-- /registry -->\n\nafter\n")
+    before = (repo / "experiments" / "registry" / "toy.yaml").read_text()
+    writes = []
+    real = rp.save_study
+
+    def spy(study):
+        writes.append(study.path)
+        return real(study)
+
+    monkeypatch.setattr(rp, "save_study", spy)
+    monkeypatch.setattr(rp, "current_commit", lambda root=".": "def5678")
+    assert _reproduce(repo, "--update", "--tag", "cheap", "--jobs", "2") == 0
+    study = rp.load_study(repo / "experiments" / "registry" / "toy.yaml")
+    row = study.rows["r"]
+    assert row.per_seed == [12.0, 13.0] and row.value["mean"] == 12.5 and row.commit == "def5678"
+    assert study.rows["other"].commit == "abc1234"  # not selected, not touched
+    assert writes == [repo / "experiments" / "registry" / "toy.yaml"]
+    # atomic: no temporary file left beside it, and the file was replaced, not edited in place
+    assert [p.name for p in (repo / "experiments" / "registry").iterdir()] == ["toy.yaml"]
+    assert (repo / "experiments" / "registry" / "toy.yaml").read_text() != before
+    assert "| 12.50 ± 0.71 at def5678 |" in (repo / "docs" / "page.md").read_text()
+    assert (repo / "docs" / "page.md").read_text().endswith("<!-- /registry -->\n\nafter\n")
+    assert rp.check_tables(repo) == []
+
+
+def test_a_failed_write_leaves_the_file_as_it_was(tmp_path, monkeypatch):
+    repo = _repo(tmp_path, {"r": _row()})
+    path = repo / "experiments" / "registry" / "toy.yaml"
+    before = path.read_text()
+    study = rp.load_study(path)
+    study.rows["r"].commit = "0000000"
+
+    def broken(*args, **kwargs):
+        raise OSError("disk full")
+
+    monkeypatch.setattr("os.replace", broken)
+    with pytest.raises(OSError):
+        rp.save_study(study)
+    assert path.read_text() == before and [p.name for p in path.parent.iterdir()] == ["toy.yaml"]
+
+
+def test_a_stale_table_is_found(tmp_path):
+    repo = _repo(tmp_path, {"r": _row()}, {"t": {"columns": [{"header": "m", "field": "mean", "format": ".1f"}],
+                                                 "rows": ["r"]}},
+                 page="<!-- registry:toy:t -->\n| m |\n|---|\n| 9.9 |\n<!-- /registry -->\n")
+    assert rp.check_tables(repo) == ["docs/page.md"]
+    rp.write_tables(repo)
+    assert rp.check_tables(repo) == []
+    assert "| 10.5 |" in (repo / "docs" / "page.md").read_text()
+
+
+def test_the_last_k_evaluations(tmp_path):
+    run = tmp_path / "run"
+    (run / "logs" / "scalars" / "eval").mkdir(parents=True)
+    (run / "logs" / "scalars" / "eval" / "return_mean.csv").write_text("1,10\n2,20\n3,14\n4,16\n")
+    assert rp.final_score(run, k=3) == pytest.approx((20 + 14 + 16) / 3)
+    assert rp.final_score(run, k=10) == pytest.approx(15.0)
+    row = rp.Row.from_dict("r", _row(metric={"aggregate": "last_k", "k": 2}))
+    assert rp.read_metric(row, run) == pytest.approx(15.0)
+
+
+def test_the_registry_loads_and_the_pages_equal_it():
+    studies = rp.load_registry(ROOT)
+    assert {"doors"} <= set(studies)
+    for study in studies.values():
+        for row in study.rows.values():
+            assert row.tags, f"{study.name}:{row.id} has no tags (cheap or slow)"
+            assert "cheap" in row.tags or "slow" in row.tags, f"{study.name}:{row.id}: neither cheap nor slow"
+    stale = rp.check_tables(ROOT, studies)
+    assert not stale, f"tables differ from the registry in {stale}: run `ilrl reproduce --tables`"
+
+
+def test_every_block_names_a_table():
+    text = "\n".join(p.read_text() for p in rp._pages(ROOT))
+    blocks = rp.START.findall(text)
+    assert blocks and text.count(rp.END) == len(blocks)
+
+
+def test_the_command_line_reports_a_bad_registry(tmp_path):
+    repo = _repo(tmp_path, {"r": _row(tolerance="tight")})
+    done = subprocess.run([sys.executable, "-m", "ilrl", "reproduce", "--root", str(repo), "--list"],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert done.returncode == 2 and "row 'r': tolerance: expects a number >= 0" in done.stderr
