@@ -258,8 +258,8 @@ class Row:
         return "{seed}" in self.command
 
     def shown_command(self) -> str:
-        """The command as a page prints it: ``{seed}`` as ``S``."""
-        return self.command.replace("{seed}", "S")
+        """The command as a page prints it: ``{seed}`` as ``S``, ``{run_dir}`` as ``runs/<study>``."""
+        return self.command.replace("{seed}", "S").replace("{run_dir}", f"runs/{self.study}")
 
     def to_dict(self, defaults: Mapping | None = None) -> dict[str, Any]:
         """The row's fields as the file stores them (fields equal to the study's defaults left out)."""
@@ -543,11 +543,13 @@ def _resolve(name: str, row: Row | None, line: Mapping[str, str], studies: Mappi
         return _expand(line[name[5:]], row, {}, studies, where)
     if ":" in name:  # <study>:<row>.<field>
         study_name, _, rest = name.partition(":")
-        row_id, _, field_name = rest.partition(".")
         other = studies.get(study_name)
-        if other is None or row_id not in other.rows:
-            raise RegistryError(f"{where}: {{{name}}}: no row {row_id!r} in study {study_name!r}")
-        return _namespace(other.rows[row_id]).get(field_name or "mean")
+        parts = rest.split(".")
+        # row ids may hold dots (bc.episode_std): the longest prefix that is a row is the row
+        for cut in range(len(parts), 0, -1):
+            if other is not None and ".".join(parts[:cut]) in other.rows:
+                return _namespace(other.rows[".".join(parts[:cut])]).get(".".join(parts[cut:]) or "mean")
+        raise RegistryError(f"{where}: {{{name}}}: no such row in study {study_name!r}")
     if row is None:
         raise RegistryError(f"{where}: {{{name}}} needs a row")
     return _namespace(row).get(name)
@@ -702,14 +704,19 @@ def _lookup(data, key: str, where: Mapping | None, path: Path):
     return data
 
 
-def read_metric(row: Row, run_dir: Path, metric: Mapping | None = None) -> float | list[float]:
-    """The row's metric in one run folder (a list for a command that runs every seed at once)."""
+def read_metric(row: Row, run_dir: Path, metric: Mapping | None = None, seed: int | None = None):
+    """The row's metric in one run folder: a number, or a list of the seeds' values for a command
+    that runs every seed at once. ``{seed}`` in ``metric.file`` names each seed's file
+    (``runs/seed{seed}/metrics.json``); ``last_k`` reads the logs of the folder holding that file."""
     import json
 
     metric = row.metric if metric is None else metric
+    file = metric.get("file", "metrics.json")
+    if seed is None and "{seed}" in file:
+        return [read_metric(row, run_dir, metric, s) for s in row.seeds]
+    path = run_dir / file.replace("{seed}", str(seed))
     if metric.get("aggregate", "last") == "last_k":
-        return final_score(run_dir, metric["k"], metric.get("curve", "eval/return_mean"))
-    path = run_dir / metric.get("file", "metrics.json")
+        return final_score(path.parent, metric["k"], metric.get("curve", "eval/return_mean"))
     if not path.is_file():
         raise RegistryError(f"{path} not written by the command")
     return _lookup(json.loads(path.read_text()), metric["key"], metric.get("where"), path)
@@ -771,7 +778,8 @@ def _execute(command: str, run_args: str, run_dir: Path, log: Path) -> tuple[flo
     if run_dir.exists():
         shutil.rmtree(run_dir)
     run_dir.mkdir(parents=True)
-    argv = _argv(command + (" " + run_args.replace("{run_dir}", shlex.quote(str(run_dir))) if run_args else ""))
+    command = command + (" " + run_args if run_args else "")
+    argv = _argv(command.replace("{run_dir}", shlex.quote(str(run_dir))))
     start = time.monotonic()
     with open(log, "w") as handle:
         done = subprocess.run(argv, stdout=handle, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
@@ -825,9 +833,10 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
                 result.error = error
                 break
             try:
-                value = read_metric(row, run_dir)
-                robust = (read_metric(row, run_dir, {"aggregate": "last_k", "k": row.robust["k"],
-                                                     "curve": row.robust.get("curve", "eval/return_mean")})
+                value = read_metric(row, run_dir, seed=seed)
+                robust = (read_metric(row, run_dir, {"file": row.metric.get("file", "metrics.json"),
+                                                     "aggregate": "last_k", "k": row.robust["k"],
+                                                     "curve": row.robust.get("curve", "eval/return_mean")}, seed)
                           if row.robust else None)
             except (RegistryError, OSError, ValueError) as error:
                 result.error = str(error)
@@ -846,6 +855,8 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
                     result.error = f"{run_dir}: {len(values)} values for seeds {row.seeds}"
                     break
                 result.per_seed.extend(float(v) for v in values)
+                if robust is not None:
+                    result.robust_per_seed = [float(v) for v in robust]
             else:
                 result.per_seed.append(float(value))
                 if robust is not None:

@@ -1,0 +1,211 @@
+study: infogail
+title: InfoGAIL's modes
+rows:
+  doors-modes:
+    label: modes recovered
+    command: python recipes/infogail/infogail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: modes_recovered}
+    value: {mean: 2.8, std: 0.447214}
+    per_seed: [3.0, 3.0, 2.0, 3.0, 3.0]
+    tolerance: 0.5
+    commit: 17c0af9
+    tags: [slow]
+    cells: {summary: all 3 modes in 4 of 5 seeds}
+  doors-accuracy:
+    label: mode accuracy
+    command: python recipes/infogail/infogail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.978, std: 0.049193}
+    per_seed: [1.0, 1.0, 0.89, 1.0, 1.0]
+    tolerance: 0.05
+    commit: 17c0af9
+    tags: [slow]
+  doors-return:
+    label: return (random codes)
+    command: python recipes/infogail/infogail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 11.528, std: 0.801199}
+    per_seed: [11.07, 11.53, 12.07, 10.47, 12.5]
+    robust: {k: 5, curve: eval/averaged_return_mean}
+    tolerance: 1.0
+    commit: 17c0af9
+    tags: [slow]
+    cells:
+      per_code: 13.0 / 9.0 / 12.1; 13.1 / 11.9 / 11.7; 12.7 / 12.2 / 8.6; 10.7 / 10.2 / 12.9; 13.3 / 11.0 / 10.1
+      blog: 10.27 ± 4.30 (2 of 3 modes)
+      method: InfoGAIL-PPO (1.6M steps, averaged policy)
+    note: The final evaluation is the averaged policy's (policy_average_decay=0.98); robust.* is the mean of its last 5 evaluations.
+  doors-seed0:
+    label: return (random codes), seed 0 re-run
+    command: python recipes/infogail/infogail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 9.3, std: 0.0}
+    per_seed: [9.3]
+    robust: {k: 5, curve: eval/averaged_return_mean}
+    tolerance: 1.0
+    commit: 9dc9977
+    tags: [slow]
+    note: 'The re-run of seed 0 on main at or before 9dc9977: 3 modes at iteration 640, 2 at the end.'
+  doors-seed0.modes:
+    label: modes recovered, seed 0 re-run
+    command: python recipes/infogail/infogail_ppo.py seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 2.0, std: 0.0}
+    per_seed: [2.0]
+    tolerance: 0.5
+    commit: 9dc9977
+    tags: [slow]
+  mm-bc:
+    label: BC, egocentric + position encoding
+    command: python recipes/bc/bc.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 16.12, std: 0.0}
+    tolerance: 0.1
+    commit: a00d06b
+    tags: [cheap]
+    cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
+  mm-bc.modes:
+    label: 'BC on multi-modal Doors: modes recovered'
+    command: python recipes/bc/bc.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0, 0.0, 0.0, 0.0, 0.0]
+    tolerance: 0.5
+    commit: a00d06b
+    tags: [cheap]
+  mm-gail:
+    label: GAIL-PPO on multi-modal Doors
+    command: python recipes/gail/gail_ppo.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position
+      critic.encoding=egocentric_position discriminator.encoding=egocentric_position bc_warm_start.updates=2000 total_frames=1600000
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 10.47, std: 0.0}
+    robust: {k: 5}
+    tolerance: 1.0
+    commit: 772f809
+    tags: [slow]
+    cells: {modes_text: 0 on every seed, method: GAIL-PPO}
+  mm-gail.modes:
+    label: 'GAIL-PPO on multi-modal Doors: modes recovered'
+    command: python recipes/gail/gail_ppo.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position
+      critic.encoding=egocentric_position discriminator.encoding=egocentric_position bc_warm_start.updates=2000 total_frames=1600000
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0, 0.0, 0.0]
+    tolerance: 0.5
+    commit: 772f809
+    tags: [slow]
+  lane-styles:
+    label: styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=lane-multimodal latent.dim=2 policy.encoding=grid critic.encoding=grid
+      discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400 eval_every=10
+      bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true total_frames=720000 policy_average_decay=null
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: modes_recovered}
+    value: {mean: 1.6, std: 0.894427}
+    per_seed: [2.0, 0.0, 2.0, 2.0, 2.0]
+    tolerance: 0.5
+    commit: a00d06b
+    tags: [slow]
+    cells: {summary: both styles in 4 of 5 seeds}
+  lane-score:
+    label: score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=lane-multimodal latent.dim=2 policy.encoding=grid critic.encoding=grid
+      discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400 eval_every=10
+      bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true total_frames=720000 policy_average_decay=null
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: 220.8, std: 5.70438}
+    per_seed: [225.0, 211.2, 222.4, 220.4, 225.0]
+    robust: {k: 5}
+    tolerance: 5.0
+    commit: a00d06b
+    tags: [slow]
+  lane-bc:
+    label: BC on the lane demonstrations
+    command: python recipes/bc/bc.py env=lane-multimodal demos.n_transitions=null policy.encoding=grid updates=5000 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2, 3, 4]
+    metric: {key: return_mean}
+    value: {mean: -174.4, std: 0.0}
+    tolerance: 10.0
+    commit: a00d06b
+    tags: [cheap]
+tables:
+  doors-seeds:
+    columns:
+    - {header: figure, field: label}
+    - {header: per seed, template: '{line.seeds}'}
+    - {header: mean, field: mean, format: .2f, align: right}
+    - header: mean of the last 5 evaluations
+      field: robust.mean
+      format: .2f
+      empty: not recorded
+      align: right
+    - {header: measured at, field: commit}
+    rows:
+    - row: doors-modes
+      cells: {seeds: '{infogail:doors-modes.per_seed:g}'}
+    - row: doors-accuracy
+      cells: {seeds: '{infogail:doors-accuracy.per_seed:.2f}'}
+    - row: doors-return
+      cells: {seeds: '{infogail:doors-return.per_seed:.2f}'}
+    - row: doors-seed0.modes
+      cells: {seeds: '{infogail:doors-seed0.modes.per_seed:g}'}
+    - row: doors-seed0
+      cells: {seeds: '{infogail:doors-seed0.per_seed:.2f}'}
+  doors-nocode:
+    columns:
+    - {header: method, template: '{cells.method}'}
+    - {header: command, field: command}
+    - {header: seeds, field: seeds}
+    - {header: modes recovered, field: cells.modes_text}
+    - {header: return, field: mean, format: .2f, align: right}
+    - {header: measured at, field: commit}
+    rows: [mm-bc, mm-gail]
+  lane:
+    columns:
+    - {header: figure, field: label}
+    - {header: per seed, template: '{line.seeds}'}
+    - {header: mean, field: mean, format: .1f, align: right}
+    - {header: measured at, field: commit}
+    rows:
+    - row: lane-styles
+      cells: {seeds: '{infogail:lane-styles.per_seed:g}'}
+    - row: lane-score
+      cells: {seeds: '{infogail:lane-score.per_seed:.1f}'}
+  doors-summary:
+    columns:
+    - {header: method, field: cells.method}
+    - {header: return (mean over seeds), field: mean, format: .2f, align: right}
+    - {header: modes recovered per seed, template: '{line.modes}'}
+    - {header: the blog post, field: cells.blog, align: right}
+    - {header: measured at, field: commit}
+    rows:
+    - row: mm-bc
+      cells: {modes: '{infogail:mm-bc.modes.per_seed:g}'}
+    - row: doors-return
+      cells: {modes: '{infogail:doors-modes.per_seed:g}'}
