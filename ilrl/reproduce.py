@@ -419,7 +419,7 @@ def _check_table(name: str, table, rows: Mapping[str, Row], where: str) -> None:
             row_id = entry
         if row_id is None or ":" in str(row_id):
             continue  # a line of text only, or another study's row (checked when drawn)
-        for suffix in dict.fromkeys(c.get("of", "") for c in columns):
+        for suffix in dict.fromkeys(c.get("of", "") for c in columns if _uses_row(c)):
             if f"{row_id}{suffix}" not in rows:
                 raise RegistryError(f"{at}: rows: no row {row_id + suffix!r}{_closest(str(row_id) + suffix, list(rows))}")
 
@@ -521,6 +521,12 @@ FIELDS = ("label", "command", "seeds", "n_seeds", "commit", "note", "mean", "std
 TEMPLATE_FIELD = re.compile(r"\{((?:[\w-]+:)?\w[\w.<>-]*)(?::([^{}]*))?\}")
 
 
+def _uses_row(column: Mapping) -> bool:
+    """Whether a column reads the line's own row (not only line cells or other studies' rows)."""
+    names = [column["field"]] if "field" in column else [n for n, _ in TEMPLATE_FIELD.findall(column["template"])]
+    return any(not n.startswith("line.") and ":" not in n for n in names)
+
+
 def _check_field(name: str) -> None:
     if ":" in name or name.startswith(("cells.", "line.")):
         return  # checked when the table is drawn (the other study may not be loaded yet)
@@ -602,9 +608,11 @@ def render_table(study: Study, table: str, studies: Mapping[str, Study] | None =
         cells = []
         for column in columns:
             row = None
-            if row_id is not None:
+            if row_id is not None and _uses_row(column):
                 target = row_id + column.get("of", "")
                 owner, _, own_id = target.rpartition(":") if ":" in target else (study.name, "", target)
+                if own_id not in studies[owner].rows:
+                    raise RegistryError(f"{where}: no row {target!r}")
                 row = studies[owner].rows[own_id]
             if "field" in column:
                 value = (_resolve(column["field"], row, line, studies, where))

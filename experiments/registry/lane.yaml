@@ -1,0 +1,250 @@
+study: lane
+title: BC vs DAgger on lane keeping, and DAgger on Pendulum
+rows:
+  bc2000-k1:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 1
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.1}
+    value: {mean: -351.9, std: 1.3}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+    note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+  bc2000-k2:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 2
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.2}
+    value: {mean: 114.3, std: 90.7}
+    tolerance: 181.4
+    commit: 77ed8e5
+    tags: [slow]
+  bc2000-k3:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 3
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.3}
+    value: {mean: 224.8, std: 0.2}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc2000-k5:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 5
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.5}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc2000-k10:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 10
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.10}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc2000-k20:
+    label: lane, BC, k expert trajectories, 2000 updates, k = 20
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc2000.json, key: scores.20}
+    value: {mean: 197.4, std: 34.3}
+    tolerance: 68.6
+    commit: 77ed8e5
+    tags: [slow]
+  bc8000-k1:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 1
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.1}
+    value: {mean: -349.4, std: 3.4}
+    tolerance: 6.8
+    commit: 77ed8e5
+    tags: [slow]
+    note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+  bc8000-k2:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 2
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.2}
+    value: {mean: 179.2, std: 37.9}
+    tolerance: 75.8
+    commit: 77ed8e5
+    tags: [slow]
+  bc8000-k3:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 3
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.3}
+    value: {mean: 224.8, std: 0.3}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc8000-k5:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 5
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.5}
+    value: {mean: 219.0, std: 8.5}
+    tolerance: 17.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc8000-k10:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 10
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.10}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  bc8000-k20:
+    label: lane, BC, k expert trajectories, 8000 updates, k = 20
+    command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: bc8000.json, key: scores.20}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  dagger-k1:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 1
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.1}
+    value: {mean: -345.2, std: 1.7}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+    note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+  dagger-k2:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 2
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.2}
+    value: {mean: -336.5, std: 18.3}
+    tolerance: 36.6
+    commit: 77ed8e5
+    tags: [slow]
+  dagger-k3:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 3
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.3}
+    value: {mean: -240.6, std: 177.5}
+    tolerance: 355.0
+    commit: 77ed8e5
+    tags: [slow]
+  dagger-k5:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 5
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.5}
+    value: {mean: -149.2, std: 265.6}
+    tolerance: 531.2
+    commit: 77ed8e5
+    tags: [slow]
+  dagger-k10:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 10
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.10}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  dagger-k20:
+    label: lane, DAgger, 1 expert + k − 1 relabelled, k = 20
+    command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
+    run_args: --out {run_dir}
+    seeds: [0, 1, 2]
+    metric: {file: dagger2000.json, key: scores.20}
+    value: {mean: 225.0, std: 0.0}
+    tolerance: 5.0
+    commit: 77ed8e5
+    tags: [slow]
+  pendulum-bc:
+    label: Pendulum-v1, BC on 2 trajectories (10k updates)
+    command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
+      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: -728.1, std: 0.0}
+    per_seed: [-728.1]
+    tolerance: 50.0
+    commit: '7066031'
+    tags: [cheap]
+    cells: {episode_std: '499.9', env_steps: '0'}
+  pendulum-dagger:
+    label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
+    command: python recipes/dagger/dagger.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true
+      policy.activation=relu policy.hidden_sizes=[256,256] dagger.rounds=4 dagger.frames_per_round=2000 dagger.num_envs=5
+      dagger.updates_per_round=2000 dagger.beta.beta0=0.5 eval_episodes=10 eval_num_envs=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: -119.2, std: 0.0}
+    per_seed: [-119.2]
+    tolerance: 50.0
+    commit: '7066031'
+    tags: [cheap]
+    cells: {episode_std: '51.8', env_steps: '8000'}
+tables:
+  lane:
+    columns:
+    - {header: method (trajectories in all), template: '{line.method}'}
+    - {header: '1', template: '{mean:.1f} ± {std:.1f}', of: -k1, align: right}
+    - {header: '2', template: '{mean:.1f} ± {std:.1f}', of: -k2, align: right}
+    - {header: '3', template: '{mean:.1f} ± {std:.1f}', of: -k3, align: right}
+    - {header: '5', template: '{mean:.1f} ± {std:.1f}', of: -k5, align: right}
+    - {header: '10', template: '{mean:.1f} ± {std:.1f}', of: -k10, align: right}
+    - {header: '20', template: '{mean:.1f} ± {std:.1f}', of: -k20, align: right}
+    - {header: measured at, field: commit, of: -k1}
+    rows:
+    - row: bc2000
+      cells: {method: 'BC, k expert trajectories, 2000 updates'}
+    - row: bc8000
+      cells: {method: 'BC, k expert trajectories, 8000 updates'}
+    - row: dagger
+      cells: {method: 'DAgger, 1 expert + k − 1 relabelled'}
+  lane-short:
+    columns:
+    - {header: method (trajectories in all), template: '{line.method}'}
+    - {header: '1', template: '{mean:.1f} ± {std:.1f}', of: -k1, align: right}
+    - {header: '3', template: '{mean:.1f} ± {std:.1f}', of: -k3, align: right}
+    - {header: '10', template: '{mean:.1f} ± {std:.1f}', of: -k10, align: right}
+    - {header: measured at, field: commit, of: -k1}
+    rows:
+    - row: bc2000
+      cells: {method: 'BC, k expert trajectories, 2000 updates'}
+    - row: dagger
+      cells: {method: 'DAgger, 1 expert + k − 1 relabelled'}
+  pendulum:
+    columns:
+    - {header: method, field: label}
+    - {header: return over 10 episodes (± episode std), template: '{mean:.1f} ± {cells.episode_std}', align: right}
+    - {header: env steps, field: cells.env_steps, align: right}
+    - {header: measured at, field: commit}
+    rows: [pendulum-bc, pendulum-dagger]
