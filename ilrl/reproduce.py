@@ -108,7 +108,7 @@ ROW_FIELDS: dict[str, str] = {
     "reproducible": "true or false",
 }
 REQUIRED = ("label", "command", "seeds", "metric", "value", "tolerance", "commit")
-COLUMN_FIELDS = ("header", "field", "template", "of", "format", "align", "bold", "empty")
+COLUMN_FIELDS = ("header", "field", "template", "otherwise", "of", "format", "align", "bold", "empty")
 START = re.compile(r"<!-- registry:(?P<study>[\w-]+):(?P<table>[\w-]+) -->")
 END = "<!-- /registry -->"
 
@@ -583,7 +583,8 @@ def render_table(study: Study, table: str, studies: Mapping[str, Study] | None =
     with ``{field}`` or ``{field:spec}`` in it (e.g. ``"{mean:.2f} ± {std:.2f}"``, or another
     row's ``{doors:bc-ego.mean:.2f}``); ``of`` reads the fields from the row whose id is the line's
     id plus ``of`` (``.h``: the line's second figure); ``align: right``; ``bold: true`` puts the
-    cell in ``**``; ``empty`` is the text of a missing value (default ``—``).
+    cell in ``**``; ``otherwise`` is a second template for the rows that lack a value the first
+    names; ``empty`` is the text of a missing value (default ``—``).
 
     Example:
         >>> row = Row.from_dict("bc", {"label": "BC", "command": "python bc.py seed={seed}", "seeds": [0, 1],
@@ -619,6 +620,8 @@ def render_table(study: Study, table: str, studies: Mapping[str, Study] | None =
                 text = _format(value, column.get("format", ""))
             else:
                 text = _expand(column["template"], row, line, studies, where)
+                if text is None and "otherwise" in column:
+                    text = _expand(column["otherwise"], row, line, studies, where)
             if text in (None, ""):
                 text = column.get("empty", "—")
             elif column.get("bold"):
