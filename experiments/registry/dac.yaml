@@ -14,7 +14,8 @@ rows:
     tolerance: 0.05
     commit: 53ba425
     tags: [slow]
-    cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**7.0x** (563k / 80k on the means)'}
+    cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**7.0x** (563k / 80k on the means)', ratio_short: 7.0x fewer
+        steps than GAIL-PPO}
   halfcheetah:
     label: DAC-SAC, gym:HalfCheetah-v5, 10 trajectories, 200k steps
     command: python recipes/dac/dac_sac.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 normalize=true total_frames=200000

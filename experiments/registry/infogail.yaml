@@ -12,7 +12,7 @@ rows:
     tolerance: 0.5
     commit: 17c0af9
     tags: [slow]
-    cells: {summary: all 3 modes in 4 of 5 seeds}
+    cells: {summary: all 3 Doors modes in 4 of 5 seeds}
   doors-accuracy:
     label: mode accuracy
     command: python recipes/infogail/infogail_ppo.py seed={seed}
