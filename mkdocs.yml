@@ -70,6 +70,7 @@ nav:
       - Demonstration data: guides/data.md
       - The expert zoo: guides/expert-zoo.md
       - Extending ilrl: guides/extending.md
+      - Results and ilrl reproduce: guides/results.md
   - Examples: examples.md
   - API reference:
       - ilrl.objectives: api/objectives.md
@@ -86,6 +87,7 @@ nav:
       - ilrl.config: api/config.md
       - ilrl.run: api/run.md
       - ilrl.fast: api/fast.md
+      - ilrl.reproduce: api/reproduce.md
   - Results:
       - Doors (Hands-On Imitation Learning): results/doors.md
       - Tabular rates: results/tabular.md

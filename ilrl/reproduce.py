@@ -75,15 +75,21 @@ __all__ = [
     "Study",
     "RunResult",
     "ROW_FIELDS",
+    "FIELDS",
     "load_study",
     "load_registry",
     "save_study",
     "select_rows",
     "final_score",
+    "read_metric",
     "render_table",
     "write_tables",
     "check_tables",
     "reproduce",
+    "check_report",
+    "update_rows",
+    "current_commit",
+    "estimate_s",
 ]
 
 REGISTRY_DIR = Path("experiments") / "registry"
@@ -478,7 +484,17 @@ def load_registry(root: str | os.PathLike = ".") -> dict[str, Study]:
 def select_rows(studies: Mapping[str, Study], *, study: Sequence[str] = (), row: Sequence[str] = (),
                 tag: Sequence[str] = ()) -> list[Row]:
     """The rows of the named studies (all without ``study``) whose id is in ``row`` (``<study>:<id>``
-    or ``<id>``; all without ``row``) and which carry every tag of ``tag``."""
+    or ``<id>``; all without ``row``) and which carry every tag of ``tag``.
+
+    Example:
+        >>> fields = {"label": "x", "command": "true {seed}", "seeds": [0], "metric": {"key": "return_mean"},
+        ...           "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "abc1234"}
+        >>> rows = {"a": Row.from_dict("a", {**fields, "tags": ["cheap"]}, study="toy"),
+        ...         "b": Row.from_dict("b", {**fields, "tags": ["slow"]}, study="toy")}
+        >>> studies = {"toy": Study("toy", Path("toy.yaml"), rows, {})}
+        >>> [r.id for r in select_rows(studies, tag=["slow"])], [r.id for r in select_rows(studies, row=["toy:a"])]
+        (['b'], ['a'])
+    """
     for name in study:
         if name not in studies:
             raise RegistryError(f"--study {name}: no such study{_closest(name, list(studies))} "
@@ -877,7 +893,14 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
 
 
 def check_report(results: Sequence[RunResult]) -> str:
-    """A Markdown table of re-runs against their rows: published, re-run, difference, tolerance, verdict."""
+    """A Markdown table of re-runs against their rows: published, re-run, difference, tolerance, verdict.
+
+    Example:
+        >>> row = Row.from_dict("bc", {"label": "BC", "command": "true {seed}", "seeds": [0, 1], "metric": {"key": "return_mean"},
+        ...                            "value": {"mean": 11.3}, "tolerance": 0.1, "commit": "abc1234"}, study="doors")
+        >>> print(check_report([RunResult(row, per_seed=[11.0, 12.0], duration_s=4.0)]).splitlines()[-1])
+        | doors:bc | 11.3 | 11.5 | +0.2 | 0.1 | 4 s | drifted |
+    """
     lines = ["| row | published | re-run | difference | tolerance | wall time | verdict |",
              "|---|---:|---:|---:|---:|---:|---|"]
     for r in results:
@@ -890,7 +913,14 @@ def check_report(results: Sequence[RunResult]) -> str:
 
 
 def current_commit(root: str | os.PathLike = ".") -> str:
-    """The repository's short commit (``+dirty`` when the work tree has uncommitted changes)."""
+    """The repository's short commit (``+dirty`` when the work tree has uncommitted changes;
+    ``unknown`` outside a git checkout).
+
+    Example:
+        >>> import tempfile
+        >>> current_commit(tempfile.mkdtemp())
+        'unknown'
+    """
     def git(*args):
         return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True, check=False).stdout.strip()
 
@@ -920,7 +950,14 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
 
 
 def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
-    """The recorded wall time of ``rows`` divided over ``jobs`` (rows with no record count 0)."""
+    """The recorded wall time of ``rows`` divided over ``jobs`` (rows with no record count 0).
+
+    Example:
+        >>> fields = {"label": "x", "command": "true {seed}", "seeds": [0], "metric": {"key": "return_mean"},
+        ...           "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "abc1234"}
+        >>> estimate_s([Row.from_dict("a", {**fields, "duration_s": 90}), Row.from_dict("b", {**fields, "duration_s": 30})], jobs=2)
+        60.0
+    """
     return sum(r.duration_s or 0.0 for r in rows if r.reproducible) / max(1, jobs)
 
 

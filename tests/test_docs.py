@@ -16,7 +16,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 # The API pages: docs/api/<name>.md documents ilrl.<name>.
-API_PACKAGES = ["objectives", "rewards", "data", "envs", "modules", "collectors", "evaluation", "rl", "imitation",
+API_PACKAGES = ["objectives", "rewards", "data", "envs", "modules", "collectors", "evaluation", "rl", "imitation", "reproduce",
                 "experts", "tabular", "config", "run"]
 DOCS_TOOLS = ("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers.python")
 
