@@ -950,7 +950,8 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
 
 
 def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
-    """The recorded wall time of ``rows`` divided over ``jobs`` (rows with no record count 0).
+    """The recorded wall time of ``rows``' runs divided over ``jobs`` (a run that rows share counts
+    once; rows with no record count 0).
 
     Example:
         >>> fields = {"label": "x", "command": "true {seed}", "seeds": [0], "metric": {"key": "return_mean"},
@@ -958,7 +959,14 @@ def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
         >>> estimate_s([Row.from_dict("a", {**fields, "duration_s": 90}), Row.from_dict("b", {**fields, "duration_s": 30})], jobs=2)
         60.0
     """
-    return sum(r.duration_s or 0.0 for r in rows if r.reproducible) / max(1, jobs)
+    per_run: dict[tuple[str, str], float] = {}
+    for r in rows:
+        if r.reproducible:
+            jobs_of_row = _jobs(r, Path("."))
+            for command, _, _ in jobs_of_row:  # rows sharing a run count it once
+                key = (command, r.run_args)
+                per_run[key] = max(per_run.get(key, 0.0), (r.duration_s or 0.0) / len(jobs_of_row))
+    return sum(per_run.values()) / max(1, jobs)
 
 
 def main(args) -> int:
@@ -975,7 +983,8 @@ def main(args) -> int:
         return 1
     skipped = [r for r in rows if not r.reproducible]
     rows = [r for r in rows if r.reproducible]
-    print(f"{len(rows)} rows, {sum(len(_jobs(r, Path('.'))) for r in rows)} runs; recorded wall time "
+    runs = {(command, r.run_args) for r in rows for command, _, _ in _jobs(r, Path("."))}
+    print(f"{len(rows)} rows, {len(runs)} runs; recorded wall time "
           f"{estimate_s(rows, args.jobs) / 60:.1f} min with --jobs {args.jobs}"
           + (f"; {len(skipped)} rows without a command skipped" if skipped else ""))
     if args.list:
@@ -983,12 +992,13 @@ def main(args) -> int:
             print(f"{r.study}:{r.id:28s} {r.value['mean']:10.4g} ± {r.value['std']:.3g}  "
                   f"{(r.duration_s or 0) / 60:6.1f} min  {','.join(r.tags)}  {r.shown_command()}")
         return 0
+    start = time.monotonic()
     results = reproduce(rows, out=root / args.out if not Path(args.out).is_absolute() else args.out,
                         jobs=args.jobs, progress=not args.no_progress)
+    elapsed = time.monotonic() - start
     print(check_report(results), end="")
     counts = {s: sum(r.status == s for r in results) for s in ("holds", "drifted", "failed")}
-    print(", ".join(f"{n} {s}" for s, n in counts.items()) + f"; wall time {sum(r.duration_s for r in results):.0f} s "
-          "of runs")
+    print(", ".join(f"{n} {s}" for s, n in counts.items()) + f"; wall time {elapsed:.0f} s")
     if args.update:
         for path in update_rows(studies, results, current_commit(root)):
             print(f"updated {path}")

@@ -202,3 +202,29 @@ def test_the_command_line_reports_a_bad_registry(tmp_path):
     done = subprocess.run([sys.executable, "-m", "ilrl", "reproduce", "--root", str(repo), "--list"],
                           capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 2 and "row 'r': tolerance: expects a number >= 0" in done.stderr
+
+
+def test_rows_sharing_a_run_run_it_once(tmp_path, capsys):
+    # two rows read two keys of one command's metrics.json: one run, counted once in the estimate
+    shared = {"command": FAKE + " 10 0", "seeds": [0], "per_seed": None, "value": {"mean": 10.0}, "duration_s": 30.0}
+    repo = _repo(tmp_path, {"a": _row(**shared), "b": _row(**shared, label="b")})
+    assert not any(row.per_run for row in rp.load_registry(repo)["toy"].rows.values())
+    assert rp.estimate_s(rp.select_rows(rp.load_registry(repo))) == 30.0
+    assert _reproduce(repo, "--check") == 0
+    out = capsys.readouterr().out
+    assert "2 rows, 1 runs" in out and "2 holds" in out
+    assert sorted(p.name for p in (repo / "runs" / "toy").iterdir()) == ["a"]
+
+
+def test_a_cheap_registry_row_holds_on_the_current_code(tmp_path):
+    # MaxEnt IRL on the Doors grid with cell features: one exact solve, the registry's quick check
+    code = cli(["reproduce", "--root", str(ROOT), "--study", "tabular", "--row", "maxent-cells", "--check",
+                "--out", str(tmp_path), "--no-progress"])
+    assert code == 0
+
+
+@pytest.mark.slow
+def test_the_cheap_rows_hold_on_the_current_code(tmp_path):
+    # every row tagged cheap (the Doors table, the tabular rates, BC, DAgger, ...): minutes
+    code = cli(["reproduce", "--root", str(ROOT), "--tag", "cheap", "--check", "--out", str(tmp_path), "--no-progress"])
+    assert code == 0
