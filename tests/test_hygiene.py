@@ -69,7 +69,7 @@ HISTORY_AND_TIMINGS = re.compile(HISTORY.pattern + r"|on this machine|µs|micros
 CLEAN = ["ilrl/__main__.py", "ilrl/cli.py", "ilrl/evaluation", "ilrl/builders.py",
          "ilrl/run.py", "ilrl/config.py", "ilrl/sweep.py", "ilrl/io.py", "ilrl/recipes.py", "ilrl/doors_table.py",
          "ilrl/envs", "ilrl/rewards", "ilrl/experts", "ilrl/data", "ilrl/modules", "ilrl/collectors", "ilrl/fast",
-         "ilrl/tabular", "benchmarks"]
+         "ilrl/tabular", "ilrl/reproduce.py", "benchmarks"]
 
 
 @pytest.mark.parametrize("name", CLEAN)
