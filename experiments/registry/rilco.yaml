@@ -19,6 +19,7 @@ rows:
       value: {mean: 0.9485, std: 0.100898}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1059.5
     tags: [slow]
   grid.rilco_ap.hopper.0.1:
     label: RIL-Co (AP), Hopper, noise 0.1
@@ -114,6 +115,7 @@ rows:
       value: {mean: 0.915933, std: 0.126223}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 780.3
     tags: [slow]
   grid.gail_logistic.hopper.0.1:
     label: GAIL (logistic), Hopper, noise 0.1
@@ -209,6 +211,7 @@ rows:
       value: {mean: 1.0004, std: 0.001418}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1162.1
     tags: [slow]
   grid.gail_ap.hopper.0.1:
     label: GAIL (AP), Hopper, noise 0.1
@@ -228,6 +231,7 @@ rows:
       value: {mean: 0.743133, std: 0.407568}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 967.9
     tags: [slow]
   grid.gail_ap.hopper.0.2:
     label: GAIL (AP), Hopper, noise 0.2
@@ -247,6 +251,7 @@ rows:
       value: {mean: 0.626067, std: 0.329508}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 587.2
     tags: [slow]
   grid.gail_ap.hopper.0.3:
     label: GAIL (AP), Hopper, noise 0.3
@@ -266,6 +271,7 @@ rows:
       value: {mean: 0.893267, std: 0.144782}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 780.1
     tags: [slow]
   grid.gail_ap.hopper.0.4:
     label: GAIL (AP), Hopper, noise 0.4
@@ -301,6 +307,7 @@ rows:
       value: {mean: 0.907467, std: 0.023572}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 846.1
     tags: [slow]
   grid.fairl.hopper.0.1:
     label: FAIRL, Hopper, noise 0.1
@@ -320,6 +327,7 @@ rows:
       value: {mean: 0.715933, std: 0.138053}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 862.9
     tags: [slow]
   grid.fairl.hopper.0.2:
     label: FAIRL, Hopper, noise 0.2
@@ -339,6 +347,7 @@ rows:
       value: {mean: 0.694933, std: 0.066473}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 595.8
     tags: [slow]
   grid.fairl.hopper.0.3:
     label: FAIRL, Hopper, noise 0.3
@@ -358,6 +367,7 @@ rows:
       value: {mean: 0.623667, std: 0.017115}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 605.0
     tags: [slow]
   grid.fairl.hopper.0.4:
     label: FAIRL, Hopper, noise 0.4
@@ -388,6 +398,7 @@ rows:
     per_seed: [1.0034, 0.9514, 0.461]
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 148.7
     tags: [slow]
   grid.bc.hopper.0.1:
     label: BC, Hopper, noise 0.1
@@ -623,6 +634,7 @@ rows:
       value: {mean: 0.9468, std: 0.02435}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 765.1
     tags: [slow]
   grid.gail_logistic.halfcheetah.0.4:
     label: GAIL (logistic), HalfCheetah, noise 0.4
@@ -658,6 +670,7 @@ rows:
       value: {mean: 1.0127, std: 0.0036}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1349.1
     tags: [slow]
   grid.gail_ap.halfcheetah.0.1:
     label: GAIL (AP), HalfCheetah, noise 0.1
@@ -677,6 +690,7 @@ rows:
       value: {mean: 1.00413, std: 0.011403}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1176.2
     tags: [slow]
   grid.gail_ap.halfcheetah.0.2:
     label: GAIL (AP), HalfCheetah, noise 0.2
@@ -696,6 +710,7 @@ rows:
       value: {mean: 0.9252, std: 0.057086}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 763.3
     tags: [slow]
   grid.gail_ap.halfcheetah.0.3:
     label: GAIL (AP), HalfCheetah, noise 0.3
@@ -715,6 +730,7 @@ rows:
       value: {mean: 0.482567, std: 0.418676}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 788.8
     tags: [slow]
   grid.gail_ap.halfcheetah.0.4:
     label: GAIL (AP), HalfCheetah, noise 0.4
@@ -750,6 +766,7 @@ rows:
       value: {mean: 0.7053, std: 0.054082}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1004.7
     tags: [slow]
   grid.fairl.halfcheetah.0.1:
     label: FAIRL, HalfCheetah, noise 0.1
@@ -769,6 +786,7 @@ rows:
       value: {mean: 0.740433, std: 0.070015}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 1154.5
     tags: [slow]
   grid.fairl.halfcheetah.0.2:
     label: FAIRL, HalfCheetah, noise 0.2
@@ -788,6 +806,7 @@ rows:
       value: {mean: 0.256267, std: 0.367528}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 763.1
     tags: [slow]
   grid.fairl.halfcheetah.0.3:
     label: FAIRL, HalfCheetah, noise 0.3
@@ -807,6 +826,7 @@ rows:
       value: {mean: 0.496933, std: 0.344427}
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 790.0
     tags: [slow]
   grid.fairl.halfcheetah.0.4:
     label: FAIRL, HalfCheetah, noise 0.4
@@ -837,6 +857,7 @@ rows:
     per_seed: [0.9942, 0.896, 0.9962]
     tolerance: 0.1
     commit: 1a8ab53
+    duration_s: 137.0
     tags: [slow]
   grid.bc.halfcheetah.0.1:
     label: BC, HalfCheetah, noise 0.1
@@ -916,6 +937,7 @@ rows:
       value: {mean: 0.910667, std: 0.015676}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1949.8
     tags: [slow]
   grid.rilco_ap.walker2d.0.1:
     label: RIL-Co (AP), Walker2d, noise 0.1
@@ -935,6 +957,7 @@ rows:
       value: {mean: 0.8928, std: 0.11054}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1065.5
     tags: [slow]
   grid.rilco_ap.walker2d.0.2:
     label: RIL-Co (AP), Walker2d, noise 0.2
@@ -954,6 +977,7 @@ rows:
       value: {mean: 0.937667, std: 0.032155}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1159.3
     tags: [slow]
   grid.rilco_ap.walker2d.0.3:
     label: RIL-Co (AP), Walker2d, noise 0.3
@@ -973,6 +997,7 @@ rows:
       value: {mean: 0.793933, std: 0.081806}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1124.4
     tags: [slow]
   grid.rilco_ap.walker2d.0.4:
     label: RIL-Co (AP), Walker2d, noise 0.4
@@ -992,6 +1017,7 @@ rows:
       value: {mean: 0.685533, std: 0.194716}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1080.8
     tags: [slow]
   grid.gail_logistic.walker2d.0:
     label: GAIL (logistic), Walker2d, noise 0
@@ -1011,6 +1037,7 @@ rows:
       value: {mean: 0.721333, std: 0.099544}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1253.7
     tags: [slow]
   grid.gail_logistic.walker2d.0.1:
     label: GAIL (logistic), Walker2d, noise 0.1
@@ -1030,6 +1057,7 @@ rows:
       value: {mean: 0.690367, std: 0.130459}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1007.6
     tags: [slow]
   grid.gail_logistic.walker2d.0.2:
     label: GAIL (logistic), Walker2d, noise 0.2
@@ -1049,6 +1077,7 @@ rows:
       value: {mean: 0.815667, std: 0.105754}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1072.6
     tags: [slow]
   grid.gail_logistic.walker2d.0.3:
     label: GAIL (logistic), Walker2d, noise 0.3
@@ -1068,6 +1097,7 @@ rows:
       value: {mean: 0.704867, std: 0.107692}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1038.7
     tags: [slow]
   grid.gail_logistic.walker2d.0.4:
     label: GAIL (logistic), Walker2d, noise 0.4
@@ -1087,6 +1117,7 @@ rows:
       value: {mean: 0.7679, std: 0.081141}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1001.2
     tags: [slow]
   grid.gail_ap.walker2d.0:
     label: GAIL (AP), Walker2d, noise 0
@@ -1106,6 +1137,7 @@ rows:
       value: {mean: 0.532067, std: 0.050108}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1312.2
     tags: [slow]
   grid.gail_ap.walker2d.0.1:
     label: GAIL (AP), Walker2d, noise 0.1
@@ -1125,6 +1157,7 @@ rows:
       value: {mean: 0.7204, std: 0.116664}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1520.5
     tags: [slow]
   grid.gail_ap.walker2d.0.2:
     label: GAIL (AP), Walker2d, noise 0.2
@@ -1144,6 +1177,7 @@ rows:
       value: {mean: 0.820433, std: 0.071533}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1052.0
     tags: [slow]
   grid.gail_ap.walker2d.0.3:
     label: GAIL (AP), Walker2d, noise 0.3
@@ -1163,6 +1197,7 @@ rows:
       value: {mean: 0.627233, std: 0.133712}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1176.5
     tags: [slow]
   grid.gail_ap.walker2d.0.4:
     label: GAIL (AP), Walker2d, noise 0.4
@@ -1182,6 +1217,7 @@ rows:
       value: {mean: 0.7062, std: 0.229939}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1576.7
     tags: [slow]
   grid.fairl.walker2d.0:
     label: FAIRL, Walker2d, noise 0
@@ -1201,6 +1237,7 @@ rows:
       value: {mean: 0.643233, std: 0.048751}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1330.0
     tags: [slow]
   grid.fairl.walker2d.0.1:
     label: FAIRL, Walker2d, noise 0.1
@@ -1220,6 +1257,7 @@ rows:
       value: {mean: 0.6325, std: 0.09504}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1544.7
     tags: [slow]
   grid.fairl.walker2d.0.2:
     label: FAIRL, Walker2d, noise 0.2
@@ -1239,6 +1277,7 @@ rows:
       value: {mean: 0.4907, std: 0.160046}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1055.3
     tags: [slow]
   grid.fairl.walker2d.0.3:
     label: FAIRL, Walker2d, noise 0.3
@@ -1258,6 +1297,7 @@ rows:
       value: {mean: 0.577867, std: 0.067284}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1172.1
     tags: [slow]
   grid.fairl.walker2d.0.4:
     label: FAIRL, Walker2d, noise 0.4
@@ -1277,6 +1317,7 @@ rows:
       value: {mean: 0.5004, std: 0.062453}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 1209.1
     tags: [slow]
   grid.bc.walker2d.0:
     label: BC, Walker2d, noise 0
@@ -1291,6 +1332,7 @@ rows:
     per_seed: [0.9051, 0.9959, 0.9491]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 187.6
     tags: [slow]
   grid.bc.walker2d.0.1:
     label: BC, Walker2d, noise 0.1
@@ -1305,6 +1347,7 @@ rows:
     per_seed: [0.8392, 0.9292, 0.9867]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 105.3
     tags: [slow]
   grid.bc.walker2d.0.2:
     label: BC, Walker2d, noise 0.2
@@ -1319,6 +1362,7 @@ rows:
     per_seed: [0.7981, 0.8524, 0.9793]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 108.7
     tags: [slow]
   grid.bc.walker2d.0.3:
     label: BC, Walker2d, noise 0.3
@@ -1333,6 +1377,7 @@ rows:
     per_seed: [0.4162, 0.8787, 0.8327]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 107.0
     tags: [slow]
   grid.bc.walker2d.0.4:
     label: BC, Walker2d, noise 0.4
@@ -1347,6 +1392,7 @@ rows:
     per_seed: [0.2507, 0.8383, 0.6865]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 112.7
     tags: [slow]
   cap.rilco_ap.hopper:
     label: RIL-Co (AP), Hopper, noise 0.4, policy.max_scale=1.0
@@ -1367,6 +1413,7 @@ rows:
       value: {mean: 1.0343, std: 0.036136}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1125.3
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.rilco_logistic.hopper:
@@ -1388,6 +1435,7 @@ rows:
       value: {mean: 0.90466, std: 0.155365}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1126.8
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_logistic.hopper:
@@ -1409,6 +1457,7 @@ rows:
       value: {mean: 0.86926, std: 0.049726}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1113.6
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_ap.hopper:
@@ -1430,6 +1479,7 @@ rows:
       value: {mean: 0.82418, std: 0.177044}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1103.4
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.fairl.hopper:
@@ -1451,6 +1501,7 @@ rows:
       value: {mean: 0.6075, std: 0.091211}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 636.2
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.bc.hopper:
@@ -1503,6 +1554,7 @@ rows:
       value: {mean: 0.853267, std: 0.216315}
     tolerance: 0.1
     commit: 62653dc
+    duration_s: 1160.3
     tags: [slow]
   cap.rilco_ap.halfcheetah:
     label: RIL-Co (AP), HalfCheetah, noise 0.4, policy.max_scale=1.0
@@ -1523,6 +1575,7 @@ rows:
       value: {mean: 0.9688, std: 0.050845}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1950.6
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.rilco_logistic.halfcheetah:
@@ -1544,6 +1597,7 @@ rows:
       value: {mean: 0.91702, std: 0.034854}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1958.5
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_logistic.halfcheetah:
@@ -1565,6 +1619,7 @@ rows:
       value: {mean: 0.95162, std: 0.042364}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1609.1
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_ap.halfcheetah:
@@ -1586,6 +1641,7 @@ rows:
       value: {mean: 0.86544, std: 0.084827}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1613.1
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.fairl.halfcheetah:
@@ -1607,6 +1663,7 @@ rows:
       value: {mean: 0.377067, std: 0.336001}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 857.6
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.bc.halfcheetah:
@@ -1659,6 +1716,7 @@ rows:
       value: {mean: 1.0212, std: 0.009691}
     tolerance: 0.1
     commit: 62653dc
+    duration_s: 1354.2
     tags: [slow]
   cap.rilco_ap.walker2d:
     label: RIL-Co (AP), Walker2d, noise 0.4, policy.max_scale=1.0
@@ -1678,6 +1736,7 @@ rows:
       value: {mean: 0.84002, std: 0.066249}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 2037.6
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.rilco_logistic.walker2d:
@@ -1698,6 +1757,7 @@ rows:
       value: {mean: 0.73894, std: 0.081544}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 2023.8
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_logistic.walker2d:
@@ -1718,6 +1778,7 @@ rows:
       value: {mean: 0.6394, std: 0.020663}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 2294.0
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.gail_ap.walker2d:
@@ -1738,6 +1799,7 @@ rows:
       value: {mean: 0.6237, std: 0.217749}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1614.6
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.fairl.walker2d:
@@ -1758,6 +1820,7 @@ rows:
       value: {mean: 0.557767, std: 0.030929}
     tolerance: 0.1
     commit: b0af266..62653dc
+    duration_s: 1180.7
     tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
   cap.bc.walker2d:
@@ -1773,6 +1836,7 @@ rows:
     per_seed: [0.2507, 0.8383, 0.6865, 0.4981, 0.7452]
     tolerance: 0.1
     commit: 380749f
+    duration_s: 192.0
     tags: [slow]
   cap.rilco_ap_nocap.walker2d:
     label: RIL-Co (AP) without the cap, Walker2d, noise 0.4
@@ -1792,6 +1856,7 @@ rows:
       value: {mean: 0.720313, std: 0.194542}
     tolerance: 0.1
     commit: 380749f
+    duration_s: 2783.3
     tags: [slow]
   cap0.rilco_ap.walker2d:
     label: RIL-Co (AP), Walker2d, noise 0, policy.max_scale=1.0
@@ -1811,6 +1876,7 @@ rows:
       value: {mean: 0.8896, std: 0.103824}
     tolerance: 0.1
     commit: 62653dc
+    duration_s: 1123.8
     tags: [slow]
   cap0.gail_logistic.halfcheetah:
     label: GAIL (logistic), HalfCheetah, noise 0, policy.max_scale=1.0
@@ -1831,6 +1897,7 @@ rows:
       value: {mean: 1.01193, std: 0.009322}
     tolerance: 0.1
     commit: 62653dc
+    duration_s: 1155.0
     tags: [slow]
   cap0.gail_ap.hopper:
     label: GAIL (AP), Hopper, noise 0, policy.max_scale=1.0
@@ -1851,6 +1918,7 @@ rows:
       value: {mean: 0.940167, std: 0.096982}
     tolerance: 0.1
     commit: 62653dc
+    duration_s: 982.7
     tags: [slow]
 tables:
   grid:
