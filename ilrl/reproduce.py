@@ -861,13 +861,17 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
                 break
             try:
                 value = read_metric(row, run_dir, seed=seed)
-                robust = (read_metric(row, run_dir, {"file": row.metric.get("file", "metrics.json"),
-                                                     "aggregate": "last_k", "k": row.robust["k"],
-                                                     "curve": row.robust.get("curve", "eval/return_mean")}, seed)
-                          if row.robust else None)
-            except (RegistryError, OSError, ValueError) as error:
+            except (RegistryError, OSError, ValueError, TypeError) as error:
                 result.error = str(error)
                 break
+            robust = None
+            if row.robust:
+                try:  # a run without CSV logs (logger=none) keeps the row's robust figure as it is
+                    robust = read_metric(row, run_dir, {"file": row.metric.get("file", "metrics.json"),
+                                                        "aggregate": "last_k", "k": row.robust["k"],
+                                                        "curve": row.robust.get("curve", "eval/return_mean")}, seed)
+                except (RegistryError, OSError, ValueError):
+                    robust = None
             if row.metric.get("ci_key"):
                 try:
                     result.ci = [float(v) for v in read_metric(row, run_dir, {**row.metric, "key": row.metric["ci_key"]})]
@@ -883,7 +887,7 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
                     break
                 result.per_seed.extend(float(v) for v in values)
                 if robust is not None:
-                    result.robust_per_seed = [float(v) for v in robust]
+                    result.robust_per_seed = [float(v) for v in (robust if isinstance(robust, list) else [robust])]
             else:
                 result.per_seed.append(float(value))
                 if robust is not None:

@@ -228,3 +228,24 @@ def test_the_cheap_rows_hold_on_the_current_code(tmp_path):
     # every row tagged cheap (the Doors table, the tabular rates, BC, DAgger, ...): minutes
     code = cli(["reproduce", "--root", str(ROOT), "--tag", "cheap", "--check", "--out", str(tmp_path), "--no-progress"])
     assert code == 0
+
+
+# A fake run with CSV logs: evaluations 10, 14, 12, 16 (+ seed), the last one in metrics.json.
+FAKE_LOGS = (f"{sys.executable} -c \"import json, pathlib, sys; s, d = float(sys.argv[1]), pathlib.Path(sys.argv[2]); "
+             "(d / 'logs/scalars/eval').mkdir(parents=True); "
+             "(d / 'logs/scalars/eval/return_mean.csv').write_text(''.join(f'{i},{v + s}\\\\n' for i, v in enumerate([10, 14, 12, 16]))); "
+             "(d / 'metrics.json').write_text(json.dumps({'return_mean': 16 + s}))\"")
+
+
+def test_the_robust_figure_is_the_mean_of_the_last_k_evaluations(tmp_path):
+    repo = _repo(tmp_path, {"r": _row(command=FAKE_LOGS + " {seed}", value={"mean": 16.5}, per_seed=[16.0, 17.0],
+                                      robust={"k": 3})})
+    assert _reproduce(repo, "--update") == 0
+    row = rp.load_registry(repo)["toy"].rows["r"]
+    assert row.per_seed == [16.0, 17.0]
+    assert row.robust["per_seed"] == [14.0, 15.0] and row.robust["value"]["mean"] == 14.5
+    # the check compares both figures: a robust mean that moved is a drift
+    study = rp.load_registry(repo)["toy"]
+    study.rows["r"].robust["value"]["mean"] = 12.0
+    rp.save_study(study)
+    assert _reproduce(repo, "--check") == 1
