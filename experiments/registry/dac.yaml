@@ -1,5 +1,7 @@
 study: dac
 title: DAC's sample efficiency
+defaults:
+  tags: [dac]
 rows:
   hopper:
     label: DAC-SAC, gym:Hopper-v5, 10 trajectories, 200k steps
@@ -13,9 +15,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 53ba425
-    tags: [slow]
     cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**7.0x** (563k / 80k on the means)', ratio_short: 7.0x fewer
         steps than GAIL-PPO}
+    tags: [slow]
   halfcheetah:
     label: DAC-SAC, gym:HalfCheetah-v5, 10 trajectories, 200k steps
     command: python recipes/dac/dac_sac.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 normalize=true total_frames=200000
@@ -28,11 +30,11 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: b1b060c
-    tags: [slow]
     cells:
       env: HalfCheetah-v5
       first: 70k, 70k, 50k
       ratio: '**> 14x** (GAIL-PPO never reaches 0.9 in 1.0M)'
+    tags: [slow]
   walker2d:
     label: DAC-SAC, gym:Walker2d-v5, 10 trajectories, 200k steps
     command: python recipes/dac/dac_sac.py env=gym:Walker2d-v5 demos.n_trajectories=10 normalize=true total_frames=200000
@@ -45,11 +47,11 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 19f1504
-    tags: [slow]
     cells:
       env: Walker2d-v5
       first: 130k, 100k, 80k
       ratio: '**> 7.7x** (seed 0; GAIL-PPO best 0.83 in 1.0M)'
+    tags: [slow]
   walker-walk:
     label: DAC-SAC, dmc:walker-walk, 10 trajectories, 200k steps
     command: python recipes/dac/dac_sac.py env=dmc:walker-walk demos.n_trajectories=10 normalize=true total_frames=200000
@@ -62,8 +64,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: '4164665'
-    tags: [slow]
     cells: {env: 'dmc:walker-walk', first: 110k, ratio: '**> 9x** (GAIL-PPO best 0.60 in 1.0M)'}
+    tags: [slow]
   traj1:
     label: DAC-SAC, Hopper-v5, 1 trajectory, 100k steps
     command: python recipes/dac/dac_sac.py env=gym:Hopper-v5 demos.n_trajectories=1 normalize=true total_frames=100000 init_random_frames=5000
@@ -76,8 +78,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 4b7c0d5
-    tags: [slow]
     cells: {n: '1'}
+    tags: [slow]
   traj1.bc:
     label: BC, Hopper-v5, 1 trajectory
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true policy.hidden_sizes=[256,256]
@@ -102,9 +104,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 4b7c0d5
-    tags: [slow]
     cells: {n: '4'}
     note: Seed 0 ran 120k env steps (total_frames=120000).
+    tags: [slow]
   traj4.bc:
     label: BC, Hopper-v5, 4 trajectories
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=4 normalize=true policy.hidden_sizes=[256,256]
@@ -128,7 +130,6 @@ rows:
     per_seed: [1.0, 0.35, 1.0]
     tolerance: 0.2
     commit: 36558aa
-    tags: [slow]
     cells:
       form: gail −log(1−D)
       absorbing: 'on'
@@ -136,6 +137,7 @@ rows:
       length: '31.7'
       success_text: 1.00 0.35 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   goal-chain-gail-off:
     label: goal chain, gail reward, absorbing off
     command: python experiments/dac/termination_bias.py --out {run_dir}
@@ -147,7 +149,6 @@ rows:
     per_seed: [0.0, 0.0, 0.0]
     tolerance: 0.2
     commit: dc3eb61
-    tags: [slow]
     cells:
       form: gail −log(1−D)
       absorbing: 'off'
@@ -155,6 +156,7 @@ rows:
       length: '50.0'
       success_text: 0.00 0.00 0.00 (time-outs)
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   goal-chain-log_d-on:
     label: goal chain, log_d reward, absorbing on
     command: python experiments/dac/termination_bias.py --out {run_dir}
@@ -166,7 +168,6 @@ rows:
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
     commit: 36558aa
-    tags: [slow]
     cells:
       form: log_d log D
       absorbing: 'on'
@@ -174,6 +175,7 @@ rows:
       length: '32.0'
       success_text: 1.00 1.00 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   goal-chain-log_d-off:
     label: goal chain, log_d reward, absorbing off
     command: python experiments/dac/termination_bias.py --out {run_dir}
@@ -185,7 +187,6 @@ rows:
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
     commit: dc3eb61
-    tags: [slow]
     cells:
       form: log_d log D
       absorbing: 'off'
@@ -193,6 +194,7 @@ rows:
       length: '28.1'
       success_text: 1.00 1.00 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   goal-chain-airl-on:
     label: goal chain, airl reward, absorbing on
     command: python experiments/dac/termination_bias.py --out {run_dir}
@@ -204,7 +206,6 @@ rows:
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
     commit: 36558aa
-    tags: [slow]
     cells:
       form: airl logit
       absorbing: 'on'
@@ -212,6 +213,7 @@ rows:
       length: '22.5'
       success_text: 1.00 1.00 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   goal-chain-airl-off:
     label: goal chain, airl reward, absorbing off
     command: python experiments/dac/termination_bias.py --out {run_dir}
@@ -223,7 +225,6 @@ rows:
     per_seed: [1.0, 0.0, 1.0]
     tolerance: 0.2
     commit: dc3eb61
-    tags: [slow]
     cells:
       form: airl logit
       absorbing: 'off'
@@ -231,6 +232,7 @@ rows:
       length: '36.7'
       success_text: 1.00 0.00 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
+    tags: [slow]
   ip-logd-on:
     label: InvertedPendulum-v5, log D reward, absorbing on
     command: python recipes/dac/dac_sac.py reward.form=log_d absorbing=true seed={seed}
@@ -241,10 +243,10 @@ rows:
     per_seed: [1000.0]
     tolerance: 50.0
     commit: 4ae0baf
-    tags: [slow]
     cells: {absorbing: 'on'}
     note: Measured with absorbing_indicator 1 and a critic that read the action in the absorbing state; the defaults have
       changed since (absorbing_indicator=10).
+    tags: [slow]
   ip-logd-off:
     label: InvertedPendulum-v5, log D reward, absorbing off
     command: python recipes/dac/dac_sac.py reward.form=log_d absorbing=false seed={seed}
@@ -255,8 +257,8 @@ rows:
     per_seed: [4.2]
     tolerance: 50.0
     commit: 4ae0baf
-    tags: [slow]
     cells: {absorbing: 'off'}
+    tags: [slow]
   ip-default:
     label: DAC-SAC, InvertedPendulum-v5, the defaults
     command: python recipes/dac/dac_sac.py seed={seed}
@@ -268,8 +270,8 @@ rows:
     robust: {k: 3}
     tolerance: 50.0
     commit: de8efee
-    tags: [cheap]
     cells: {first: '14k, 16k, 12k'}
+    tags: [cheap]
   ip-default.normalised:
     label: 'DAC-SAC, InvertedPendulum-v5, the defaults: normalised'
     command: python recipes/dac/dac_sac.py seed={seed}

@@ -1,5 +1,7 @@
 study: doors
 title: Doors (Hands-On Imitation Learning)
+defaults:
+  tags: [doors]
 rows:
   expert:
     label: Expert (scripted)
@@ -14,8 +16,8 @@ rows:
     per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: 16.33 ± 1.97}
+    tags: [cheap]
   expert.episode_std:
     label: 'Expert (scripted): episode std'
     command: ilrl main --seeds 5
@@ -55,8 +57,8 @@ rows:
     per_seed: [11.3, 11.3, 11.3, 11.23, 11.54]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: 11.49 ± 5.34, overrides: '(none: grid encoding)', blog_short: BC 11.49}
+    tags: [cheap]
   bc-grid.episode_std:
     label: 'BC, grid encoding: episode std'
     command: ilrl main --seeds 5
@@ -96,8 +98,8 @@ rows:
     per_seed: [10.84, 10.84, 10.84, 10.84, 10.84]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: 11.56 ± 5.32, overrides: '`loss.entropy_coef=0.5`', blog_short: BC+entropy 11.56}
+    tags: [cheap]
   bc-ent-grid.episode_std:
     label: 'BC with entropy 0.5, grid: episode std'
     command: ilrl main --seeds 5
@@ -137,8 +139,8 @@ rows:
     per_seed: [15.07, 14.11, 14.59, 15.07, 14.93]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: 11.49 ± 5.34, overrides: '`policy.encoding=egocentric`', blog_short: —}
+    tags: [cheap]
   bc-ego.episode_std:
     label: 'BC, egocentric encoding: episode std'
     command: ilrl main --seeds 5
@@ -178,11 +180,11 @@ rows:
     per_seed: [12.77, 12.3, 12.07, 11.9, 11.9]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells:
       blog: 11.56 ± 5.32
       overrides: '`policy.encoding=egocentric loss.entropy_coef=0.5`'
       blog_short: —
+    tags: [cheap]
   bc-ent-ego.episode_std:
     label: 'BC with entropy 0.5, egocentric: episode std'
     command: ilrl main --seeds 5
@@ -222,8 +224,8 @@ rows:
     per_seed: [15.98, 16.17, 15.94, 16.27, 16.06]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: —, overrides: '(none: grid encoding)', env_steps: '2880'}
+    tags: [cheap]
   dagger-grid.episode_std:
     label: 'DAgger (6 rounds x 480 steps), grid: episode std'
     command: ilrl main --seeds 5
@@ -264,8 +266,8 @@ rows:
     per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: —, overrides: '`policy.encoding=egocentric`', env_steps: '2880'}
+    tags: [cheap]
   dagger-ego.episode_std:
     label: 'DAgger (6 rounds x 480 steps), egocentric: episode std'
     command: ilrl main --seeds 5
@@ -308,8 +310,8 @@ rows:
     per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: —}
+    tags: [cheap]
   maxent-goal.episode_std:
     label: 'MaxEnt IRL (tabular, exact; cell + goal-offset features): episode std'
     command: ilrl main --seeds 5
@@ -352,8 +354,8 @@ rows:
     per_seed: [10.33, 10.33, 10.33, 10.33, 10.33]
     tolerance: 0.05
     commit: 98fc41d
-    tags: [cheap]
     cells: {blog: —}
+    tags: [cheap]
   maxent-cells.episode_std:
     label: 'MaxEnt IRL (tabular, exact; cell features): episode std'
     command: ilrl main --seeds 5
@@ -393,8 +395,8 @@ rows:
     robust: {k: 5}
     tolerance: 0.8
     commit: 9bb5b7d
-    tags: [slow]
     cells: {blog: 15.26 ± 3.03, overrides: (none), method: 'PPO, env reward (`recipes/ppo/ppo.py`)', episode_std: '2.57'}
+    tags: [slow]
   dqn:
     label: DQN, env reward
     command: python recipes/dqn/dqn.py seed={seed}
@@ -406,8 +408,8 @@ rows:
     robust: {k: 5}
     tolerance: 0.3
     commit: 9bb5b7d
-    tags: [slow]
     cells: {blog: 15.15 ± 4.42, overrides: (none), method: 'DQN, env reward (`recipes/dqn/dqn.py`)', episode_std: '2.27'}
+    tags: [slow]
   gail-grid:
     label: GAIL-PPO, flat grid
     command: python recipes/gail/gail_ppo.py seed={seed}
@@ -419,7 +421,6 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 452d08a
-    tags: [slow]
     cells:
       blog: 12.07 ± 3.42
       overrides: '(none: flat grid)'
@@ -427,6 +428,7 @@ rows:
       readme_overrides: '(none: flat grid, logistic, no warm start)'
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+    tags: [slow]
   gail-gp-warm:
     label: GAIL-PPO, gradient penalty + BC warm start
     command: python recipes/gail/gail_ppo.py discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000 seed={seed}
@@ -438,7 +440,6 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 452d08a
-    tags: [slow]
     cells:
       blog: 12.07 ± 3.42
       overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
@@ -446,6 +447,7 @@ rows:
       readme_overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+    tags: [slow]
   gail-ego-cold:
     label: GAIL-PPO, egocentric
     command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
@@ -458,7 +460,6 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 452d08a
-    tags: [slow]
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
@@ -466,6 +467,7 @@ rows:
       readme_overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+    tags: [slow]
   gail-ego:
     label: GAIL-PPO, egocentric + BC warm start
     command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
@@ -478,7 +480,6 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 29b7eeb
-    tags: [slow]
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
@@ -487,6 +488,7 @@ rows:
     note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
       10.56 at the end, 14.39 ten iterations earlier (row gail-ego-seed0).'
+    tags: [slow]
   gail-ego-seed0:
     label: GAIL-PPO, egocentric + BC warm start, seed 0 re-run
     command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
@@ -499,13 +501,13 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 9dc9977
-    tags: [slow]
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
       method: GAIL-PPO, seed 0 re-run
     note: 'The re-run of seed 0 on main at 9dc9977: its last evaluation is 10.56, the evaluation ten iterations earlier 14.39,
       and the last ten evaluations lie between 12 and 15.'
+    tags: [slow]
   airl-grid:
     label: AIRL-PPO, flat grid
     command: python recipes/airl/airl_ppo.py seed={seed}
@@ -517,10 +519,10 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: b15f37d
-    tags: [slow]
     cells: {blog: 10.74 ± 4.27, overrides: '(none: flat grid)', method: AIRL-PPO (`recipes/airl/airl_ppo.py`)}
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
+    tags: [slow]
   airl-ego:
     label: AIRL-PPO, egocentric + BC warm start
     command: python recipes/airl/airl_ppo.py policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric
@@ -533,7 +535,6 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 29b7eeb
-    tags: [slow]
     cells:
       blog: 10.74 ± 4.27
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
@@ -541,6 +542,7 @@ rows:
     note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
       14.93 (row airl-ego-seed0).'
+    tags: [slow]
   airl-ego-seed0:
     label: AIRL-PPO, egocentric + BC warm start, seed 0 re-run
     command: python recipes/airl/airl_ppo.py policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric
@@ -553,12 +555,12 @@ rows:
     robust: {k: 5}
     tolerance: 2.0
     commit: 9dc9977
-    tags: [slow]
     cells:
       blog: 10.74 ± 4.27
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
       method: AIRL-PPO, seed 0 re-run
     note: The re-run of seed 0 on main at 9dc9977 (published 11.77 at 29b7eeb).
+    tags: [slow]
   ppo-airl-g:
     label: PPO on AIRL's learned g (seed 1's)
     command: python recipes/ppo/ppo.py reward_model=runs/airl_ego/seed1 policy.encoding=egocentric critic.encoding=egocentric
@@ -570,7 +572,6 @@ rows:
     per_seed: [9.33]
     tolerance: 2.0
     commit: 29b7eeb
-    tags: [slow]
     cells:
       blog: —
       overrides: '`python recipes/ppo/ppo.py reward_model=runs/airl_ego/seed1 policy.encoding=egocentric critic.encoding=egocentric`'
@@ -578,6 +579,7 @@ rows:
     note: Needs the AIRL egocentric run of seed 1 in runs/airl_ego/seed1 (row airl-ego), so ilrl reproduce does not run it
       on its own.
     reproducible: false
+    tags: [slow]
 tables:
   bc-dagger:
     columns:

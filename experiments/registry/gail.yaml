@@ -1,5 +1,7 @@
 study: gail
 title: GAIL-PPO on MuJoCo and DMC
+defaults:
+  tags: [gail]
 rows:
   hopper:
     label: GAIL-PPO, gym:Hopper-v5, BC warm start 5000
@@ -14,8 +16,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 95245ee
-    tags: [slow]
     cells: {env: Hopper-v5, setting: BC warm start 5000}
+    tags: [slow]
   hopper-cold:
     label: GAIL-PPO, gym:Hopper-v5, `bc_warm_start.updates=0 total_frames=716800`
     command: python recipes/gail/gail_ppo.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -29,11 +31,11 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 528c219
-    tags: [slow]
     cells:
       env: Hopper-v5
       setting: '`bc_warm_start.updates=0 total_frames=716800`'
     note: 'First evaluation at 0.9: 512k, 666k.'
+    tags: [slow]
   halfcheetah:
     label: GAIL-PPO, gym:HalfCheetah-v5, BC warm start 5000
     command: python recipes/gail/gail_ppo.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -47,8 +49,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 7f69b92
-    tags: [slow]
     cells: {env: HalfCheetah-v5, setting: BC warm start 5000}
+    tags: [slow]
   halfcheetah-cold:
     label: GAIL-PPO, gym:HalfCheetah-v5, `bc_warm_start.updates=0`
     command: python recipes/gail/gail_ppo.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -62,9 +64,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 68f7016
-    tags: [slow]
     cells: {env: HalfCheetah-v5, setting: '`bc_warm_start.updates=0`'}
     note: Never 0.9 in 1.0M env steps.
+    tags: [slow]
   cheetah-run:
     label: GAIL-PPO, dmc:cheetah-run, BC warm start 5000
     command: python recipes/gail/gail_ppo.py env=dmc:cheetah-run demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -78,8 +80,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: a59f1be
-    tags: [slow]
     cells: {env: 'dmc:cheetah-run', setting: BC warm start 5000}
+    tags: [slow]
   cheetah-run-big:
     label: GAIL-PPO, dmc:cheetah-run, 256 × 256, `ppo.lr=0.0001`, `bc_warm_start.updates=10000 bc_warm_start.critic_iterations=25`
     command: python recipes/gail/gail_ppo.py env=dmc:cheetah-run demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -94,10 +96,10 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 5b24dbd
-    tags: [slow]
     cells:
       env: dmc:cheetah-run
       setting: 256 × 256, `ppo.lr=0.0001`, `bc_warm_start.updates=10000 bc_warm_start.critic_iterations=25`
+    tags: [slow]
   walker2d-cold:
     label: GAIL-PPO, gym:Walker2d-v5, `bc_warm_start.updates=0`
     command: python recipes/gail/gail_ppo.py env=gym:Walker2d-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -111,9 +113,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: d5be83e
-    tags: [slow]
     cells: {env: Walker2d-v5, setting: '`bc_warm_start.updates=0`'}
     note: Best evaluation 0.83.
+    tags: [slow]
   walker-walk-cold:
     label: GAIL-PPO, dmc:walker-walk, `bc_warm_start.updates=0`
     command: python recipes/gail/gail_ppo.py env=dmc:walker-walk demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -127,9 +129,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 7a6a47a
-    tags: [slow]
     cells: {env: 'dmc:walker-walk', setting: '`bc_warm_start.updates=0`'}
     note: Best evaluation 0.60.
+    tags: [slow]
   hopper-seed1:
     label: GAIL-PPO, Hopper-v5, BC warm start 5000, seed 1 re-run
     command: python recipes/gail/gail_ppo.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true
@@ -143,9 +145,9 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 9dc9977
-    tags: [slow]
     cells: {env: Hopper-v5, setting: 'BC warm start 5000, seed 1 re-run'}
     note: The re-run of seed 1 on main at or before 9dc9977 (published 1.016 at 95245ee).
+    tags: [slow]
 tables:
   mujoco:
     columns:

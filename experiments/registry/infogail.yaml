@@ -1,5 +1,7 @@
 study: infogail
 title: InfoGAIL's modes
+defaults:
+  tags: [infogail]
 rows:
   doors-modes:
     label: modes recovered
@@ -11,8 +13,8 @@ rows:
     per_seed: [3.0, 3.0, 2.0, 3.0, 3.0]
     tolerance: 0.5
     commit: 17c0af9
-    tags: [slow]
     cells: {summary: all 3 Doors modes in 4 of 5 seeds}
+    tags: [slow]
   doors-accuracy:
     label: mode accuracy
     command: python recipes/infogail/infogail_ppo.py seed={seed}
@@ -35,12 +37,12 @@ rows:
     robust: {k: 5, curve: eval/averaged_return_mean}
     tolerance: 1.0
     commit: 17c0af9
-    tags: [slow]
     cells:
       per_code: 13.0 / 9.0 / 12.1; 13.1 / 11.9 / 11.7; 12.7 / 12.2 / 8.6; 10.7 / 10.2 / 12.9; 13.3 / 11.0 / 10.1
       blog: 10.27 ± 4.30 (2 of 3 modes)
       method: InfoGAIL-PPO (1.6M steps, averaged policy)
     note: The final evaluation is the averaged policy's (policy_average_decay=0.98); robust.* is the mean of its last 5 evaluations.
+    tags: [slow]
   doors-seed0:
     label: return (random codes), seed 0 re-run
     command: python recipes/infogail/infogail_ppo.py seed={seed}
@@ -52,8 +54,8 @@ rows:
     robust: {k: 5, curve: eval/averaged_return_mean}
     tolerance: 1.0
     commit: 9dc9977
-    tags: [slow]
     note: 'The re-run of seed 0 on main at or before 9dc9977: 3 modes at iteration 640, 2 at the end.'
+    tags: [slow]
   doors-seed0.modes:
     label: modes recovered, seed 0 re-run
     command: python recipes/infogail/infogail_ppo.py seed={seed}
@@ -74,8 +76,8 @@ rows:
     value: {mean: 16.12, std: 0.0}
     tolerance: 0.1
     commit: a00d06b
-    tags: [cheap]
     cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
+    tags: [cheap]
   mm-bc.modes:
     label: 'BC on multi-modal Doors: modes recovered'
     command: python recipes/bc/bc.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position seed={seed}
@@ -99,8 +101,8 @@ rows:
     robust: {k: 5}
     tolerance: 1.0
     commit: 772f809
-    tags: [slow]
     cells: {modes_text: 0 on every seed, method: GAIL-PPO}
+    tags: [slow]
   mm-gail.modes:
     label: 'GAIL-PPO on multi-modal Doors: modes recovered'
     command: python recipes/gail/gail_ppo.py env=doors-multimodal demos.n_transitions=null policy.encoding=egocentric_position
@@ -127,8 +129,8 @@ rows:
     per_seed: [2.0, 0.0, 2.0, 2.0, 2.0]
     tolerance: 0.5
     commit: a00d06b
-    tags: [slow]
     cells: {summary: both styles in 4 of 5 seeds}
+    tags: [slow]
   lane-score:
     label: score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=lane-multimodal latent.dim=2 policy.encoding=grid critic.encoding=grid

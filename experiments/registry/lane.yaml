@@ -1,5 +1,7 @@
 study: lane
 title: BC vs DAgger on lane keeping, and DAgger on Pendulum
+defaults:
+  tags: [lane]
 rows:
   bc2000-k1:
     label: lane, BC, k expert trajectories, 2000 updates, k = 1
@@ -10,8 +12,8 @@ rows:
     value: {mean: -351.9, std: 1.3}
     tolerance: 5.0
     commit: 77ed8e5
-    tags: [slow]
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+    tags: [slow]
   bc2000-k2:
     label: lane, BC, k expert trajectories, 2000 updates, k = 2
     command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
@@ -71,8 +73,8 @@ rows:
     value: {mean: -349.4, std: 3.4}
     tolerance: 6.8
     commit: 77ed8e5
-    tags: [slow]
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+    tags: [slow]
   bc8000-k2:
     label: lane, BC, k expert trajectories, 8000 updates, k = 2
     command: python recipes/dagger/lane_table.py --methods bc --bc-updates 8000
@@ -132,8 +134,8 @@ rows:
     value: {mean: -345.2, std: 1.7}
     tolerance: 5.0
     commit: 77ed8e5
-    tags: [slow]
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
+    tags: [slow]
   dagger-k2:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 2
     command: python recipes/dagger/lane_table.py --methods bc dagger --bc-updates 2000
@@ -195,8 +197,8 @@ rows:
     per_seed: [-728.1]
     tolerance: 50.0
     commit: '7066031'
-    tags: [cheap]
     cells: {episode_std: '499.9', env_steps: '0'}
+    tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
     command: python recipes/dagger/dagger.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true
@@ -209,8 +211,8 @@ rows:
     per_seed: [-119.2]
     tolerance: 50.0
     commit: '7066031'
-    tags: [cheap]
     cells: {episode_std: '51.8', env_steps: '8000'}
+    tags: [cheap]
 tables:
   lane:
     columns:

@@ -1,5 +1,7 @@
 study: rilco
 title: RIL-Co under noise
+defaults:
+  tags: [rilco]
 rows:
   grid.rilco_ap.hopper.0:
     label: RIL-Co (AP), Hopper, noise 0
@@ -39,8 +41,8 @@ rows:
       value: {mean: 0.944833, std: 0.101933}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.hopper.0.2:
     label: RIL-Co (AP), Hopper, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.2 --seeds {seed} --methods rilco_ap
@@ -59,8 +61,8 @@ rows:
       value: {mean: 0.7097, std: 0.351201}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.hopper.0.3:
     label: RIL-Co (AP), Hopper, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.3 --seeds {seed} --methods rilco_ap
@@ -79,8 +81,8 @@ rows:
       value: {mean: 0.9121, std: 0.104857}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.hopper.0.4:
     label: RIL-Co (AP), Hopper, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_ap
@@ -95,8 +97,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.hopper.0:
     label: GAIL (logistic), Hopper, noise 0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0 --seeds {seed} --methods gail_logistic
@@ -135,8 +137,8 @@ rows:
       value: {mean: 0.894433, std: 0.107512}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.hopper.0.2:
     label: GAIL (logistic), Hopper, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.2 --seeds {seed} --methods gail_logistic
@@ -155,8 +157,8 @@ rows:
       value: {mean: 0.906267, std: 0.107135}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.hopper.0.3:
     label: GAIL (logistic), Hopper, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.3 --seeds {seed} --methods gail_logistic
@@ -175,8 +177,8 @@ rows:
       value: {mean: 0.978567, std: 0.022721}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.hopper.0.4:
     label: GAIL (logistic), Hopper, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods gail_logistic
@@ -191,8 +193,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_ap.hopper.0:
     label: GAIL (AP), Hopper, noise 0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0 --seeds {seed} --methods gail_ap --out
@@ -287,8 +289,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.fairl.hopper.0:
     label: FAIRL, Hopper, noise 0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0 --seeds {seed} --methods fairl --out
@@ -383,8 +385,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.hopper.0:
     label: BC, Hopper, noise 0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0 --seeds {seed} --methods bc --out {run_dir}
@@ -413,8 +415,8 @@ rows:
     per_seed: [0.994, 0.9803, 0.9953]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.hopper.0.2:
     label: BC, Hopper, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.2 --seeds {seed} --methods bc --out
@@ -428,8 +430,8 @@ rows:
     per_seed: [0.985, 0.0124, 0.9981]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.hopper.0.3:
     label: BC, Hopper, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.3 --seeds {seed} --methods bc --out
@@ -443,8 +445,8 @@ rows:
     per_seed: [0.307, 0.8808, 0.3116]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.hopper.0.4:
     label: BC, Hopper, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods bc --out
@@ -458,8 +460,8 @@ rows:
     per_seed: [0.988, 0.823, 0.472]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.halfcheetah.0:
     label: RIL-Co (AP), HalfCheetah, noise 0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods rilco_ap
@@ -478,8 +480,8 @@ rows:
       value: {mean: 1.00147, std: 0.066831}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.halfcheetah.0.1:
     label: RIL-Co (AP), HalfCheetah, noise 0.1
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.1 --seeds {seed} --methods rilco_ap
@@ -498,8 +500,8 @@ rows:
       value: {mean: 1.00107, std: 0.030388}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.halfcheetah.0.2:
     label: RIL-Co (AP), HalfCheetah, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.2 --seeds {seed} --methods rilco_ap
@@ -518,8 +520,8 @@ rows:
       value: {mean: 0.981767, std: 0.033638}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.halfcheetah.0.3:
     label: RIL-Co (AP), HalfCheetah, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.3 --seeds {seed} --methods rilco_ap
@@ -538,8 +540,8 @@ rows:
       value: {mean: 0.864567, std: 0.14073}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.halfcheetah.0.4:
     label: RIL-Co (AP), HalfCheetah, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_ap
@@ -554,8 +556,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.halfcheetah.0:
     label: GAIL (logistic), HalfCheetah, noise 0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods gail_logistic
@@ -574,8 +576,8 @@ rows:
       value: {mean: 1.00303, std: 0.004969}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.halfcheetah.0.1:
     label: GAIL (logistic), HalfCheetah, noise 0.1
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.1 --seeds {seed} --methods gail_logistic
@@ -594,8 +596,8 @@ rows:
       value: {mean: 0.9597, std: 0.075354}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.halfcheetah.0.2:
     label: GAIL (logistic), HalfCheetah, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.2 --seeds {seed} --methods gail_logistic
@@ -614,8 +616,8 @@ rows:
       value: {mean: 0.9928, std: 0.005889}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_logistic.halfcheetah.0.3:
     label: GAIL (logistic), HalfCheetah, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.3 --seeds {seed} --methods gail_logistic
@@ -650,8 +652,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.gail_ap.halfcheetah.0:
     label: GAIL (AP), HalfCheetah, noise 0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods gail_ap
@@ -746,8 +748,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.fairl.halfcheetah.0:
     label: FAIRL, HalfCheetah, noise 0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods fairl
@@ -842,8 +844,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.halfcheetah.0:
     label: BC, HalfCheetah, noise 0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods bc --out
@@ -872,8 +874,8 @@ rows:
     per_seed: [0.984, 0.9901, 0.8946]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.halfcheetah.0.2:
     label: BC, HalfCheetah, noise 0.2
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.2 --seeds {seed} --methods bc --out
@@ -887,8 +889,8 @@ rows:
     per_seed: [0.994, 0.9845, 0.9908]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.halfcheetah.0.3:
     label: BC, HalfCheetah, noise 0.3
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.3 --seeds {seed} --methods bc --out
@@ -902,8 +904,8 @@ rows:
     per_seed: [0.978, 0.9743, 0.9747]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.bc.halfcheetah.0.4:
     label: BC, HalfCheetah, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods bc --out
@@ -917,8 +919,8 @@ rows:
     per_seed: [0.975, 0.858, 0.926]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   grid.rilco_ap.walker2d.0:
     label: RIL-Co (AP), Walker2d, noise 0
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0 --seeds {seed} --methods rilco_ap
@@ -1414,8 +1416,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1125.3
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.rilco_logistic.hopper:
     label: RIL-Co (logistic), the ablation, Hopper, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_logistic
@@ -1436,8 +1438,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1126.8
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_logistic.hopper:
     label: GAIL (logistic), Hopper, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods gail_logistic
@@ -1458,8 +1460,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1113.6
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_ap.hopper:
     label: GAIL (AP), Hopper, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods gail_ap --out
@@ -1480,8 +1482,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1103.4
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.fairl.hopper:
     label: FAIRL, Hopper, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods fairl --out
@@ -1502,8 +1504,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 636.2
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.bc.hopper:
     label: BC (no cap), Hopper, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods bc --out
@@ -1517,8 +1519,8 @@ rows:
     per_seed: [0.988, 0.823, 0.472, 0.2691, 0.9888]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   cap.rilco_ap_nocap.hopper:
     label: RIL-Co (AP) without the cap, Hopper, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_ap
@@ -1533,8 +1535,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   cap0.rilco_ap.hopper:
     label: RIL-Co (AP), Hopper, noise 0, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Hopper-v5 --noise-rates 0 --seeds {seed} --methods rilco_ap --out
@@ -1576,8 +1578,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1950.6
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.rilco_logistic.halfcheetah:
     label: RIL-Co (logistic), the ablation, HalfCheetah, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_logistic
@@ -1598,8 +1600,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1958.5
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_logistic.halfcheetah:
     label: GAIL (logistic), HalfCheetah, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods gail_logistic
@@ -1620,8 +1622,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1609.1
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_ap.halfcheetah:
     label: GAIL (AP), HalfCheetah, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods gail_ap
@@ -1642,8 +1644,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1613.1
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.fairl.halfcheetah:
     label: FAIRL, HalfCheetah, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods fairl
@@ -1664,8 +1666,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 857.6
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.bc.halfcheetah:
     label: BC (no cap), HalfCheetah, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods bc --out
@@ -1679,8 +1681,8 @@ rows:
     per_seed: [0.975, 0.858, 0.926, 0.8849, 0.8672]
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   cap.rilco_ap_nocap.halfcheetah:
     label: RIL-Co (AP) without the cap, HalfCheetah, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_ap
@@ -1695,8 +1697,8 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.1
     commit: 1a8ab53
-    tags: [slow]
     note: Some seeds' values were transcribed from earlier tables; their run folders were not kept.
+    tags: [slow]
   cap0.rilco_ap.halfcheetah:
     label: RIL-Co (AP), HalfCheetah, noise 0, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:HalfCheetah-v5 --noise-rates 0 --seeds {seed} --methods rilco_ap
@@ -1737,8 +1739,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 2037.6
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.rilco_logistic.walker2d:
     label: RIL-Co (logistic), the ablation, Walker2d, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0.4 --seeds {seed} --methods rilco_logistic
@@ -1758,8 +1760,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 2023.8
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_logistic.walker2d:
     label: GAIL (logistic), Walker2d, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0.4 --seeds {seed} --methods gail_logistic
@@ -1779,8 +1781,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 2294.0
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.gail_ap.walker2d:
     label: GAIL (AP), Walker2d, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0.4 --seeds {seed} --methods gail_ap
@@ -1800,8 +1802,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1614.6
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.fairl.walker2d:
     label: FAIRL, Walker2d, noise 0.4, policy.max_scale=1.0
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0.4 --seeds {seed} --methods fairl --out
@@ -1821,8 +1823,8 @@ rows:
     tolerance: 0.1
     commit: b0af266..62653dc
     duration_s: 1180.7
-    tags: [slow]
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    tags: [slow]
   cap.bc.walker2d:
     label: BC (no cap), Walker2d, noise 0.4
     command: python experiments/rilco/compare.py --envs gym:Walker2d-v5 --noise-rates 0.4 --seeds {seed} --methods bc --out

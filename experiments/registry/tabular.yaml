@@ -1,5 +1,7 @@
 study: tabular
 title: Tabular rates
+defaults:
+  tags: [tabular]
 rows:
   bc.reset_cliff.lower_bound.n:
     label: 'bc, reset_cliff, lower_bound ρ: N-slope'
@@ -324,8 +326,8 @@ rows:
     per_seed: [10.33]
     tolerance: 0.01
     commit: 7b84d81
-    tags: [cheap]
     cells: {features: '`cells` (the 225 cells)', K: '225'}
+    tags: [cheap]
   maxent-cells.std:
     label: 'MaxEnt IRL on Doors, cells features: std over the 15 starts'
     command: python -c "import json, sys; from ilrl.tabular import maxent_doors; json.dump(maxent_doors(features='cells'),
@@ -385,10 +387,10 @@ rows:
     per_seed: [16.33]
     tolerance: 0.01
     commit: 7b84d81
-    tags: [cheap]
     cells:
       features: '`goal_offset` (the cell''s offset from the goal)'
       K: '435'
+    tags: [cheap]
   maxent-goal_offset.std:
     label: 'MaxEnt IRL on Doors, goal_offset features: std over the 15 starts'
     command: python -c "import json, sys; from ilrl.tabular import maxent_doors; json.dump(maxent_doors(features='goal_offset'),
@@ -448,8 +450,8 @@ rows:
     per_seed: [16.33]
     tolerance: 0.01
     commit: 7b84d81
-    tags: [cheap]
     cells: {features: '`cells+goal_offset` (default)', K: '660'}
+    tags: [cheap]
   maxent-cells-goal_offset.std:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: std over the 15 starts'
     command: python -c "import json, sys; from ilrl.tabular import maxent_doors; json.dump(maxent_doors(features='cells+goal_offset'),

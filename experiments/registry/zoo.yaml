@@ -1,5 +1,7 @@
 study: zoo
 title: The expert zoo
+defaults:
+  tags: [zoo]
 rows:
   pendulum-v1:
     label: 'the zoo''s gym:Pendulum-v1 expert: return of its demonstrations'
@@ -11,9 +13,9 @@ rows:
     per_seed: [-142.9]
     tolerance: 7.1450000000000005
     commit: d647983
-    tags: [slow]
     cells: {env: 'gym:Pendulum-v1', steps: 12k, when: ''}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   pendulum-v1.random:
     label: 'the zoo''s gym:Pendulum-v1 entry: a random policy''s return'
     command: ilrl zoo train gym:Pendulum-v1
@@ -35,9 +37,9 @@ rows:
     per_seed: [1000.0]
     tolerance: 50.0
     commit: d61e41b
-    tags: [slow]
     cells: {env: 'gym:InvertedPendulum-v5', steps: 15k, when: ''}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   invertedpendulum-v5.random:
     label: 'the zoo''s gym:InvertedPendulum-v5 entry: a random policy''s return'
     command: ilrl zoo train gym:InvertedPendulum-v5
@@ -59,9 +61,9 @@ rows:
     per_seed: [3314.3]
     tolerance: 165.71500000000003
     commit: a7214cd
-    tags: [slow]
     cells: {env: 'gym:Hopper-v5', steps: 200k, when: ' (best, at 190k)'}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   hopper-v5.random:
     label: 'the zoo''s gym:Hopper-v5 entry: a random policy''s return'
     command: ilrl zoo train gym:Hopper-v5
@@ -83,9 +85,9 @@ rows:
     per_seed: [5962.2]
     tolerance: 298.11
     commit: e74f914
-    tags: [slow]
     cells: {env: 'gym:HalfCheetah-v5', steps: 200k, when: ' (last, at 200k)'}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   halfcheetah-v5.random:
     label: 'the zoo''s gym:HalfCheetah-v5 entry: a random policy''s return'
     command: ilrl zoo train gym:HalfCheetah-v5 total_frames=200000
@@ -107,9 +109,9 @@ rows:
     per_seed: [3479.3]
     tolerance: 173.96500000000003
     commit: bc6ca10
-    tags: [slow]
     cells: {env: 'gym:Walker2d-v5', steps: 300k, when: ' (best, at 280k)'}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   walker2d-v5.random:
     label: 'the zoo''s gym:Walker2d-v5 entry: a random policy''s return'
     command: ilrl zoo train gym:Walker2d-v5 total_frames=300000 init_random_frames=10000 eval_every=20000
@@ -131,9 +133,9 @@ rows:
     per_seed: [555.2]
     tolerance: 27.760000000000005
     commit: 5dd17fe
-    tags: [slow]
     cells: {env: 'dmc:cheetah-run', steps: 200k, when: ' (last, at 200k)'}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   dmc-cheetah-run.random:
     label: 'the zoo''s dmc:cheetah-run entry: a random policy''s return'
     command: ilrl zoo train --n-snapshot-demos 5 dmc:cheetah-run total_frames=200000
@@ -155,9 +157,9 @@ rows:
     per_seed: [965.8]
     tolerance: 48.29
     commit: 78efd46
-    tags: [slow]
     cells: {env: 'dmc:walker-walk', steps: 203k, when: ' (best, at 180k)'}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    tags: [slow]
   dmc-walker-walk.random:
     label: 'the zoo''s dmc:walker-walk entry: a random policy''s return'
     command: ilrl zoo train --n-snapshot-demos 5 dmc:walker-walk total_frames=200000
