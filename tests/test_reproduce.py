@@ -105,7 +105,7 @@ def test_a_failing_command_fails_the_check(tmp_path, capsys):
 
 
 def test_rows_are_selected_by_study_row_and_tag(tmp_path, capsys):
-    repo = _repo(tmp_path, {"a": _row(), "b": _row(tags=["slow"], duration_s=600.0)})
+    repo = _repo(tmp_path, {"a": _row(), "b": _row(command=FAKE + " 11 {seed}", tags=["slow"], duration_s=600.0)})
     studies = rp.load_registry(repo)
     assert [r.id for r in rp.select_rows(studies, tag=["slow"])] == ["b"]
     assert [r.id for r in rp.select_rows(studies, row=["toy:a"])] == ["a"]
