@@ -194,7 +194,7 @@ def test_the_registry_loads_and_the_pages_equal_it():
 def test_every_block_names_a_table():
     text = "\n".join(p.read_text() for p in rp._pages(ROOT))
     blocks = rp.START.findall(text)
-    assert blocks and text.count(rp.END) == len(blocks)
+    assert blocks and text.splitlines().count(rp.END) == len(blocks)
 
 
 def test_the_command_line_reports_a_bad_registry(tmp_path):
