@@ -12,10 +12,11 @@ rows:
       file: table.json
       where: {label: Expert (scripted)}
       key: per_seed
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    value: {mean: 16.3335, std: 0.0}
+    per_seed: [16.3335, 16.3335, 16.3335, 16.3335, 16.3335]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: 16.33 ± 1.97}
     tags: [cheap]
   expert.episode_std:
@@ -27,9 +28,10 @@ rows:
       file: table.json
       where: {label: Expert (scripted)}
       key: episode_std
-    value: {mean: 1.97, std: 0.0}
+    value: {mean: 1.97076, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   expert.normalised:
     label: 'Expert (scripted): normalised'
@@ -43,6 +45,7 @@ rows:
     value: {mean: 1.0, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-grid:
     label: BC, grid encoding
@@ -53,10 +56,11 @@ rows:
       file: table.json
       where: {label: 'BC, grid encoding'}
       key: per_seed
-    value: {mean: 11.334, std: 0.11908}
-    per_seed: [11.3, 11.3, 11.3, 11.23, 11.54]
+    value: {mean: 11.3333, std: 0.121236}
+    per_seed: [11.2973, 11.2973, 11.2973, 11.2307, 11.544]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: 11.49 ± 5.34, overrides: '(none: grid encoding)', blog_short: BC 11.49}
     tags: [cheap]
   bc-grid.episode_std:
@@ -68,9 +72,10 @@ rows:
       file: table.json
       where: {label: 'BC, grid encoding'}
       key: episode_std
-    value: {mean: 5.4, std: 0.0}
+    value: {mean: 5.39737, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-grid.normalised:
     label: 'BC, grid encoding: normalised'
@@ -81,9 +86,10 @@ rows:
       file: table.json
       where: {label: 'BC, grid encoding'}
       key: normalized_return
-    value: {mean: 0.644, std: 0.0}
+    value: {mean: 0.644386, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ent-grid:
     label: BC with entropy 0.5, grid
@@ -94,10 +100,11 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, grid'}
       key: per_seed
-    value: {mean: 10.84, std: 0.0}
-    per_seed: [10.84, 10.84, 10.84, 10.84, 10.84]
+    value: {mean: 10.8445, std: 0.0}
+    per_seed: [10.8445, 10.8445, 10.8445, 10.8445, 10.8445]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: 11.56 ± 5.32, overrides: '`loss.entropy_coef=0.5`', blog_short: BC+entropy 11.56}
     tags: [cheap]
   bc-ent-grid.episode_std:
@@ -109,9 +116,10 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, grid'}
       key: episode_std
-    value: {mean: 5.77, std: 0.0}
+    value: {mean: 5.76928, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ent-grid.normalised:
     label: 'BC with entropy 0.5, grid: normalised'
@@ -122,9 +130,10 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, grid'}
       key: normalized_return
-    value: {mean: 0.61, std: 0.0}
+    value: {mean: 0.609621, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ego:
     label: BC, egocentric encoding
@@ -135,10 +144,11 @@ rows:
       file: table.json
       where: {label: 'BC, egocentric encoding'}
       key: per_seed
-    value: {mean: 14.754, std: 0.409976}
-    per_seed: [15.07, 14.11, 14.59, 15.07, 14.93]
+    value: {mean: 14.7527, std: 0.40898}
+    per_seed: [15.0668, 14.1088, 14.5919, 15.0668, 14.9293]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: 11.49 ± 5.34, overrides: '`policy.encoding=egocentric`', blog_short: —}
     tags: [cheap]
   bc-ego.episode_std:
@@ -150,9 +160,10 @@ rows:
       file: table.json
       where: {label: 'BC, egocentric encoding'}
       key: episode_std
-    value: {mean: 2.57, std: 0.0}
+    value: {mean: 2.56962, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ego.normalised:
     label: 'BC, egocentric encoding: normalised'
@@ -163,9 +174,10 @@ rows:
       file: table.json
       where: {label: 'BC, egocentric encoding'}
       key: normalized_return
-    value: {mean: 0.888, std: 0.0}
+    value: {mean: 0.887575, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ent-ego:
     label: BC with entropy 0.5, egocentric
@@ -176,10 +188,11 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, egocentric'}
       key: per_seed
-    value: {mean: 12.188, std: 0.364376}
-    per_seed: [12.77, 12.3, 12.07, 11.9, 11.9]
+    value: {mean: 12.1879, std: 0.363563}
+    per_seed: [12.7685, 12.3018, 12.0656, 11.9018, 11.9018]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells:
       blog: 11.56 ± 5.32
       overrides: '`policy.encoding=egocentric loss.entropy_coef=0.5`'
@@ -194,9 +207,10 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, egocentric'}
       key: episode_std
-    value: {mean: 4.94, std: 0.0}
+    value: {mean: 4.94414, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   bc-ent-ego.normalised:
     label: 'BC with entropy 0.5, egocentric: normalised'
@@ -207,9 +221,10 @@ rows:
       file: table.json
       where: {label: 'BC with entropy 0.5, egocentric'}
       key: normalized_return
-    value: {mean: 0.705, std: 0.0}
+    value: {mean: 0.705165, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   dagger-grid:
     label: DAgger (6 rounds x 480 steps), grid
@@ -220,10 +235,11 @@ rows:
       file: table.json
       where: {label: 'DAgger (6 rounds x 480 steps), grid'}
       key: per_seed
-    value: {mean: 16.084, std: 0.136125}
-    per_seed: [15.98, 16.17, 15.94, 16.27, 16.06]
+    value: {mean: 16.0848, std: 0.133638}
+    per_seed: [15.984, 16.1725, 15.9448, 16.2668, 16.056]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: —, overrides: '(none: grid encoding)', env_steps: '2880'}
     tags: [cheap]
   dagger-grid.episode_std:
@@ -235,9 +251,10 @@ rows:
       file: table.json
       where: {label: 'DAgger (6 rounds x 480 steps), grid'}
       key: episode_std
-    value: {mean: 2.08, std: 0.0}
+    value: {mean: 2.07964, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   dagger-grid.normalised:
     label: 'DAgger (6 rounds x 480 steps), grid: normalised'
@@ -248,9 +265,10 @@ rows:
       file: table.json
       where: {label: 'DAgger (6 rounds x 480 steps), grid'}
       key: normalized_return
-    value: {mean: 0.982, std: 0.0}
+    value: {mean: 0.982315, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   dagger-ego:
     label: DAgger (6 rounds x 480 steps), egocentric
@@ -262,10 +280,11 @@ rows:
       where:
         label: DAgger (6 rounds x 480 steps), egocentric
       key: per_seed
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    value: {mean: 16.3335, std: 0.0}
+    per_seed: [16.3335, 16.3335, 16.3335, 16.3335, 16.3335]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: —, overrides: '`policy.encoding=egocentric`', env_steps: '2880'}
     tags: [cheap]
   dagger-ego.episode_std:
@@ -278,9 +297,10 @@ rows:
       where:
         label: DAgger (6 rounds x 480 steps), egocentric
       key: episode_std
-    value: {mean: 1.97, std: 0.0}
+    value: {mean: 1.97076, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   dagger-ego.normalised:
     label: 'DAgger (6 rounds x 480 steps), egocentric: normalised'
@@ -295,6 +315,7 @@ rows:
     value: {mean: 1.0, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   maxent-goal:
     label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
@@ -306,10 +327,11 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
       key: per_seed
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33, 16.33, 16.33, 16.33, 16.33]
+    value: {mean: 16.3305, std: 0.0}
+    per_seed: [16.3305, 16.3305, 16.3305, 16.3305, 16.3305]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: —}
     tags: [cheap]
   maxent-goal.episode_std:
@@ -322,9 +344,10 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
       key: episode_std
-    value: {mean: 1.97, std: 0.0}
+    value: {mean: 1.96856, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   maxent-goal.normalised:
     label: 'MaxEnt IRL (tabular, exact; cell + goal-offset features): normalised'
@@ -336,9 +359,10 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
       key: normalized_return
-    value: {mean: 1.0, std: 0.0}
+    value: {mean: 0.999791, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   maxent-cells:
     label: MaxEnt IRL (tabular, exact; cell features)
@@ -350,10 +374,11 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell features)
       key: per_seed
-    value: {mean: 10.33, std: 0.0}
-    per_seed: [10.33, 10.33, 10.33, 10.33, 10.33]
+    value: {mean: 10.3258, std: 0.0}
+    per_seed: [10.3258, 10.3258, 10.3258, 10.3258, 10.3258]
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     cells: {blog: —}
     tags: [cheap]
   maxent-cells.episode_std:
@@ -366,9 +391,10 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell features)
       key: episode_std
-    value: {mean: 3.69, std: 0.0}
+    value: {mean: 3.68607, std: 0.0}
     tolerance: 0.05
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   maxent-cells.normalised:
     label: 'MaxEnt IRL (tabular, exact; cell features): normalised'
@@ -380,9 +406,10 @@ rows:
       where:
         label: MaxEnt IRL (tabular, exact; cell features)
       key: normalized_return
-    value: {mean: 0.573, std: 0.0}
+    value: {mean: 0.572727, std: 0.0}
     tolerance: 0.005
     commit: 98fc41d
+    duration_s: 2031.6
     tags: [cheap]
   ppo:
     label: PPO, env reward
