@@ -11,11 +11,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.bc.n_slope
       ci_key: fits.reset_cliff/lower_bound.bc.n_slope_interval
-    value: {mean: -0.97, std: 0.0}
-    per_seed: [-0.97]
-    ci: [-1.01, -0.94]
+    value: {mean: -0.973461, std: 0.0}
+    ci: [-1.01234, -0.935501]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   bc.reset_cliff.lower_bound.h:
     label: 'bc, reset_cliff, lower_bound ρ: H-exponent'
@@ -25,11 +25,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.bc.h_exponent
       ci_key: fits.reset_cliff/lower_bound.bc.h_exponent_interval
-    value: {mean: 1.88, std: 0.0}
-    per_seed: [1.88]
-    ci: [1.84, 1.94]
+    value: {mean: 1.88416, std: 0.0}
+    ci: [1.8411, 1.93512]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   bc.reset_cliff.uniform.h:
     label: 'bc, reset_cliff, uniform ρ: H-exponent'
@@ -39,11 +39,11 @@ rows:
     metric:
       key: fits.reset_cliff/uniform.bc.h_exponent
       ci_key: fits.reset_cliff/uniform.bc.h_exponent_interval
-    value: {mean: 1.89, std: 0.0}
-    per_seed: [1.89]
-    ci: [1.68, 2.17]
+    value: {mean: 1.88806, std: 0.0}
+    ci: [1.68136, 2.16729]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   bc.standard_imitation.lower_bound.n:
     label: 'bc, standard_imitation, lower_bound ρ: N-slope'
@@ -53,11 +53,11 @@ rows:
     metric:
       key: fits.standard_imitation/lower_bound.bc.n_slope
       ci_key: fits.standard_imitation/lower_bound.bc.n_slope_interval
-    value: {mean: -0.92, std: 0.0}
-    per_seed: [-0.92]
-    ci: [-1.05, -0.78]
+    value: {mean: -0.917148, std: 0.0}
+    ci: [-1.04575, -0.781829]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   bc.standard_imitation.lower_bound.h:
     label: 'bc, standard_imitation, lower_bound ρ: H-exponent'
@@ -67,11 +67,11 @@ rows:
     metric:
       key: fits.standard_imitation/lower_bound.bc.h_exponent
       ci_key: fits.standard_imitation/lower_bound.bc.h_exponent_interval
-    value: {mean: 0.95, std: 0.0}
-    per_seed: [0.95]
-    ci: [0.8, 1.11]
+    value: {mean: 0.949387, std: 0.0}
+    ci: [0.79651, 1.11174]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   vail_worst.standard_imitation.uniform.n:
     label: 'vail_worst, standard_imitation, uniform ρ: N-slope'
@@ -81,11 +81,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.vail_worst.n_slope
       ci_key: fits.standard_imitation/uniform.vail_worst.n_slope_interval
-    value: {mean: -0.52, std: 0.0}
-    per_seed: [-0.52]
-    ci: [-0.59, -0.45]
+    value: {mean: -0.518231, std: 0.0}
+    ci: [-0.592465, -0.451458]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   vail_worst.standard_imitation.uniform.h:
     label: 'vail_worst, standard_imitation, uniform ρ: H-exponent'
@@ -95,11 +95,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.vail_worst.h_exponent
       ci_key: fits.standard_imitation/uniform.vail_worst.h_exponent_interval
-    value: {mean: 1.06, std: 0.0}
-    per_seed: [1.06]
-    ci: [0.99, 1.12]
+    value: {mean: 1.05695, std: 0.0}
+    ci: [0.992895, 1.12438]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   vail_worst.reset_cliff.uniform.n:
     label: 'vail_worst, reset_cliff, uniform ρ: N-slope'
@@ -109,11 +109,11 @@ rows:
     metric:
       key: fits.reset_cliff/uniform.vail_worst.n_slope
       ci_key: fits.reset_cliff/uniform.vail_worst.n_slope_interval
-    value: {mean: -0.42, std: 0.0}
-    per_seed: [-0.42]
-    ci: [-0.5, -0.33]
+    value: {mean: -0.420413, std: 0.0}
+    ci: [-0.498844, -0.330292]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   vail_worst.reset_cliff.uniform.h:
     label: 'vail_worst, reset_cliff, uniform ρ: H-exponent'
@@ -123,11 +123,11 @@ rows:
     metric:
       key: fits.reset_cliff/uniform.vail_worst.h_exponent
       ci_key: fits.reset_cliff/uniform.vail_worst.h_exponent_interval
-    value: {mean: 0.02, std: 0.0}
-    per_seed: [0.02]
-    ci: [-0.06, 0.1]
+    value: {mean: 0.0172286, std: 0.0}
+    ci: [-0.0649298, 0.10317]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   fem.standard_imitation.uniform.n:
     label: 'fem, standard_imitation, uniform ρ: N-slope'
@@ -137,10 +137,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.fem.n_slope
       ci_key: fits.standard_imitation/uniform.fem.n_slope_interval
-    value: {mean: -0.51, std: 0.0}
-    per_seed: [-0.51]
+    value: {mean: -0.508593, std: 0.0}
+    ci: [-0.580374, -0.433891]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   gtal.standard_imitation.uniform.n:
     label: 'gtal, standard_imitation, uniform ρ: N-slope'
@@ -150,10 +151,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.gtal.n_slope
       ci_key: fits.standard_imitation/uniform.gtal.n_slope_interval
-    value: {mean: -0.48, std: 0.0}
-    per_seed: [-0.48]
+    value: {mean: -0.475537, std: 0.0}
+    ci: [-0.54774, -0.402673]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   fem.standard_imitation.uniform.h:
     label: 'fem, standard_imitation, uniform ρ: H-exponent'
@@ -163,10 +165,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.fem.h_exponent
       ci_key: fits.standard_imitation/uniform.fem.h_exponent_interval
-    value: {mean: 1.06, std: 0.0}
-    per_seed: [1.06]
+    value: {mean: 1.05771, std: 0.0}
+    ci: [0.985218, 1.13028]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   gtal.standard_imitation.uniform.h:
     label: 'gtal, standard_imitation, uniform ρ: H-exponent'
@@ -176,10 +179,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.gtal.h_exponent
       ci_key: fits.standard_imitation/uniform.gtal.h_exponent_interval
-    value: {mean: 1.06, std: 0.0}
-    per_seed: [1.06]
+    value: {mean: 1.05547, std: 0.0}
+    ci: [0.980554, 1.1233]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_vail.standard_imitation.uniform.n:
     label: 'error_vail, standard_imitation, uniform ρ: N-slope'
@@ -189,10 +193,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.error_vail.n_slope
       ci_key: fits.standard_imitation/uniform.error_vail.n_slope_interval
-    value: {mean: -0.52, std: 0.0}
-    per_seed: [-0.52]
+    value: {mean: -0.518231, std: 0.0}
+    ci: [-0.590362, -0.442493]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_vail.reset_cliff.uniform.n:
     label: 'error_vail, reset_cliff, uniform ρ: N-slope'
@@ -202,10 +207,11 @@ rows:
     metric:
       key: fits.reset_cliff/uniform.error_vail.n_slope
       ci_key: fits.reset_cliff/uniform.error_vail.n_slope_interval
-    value: {mean: -0.5, std: 0.0}
-    per_seed: [-0.5]
+    value: {mean: -0.499704, std: 0.0}
+    ci: [-0.520533, -0.479428]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_vail.standard_imitation.uniform.h:
     label: 'error_vail, standard_imitation, uniform ρ: H-exponent'
@@ -215,10 +221,11 @@ rows:
     metric:
       key: fits.standard_imitation/uniform.error_vail.h_exponent
       ci_key: fits.standard_imitation/uniform.error_vail.h_exponent_interval
-    value: {mean: 1.06, std: 0.0}
-    per_seed: [1.06]
+    value: {mean: 1.05695, std: 0.0}
+    ci: [0.983113, 1.12518]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_vail.reset_cliff.uniform.h:
     label: 'error_vail, reset_cliff, uniform ρ: H-exponent'
@@ -228,10 +235,11 @@ rows:
     metric:
       key: fits.reset_cliff/uniform.error_vail.h_exponent
       ci_key: fits.reset_cliff/uniform.error_vail.h_exponent_interval
-    value: {mean: 1.0, std: 0.0}
-    per_seed: [1.0]
+    value: {mean: 1.00274, std: 0.0}
+    ci: [0.98544, 1.02298]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_mimic_md.reset_cliff.lower_bound.n:
     label: 'error_mimic_md, reset_cliff, lower_bound ρ: N-slope'
@@ -241,11 +249,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.error_mimic_md.n_slope
       ci_key: fits.reset_cliff/lower_bound.error_mimic_md.n_slope_interval
-    value: {mean: -0.98, std: 0.0}
-    per_seed: [-0.98]
-    ci: [-1.06, -0.9]
+    value: {mean: -0.980843, std: 0.0}
+    ci: [-1.05533, -0.896472]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   error_mimic_md.reset_cliff.lower_bound.h:
     label: 'error_mimic_md, reset_cliff, lower_bound ρ: H-exponent'
@@ -255,11 +263,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.error_mimic_md.h_exponent
       ci_key: fits.reset_cliff/lower_bound.error_mimic_md.h_exponent_interval
-    value: {mean: 1.27, std: 0.0}
-    per_seed: [1.27]
-    ci: [1.18, 1.36]
+    value: {mean: 1.26944, std: 0.0}
+    ci: [1.18001, 1.35914]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   mimic_md_worst.reset_cliff.lower_bound.n:
     label: 'mimic_md_worst, reset_cliff, lower_bound ρ: N-slope'
@@ -269,10 +277,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.mimic_md_worst.n_slope
       ci_key: fits.reset_cliff/lower_bound.mimic_md_worst.n_slope_interval
-    value: {mean: -0.97, std: 0.0}
-    per_seed: [-0.97]
+    value: {mean: -0.966308, std: 0.0}
+    ci: [-1.12781, -0.79002]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   tail.reset_cliff.lower_bound.n:
     label: 'tail, reset_cliff, lower_bound ρ: N-slope'
@@ -282,10 +291,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.tail.n_slope
       ci_key: fits.reset_cliff/lower_bound.tail.n_slope_interval
-    value: {mean: -1.0, std: 0.0}
-    per_seed: [-1.0]
+    value: {mean: -1.00049, std: 0.0}
+    ci: [-1.13135, -0.849405]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   mimic_md_worst.reset_cliff.lower_bound.h:
     label: 'mimic_md_worst, reset_cliff, lower_bound ρ: H-exponent'
@@ -295,11 +305,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.mimic_md_worst.h_exponent
       ci_key: fits.reset_cliff/lower_bound.mimic_md_worst.h_exponent_interval
-    value: {mean: 0.17, std: 0.0}
-    per_seed: [0.17]
-    ci: [-0.03, 0.36]
+    value: {mean: 0.16687, std: 0.0}
+    ci: [-0.0305042, 0.361084]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   tail.reset_cliff.lower_bound.h:
     label: 'tail, reset_cliff, lower_bound ρ: H-exponent'
@@ -309,11 +319,11 @@ rows:
     metric:
       key: fits.reset_cliff/lower_bound.tail.h_exponent
       ci_key: fits.reset_cliff/lower_bound.tail.h_exponent_interval
-    value: {mean: -0.09, std: 0.0}
-    per_seed: [-0.09]
-    ci: [-0.28, 0.11]
+    value: {mean: -0.0942209, std: 0.0}
+    ci: [-0.278334, 0.111325]
     tolerance: 0.02
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 1296.8
     tags: [cheap]
   maxent-cells:
     label: MaxEnt IRL on Doors, cells features
@@ -322,10 +332,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 10.33, std: 0.0}
-    per_seed: [10.33]
+    value: {mean: 10.3258, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 39.0
     cells: {features: '`cells` (the 225 cells)', K: '225'}
     tags: [cheap]
   maxent-cells.std:
@@ -335,10 +345,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_std}
-    value: {mean: 3.69, std: 0.0}
-    per_seed: [3.69]
+    value: {mean: 3.68607, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 39.0
     tags: [cheap]
   maxent-cells.normalised:
     label: 'MaxEnt IRL on Doors, cells features: normalised'
@@ -347,10 +357,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: normalized_return}
-    value: {mean: 0.573, std: 0.0}
-    per_seed: [0.573]
+    value: {mean: 0.572727, std: 0.0}
     tolerance: 0.005
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 39.0
     tags: [cheap]
   maxent-cells.greedy:
     label: 'MaxEnt IRL on Doors, cells features: greedy policy'
@@ -359,10 +369,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_mean}
-    value: {mean: 9.33, std: 0.0}
-    per_seed: [9.33]
+    value: {mean: 9.33349, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 39.0
     tags: [cheap]
   maxent-cells.greedy_std:
     label: 'MaxEnt IRL on Doors, cells features: greedy policy''s std'
@@ -371,10 +381,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_std}
-    value: {mean: 4.75, std: 0.0}
-    per_seed: [4.75]
+    value: {mean: 4.74874, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 39.0
     tags: [cheap]
   maxent-goal_offset:
     label: MaxEnt IRL on Doors, goal_offset features
@@ -383,10 +393,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33]
+    value: {mean: 16.3322, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 27.5
     cells:
       features: '`goal_offset` (the cell''s offset from the goal)'
       K: '435'
@@ -398,10 +408,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_std}
-    value: {mean: 1.97, std: 0.0}
-    per_seed: [1.97]
+    value: {mean: 1.97084, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 27.5
     tags: [cheap]
   maxent-goal_offset.normalised:
     label: 'MaxEnt IRL on Doors, goal_offset features: normalised'
@@ -410,10 +420,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: normalized_return}
-    value: {mean: 1.0, std: 0.0}
-    per_seed: [1.0]
+    value: {mean: 0.999911, std: 0.0}
     tolerance: 0.005
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 27.5
     tags: [cheap]
   maxent-goal_offset.greedy:
     label: 'MaxEnt IRL on Doors, goal_offset features: greedy policy'
@@ -422,10 +432,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_mean}
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33]
+    value: {mean: 16.3335, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 27.5
     tags: [cheap]
   maxent-goal_offset.greedy_std:
     label: 'MaxEnt IRL on Doors, goal_offset features: greedy policy''s std'
@@ -434,10 +444,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_std}
-    value: {mean: 1.97, std: 0.0}
-    per_seed: [1.97]
+    value: {mean: 1.97076, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 27.5
     tags: [cheap]
   maxent-cells-goal_offset:
     label: MaxEnt IRL on Doors, cells+goal_offset features
@@ -446,10 +456,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33]
+    value: {mean: 16.3305, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 29.8
     cells: {features: '`cells+goal_offset` (default)', K: '660'}
     tags: [cheap]
   maxent-cells-goal_offset.std:
@@ -459,10 +469,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: return_std}
-    value: {mean: 1.97, std: 0.0}
-    per_seed: [1.97]
+    value: {mean: 1.96856, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 29.8
     tags: [cheap]
   maxent-cells-goal_offset.normalised:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: normalised'
@@ -471,10 +481,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: normalized_return}
-    value: {mean: 1.0, std: 0.0}
-    per_seed: [1.0]
+    value: {mean: 0.999791, std: 0.0}
     tolerance: 0.005
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 29.8
     tags: [cheap]
   maxent-cells-goal_offset.greedy:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: greedy policy'
@@ -483,10 +493,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_mean}
-    value: {mean: 16.33, std: 0.0}
-    per_seed: [16.33]
+    value: {mean: 16.3335, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 29.8
     tags: [cheap]
   maxent-cells-goal_offset.greedy_std:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: greedy policy''s std'
@@ -495,10 +505,10 @@ rows:
     run_args: '{run_dir}'
     seeds: [0]
     metric: {key: greedy_return_std}
-    value: {mean: 1.97, std: 0.0}
-    per_seed: [1.97]
+    value: {mean: 1.97076, std: 0.0}
     tolerance: 0.01
-    commit: 7b84d81
+    commit: b6a3197
+    duration_s: 29.8
     tags: [cheap]
 tables:
   theorems:
