@@ -73,9 +73,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 16.12, std: 0.0}
+    value: {mean: 16.1202, std: 0.152024}
+    per_seed: [16.2668, 15.9335, 16.0002, 16.1335, 16.2668]
     tolerance: 0.1
-    commit: a00d06b
+    commit: 6c319b8
+    duration_s: 212.6
     cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
     tags: [cheap]
   mm-bc.modes:
@@ -87,7 +89,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: a00d06b
+    commit: 6c319b8
+    duration_s: 212.6
     tags: [cheap]
   mm-gail:
     label: GAIL-PPO on multi-modal Doors
@@ -152,9 +155,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: -174.4, std: 0.0}
+    value: {mean: -172.493, std: 208.068}
+    per_seed: [-307.823, -330.087, -54.021, 139.195, -309.729]
     tolerance: 10.0
-    commit: a00d06b
+    commit: 6c319b8
+    duration_s: 187.5
     tags: [cheap]
 tables:
   doors-seeds:
