@@ -193,11 +193,24 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: -728.1, std: 0.0}
-    per_seed: [-728.1]
+    value: {mean: -438.28, std: 0.0}
+    per_seed: [-438.28]
+    tolerance: 50.0
+    commit: c5c894d
+    duration_s: 73.0
+    cells: {env_steps: '0'}
+    tags: [cheap]
+  pendulum-bc.episode_std:
+    label: 'Pendulum-v1, BC on 2 trajectories (10k updates): std over the 10 episodes'
+    command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
+      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_std}
+    value: {mean: 499.9, std: 0.0}
+    per_seed: [499.9]
     tolerance: 50.0
     commit: '7066031'
-    cells: {episode_std: '499.9', env_steps: '0'}
     tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
@@ -207,11 +220,25 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: -119.2, std: 0.0}
-    per_seed: [-119.2]
+    value: {mean: -119.337, std: 0.0}
+    per_seed: [-119.337]
+    tolerance: 50.0
+    commit: c5c894d
+    duration_s: 54.1
+    cells: {env_steps: '8000'}
+    tags: [cheap]
+  pendulum-dagger.episode_std:
+    label: 'Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps: std over the 10 episodes'
+    command: python recipes/dagger/dagger.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true
+      policy.activation=relu policy.hidden_sizes=[256,256] dagger.rounds=4 dagger.frames_per_round=2000 dagger.num_envs=5
+      dagger.updates_per_round=2000 dagger.beta.beta0=0.5 eval_episodes=10 eval_num_envs=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_std}
+    value: {mean: 51.8, std: 0.0}
+    per_seed: [51.8]
     tolerance: 50.0
     commit: '7066031'
-    cells: {episode_std: '51.8', env_steps: '8000'}
     tags: [cheap]
 tables:
   lane:
@@ -246,7 +273,12 @@ tables:
   pendulum:
     columns:
     - {header: method, field: label}
-    - {header: return over 10 episodes (± episode std), template: '{mean:.1f} ± {cells.episode_std}', align: right}
+    - {header: return over 10 episodes (± episode std), template: '{mean:.1f} ± {line.std}', align: right}
     - {header: env steps, field: cells.env_steps, align: right}
     - {header: measured at, field: commit}
-    rows: [pendulum-bc, pendulum-dagger]
+    rows:
+    - row: pendulum-bc
+      cells: {std: '{lane:pendulum-bc.episode_std.mean:.1f}'}
+    - row: pendulum-dagger
+      cells:
+        std: '{lane:pendulum-dagger.episode_std.mean:.1f}'
