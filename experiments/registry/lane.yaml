@@ -196,8 +196,8 @@ rows:
     value: {mean: -438.28, std: 0.0}
     per_seed: [-438.28]
     tolerance: 50.0
-    commit: c5c894d
-    duration_s: 73.0
+    commit: 674a616
+    duration_s: 70.2
     cells: {env_steps: '0'}
     tags: [cheap]
   pendulum-bc.episode_std:
@@ -207,10 +207,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_std}
-    value: {mean: 499.9, std: 0.0}
-    per_seed: [499.9]
+    value: {mean: 93.3895, std: 0.0}
+    per_seed: [93.3895]
     tolerance: 50.0
-    commit: '7066031'
+    commit: 674a616
+    duration_s: 70.2
     tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
@@ -223,8 +224,8 @@ rows:
     value: {mean: -119.337, std: 0.0}
     per_seed: [-119.337]
     tolerance: 50.0
-    commit: c5c894d
-    duration_s: 54.1
+    commit: 674a616
+    duration_s: 52.5
     cells: {env_steps: '8000'}
     tags: [cheap]
   pendulum-dagger.episode_std:
@@ -235,10 +236,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_std}
-    value: {mean: 51.8, std: 0.0}
-    per_seed: [51.8]
+    value: {mean: 51.8036, std: 0.0}
+    per_seed: [51.8036]
     tolerance: 50.0
-    commit: '7066031'
+    commit: 674a616
+    duration_s: 52.5
     tags: [cheap]
 tables:
   lane:
