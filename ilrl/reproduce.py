@@ -960,8 +960,10 @@ def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
     Example:
         >>> fields = {"label": "x", "command": "true {seed}", "seeds": [0], "metric": {"key": "return_mean"},
         ...           "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "abc1234"}
-        >>> estimate_s([Row.from_dict("a", {**fields, "duration_s": 90}), Row.from_dict("b", {**fields, "duration_s": 30})], jobs=2)
-        60.0
+        >>> a = Row.from_dict("a", {**fields, "duration_s": 90})
+        >>> b = Row.from_dict("b", {**fields, "command": "false {seed}", "duration_s": 30})
+        >>> estimate_s([a, b], jobs=2), estimate_s([a, a])   # a run two rows share counts once
+        (60.0, 90.0)
     """
     per_run: dict[tuple[str, str], float] = {}
     for r in rows:
