@@ -270,7 +270,10 @@ rows:
     robust: {k: 3}
     tolerance: 50.0
     commit: de8efee
+    duration_s: 1950.0
     cells: {first: '14k, 16k, 12k'}
+    note: 'Seed 0 re-run at 97dd343: 1000.0 (normalised 1.000), first at 1000 after 14k env steps, as recorded; seeds 1 and
+      2 were not re-run there.'
     tags: [cheap]
   ip-default.normalised:
     label: 'DAC-SAC, InvertedPendulum-v5, the defaults: normalised'
