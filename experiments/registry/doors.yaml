@@ -607,6 +607,54 @@ rows:
       on its own.
     reproducible: false
     tags: [slow]
+  sqil-grid:
+    label: 'SQIL-DQN, grid (100k steps)'
+    command: ilrl main --seeds 5 --row 'SQIL-DQN, grid (100k steps)'
+    run_args: --out {run_dir} logger=none
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'SQIL-DQN, grid (100k steps)'}
+      key: per_seed
+    value: {mean: 8.5080, std: 0.5190}
+    per_seed: [9.29, 8.64, 7.97, 8.53, 8.11]
+    tolerance: 0.5
+    commit: 2c0869e
+    cells: {normalised: '0.443'}
+    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-grid --update` re-runs it.
+    tags: [slow]
+  sqil-ego:
+    label: 'SQIL-DQN, egocentric (100k steps)'
+    command: ilrl main --seeds 5 --row 'SQIL-DQN, egocentric (100k steps)'
+    run_args: --out {run_dir} logger=none
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'SQIL-DQN, egocentric (100k steps)'}
+      key: per_seed
+    value: {mean: 12.2920, std: 1.6260}
+    per_seed: [12.84, 9.4, 13.08, 12.87, 13.27]
+    tolerance: 1.45
+    commit: 2c0869e
+    cells: {normalised: '0.712'}
+    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-ego --update` re-runs it.
+    tags: [slow]
+  iq-learn-ego:
+    label: 'IQ-Learn (discrete), egocentric (100k steps)'
+    command: ilrl main --seeds 5 --row 'IQ-Learn (discrete), egocentric (100k steps)'
+    run_args: --out {run_dir} logger=none
+    seeds: [0, 1, 2, 3, 4]
+    metric:
+      file: table.json
+      where: {label: 'IQ-Learn (discrete), egocentric (100k steps)'}
+      key: per_seed
+    value: {mean: 9.6060, std: 2.0580}
+    per_seed: [8.5, 8.5, 13.22, 9.38, 8.43]
+    tolerance: 1.84
+    commit: 2c0869e
+    cells: {normalised: '0.522'}
+    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row iq-learn-ego --update` re-runs it.
+    tags: [slow]
 tables:
   bc-dagger:
     columns:
@@ -713,3 +761,21 @@ tables:
       align: right
     - {header: measured at, field: commit}
     rows: [airl-grid, airl-ego, airl-ego-seed0, ppo-airl-g]
+  sqil:
+    columns:
+    - {header: row, field: label}
+    - {header: return (mean over seeds), field: mean, format: .2f, align: right}
+    - {header: std over seeds, field: std, format: .2f, align: right}
+    - {header: per seed, field: per_seed}
+    - {header: normalised, field: cells.normalised, align: right}
+    - {header: measured at, field: commit}
+    rows: [sqil-grid, sqil-ego]
+  iq-learn:
+    columns:
+    - {header: row, field: label}
+    - {header: return (mean over seeds), field: mean, format: .2f, align: right}
+    - {header: std over seeds, field: std, format: .2f, align: right}
+    - {header: per seed, field: per_seed}
+    - {header: normalised, field: cells.normalised, align: right}
+    - {header: measured at, field: commit}
+    rows: [iq-learn-ego]

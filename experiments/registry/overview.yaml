@@ -57,6 +57,24 @@ tables:
         r: '`recipes/dac/dac_sac.py`'
         h: '[Hopper {dac:hopper.mean:.3f} at 200k steps, {dac:hopper.cells.ratio_short} ({dac:hopper.n_seeds} seeds)](docs/results/dac.md)'
     - cells:
+        a: SQIL
+        p: 'Reddy, Dragan & Levine, "SQIL: Imitation Learning via Reinforcement Learning with Sparse Rewards", 2020'
+        l: '`ilrl.rewards.SQILReward`, `ilrl.imitation.sqil_sampler`'
+        r: '`recipes/sqil/sqil_sac.py`, `sqil_dqn.py`'
+        h: '[Doors {doors:sqil-ego.mean:.2f} ± {doors:sqil-ego.std:.2f}, egocentric ({doors:sqil-ego.n_seeds} seeds)](recipes/sqil/README.md)'
+    - cells:
+        a: PWIL
+        p: Dadashi, Hussenot, Geist & Pietquin, "Primal Wasserstein Imitation Learning", 2021
+        l: '`ilrl.rewards.PWILReward`'
+        r: '`recipes/pwil/pwil_sac.py`'
+        h: not measured yet
+    - cells:
+        a: IQ-Learn (discrete)
+        p: 'Garg, Chakraborty, Cundy, Song & Ermon, "IQ-Learn: Inverse soft-Q Learning for Imitation", 2021'
+        l: '`ilrl.objectives.IQLearnLoss`'
+        r: '`recipes/iq_learn/iq_learn.py`'
+        h: '[Doors {doors:iq-learn-ego.mean:.2f} ± {doors:iq-learn-ego.std:.2f}, egocentric ({doors:iq-learn-ego.n_seeds} seeds)](recipes/iq_learn/README.md)'
+    - cells:
         a: InfoGAIL
         p: 'Li, Song & Ermon, "InfoGAIL: Interpretable Imitation Learning from Visual Demonstrations", 2017'
         l: '`ilrl.objectives.InfoGAILPosteriorLoss`'
@@ -68,6 +86,12 @@ tables:
         l: '`ilrl.objectives.RILCoLoss`'
         r: '`recipes/rilco/rilco_ppo.py`'
         h: '[noise 0.4: {rilco:cap.rilco_ap.halfcheetah.mean:.3f} / {rilco:cap.rilco_ap.hopper.mean:.3f} / {rilco:cap.rilco_ap.walker2d.mean:.3f} normalised ({rilco:cap.rilco_ap.hopper.n_seeds} seeds)](docs/results/rilco.md)'
+    - cells:
+        a: ValueDICE (offline, online)
+        p: Kostrikov, Nachum & Tompson, "Imitation Learning via Off-Policy Distribution Matching", 2020
+        l: '`ilrl.objectives.ValueDICELoss`, `ilrl.tabular.valuedice`'
+        r: '`recipes/valuedice/valuedice.py`'
+        h: '[tabular: offline ValueDICE equals BC on visited states, exactly](docs/results/tabular.md)'
     - cells:
         a: PPO, DQN, SAC, TD3 (env reward)
         p: Schulman et al. 2017; Mnih et al. 2015; Haarnoja et al. 2018; Fujimoto et al. 2018
