@@ -71,7 +71,7 @@ for i, batch in enumerate(collector):
     if steps % args.eval_every == 0 or steps >= args.steps:
         metrics = evaluate(actor, eval_env, 5, seed=args.seed + 1000, **reference)
         score = metrics["normalized_return"]
-        best = max(best, (score, steps))
+        best = max(best, (score, -steps))  # the first evaluation at the best score
         print(f"env steps {steps}: return {metrics['return_mean']:.1f}, normalised {score:.3f}", flush=True)
 collector.shutdown()
-print(f"best normalised return {best[0]:.3f} at {best[1]} env steps; final {score:.3f}")
+print(f"best normalised return {best[0]:.3f}, first at {-best[1]} env steps; final {score:.3f}")
