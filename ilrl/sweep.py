@@ -524,7 +524,7 @@ def plot_curves(groups: Mapping[str, Sequence[str | os.PathLike]], path: str | o
         common = sorted(set.intersection(*(set(steps.tolist()) for steps, _ in curves)))
         if common:
             mean = [np.mean([values[list(steps).index(s)] for steps, values in curves]) for s in common]
-            ax.plot(common, mean, linewidth=2.2, color=color, label=f"{label} ({len(curves)} runs)")
+            ax.plot(common, mean, linewidth=2.2, color=color, label=f"{label} ({len(curves)} run{'' if len(curves) == 1 else 's'})")
     for name, level in (hlines or {}).items():
         ax.axhline(level, linestyle="--", linewidth=0.9, color="grey")
         ax.annotate(name, (ax.get_xlim()[0], level), fontsize=7, va="bottom", color="grey")
