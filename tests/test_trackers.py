@@ -10,6 +10,7 @@ from functools import partial
 from pathlib import Path
 
 import pytest
+from PIL import Image
 
 from ilrl.run import Run
 
@@ -177,7 +178,12 @@ def test_record_video_writes_a_gif_of_an_evaluation_episode(tmp_path):
     assert torch.equal(torch.get_rng_state(), before)  # the run's generators are untouched
     assert path == tmp_path / "run" / "videos" / "eval_video.gif"
     frames = iio.imread(path)
-    assert frames.shape[0] == 7 and frames.shape[-1] == 3  # 6 steps and the first observation
+    assert frames.ndim == 4 and frames.shape[-1] == 3
+    # 6 steps and the first observation, 1/30 s each; the GIF writer merges identical consecutive
+    # frames (a still pole), adding their durations, so the total duration is what is fixed
+    with Image.open(path) as gif:
+        durations = [gif.seek(i) or gif.info["duration"] for i in range(gif.n_frames)]
+    assert gif.n_frames <= 7 and sum(durations) == pytest.approx(7 * 1000 / 30, abs=10 * gif.n_frames)  # GIF: 10 ms units
     assert run.record_video(policy, partial(make_env, "doors")) is None  # no pixels: a notice, no video
     run.close()
 
