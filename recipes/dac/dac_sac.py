@@ -22,7 +22,6 @@ folder, logger, checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :cla
 from __future__ import annotations
 
 import math
-from functools import partial
 
 import hydra
 import torch
@@ -33,25 +32,14 @@ from ilrl.builders import (
     build_actor,
     build_airl_loss,
     build_collector,
-    build_demonstrations,
     build_discriminator,
-    build_normalizer,
     build_state_action_value,
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
 from ilrl.data.replay import MixedBatchSampler
-from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
-from ilrl.evaluation import evaluate
-from ilrl.experts import reference_returns
-from ilrl.imitation.dac import (
-    bc_warm_start,
-    build_dac_env,
-    check_dac_config,
-    discriminator_batch,
-    expert_transitions,
-)
+from ilrl.imitation import OffPolicySetup, bc_warm_start, check_dac_config, discriminator_batch
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.recipes import print_result
@@ -65,21 +53,10 @@ def train(cfg: DictConfig) -> dict:
     check_dac_config(cfg, "sac")
     run = Run(cfg, algo="dac")  # seeds every generator, makes the run folder and the logger
 
-    # Demonstrations, the one observation normalizer, envs with the absorbing indicator.
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    absorbing = AbsorbingStateTransform(indicator=cfg.absorbing_indicator) if cfg.absorbing else None
-    indicator = cfg.absorbing_indicator if cfg.absorbing else None
-    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
-    env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
-                        max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
-                             max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    # The demonstrations as the actor sees them (observed) and with absorbing transitions (expert).
-    observed, expert = expert_transitions(demos, normalizer=normalizer, absorbing=absorbing)
-    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]),
-                                           batch_size=cfg.discriminator_optim.batch_size)
-    expert_buffer.extend(expert)
+    # Demonstrations, the one observation normalizer, envs with the absorbing indicator, and the
+    # expert transitions with an absorbing self-loop after each termination (in expert_buffer).
+    setup = OffPolicySetup.from_config(cfg, expert_batch_size=cfg.discriminator_optim.batch_size)
+    env, expert_buffer = setup.env, setup.expert_buffer
 
     # The discriminator: a classifier D(s, a) (method=gail) or AIRL's f = g + γ h(s') - h(s).
     if cfg.method == "airl":
@@ -98,14 +75,13 @@ def train(cfg: DictConfig) -> dict:
 
     # SAC's actor and twin critic (which ignores the action in the absorbing state).
     actor = build_actor(cfg.policy, env)
-    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
+    qvalue = build_state_action_value(cfg.critic, env, absorbing=setup.absorbing is not None)
     warm = cfg.bc_warm_start
     if warm.updates and not run.will_resume():  # a resumed run restores the cloned actor instead
-        bc_warm_start(actor, observed, env, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size)
+        bc_warm_start(actor, setup.observed, env, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size)
     # No entropy bonus in the absorbing state: it would pay the policy for terminating.
-    no_entropy_key = NEXT_ABSORBING if absorbing is not None and not cfg.absorbing_entropy else None
     sac = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched,
-                                 no_entropy_key=no_entropy_key)
+                                 no_entropy_key=setup.no_entropy_key(cfg.absorbing_entropy))
     # Actor-critic batches: agent rows and a fraction expert_mix of expert rows, both rewarded by D now.
     actor_critic_batches = MixedBatchSampler(buffer, expert_buffer, batch_size=cfg.batch_size,
                                              expert_fraction=cfg.expert_mix, agent_reward=reward, expert_reward=reward)
@@ -113,7 +89,7 @@ def train(cfg: DictConfig) -> dict:
 
     # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
     run.register(actor=actor, sac=sac, discriminator=discriminator, disc_optimizer=disc_optimizer, buffer=buffer,
-                 **register_env_state(env, normalizer), budget=budget)
+                 **register_env_state(env, setup.normalizer), budget=budget)
 
     collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                 init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
@@ -128,7 +104,7 @@ def train(cfg: DictConfig) -> dict:
         # 1. Collect with π (uniform random actions for the first init_random_frames); store the
         #    transitions with an absorbing self-loop after each termination.
         transitions = next(collected).reshape(-1)
-        buffer.extend(absorbing.absorb(transitions) if absorbing is not None else transitions)
+        buffer.extend(setup.store(transitions))
         run.counters["env_steps"] += transitions.numel()
 
         if run.counters["env_steps"] >= cfg.init_random_frames:
@@ -145,7 +121,7 @@ def train(cfg: DictConfig) -> dict:
 
         # 4. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+            evaluated = setup.evaluate(actor, cfg.eval_episodes)
             run.log({"eval/return_mean": evaluated["return_mean"],
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
@@ -154,11 +130,9 @@ def train(cfg: DictConfig) -> dict:
         torch.save({"g": disc_loss.reward_module("g").state_dict(), "f": disc_loss.reward_module("f").state_dict()},
                    run.dir / "airl_reward.pt")
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
-    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-    run.record_video(actor, partial(build_dac_env, cfg.env, seed=eval_seed, normalizer=normalizer,
-                                    max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator))
-    return run.finish(metrics, n_demo_transitions=len(demos))
+    metrics = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+    run.record_video(actor, setup.video_env)
+    return run.finish(metrics, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

@@ -23,7 +23,6 @@ checkpoints with exact resume, Ctrl-C, ``metrics.json``) is :class:`ilrl.run.Run
 from __future__ import annotations
 
 import math
-from functools import partial
 
 import hydra
 import torch
@@ -34,26 +33,15 @@ from torchrl.modules import AdditiveGaussianModule
 
 from ilrl.builders import (
     build_collector,
-    build_demonstrations,
     build_deterministic_actor,
     build_discriminator,
-    build_normalizer,
     build_state_action_value,
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
 from ilrl.data.replay import MixedBatchSampler
-from ilrl.envs.transforms import AbsorbingStateTransform
-from ilrl.evaluation import evaluate
-from ilrl.experts import reference_returns
-from ilrl.imitation.dac import (
-    bc_warm_start,
-    build_dac_env,
-    check_dac_config,
-    discriminator_batch,
-    expert_transitions,
-)
+from ilrl.imitation import OffPolicySetup, bc_warm_start, check_dac_config, discriminator_batch
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.recipes import print_result
@@ -67,21 +55,10 @@ def train(cfg: DictConfig) -> dict:
     check_dac_config(cfg, "td3")
     run = Run(cfg, algo="dac_td3")  # seeds every generator, makes the run folder and the logger
 
-    # Demonstrations, the one observation normalizer, envs with the absorbing indicator.
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    absorbing = AbsorbingStateTransform(indicator=cfg.absorbing_indicator) if cfg.absorbing else None
-    indicator = cfg.absorbing_indicator if cfg.absorbing else None
-    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
-    env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
-                        max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
-                             max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    # The demonstrations as the actor sees them (observed) and with absorbing transitions (expert).
-    observed, expert = expert_transitions(demos, normalizer=normalizer, absorbing=absorbing)
-    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]),
-                                           batch_size=cfg.discriminator_optim.batch_size)
-    expert_buffer.extend(expert)
+    # Demonstrations, the one observation normalizer, envs with the absorbing indicator, and the
+    # expert transitions with an absorbing self-loop after each termination (in expert_buffer).
+    setup = OffPolicySetup.from_config(cfg, expert_batch_size=cfg.discriminator_optim.batch_size)
+    env, expert_buffer = setup.env, setup.expert_buffer
 
     # The discriminator D(s, a) and its loss (logistic with a gradient penalty by default).
     discriminator = build_discriminator(cfg.discriminator, env)
@@ -94,10 +71,10 @@ def train(cfg: DictConfig) -> dict:
 
     # TD3's deterministic actor and twin critic (which ignores the action in the absorbing state).
     actor = build_deterministic_actor({k: v for k, v in cfg.policy.items() if k != "distribution"}, env)
-    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
+    qvalue = build_state_action_value(cfg.critic, env, absorbing=setup.absorbing is not None)
     warm = cfg.bc_warm_start
     if warm.updates and not run.will_resume():  # before TD3's target actor copies it; a resumed run restores it
-        bc_warm_start(actor, observed, env, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size)
+        bc_warm_start(actor, setup.observed, env, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size)
     td3 = TD3Updater.from_config(actor, qvalue, cfg.td3, action_spec=env.action_spec_unbatched)
     noise = AdditiveGaussianModule(env.action_spec_unbatched, sigma_init=cfg.exploration_noise,
                                    sigma_end=cfg.exploration_noise, annealing_num_steps=1)
@@ -109,7 +86,7 @@ def train(cfg: DictConfig) -> dict:
 
     # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
     run.register(actor=actor, td3=td3, discriminator=discriminator, disc_optimizer=disc_optimizer, buffer=buffer,
-                 **register_env_state(env, normalizer), budget=budget)
+                 **register_env_state(env, setup.normalizer), budget=budget)
 
     collector = build_collector(env, behaviour, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                 init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
@@ -122,7 +99,7 @@ def train(cfg: DictConfig) -> dict:
         # 1. Collect with π + noise (uniform random actions for the first init_random_frames); store the
         #    transitions with an absorbing self-loop after each termination.
         transitions = next(collected).reshape(-1)
-        buffer.extend(absorbing.absorb(transitions) if absorbing is not None else transitions)
+        buffer.extend(setup.store(transitions))
         run.counters["env_steps"] += transitions.numel()
 
         if run.counters["env_steps"] >= cfg.init_random_frames:
@@ -139,17 +116,15 @@ def train(cfg: DictConfig) -> dict:
 
         # 4. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+            evaluated = setup.evaluate(actor, cfg.eval_episodes)
             run.log({"eval/return_mean": evaluated["return_mean"],
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
 
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
-    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-    run.record_video(actor, partial(build_dac_env, cfg.env, seed=eval_seed, normalizer=normalizer,
-                                    max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator))
-    return run.finish(metrics, n_demo_transitions=len(demos))
+    metrics = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+    run.record_video(actor, setup.video_env)
+    return run.finish(metrics, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

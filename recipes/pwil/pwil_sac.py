@@ -29,16 +29,12 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from ilrl.builders import (
     build_actor,
     build_collector,
-    build_demonstrations,
-    build_normalizer,
     build_state_action_value,
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.evaluation import evaluate
-from ilrl.experts import reference_returns
-from ilrl.imitation import build_dac_env, expert_transitions
+from ilrl.imitation import OffPolicySetup
 from ilrl.recipes import print_result
 from ilrl.rewards import PWILReward
 from ilrl.rl.sac import SACUpdater
@@ -49,19 +45,14 @@ def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
     run = Run(cfg, algo="pwil")  # seeds every generator, makes the run folder and the logger
 
-    # Demonstrations and the one observation normalizer; the training env rewards each step by
-    # its coupling with the expert's pairs (as the env sees them), the evaluation env by its own reward.
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
-    env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
-                        max_episode_steps=cfg.max_episode_steps)
-    eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
-                             max_episode_steps=cfg.max_episode_steps)
-    expert, _ = expert_transitions(demos, normalizer=normalizer)
+    # Demonstrations and the one observation normalizer, the envs (no absorbing states) and the
+    # expert's pairs as the env sees them; the training env rewards each step by its coupling with
+    # those pairs, the evaluation env by its own reward.
+    setup = OffPolicySetup.from_config(cfg)
+    env = setup.env
     reward = dict(cfg.reward)
     reward["horizon"] = reward["horizon"] or cfg.max_episode_steps or 1000  # T: the episode length
-    env.append_transform(PWILReward(expert, **reward))
+    env.append_transform(PWILReward(setup.expert, **reward))
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
 
     actor = build_actor(cfg.policy, env)
@@ -70,7 +61,7 @@ def train(cfg: DictConfig) -> dict:
     budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
 
     # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
-    run.register(actor=actor, sac=sac, buffer=buffer, **register_env_state(env, normalizer), budget=budget)
+    run.register(actor=actor, sac=sac, buffer=buffer, **register_env_state(env, setup.normalizer), budget=budget)
 
     collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                 init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
@@ -95,16 +86,15 @@ def train(cfg: DictConfig) -> dict:
 
         # 3. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+            evaluated = setup.evaluate(actor, cfg.eval_episodes)
             run.log({"eval/return_mean": evaluated["return_mean"],
                      "train/pwil_reward_mean": transitions["next", "reward"].mean().item(),
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
 
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
-    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-    return run.finish(metrics, n_demo_transitions=len(demos))
+    metrics = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+    return run.finish(metrics, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

@@ -29,17 +29,12 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from ilrl.builders import (
     build_actor,
     build_collector,
-    build_demonstrations,
-    build_normalizer,
     build_state_action_value,
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.envs.transforms import NEXT_ABSORBING, AbsorbingStateTransform
-from ilrl.evaluation import evaluate
-from ilrl.experts import reference_returns
-from ilrl.imitation import build_dac_env, expert_transitions, sqil_sampler
+from ilrl.imitation import OffPolicySetup, sqil_sampler
 from ilrl.recipes import print_result
 from ilrl.rl.sac import SACUpdater
 from ilrl.run import Run, UpdateBudget
@@ -49,35 +44,24 @@ def train(cfg: DictConfig) -> dict:
     torch.set_num_threads(1)
     run = Run(cfg, algo="sqil")  # seeds every generator, makes the run folder and the logger
 
-    # Demonstrations, the one observation normalizer, envs with the absorbing indicator.
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    absorbing = AbsorbingStateTransform(indicator=cfg.absorbing_indicator) if cfg.absorbing else None
-    indicator = cfg.absorbing_indicator if cfg.absorbing else None
-    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
-    env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
-                        max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
-                             max_episode_steps=cfg.max_episode_steps, absorbing_indicator=indicator)
-    # The demonstrations with absorbing transitions after each termination, as the critic sees them.
-    _, expert = expert_transitions(demos, normalizer=normalizer, absorbing=absorbing)
-    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]))
-    expert_buffer.extend(expert)
+    # Demonstrations, the one observation normalizer, envs with the absorbing indicator, and the
+    # expert transitions with an absorbing self-loop after each termination, as the critic sees them.
+    setup = OffPolicySetup.from_config(cfg)
+    env = setup.env
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size))
 
     # SAC's actor and twin critic (which ignores the action in the absorbing state).
     actor = build_actor(cfg.policy, env)
-    qvalue = build_state_action_value(cfg.critic, env, absorbing=absorbing is not None)
+    qvalue = build_state_action_value(cfg.critic, env, absorbing=setup.absorbing is not None)
     # No entropy bonus in the absorbing state: it would pay the policy for terminating.
-    no_entropy_key = NEXT_ABSORBING if absorbing is not None and not cfg.absorbing_entropy else None
     sac = SACUpdater.from_config(actor, qvalue, cfg.sac, action_spec=env.action_spec_unbatched,
-                                 no_entropy_key=no_entropy_key)
+                                 no_entropy_key=setup.no_entropy_key(cfg.absorbing_entropy))
     # SQIL's batches: expert rows rewarded 1, replay rows rewarded 0, half and half by default.
-    sqil_batches = sqil_sampler(buffer, expert_buffer, batch_size=cfg.batch_size, expert_fraction=cfg.expert_fraction)
+    sqil_batches = sqil_sampler(buffer, setup.expert_buffer, batch_size=cfg.batch_size, expert_fraction=cfg.expert_fraction)
     budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
 
     # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
-    run.register(actor=actor, sac=sac, buffer=buffer, **register_env_state(env, normalizer), budget=budget)
+    run.register(actor=actor, sac=sac, buffer=buffer, **register_env_state(env, setup.normalizer), budget=budget)
 
     collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                 init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
@@ -90,7 +74,7 @@ def train(cfg: DictConfig) -> dict:
         # 1. Collect with π (uniform random actions for the first init_random_frames); store the
         #    transitions with an absorbing self-loop after each termination.
         transitions = next(collected).reshape(-1)
-        buffer.extend(absorbing.absorb(transitions) if absorbing is not None else transitions)
+        buffer.extend(setup.store(transitions))
         run.counters["env_steps"] += transitions.numel()
 
         if run.counters["env_steps"] >= cfg.init_random_frames:
@@ -102,15 +86,14 @@ def train(cfg: DictConfig) -> dict:
 
         # 3. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
+            evaluated = setup.evaluate(actor, cfg.eval_episodes)
             run.log({"eval/return_mean": evaluated["return_mean"],
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
 
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
-    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-    return run.finish(metrics, n_demo_transitions=len(demos))
+    metrics = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+    return run.finish(metrics, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")
