@@ -64,12 +64,9 @@ def test_no_development_history():
 
 
 # Also no machine-specific timings in docstrings and comments (BENCHMARKS.md holds the measurements).
-HISTORY_AND_TIMINGS = re.compile(HISTORY.pattern + r"|on this machine|µs|microsecond", re.IGNORECASE)
-# The parts of the library and the benchmark scripts already clean; each must stay at zero hits.
-CLEAN = ["ilrl/__main__.py", "ilrl/cli.py", "ilrl/evaluation", "ilrl/builders.py",
-         "ilrl/run.py", "ilrl/config.py", "ilrl/sweep.py", "ilrl/io.py", "ilrl/recipes.py", "ilrl/doors_table.py",
-         "ilrl/envs", "ilrl/rewards", "ilrl/experts", "ilrl/data", "ilrl/modules", "ilrl/collectors", "ilrl/fast",
-         "ilrl/tabular", "ilrl/reproduce.py", "benchmarks"]
+HISTORY_AND_TIMINGS = re.compile(HISTORY.pattern + r"|on this (machine|CPU|host)|µs|microsecond", re.IGNORECASE)
+# The library, the recipes, the examples and the benchmark scripts; each must stay at zero hits.
+CLEAN = ["ilrl", "recipes", "examples", "benchmarks"]
 
 
 @pytest.mark.parametrize("name", CLEAN)

@@ -4,10 +4,10 @@ from ilrl.objectives.airl import AIRLLoss
 from ilrl.objectives.bc import BCLoss
 from ilrl.objectives.discriminator import DiscriminatorLoss
 from ilrl.objectives.infogail import InfoGAILPosteriorLoss
-from ilrl.objectives.iq_learn import IQLearnLoss
+from ilrl.objectives.iq_learn import ContinuousIQLearnLoss, IQLearnLoss
 from ilrl.objectives.rilco import RILCoLoss
 from ilrl.objectives.sac import AbsorbingSACLoss
 from ilrl.objectives.valuedice import ValueDICELoss
 
-__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "IQLearnLoss", "InfoGAILPosteriorLoss",
+__all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "ContinuousIQLearnLoss", "DiscriminatorLoss", "IQLearnLoss", "InfoGAILPosteriorLoss",
            "RILCoLoss", "ValueDICELoss"]

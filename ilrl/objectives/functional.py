@@ -330,3 +330,48 @@ def orthogonal_regularization(weights: list[torch.Tensor]) -> torch.Tensor:
         gram = weight @ weight.T
         total = total + (gram * (1 - torch.eye(gram.shape[0], device=gram.device))).pow(2).sum()
     return total
+
+
+IQ_VALUE_TERMS = ("online", "expert", "v0")
+IQ_REGULARIZERS = ("chi2", "tv", "none")
+
+
+def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
+                   policy: tuple[torch.Tensor, torch.Tensor, torch.Tensor] | None, *, gamma: float,
+                   value: str = "online", regularizer: str = "chi2", chi2_coef: float = 0.5) -> dict[str, torch.Tensor]:
+    """IQ-Learn's inverse soft-Q objective (Garg et al. 2021), negated to be minimised, from each
+    group's per-row ``(r, V(s), γ (1 − terminated) V(s'))`` with r = Q(s, a) − γ (1 − terminated) V(s'):
+
+        loss_expert = −mean_expert[ r ]                                   (φ(r) = r: χ² adds the term below)
+        loss_value  = mean_{expert ∪ policy}[ V(s) − γ (1 − terminated) V(s') ]   (value="online")
+                    = mean_expert[ V(s) − γ (1 − terminated) V(s') ]              (value="expert", offline)
+                    = (1 − γ) mean_expert[ V(s) ]                                 (value="v0", offline)
+        loss_chi2   = mean_{expert ∪ policy}[ r² ] / (4 chi2_coef)                (regularizer="chi2")
+
+    ``regularizer="tv"`` (or ``"none"``) leaves φ the identity, the total-variation form, without
+    its range constraint. ``policy`` is ``None`` offline (``value`` "expert" or "v0"): every
+    mean is then over the expert rows.
+
+    Example:
+        >>> r, v, nv = torch.tensor([1.0, 3.0]), torch.tensor([2.0, 2.0]), torch.tensor([0.5, 0.5])
+        >>> {k: round(t.item(), 3) for k, t in iq_learn_terms((r, v, nv), None, gamma=0.9, value="v0").items()}
+        {'loss_expert': -2.0, 'loss_value': 0.2, 'loss_chi2': 2.5}
+    """
+    if value not in IQ_VALUE_TERMS:
+        raise ValueError(f"value must be one of {IQ_VALUE_TERMS}, got {value!r}")
+    if regularizer not in IQ_REGULARIZERS:
+        raise ValueError(f"regularizer must be one of {IQ_REGULARIZERS}, got {regularizer!r}")
+    if policy is None and value == "online":
+        raise ValueError("value='online' needs the policy group's rows (offline, use value='expert' or 'v0')")
+    reward_e, value_e, next_e = expert
+    groups = [expert] if policy is None else [expert, policy]
+    out = {"loss_expert": -reward_e.mean()}
+    if value == "online":
+        out["loss_value"] = torch.cat([v - nv for _, v, nv in groups]).mean()
+    elif value == "expert":
+        out["loss_value"] = (value_e - next_e).mean()
+    else:
+        out["loss_value"] = (1 - gamma) * value_e.mean()
+    if regularizer == "chi2":
+        out["loss_chi2"] = torch.cat([r for r, _, _ in groups]).pow(2).mean() / (4 * chi2_coef)
+    return out

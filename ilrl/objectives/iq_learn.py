@@ -1,4 +1,6 @@
-"""IQ-Learn's inverse soft-Q objective for discrete actions as a TorchRL loss module."""
+"""IQ-Learn's inverse soft-Q objective as TorchRL loss modules: :class:`IQLearnLoss` for discrete
+actions (the soft-Q policy), :class:`ContinuousIQLearnLoss` for continuous ones (an actor, soft
+actor-critic style). The objective's terms are :func:`ilrl.objectives.functional.iq_learn_terms`."""
 
 from __future__ import annotations
 
@@ -12,9 +14,24 @@ from torchrl.objectives import LossModule
 
 from ilrl.data import keys
 from ilrl.fast.direct import module_output
+from ilrl.objectives.functional import IQ_REGULARIZERS as REGULARIZERS
+from ilrl.objectives.functional import IQ_VALUE_TERMS as VALUE_TERMS
+from ilrl.objectives.functional import iq_learn_terms
 
-REGULARIZERS = ("chi2", "none")
-VALUE_TERMS = ("online", "v0")
+
+def groups(tensordict: TensorDictBase, value: str, loss: str) -> tuple[TensorDictBase, TensorDictBase | None]:
+    """The ``expert`` group (required) and the ``policy`` group (required with ``value="online"``,
+    read when present otherwise), each flattened to [N]; a clear error naming a missing one."""
+    present = sorted(str(key) for key in tensordict.keys())
+    expert = tensordict.get(keys.EXPERT, None)
+    if expert is None:
+        raise KeyError(f"{loss} reads the group 'expert' (observation, action, next observation, terminated), "
+                       f"which the input lacks (it holds {present})")
+    policy = tensordict.get(keys.POLICY, None)
+    if policy is None and value == "online":
+        raise KeyError(f"{loss} with value='online' reads the group 'policy' (the agent's replay rows), which "
+                       f"the input lacks (it holds {present}); offline, use value='expert' or 'v0'")
+    return expert.reshape(-1), (policy.reshape(-1) if policy is not None else None)
 
 
 class IQLearnLoss(LossModule):
@@ -29,16 +46,21 @@ class IQLearnLoss(LossModule):
 
         loss_expert = −mean_expert[ r(s, a) ]
         loss_value  = mean_{expert ∪ policy}[ V(s) − γ (1 − terminated) V(s') ]     (value="online")
+                    or mean_expert[ V(s) − γ (1 − terminated) V(s') ]                 (value="expert")
                     or (1 − γ) mean_expert[ V(s) ]                                   (value="v0")
         loss_chi2   = mean_{expert ∪ policy}[ r(s, a)² ] / (4 chi2_coef)            (regularizer="chi2")
 
     ``value="v0"`` is the value-of-initial-states form, with the expert batch's states standing
     in for the initial-state distribution; ``"online"`` is its telescoped form over both groups
-    of rows. Truncated transitions bootstrap (only ``terminated`` masks V(s')). Every term is
-    differentiated through Q(s, ·) and Q(s', ·) alike (no target network).
+    of rows, ``"expert"`` over the expert's rows alone. ``"expert"`` and ``"v0"`` work offline
+    (expert data only: the batch may then have no ``policy`` group). ``regularizer="tv"`` (or
+    ``"none"``) is the total-variation form, φ the identity. Truncated transitions bootstrap
+    (only ``terminated`` masks V(s')). Every term is differentiated through Q(s, ·) and Q(s', ·)
+    alike (no target network).
 
     Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
-    Diagnostics (detached): ``reward_expert``, ``reward_policy`` (their mean recovered reward).
+    Diagnostics (detached): ``reward_expert``, ``reward_policy`` (their mean recovered reward;
+    the latter only with a ``policy`` group).
 
     Example:
         >>> import torch
@@ -117,16 +139,142 @@ class IQLearnLoss(LossModule):
             return self._terms(rows)[0].unsqueeze(-1)
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert, policy = tensordict.get(keys.EXPERT), tensordict.get(keys.POLICY)
-        reward_e, value_e, next_e = self._terms(expert)
-        reward_p, value_p, next_p = self._terms(policy)
-        out = {"loss_expert": -reward_e.mean()}
-        if self.value == "online":
-            out["loss_value"] = torch.cat([value_e - next_e, value_p - next_p]).mean()
-        else:
-            out["loss_value"] = (1 - self.gamma) * value_e.mean()
-        if self.regularizer == "chi2":
-            out["loss_chi2"] = torch.cat([reward_e, reward_p]).pow(2).mean() / (4 * self.chi2_coef)
-        out["reward_expert"] = reward_e.mean().detach()
-        out["reward_policy"] = reward_p.mean().detach()
+        expert_rows, policy_rows = groups(tensordict, self.value, type(self).__name__)
+        expert = self._terms(expert_rows)
+        policy = self._terms(policy_rows) if policy_rows is not None else None
+        out = iq_learn_terms(expert, policy, gamma=self.gamma, value=self.value, regularizer=self.regularizer,
+                             chi2_coef=self.chi2_coef)
+        out["reward_expert"] = expert[0].mean().detach()
+        if policy is not None:
+            out["reward_policy"] = policy[0].mean().detach()
+        return TensorDict(out, [])
+
+
+class ContinuousIQLearnLoss(LossModule):
+    """IQ-Learn (Garg, Chakraborty, Cundy, Song & Ermon 2021, "IQ-Learn: Inverse soft-Q Learning for
+    Imitation") for continuous actions, soft actor-critic style: a critic Q(s, a) carries the
+    inverse objective and a stochastic actor π(a | s) (a tanh-Gaussian ``ProbabilisticActor``,
+    :func:`ilrl.modules.make_actor`) the soft-greedy policy. The soft value is estimated with one
+    action of the actor, V(s) = Q(s, ã) − α log π(ã | s), ã ~ π(· | s), and the recovered reward is
+    r(s, a) = Q(s, a) − γ (1 − terminated) V(s').
+
+    The critic's terms are :class:`IQLearnLoss`'s (``loss_expert``, ``loss_value``, ``loss_chi2``;
+    ``value`` "online" | "expert" | "v0", ``regularizer`` "chi2" | "tv"), with ã and log π
+    detached so that only the critic gets their gradients. The actor's term is SAC's,
+
+        loss_actor = mean_{expert ∪ policy}[ α log π(ã | s) − Q(s, ã) ],   ã reparameterised,
+
+    over the states of the rows given (the expert's alone offline), with the critic's parameters
+    detached so that only the actor gets its gradient. Every ``loss_*`` can therefore be summed and
+    stepped by one optimizer (or one per network, with their own learning rates). α is the fixed
+    ``temperature`` (the authors' MuJoCo runs fix it too). No target network.
+
+    Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
+    Diagnostics (detached): ``reward_expert``, ``reward_policy``, ``log_prob`` (the mean log π of
+    the actor's actions in ``loss_actor``).
+
+    Example:
+        >>> import torch
+        >>> from tensordict import TensorDict
+        >>> from torchrl.data import Bounded
+        >>> from ilrl.modules import make_actor, make_state_action_value
+        >>> loss = ContinuousIQLearnLoss(make_actor(3, Bounded(-1.0, 1.0, shape=(2,))), make_state_action_value(3, 2))
+        >>> def rows(n):
+        ...     return TensorDict({"observation": torch.randn(n, 3), "action": torch.rand(n, 2) * 2 - 1,
+        ...         "next": {"observation": torch.randn(n, 3), "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
+        >>> out = loss(TensorDict({"expert": rows(5), "policy": rows(5)}, []))
+        >>> sorted(k for k in out.keys() if k.startswith("loss"))
+        ['loss_actor', 'loss_chi2', 'loss_expert', 'loss_value']
+    """
+
+    @dataclass
+    class _AcceptedKeys:
+        """Keys the loss reads within each group; change them with ``set_keys``.
+
+        Attributes:
+            observation: s (``("next", observation)`` is s'). action: the taken action.
+            terminated: ``("next", "terminated")``. state_action_value: the critic's output.
+        """
+
+        observation: NestedKey = keys.OBSERVATION
+        action: NestedKey = keys.ACTION
+        terminated: NestedKey = (keys.NEXT, keys.TERMINATED)
+        state_action_value: NestedKey = "state_action_value"
+
+    default_keys = _AcceptedKeys
+    tensor_keys: _AcceptedKeys
+
+    def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
+                 temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online"):
+        if regularizer not in REGULARIZERS:
+            raise ValueError(f"regularizer must be one of {REGULARIZERS}, got {regularizer!r}")
+        if value not in VALUE_TERMS:
+            raise ValueError(f"value must be one of {VALUE_TERMS}, got {value!r}")
+        if not 0.0 <= gamma < 1.0:
+            raise ValueError(f"gamma must be in [0, 1), got {gamma}")
+        if temperature <= 0 or chi2_coef <= 0:
+            raise ValueError(f"temperature and chi2_coef must be > 0, got {temperature} and {chi2_coef}")
+        if not hasattr(actor_network, "get_dist"):
+            raise TypeError("actor_network must be a stochastic actor with get_dist (a ProbabilisticActor, "
+                            f"e.g. ilrl.modules.make_actor), got {type(actor_network).__name__}")
+        super().__init__()
+        self._set_deprecated_ctor_keys()
+        self.actor_network, self.qvalue_network = actor_network, qvalue_network
+        self.gamma, self.temperature, self.chi2_coef = float(gamma), float(temperature), float(chi2_coef)
+        self.regularizer, self.value = regularizer, value
+
+    def _forward_value_estimator_keys(self, **kwargs) -> None:
+        pass
+
+    def _q(self, observation: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        k = self.tensor_keys
+        batch = TensorDict({k.observation: observation, k.action: action}, observation.shape[:1])
+        return self.qvalue_network(batch).get(k.state_action_value).reshape(-1)
+
+    def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
+        """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]."""
+        batch = TensorDict({self.actor_network.in_keys[0]: observation}, observation.shape[:1])
+        dist = self.actor_network.get_dist(batch)
+        action = dist.rsample() if reparameterise else dist.sample()
+        return action, dist.log_prob(action).reshape(-1)
+
+    def soft_value(self, observation: torch.Tensor) -> torch.Tensor:
+        """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N]."""
+        with torch.no_grad():
+            action, log_prob = self._act(observation, reparameterise=False)
+        return self._q(observation, action) - self.temperature * log_prob
+
+    def _terms(self, rows: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(r(s, a), V(s), γ (1 − terminated) V(s')) of each row, [N]."""
+        k = self.tensor_keys
+        observation, next_observation = rows.get(k.observation), rows.get((keys.NEXT, *keys.as_tuple(k.observation)))
+        n = observation.shape[0]
+        values = self.soft_value(torch.cat([observation, next_observation]))  # one actor and one critic call
+        alive = (~rows.get(k.terminated).reshape(-1)).to(values.dtype)
+        next_value = self.gamma * alive * values[n:]
+        return self._q(observation, rows.get(k.action)) - next_value, values[:n], next_value
+
+    def reward(self, rows: TensorDictBase) -> torch.Tensor:
+        """The recovered reward r(s, a) = Q(s, a) − γ (1 − terminated) V(s') of each row, [N, 1]
+        (detached; one sampled action per V(s'); high = expert)."""
+        with torch.no_grad():
+            return self._terms(rows.reshape(-1))[0].unsqueeze(-1)
+
+    def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
+        expert_rows, policy_rows = groups(tensordict, self.value, type(self).__name__)
+        expert = self._terms(expert_rows)
+        policy = self._terms(policy_rows) if policy_rows is not None else None
+        out = iq_learn_terms(expert, policy, gamma=self.gamma, value=self.value, regularizer=self.regularizer,
+                             chi2_coef=self.chi2_coef)
+        # The actor's SAC term on every state given, through the critic with its parameters detached.
+        states = torch.cat([rows.get(self.tensor_keys.observation)
+                            for rows in (expert_rows, policy_rows) if rows is not None])
+        action, log_prob = self._act(states, reparameterise=True)
+        with TensorDict.from_module(self.qvalue_network).detach().to_module(self.qvalue_network):
+            q = self._q(states, action)
+        out["loss_actor"] = (self.temperature * log_prob - q).mean()
+        out["reward_expert"] = expert[0].mean().detach()
+        if policy is not None:
+            out["reward_policy"] = policy[0].mean().detach()
+        out["log_prob"] = log_prob.mean().detach()
         return TensorDict(out, [])

@@ -23,9 +23,8 @@ def fused_default(parameters) -> tuple[list, bool]:
 def adam(parameters, *, optimizer_class: type = torch.optim.Adam, **kwargs) -> torch.optim.Optimizer:
     """``torch.optim.Adam`` (or ``AdamW`` by ``optimizer_class``), fused unless ``fused=False``
     is passed: the same update rule as the default (foreach) implementation in one kernel over
-    every parameter: a plain BC update of a 2x256 MLP ran 1.10-1.30x faster with it (1.05-1.14x
-    in CPU time) on this CPU, where these small networks' updates are dominated by per-tensor
-    dispatch (BENCHMARKS.md, BC).
+    every parameter. Small networks' updates are dominated by per-tensor dispatch, which the
+    fused kernel saves (BENCHMARKS.md, BC, has the figures).
     Every ilrl optimizer is built here."""
     parameters, fusable = fused_default(parameters)
     if "fused" not in kwargs and "foreach" not in kwargs and not kwargs.get("differentiable", False):

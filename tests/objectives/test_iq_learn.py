@@ -1,5 +1,6 @@
-"""IQLearnLoss against a hand computation on a tiny batch (both value terms, with and without the
-χ² regulariser, terminal masking), and the recovered reward's sign."""
+"""IQLearnLoss and ContinuousIQLearnLoss against hand computations on tiny batches (the three value
+terms, with and without the χ² regulariser, online and offline, terminal masking), which network
+each term trains, and the recovered reward's sign after training."""
 
 import math
 
@@ -61,6 +62,8 @@ def by_hand(gamma, tau, value, chi2_coef, regularizer):
     out = {"loss_expert": -sum(r(*t) for t in expert) / 2}
     if value == "online":
         out["loss_value"] = sum(telescoped(*t) for t in expert + policy) / 4
+    elif value == "expert":
+        out["loss_value"] = sum(telescoped(*t) for t in expert) / 2
     else:
         out["loss_value"] = (1 - gamma) * sum(V(t[0], tau) for t in expert) / 2
     if regularizer == "chi2":
@@ -68,8 +71,8 @@ def by_hand(gamma, tau, value, chi2_coef, regularizer):
     return out
 
 
-@pytest.mark.parametrize("value", ["online", "v0"])
-@pytest.mark.parametrize("regularizer", ["chi2", "none"])
+@pytest.mark.parametrize("value", ["online", "expert", "v0"])
+@pytest.mark.parametrize("regularizer", ["chi2", "tv"])
 @pytest.mark.parametrize("tau", [1.0, 0.5])
 def test_loss_matches_a_hand_computation(value, regularizer, tau):
     net = TensorDictModule(TableQ(Q), ["observation"], ["action_value"])
@@ -117,8 +120,183 @@ def test_recovered_reward_is_higher_on_expert_transitions_after_training():
 def test_contracts():
     net = TensorDictModule(TableQ(Q), ["observation"], ["action_value"])
     with pytest.raises(ValueError, match="regularizer"):
-        IQLearnLoss(net, regularizer="tv")
+        IQLearnLoss(net, regularizer="kl")
     with pytest.raises(ValueError, match="value"):
         IQLearnLoss(net, value="offline")
     with pytest.raises(ValueError, match="gamma"):
         IQLearnLoss(net, gamma=1.0)
+
+
+def test_offline_needs_no_policy_group_and_online_names_it():
+    net = TensorDictModule(TableQ(Q), ["observation"], ["action_value"])
+    expert_only = TensorDict({"expert": batch()["expert"]}, [])
+    out = IQLearnLoss(net, gamma=0.9, value="expert", regularizer="chi2")(expert_only)
+    r = [Q[0][0] - 0.9 * V(1, 1.0), Q[1][1]]  # the second row terminates
+    assert out["loss_chi2"].item() == pytest.approx(sum(x * x for x in r) / 2 / 2, rel=1e-6)
+    assert "reward_policy" not in out.keys()
+    with pytest.raises(KeyError, match="'policy'.*value='expert'"):
+        IQLearnLoss(net)(expert_only)
+    with pytest.raises(KeyError, match="'expert'"):
+        IQLearnLoss(net, value="v0")(TensorDict({"policy": batch()["policy"]}, []))
+
+
+# ContinuousIQLearnLoss: a linear critic and an actor whose "sample" is a known function of s, so that
+# every term has a closed form.
+
+class LinearQ(torch.nn.Module):
+    """Q(s, a) = s · u + a · w."""
+
+    def __init__(self):
+        super().__init__()
+        self.u = torch.nn.Parameter(torch.tensor([1.0, -2.0]))
+        self.w = torch.nn.Parameter(torch.tensor([0.5]))
+
+    def forward(self, observation, action):
+        return (observation @ self.u + action @ self.w).unsqueeze(-1)
+
+
+class PointDistribution:
+    """ã = s · m (the actor's parameter m), log π(ã | s) = −ã²."""
+
+    def __init__(self, action):
+        self.action = action
+
+    def rsample(self):
+        return self.action
+
+    def sample(self):
+        return self.action.detach()
+
+    def log_prob(self, action):
+        return -(action ** 2).sum(-1)
+
+
+class PointActor(torch.nn.Module):
+    in_keys = ["observation"]
+
+    def __init__(self):
+        super().__init__()
+        self.m = torch.nn.Parameter(torch.tensor([[0.3], [0.7]]))
+
+    def get_dist(self, td):
+        return PointDistribution(td["observation"] @ self.m)
+
+
+def continuous_rows(n, seed, terminated_every=0):
+    g = torch.Generator().manual_seed(seed)
+    terminated = torch.zeros(n, 1, dtype=torch.bool)
+    if terminated_every:
+        terminated[::terminated_every] = True
+    return TensorDict({"observation": torch.randn(n, 2, generator=g), "action": torch.randn(n, 1, generator=g),
+                       "next": {"observation": torch.randn(n, 2, generator=g), "terminated": terminated}}, [n])
+
+
+def continuous_by_hand(expert, policy, gamma, alpha, value, regularizer, chi2_coef):
+    u, w, m = torch.tensor([1.0, -2.0]), torch.tensor([0.5]), torch.tensor([[0.3], [0.7]])
+
+    def q(s, a):
+        return s @ u + a @ w
+
+    def v(s):
+        a = s @ m
+        return q(s, a) + alpha * (a ** 2).sum(-1)
+
+    def terms(rows):
+        alive = (~rows["next", "terminated"].reshape(-1)).float()
+        nv = gamma * alive * v(rows["next", "observation"])
+        return q(rows["observation"], rows["action"]) - nv, v(rows["observation"]), nv
+
+    groups = [terms(expert)] + ([terms(policy)] if policy is not None else [])
+    out = {"loss_expert": -groups[0][0].mean()}
+    if value == "online":
+        out["loss_value"] = torch.cat([v_ - nv for _, v_, nv in groups]).mean()
+    elif value == "expert":
+        out["loss_value"] = (groups[0][1] - groups[0][2]).mean()
+    else:
+        out["loss_value"] = (1 - gamma) * groups[0][1].mean()
+    if regularizer == "chi2":
+        out["loss_chi2"] = torch.cat([r for r, _, _ in groups]).pow(2).mean() / (4 * chi2_coef)
+    states = torch.cat([expert["observation"]] + ([policy["observation"]] if policy is not None else []))
+    a = states @ m
+    out["loss_actor"] = (alpha * -(a ** 2).sum(-1) - q(states, a)).mean()
+    return out
+
+
+def continuous_loss(**kwargs):
+    from ilrl.objectives import ContinuousIQLearnLoss
+
+    critic = TensorDictModule(LinearQ(), ["observation", "action"], ["state_action_value"])
+    return ContinuousIQLearnLoss(PointActor(), critic, **kwargs)
+
+
+@pytest.mark.parametrize("value,online", [("online", True), ("expert", True), ("expert", False), ("v0", False)])
+@pytest.mark.parametrize("regularizer", ["chi2", "tv"])
+def test_continuous_loss_matches_a_hand_computation(value, online, regularizer):
+    expert, policy = continuous_rows(6, 0, terminated_every=3), continuous_rows(5, 1)
+    loss = continuous_loss(gamma=0.9, temperature=0.2, regularizer=regularizer, chi2_coef=0.5, value=value)
+    data = {"expert": expert, "policy": policy} if online else {"expert": expert}
+    out = loss(TensorDict(data, []))
+    expected = continuous_by_hand(expert, policy if online else None, 0.9, 0.2, value, regularizer, 0.5)
+    assert sorted(k for k in out.keys() if k.startswith("loss")) == sorted(expected)
+    for key, target in expected.items():
+        assert out[key].item() == pytest.approx(target.item(), rel=1e-5, abs=1e-6), key
+
+
+def test_continuous_terms_train_their_own_network():
+    """The critic's terms reach the critic only (ã and log π detached); the actor's term the actor only."""
+    loss = continuous_loss(gamma=0.9, temperature=0.2)
+    out = loss(TensorDict({"expert": continuous_rows(4, 0), "policy": continuous_rows(4, 1)}, []))
+    critic, actor = list(loss.qvalue_network.parameters()), list(loss.actor_network.parameters())
+    critic_terms = out["loss_expert"] + out["loss_value"] + out["loss_chi2"]
+    assert all(g is None for g in torch.autograd.grad(critic_terms, actor, retain_graph=True, allow_unused=True))
+    assert all(g is not None for g in torch.autograd.grad(critic_terms, critic, retain_graph=True))
+    assert all(g is None for g in torch.autograd.grad(out["loss_actor"], critic, retain_graph=True, allow_unused=True))
+    assert all(g is not None for g in torch.autograd.grad(out["loss_actor"], actor))
+
+
+def test_continuous_offline_iq_learn_imitates_and_rewards_the_expert():
+    """Offline (value="expert"), a 1-D task whose expert plays a = 0.8 s: the actor's mean action
+    tracks the expert's, and the recovered reward is higher on expert pairs than on shifted ones."""
+    from torchrl.data import Bounded
+
+    from ilrl.modules import make_actor, make_state_action_value
+    from ilrl.objectives import ContinuousIQLearnLoss
+
+    torch.manual_seed(0)
+    actor = make_actor(1, Bounded(-1.0, 1.0, shape=(1,)), hidden_sizes=[32], activation="relu")
+    critic = make_state_action_value(1, 1, hidden_sizes=[64, 64], activation="relu")
+    loss = ContinuousIQLearnLoss(actor, critic, gamma=0.9, temperature=0.01, value="expert")
+    optimizer = torch.optim.Adam(loss.parameters(), lr=3e-3)
+    s = torch.rand(256, 1) * 2 - 1
+    expert = TensorDict({"observation": s, "action": 0.8 * s,
+                         "next": {"observation": torch.rand(256, 1) * 2 - 1,
+                                  "terminated": torch.zeros(256, 1, dtype=torch.bool)}}, [256])
+    for _ in range(600):
+        out = loss(TensorDict({"expert": expert}, []))
+        optimizer.zero_grad()
+        sum(out[k] for k in out.keys() if k.startswith("loss")).backward()
+        optimizer.step()
+    test = torch.linspace(-0.9, 0.9, 19).unsqueeze(-1)
+    with torch.no_grad():
+        from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+        with set_exploration_type(ExplorationType.DETERMINISTIC):
+            mean = actor(TensorDict({"observation": test}, [19]))["action"]
+    assert (mean - 0.8 * test).abs().mean() < 0.1
+    shifted = expert.clone()
+    shifted["action"] = (expert["action"] + 0.5).clamp(-1, 1)
+    assert loss.reward(expert).mean() > loss.reward(shifted).mean() + 0.1
+
+
+def test_continuous_contracts():
+    with pytest.raises(ValueError, match="value"):
+        continuous_loss(value="offline")
+    with pytest.raises(ValueError, match="temperature"):
+        continuous_loss(temperature=0.0)
+    from ilrl.objectives import ContinuousIQLearnLoss
+
+    critic = TensorDictModule(LinearQ(), ["observation", "action"], ["state_action_value"])
+    with pytest.raises(TypeError, match="get_dist"):
+        ContinuousIQLearnLoss(TensorDictModule(torch.nn.Linear(2, 1), ["observation"], ["action"]), critic)
+    with pytest.raises(KeyError, match="'policy'"):
+        continuous_loss()(TensorDict({"expert": continuous_rows(3, 0)}, []))

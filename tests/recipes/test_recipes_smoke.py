@@ -35,6 +35,8 @@ SMOKE = {
     "pwil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
                  "batch_size=16", "demos.n_trajectories=2", "max_episode_steps=20"],
     "iq_learn": ["total_frames=2048", "frames_per_batch=256", "init_random_frames=512", "eval_every=4"],
+    "iq_learn_sac": ["env=gym:InvertedPendulum-v5", "total_frames=96", "init_random_frames=48", "eval_every=48",
+                     "eval_episodes=1", "eval_num_envs=1", "batch_size=16", "demos.n_trajectories=2"],
     "dagger": ["dagger.rounds=1", "dagger.updates_per_round=30", "dagger.frames_per_round=64", "dagger.num_envs=2"],
 }
 
@@ -75,6 +77,18 @@ def test_recipe_smoke(name, tmp_path):
     if name == "infogail_ppo":
         assert len(on_disk["return_per_code"]) == 3 and 0 <= on_disk["modes_recovered"] <= 3
         assert (tmp_path / "modes" / "code2.png").exists()
+
+
+def test_iq_learn_sac_offline_reads_expert_data_only(tmp_path):
+    """online=false: no env stepped but the evaluation's, the axis is the expert samples read;
+    loss.value=online is refused there, naming the field."""
+    metrics = run_recipe("iq_learn_sac", ["env=gym:InvertedPendulum-v5", "online=false", "loss.value=expert",
+                                          "updates=40", "eval_every=20", "batch_size=16", "eval_episodes=1",
+                                          "eval_num_envs=1", "demos.n_trajectories=2", f"run_dir={tmp_path}",
+                                          "progress=false"])
+    assert metrics["env_steps"] == 0 and metrics["updates"] == 40 and metrics["samples_seen"] == 40 * 16
+    with pytest.raises(Exception, match="loss.value"):
+        run_recipe("iq_learn_sac", ["online=false", "loss.value=online", f"run_dir={tmp_path / 'bad'}"])
 
 
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):
