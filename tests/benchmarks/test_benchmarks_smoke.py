@@ -128,3 +128,13 @@ def test_gail_throughput_quick(tmp_path):
     assert report["loss_gap_plain_vs_ilrl"] < 1e-4  # the plain loop computes ilrl's discriminator loss
     assert report["recipe"]["n_demo_transitions"] == 10_000  # the zoo expert's first 10 trajectories
     assert "imitation" in " ".join(report["notes"])
+
+
+def test_offpolicy_throughput_quick(tmp_path):
+    stdout, report = run_script("offpolicy_throughput", tmp_path)
+    rows = table_rows(stdout)
+    assert len(rows) == len(report["rows"]) == 5
+    assert report["rows"][0]["row"].startswith("DAC") and report["rows"][0]["ratio_vs_dac"] == 1.0
+    assert {r["row"] for r in report["rows"]} >= {"SQIL-SAC", "IQ-Learn, continuous", "ValueDICE, online"}
+    assert all(r["updates_per_s"] > 0 and r["ratio_vs_dac_cpu"] > 0 for r in report["rows"])
+    assert report["pwil_reward_env_steps_per_s"] > 0
