@@ -69,10 +69,10 @@ tables:
         r: '`recipes/pwil/pwil_sac.py`'
         h: not measured yet
     - cells:
-        a: IQ-Learn (discrete)
+        a: IQ-Learn (discrete, continuous)
         p: 'Garg, Chakraborty, Cundy, Song & Ermon, "IQ-Learn: Inverse soft-Q Learning for Imitation", 2021'
-        l: '`ilrl.objectives.IQLearnLoss`'
-        r: '`recipes/iq_learn/iq_learn.py`'
+        l: '`ilrl.objectives.IQLearnLoss`, `ContinuousIQLearnLoss`'
+        r: '`recipes/iq_learn/iq_learn.py`, `iq_learn_sac.py`'
         h: '[Doors {doors:iq-learn-ego.mean:.2f} ± {doors:iq-learn-ego.std:.2f}, egocentric ({doors:iq-learn-ego.n_seeds} seeds)](recipes/iq_learn/README.md)'
     - cells:
         a: InfoGAIL
