@@ -15,8 +15,9 @@ a list                 a list; its items take the type of the default's items
 =====================  ====================================================================
 
 ``null`` is accepted only where the default is ``null`` (or the key is in :data:`NULLABLE`).
-:data:`TYPES` also widens a few keys (``sac.target_entropy``: ``"auto"`` or a number; ray's
-fractional ``collector.gpus_per_worker``). :data:`RANGES` then bounds the values: counts ``>= 0``
+:data:`TYPES` also widens a few keys (``sac.target_entropy``: ``"auto"`` or a number; ``compile``
+and ``ppo.compile``: ``"auto"``, ``true`` or ``false``; ray's fractional
+``collector.gpus_per_worker``). :data:`RANGES` then bounds the values: counts ``>= 0``
 or ``>= 1``, learning rates ``> 0``, discounts and probabilities in ``[0, 1]``; a rule names a
 key by its last dotted parts (``"lr"`` bounds ``optim.lr``, ``ppo.lr``, ``bc_warm_start.lr`` ...).
 
@@ -104,6 +105,7 @@ TYPES: dict[str, Any] = {
     "ray_address": "str",
     "reward_model": "str",
     "target_entropy": ("'auto'", "number"),
+    "compile": ("'auto'", "bool"),
     "cpus_per_worker": "number",
     "gpus_per_worker": "number",
     "memory_per_worker_gb": "number",

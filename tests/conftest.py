@@ -4,6 +4,9 @@ import pytest
 import torch
 
 os.environ.setdefault("WANDB_MODE", "disabled")
+# The recipes' compile=auto runs eager steps in the tests (and in the recipes they start): each
+# compilation costs 10-60 s; the tests that compile ask for it with compile=true.
+os.environ.setdefault("ILRL_COMPILE", "0")
 
 
 @pytest.fixture(autouse=True)

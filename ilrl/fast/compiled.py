@@ -1,10 +1,11 @@
 """An optimisation step as one ``torch.compile``'d function: a loss's ``loss_*`` terms, their
-gradient, gradient-norm clipping and Adam's update (:class:`CompiledStep`, the BC recipe's
-``compile=true``), and PPO's minibatch step on it (:class:`CompiledPPOStep`,
-``PPOUpdater(compile=True)``). The stock path is the eager step: ``compile=False`` (the default of
-both), where ``optimizer_step`` runs the loss, ``backward()``, ``clip_grad_norm_`` and
-``optimizer.step()``; ``tests/fast/test_compiled_step.py`` and ``tests/fast/test_ppo_compiled.py``
-compare the two.
+gradient, gradient-norm clipping and Adam's update (:class:`CompiledStep`, the BC recipe's ``compile``),
+and PPO's minibatch step on it (:class:`CompiledPPOStep`, ``PPOUpdater(compile=...)``, the PPO-based
+recipes' ``ppo.compile``). The recipes' default is ``compile=auto``: compiled when the machine's
+C++ toolchain works (:func:`ilrl.fast.toolchain.resolve_compile`), eager otherwise. The stock path
+is the eager step, ``compile=false`` (and ``PPOUpdater``'s default), where ``optimizer_step`` runs
+the loss, ``backward()``, ``clip_grad_norm_`` and ``optimizer.step()``;
+``tests/fast/test_compiled_step.py`` and ``tests/fast/test_ppo_compiled.py`` compare the two.
 
 At these networks' sizes on a CPU an eager step is mostly op dispatch: every op of the loss, of
 its backward pass and of Adam's per-tensor update costs a fixed share of Python and dispatcher work
@@ -117,19 +118,25 @@ class CompiledStep:
 
     def __init__(self, networks: nn.Module, loss: Callable[..., Mapping], optimizer: torch.optim.Optimizer,
                  max_grad_norm: float | None = None):
+        problem = self.unsupported(networks, optimizer)
+        if problem is not None:
+            raise ValueError(f"CompiledStep: {problem}")
         self.call = _Call(networks, loss)
         named = dict(self.call.named_parameters())
-        stepped = [p for group in optimizer.param_groups for p in group["params"]]
-        if {id(p) for p in named.values()} != {id(p) for p in stepped} or len(optimizer.param_groups) != 1:
-            raise ValueError("CompiledStep: the optimizer must step exactly the networks' parameters, "
-                             "in one parameter group")
-        group = optimizer.param_groups[0]
-        if type(optimizer) is not torch.optim.Adam or group["weight_decay"] or group["amsgrad"] or group["maximize"]:
-            raise ValueError("CompiledStep: the optimizer must be a plain torch.optim.Adam "
-                             "(no weight_decay, amsgrad or maximize)")
         self.names, self.parameters = list(named), list(named.values())
         self.optimizer = optimizer
         self.max_grad_norm = max_grad_norm
+
+    @staticmethod
+    def unsupported(networks: nn.Module, optimizer: torch.optim.Optimizer) -> str | None:
+        """Why ``optimizer`` over ``networks`` has no compiled step, or ``None`` when it has one."""
+        stepped = [p for group in optimizer.param_groups for p in group["params"]]
+        if {id(p) for p in networks.parameters()} != {id(p) for p in stepped} or len(optimizer.param_groups) != 1:
+            return "the optimizer must step exactly the networks' parameters, in one parameter group"
+        group = optimizer.param_groups[0]
+        if type(optimizer) is not torch.optim.Adam or group["weight_decay"] or group["amsgrad"] or group["maximize"]:
+            return "the optimizer must be a plain torch.optim.Adam (no weight_decay, amsgrad or maximize)"
+        return None
 
     def _state(self) -> tuple[list, list, list]:
         """Adam's state tensors, created as its first ``step()`` creates them."""

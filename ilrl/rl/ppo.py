@@ -20,6 +20,7 @@ from torchrl.objectives.value import GAE
 from ilrl.data.rows import gather_rows
 from ilrl.fast.compiled import CompiledPPOStep
 from ilrl.fast.ppo import DirectPPOLoss
+from ilrl.fast.toolchain import resolve_compile
 from ilrl.objectives.training import adam, optimizer_step
 
 
@@ -36,6 +37,8 @@ class PPOUpdater:
     (:class:`~ilrl.fast.compiled.CompiledPPOStep`): the same update up to floating-point rounding,
     faster on a CPU at small networks and minibatches (BENCHMARKS.md, GAIL-PPO throughput), after a
     compilation on the first update. ``False`` (the default): eager steps by ``optimizer_step``.
+    ``"auto"`` (the recipes' ``ppo.compile`` default): compiled where the C++ toolchain works and
+    the direct path applies, else eager (:func:`~ilrl.fast.toolchain.resolve_compile`).
 
     ``diagnostics``: on which minibatches the direct path computes ClipPPOLoss's diagnostics
     (``clip_fraction``, ``kl_approx``, ``entropy``, ``explained_variance``, ``ESS``, ``max_ratio``,
@@ -81,7 +84,7 @@ class PPOUpdater:
         total_updates: int | None = None,
         direct: bool = True,
         diagnostics: str = "epoch",
-        compile: bool = False,
+        compile: bool | str = False,
         target_kl: float | None = None,
     ):
         if diagnostics not in ("epoch", "minibatch"):
@@ -103,9 +106,10 @@ class PPOUpdater:
         )
         # ClipPPOLoss's forward on the networks directly (ilrl.fast.ppo); None: ClipPPOLoss itself runs.
         self.direct = DirectPPOLoss.build(self.loss) if direct else None
-        if compile and self.direct is None:
-            raise ValueError("compile=True compiles the direct path, which this actor/critic/setting does not "
-                             "take (direct=False, or a layout DirectPPOLoss does not reproduce)")
+        unsupported = None if self.direct is not None else (
+            "it compiles the direct path, which this actor/critic/setting does not take (direct=False, or a "
+            "layout DirectPPOLoss does not reproduce)")
+        use_compiled = resolve_compile(compile, "compile", unsupported)
         self.advantage = GAE(gamma=gamma, lmbda=lmbda, value_network=critic, average_gae=False)
         self.optimizer = adam(self.loss.parameters(), lr=lr)
         # anneal_lr: lr falls linearly to 0 over the run's total_updates update() calls (PPO's usual
@@ -119,7 +123,7 @@ class PPOUpdater:
         self.epochs = epochs
         self.minibatch_size = minibatch_size
         self.max_grad_norm = max_grad_norm
-        self.compiled = CompiledPPOStep(self.direct, self.optimizer, max_grad_norm) if compile else None
+        self.compiled = CompiledPPOStep(self.direct, self.optimizer, max_grad_norm) if use_compiled else None
 
     @classmethod
     def from_config(cls, actor, critic, config: Mapping, *, total_updates: int | None = None) -> PPOUpdater:

@@ -35,6 +35,7 @@ from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import build_noisy_demonstrations, reference_returns
 from ilrl.experts.noisy import NOISY_OPTIONS
 from ilrl.fast.compiled import CompiledStep
+from ilrl.fast.toolchain import resolve_compile
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -78,8 +79,11 @@ def train(cfg: DictConfig) -> dict:
     loss = build_bc_loss(cfg.loss, actor, eval_env)
     optimizer = build_optimizer(loss.parameters(), cfg.optim)
     run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
-    # compile=true: loss, gradient and Adam as one compiled function (the same update up to rounding)
-    compiled = CompiledStep(actor, loss, optimizer) if cfg.get("compile", False) else None  # get: configs saved before the option
+    # compile (auto: where the C++ toolchain works and the optimizer is a plain Adam): loss, gradient
+    # and Adam as one compiled function, the same update up to rounding
+    setting = cfg.get("compile", False)  # get: configs saved before the option
+    use_compiled = resolve_compile(setting, "compile", CompiledStep.unsupported(actor, optimizer))
+    compiled = CompiledStep(actor, loss, optimizer) if use_compiled else None
 
     def evaluation() -> dict:
         return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))

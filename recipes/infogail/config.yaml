@@ -40,7 +40,7 @@ ppo:
   lr: 0.0003
   max_grad_norm: 0.5
   anneal_lr: false             # true: lr falls linearly to 0 over the run
-  compile: false               # true: torch.compile each minibatch step (~3x faster update on CPU; 10-40 s to compile)
+  compile: auto                # torch.compile each minibatch step where a C++ compiler works (~3x faster on CPU); true | false (eager)
   target_kl: null              # e.g. 0.02: end an update after the epoch whose KL from the batch's policy passes it
 discriminator:                 # ilrl.modules.make_discriminator
   input: state_action
