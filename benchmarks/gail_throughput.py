@@ -129,7 +129,8 @@ def recipe_config(path: Path, sizes: dict):
         "demos": {"path": None, "n_trajectories": sizes["n_trajectories"], "n_transitions": None},
         "num_envs": sizes["num_envs"],
         "frames_per_batch": sizes["num_envs"] * sizes["steps_per_env"],
-        "ppo": {"epochs": sizes["epochs"], "minibatch_size": sizes["minibatch_size"]},
+        # eager: the recipe's default ppo.compile=auto compiles where it can; the compiled row sets true
+        "ppo": {"epochs": sizes["epochs"], "minibatch_size": sizes["minibatch_size"], "compile": False},
         "discriminator_optim": {"updates_per_iteration": sizes["disc_updates"],
                                 "batch_size": sizes["disc_batch_size"]},
     })

@@ -9,11 +9,15 @@ path instead, and has an equivalence test against that path under ``tests/fast/`
   ``tests/fast/test_ppo_direct.py``.
 - :class:`~ilrl.fast.compiled.CompiledPPOStep`: PPO's eager minibatch step (the direct loss,
   ``backward()``, ``clip_grad_norm_``, ``Adam.step()``) as one ``torch.compile``'d function, equal
-  up to rounding. Stock path: ``PPOUpdater(compile=False)``, the default (config ``ppo.compile``).
-  Test: ``tests/fast/test_ppo_compiled.py``.
+  up to rounding. Stock path: ``PPOUpdater(compile=False)``, the class's default; the recipes'
+  ``ppo.compile`` is ``auto`` (below). Test: ``tests/fast/test_ppo_compiled.py``.
 - :class:`~ilrl.fast.compiled.CompiledStep`: the same compiled step for any loss (the BC recipe's
-  ``compile=true``). Stock path: ``optimizer_step``, the BC recipe's ``compile=false`` (default).
+  ``compile``). Stock path: ``optimizer_step``, the BC recipe's ``compile=false``.
   Test: ``tests/fast/test_compiled_step.py``.
+- :func:`~ilrl.fast.toolchain.resolve_compile`: the recipes' ``compile=auto`` (their default):
+  compiled where the C++ toolchain works (checked once, the answer cached on disk), else eager
+  with one line on stderr; inductor's cache kept in ilrl's cache folder between runs. Test:
+  ``tests/fast/test_toolchain.py``.
 - :class:`~ilrl.fast.sac.DirectSACLoss`: ``SACLoss.forward`` computed on the networks' tensors.
   Stock path: ``SACUpdater(direct=False)``. Test: ``tests/fast/test_sac_direct.py``.
 - :class:`~ilrl.fast.targets.ForeachSoftUpdate`: ``SoftUpdate.step()``, the Polyak target update,
@@ -70,8 +74,10 @@ _EXPORTS = {
     "module_output": "ilrl.fast.direct",
     "module_outputs": "ilrl.fast.direct",
     "parameter_module": "ilrl.fast.direct",
+    "resolve_compile": "ilrl.fast.toolchain",
     "run_layer_calls": "ilrl.fast.direct",
     "stored_rows": "ilrl.fast.replay",
+    "toolchain_problem": "ilrl.fast.toolchain",
 }
 
 __all__ = sorted(_EXPORTS)

@@ -187,4 +187,8 @@ class CompiledPPOStep:
         if self.tanh_normal_entropy:  # the draw ClipPPOLoss's entropy estimate makes, from the same stream
             noise = torch.empty(action.shape, dtype=action.dtype, device=action.device).normal_()
         exclude = ("loss_objective", "loss_entropy") if critic_only else ()
-        return self.step(batch, noise, diagnostics, exclude=exclude)
+        # The diagnostics are detached, so computing them changes no step: the compiled function
+        # always computes them and they are dropped here when not asked for, so that one graph
+        # (not one with and one without them) is traced and compiled.
+        stats = self.step(batch, noise, True, exclude=exclude)
+        return stats if diagnostics else {name: value for name, value in stats.items() if name.startswith("loss_")}
