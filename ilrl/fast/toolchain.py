@@ -10,9 +10,9 @@ tried; ``false`` runs the eager step (the stock path). ``ILRL_COMPILE=0`` in the
 not compile); ``true`` still compiles.
 
 Whether the compiler works is checked once (:func:`toolchain_problem`: a one-line function compiled
-by inductor with an empty cache) and the answer kept in
-``<cache>/toolchain.json``, keyed on the compiler's path and file, torch's version and the
-Python executable, so a later run reads it instead of compiling again.
+by inductor with an empty cache) and the answer kept in ``<cache>/toolchain.json``, keyed on the
+compiler's path and file, torch's version and the Python executable, so that a later run reads it
+instead of compiling again.
 
 The cache folder (:func:`cache_dir`) is ``$ILRL_CACHE_DIR``, else ``$XDG_CACHE_HOME/ilrl``, else
 ``~/.cache/ilrl``. When a step compiles, inductor's own cache (compiled kernels and the FX graph
@@ -31,7 +31,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-SETTINGS = ("auto", True, False)
 
 def cache_dir() -> Path:
     """ilrl's cache folder: ``$ILRL_CACHE_DIR``, else ``$XDG_CACHE_HOME/ilrl``, else ``~/.cache/ilrl``.
