@@ -189,7 +189,7 @@ rows:
   pendulum-bc:
     label: Pendulum-v1, BC on 2 trajectories (10k updates)
     command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
-      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 compile=false seed={seed}
+      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
@@ -203,7 +203,7 @@ rows:
   pendulum-bc.episode_std:
     label: 'Pendulum-v1, BC on 2 trajectories (10k updates): std over the 10 episodes'
     command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
-      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 compile=false seed={seed}
+      policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_std}

@@ -137,16 +137,24 @@ def toolchain_problem() -> str | None:
     return None if problem is None else f"the C++ compiler {path} does not work ({problem})"
 
 
-def resolve_compile(setting, name: str = "compile", unsupported: str | None = None) -> bool:
+# BC's compiled update repays its compilation from about this many updates on (BENCHMARKS.md,
+# "Compilation end to end": slower at 2,000 updates, 1.21x faster at 20,000, compilation included).
+BC_AUTO_MIN_UPDATES = 20_000
+
+
+def resolve_compile(setting, name: str = "compile", unsupported: str | None = None, *, repays: bool = True) -> bool:
     """Whether a run compiles its step, from its ``compile`` setting (``name``: the config key, for
     the messages): ``False``: no; ``True``: yes, or :class:`~ilrl.config.ConfigError` naming the
-    compiler when :func:`toolchain_problem` finds one; ``"auto"``: yes when the toolchain works,
-    else one line on stderr and no (no line and no check with ``ILRL_COMPILE=0``). When the answer
-    is yes, inductor's cache is kept in ilrl's cache folder (:func:`keep_inductor_cache`).
+    compiler when :func:`toolchain_problem` finds one; ``"auto"``: yes when the toolchain works and
+    the run is long enough to repay the compilation (``repays``), else no (one line on stderr
+    when the toolchain is what is missing; no line and no check with ``ILRL_COMPILE=0`` or when
+    the run is too short). When the answer is yes, inductor's cache is kept in ilrl's cache
+    folder (:func:`keep_inductor_cache`).
 
     ``unsupported``: why this run's step has no compiled form (an optimizer other than a plain
     Adam, say), or ``None``: then ``"auto"`` means no, quietly, and ``True`` raises ``ValueError``
-    with that reason.
+    with that reason. ``repays``: the caller's estimate, e.g. ``updates >= BC_AUTO_MIN_UPDATES``;
+    ``True`` compiles whatever it says.
 
     Example:
         >>> resolve_compile(False)
@@ -166,7 +174,8 @@ def resolve_compile(setting, name: str = "compile", unsupported: str | None = No
         if setting is True:
             raise ValueError(f"{name}=true: {unsupported}")
         return False
-    if setting == "auto" and os.environ.get("ILRL_COMPILE", "").strip().lower() in ("0", "false", "no", "off"):
+    if setting == "auto" and (not repays or os.environ.get("ILRL_COMPILE", "").strip().lower()
+                              in ("0", "false", "no", "off")):
         return False
     problem = toolchain_problem()
     if problem is not None:

@@ -35,7 +35,7 @@ from ilrl.evaluation import evaluate_with_modes, normalized_return
 from ilrl.experts import build_noisy_demonstrations, reference_returns
 from ilrl.experts.noisy import NOISY_OPTIONS
 from ilrl.fast.compiled import CompiledStep
-from ilrl.fast.toolchain import resolve_compile
+from ilrl.fast.toolchain import BC_AUTO_MIN_UPDATES, resolve_compile
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -79,10 +79,12 @@ def train(cfg: DictConfig) -> dict:
     loss = build_bc_loss(cfg.loss, actor, eval_env)
     optimizer = build_optimizer(loss.parameters(), cfg.optim)
     run.register(actor=actor, optimizer=optimizer, **register_env_state(eval_env, normalizer))
-    # compile (auto: where the C++ toolchain works and the optimizer is a plain Adam): loss, gradient
-    # and Adam as one compiled function, the same update up to rounding
+    # compile (auto: where the C++ toolchain works, the optimizer is a plain Adam and the run is long
+    # enough to repay the compilation): loss, gradient and Adam as one compiled function, the same
+    # update up to rounding
     setting = cfg.get("compile", False)  # get: configs saved before the option
-    use_compiled = resolve_compile(setting, "compile", CompiledStep.unsupported(actor, optimizer))
+    use_compiled = resolve_compile(setting, "compile", CompiledStep.unsupported(actor, optimizer),
+                                   repays=cfg.updates >= BC_AUTO_MIN_UPDATES)
     compiled = CompiledStep(actor, loss, optimizer) if use_compiled else None
 
     def evaluation() -> dict:

@@ -37,7 +37,7 @@ optim:
   weight_decay: 0.0
 batch_size: 64
 updates: 2000
-compile: auto           # each update (loss, gradient, Adam) as one torch.compile'd function where a C++ compiler works; true | false (eager)
+compile: auto           # each update (loss, gradient, Adam) as one torch.compile'd function where a C++ compiler works and updates >= 20000 (shorter runs finish sooner eager); true | false
 eval_every: 500
 eval_episodes: 10       # non-Doors envs; Doors evaluates once per start column
 eval_num_envs: 10

@@ -49,6 +49,21 @@ def test_auto_compiles_where_the_toolchain_works_and_checks_it_once(fake_toolcha
     assert capsys.readouterr().err == ""
 
 
+def test_auto_runs_a_short_run_eager_without_checking_and_true_still_compiles(fake_toolchain, capsys):
+    """repays=False (a BC run under BC_AUTO_MIN_UPDATES updates): auto is eager, quietly, with no
+    toolchain check; true compiles regardless."""
+    assert resolve_compile("auto", repays=False) is False and fake_toolchain["calls"] == 0
+    assert resolve_compile(True, repays=False) is True and fake_toolchain["calls"] == 1
+    assert capsys.readouterr().err == ""
+
+
+def test_bc_auto_compiles_from_its_break_even_on():
+    from ilrl.fast.toolchain import BC_AUTO_MIN_UPDATES
+    from ilrl.recipes import compose_config
+
+    assert compose_config("bc")["updates"] < BC_AUTO_MIN_UPDATES  # the default Doors run stays eager
+
+
 def test_auto_falls_back_to_eager_with_one_line_and_true_names_the_compiler(fake_toolchain, capsys):
     fake_toolchain["problem"] = "compiling a test function failed: fatal error: omp.h: No such file"
     assert resolve_compile("auto", "ppo.compile") is False
@@ -108,9 +123,11 @@ def test_a_step_without_a_compiled_form(fake_toolchain, tmp_path):
 
 @pytest.mark.slow
 def test_the_bc_recipe_compiles_with_auto_and_keeps_the_cache(tmp_path, monkeypatch):
-    """The real check and compilation: BC's default compile=auto fills ilrl's inductor cache."""
+    """The real check and compilation: BC's default compile=auto fills ilrl's inductor cache (on a
+    run counted as long enough to repay it)."""
     from ilrl.recipes import run_recipe
 
+    monkeypatch.setattr(toolchain, "BC_AUTO_MIN_UPDATES", 50)  # the recipe reads it when it is loaded
     monkeypatch.setenv("ILRL_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.delenv("ILRL_COMPILE", raising=False)
     monkeypatch.setenv("TORCHINDUCTOR_CACHE_DIR", default_cache_dir())
