@@ -4,6 +4,7 @@ actor-critic style). The objective's terms are :func:`ilrl.objectives.functional
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import torch
@@ -167,7 +168,9 @@ class ContinuousIQLearnLoss(LossModule):
     over the states of the rows given (the expert's alone offline), with the critic's parameters
     detached so that only the actor gets its gradient. Every ``loss_*`` can therefore be summed and
     stepped by one optimizer (or one per network, with their own learning rates). α is the fixed
-    ``temperature`` (the authors' MuJoCo runs fix it too). No target network.
+    ``temperature`` (the authors' MuJoCo runs fix it too). With ``target_tau``, V(s') is read from
+    a Polyak-averaged copy of the critic, without gradient (call :meth:`update_target` after each
+    optimizer step); without it (the default), from the critic itself, differentiated.
 
     Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
     Diagnostics (detached): ``reward_expert``, ``reward_policy``, ``log_prob`` (the mean log π of
@@ -205,7 +208,8 @@ class ContinuousIQLearnLoss(LossModule):
     tensor_keys: _AcceptedKeys
 
     def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
-                 temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online"):
+                 temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online",
+                 target_tau: float | None = None):
         if regularizer not in REGULARIZERS:
             raise ValueError(f"regularizer must be one of {REGULARIZERS}, got {regularizer!r}")
         if value not in VALUE_TERMS:
@@ -217,19 +221,34 @@ class ContinuousIQLearnLoss(LossModule):
         if not hasattr(actor_network, "get_dist"):
             raise TypeError("actor_network must be a stochastic actor with get_dist (a ProbabilisticActor, "
                             f"e.g. ilrl.modules.make_actor), got {type(actor_network).__name__}")
+        if target_tau is not None and not 0.0 < target_tau <= 1.0:
+            raise ValueError(f"target_tau must be None or in (0, 1], got {target_tau}")
         super().__init__()
         self._set_deprecated_ctor_keys()
         self.actor_network, self.qvalue_network = actor_network, qvalue_network
         self.gamma, self.temperature, self.chi2_coef = float(gamma), float(temperature), float(chi2_coef)
         self.regularizer, self.value = regularizer, value
+        self.target_tau = None if target_tau is None else float(target_tau)
+        # A Polyak-averaged copy of the critic for V(s') (update_target after each step), or none.
+        self.target_qvalue_network = (copy.deepcopy(qvalue_network).requires_grad_(False)
+                                      if target_tau is not None else None)
 
     def _forward_value_estimator_keys(self, **kwargs) -> None:
         pass
 
-    def _q(self, observation: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+    @torch.no_grad()
+    def update_target(self) -> None:
+        """One Polyak step of the target critic, θ' ← (1 − target_tau) θ' + target_tau θ (call it
+        after each optimizer step; nothing to do without a target)."""
+        if self.target_qvalue_network is None:
+            return
+        for target, online in zip(self.target_qvalue_network.parameters(), self.qvalue_network.parameters()):
+            target.lerp_(online, self.target_tau)
+
+    def _q(self, observation: torch.Tensor, action: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         k = self.tensor_keys
         batch = TensorDict({k.observation: observation, k.action: action}, observation.shape[:1])
-        return self.qvalue_network(batch).get(k.state_action_value).reshape(-1)
+        return (network or self.qvalue_network)(batch).get(k.state_action_value).reshape(-1)
 
     def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
         """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]."""
@@ -238,21 +257,29 @@ class ContinuousIQLearnLoss(LossModule):
         action = dist.rsample() if reparameterise else dist.sample()
         return action, dist.log_prob(action).reshape(-1)
 
-    def soft_value(self, observation: torch.Tensor) -> torch.Tensor:
-        """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N]."""
+    def soft_value(self, observation: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
+        """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N];
+        Q is ``network`` (default: the critic)."""
         with torch.no_grad():
             action, log_prob = self._act(observation, reparameterise=False)
-        return self._q(observation, action) - self.temperature * log_prob
+        return self._q(observation, action, network) - self.temperature * log_prob
 
     def _terms(self, rows: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """(r(s, a), V(s), γ (1 − terminated) V(s')) of each row, [N]."""
+        """(r(s, a), V(s), γ (1 − terminated) V(s')) of each row, [N]; V(s') from the target
+        critic, without gradient, when there is one."""
         k = self.tensor_keys
         observation, next_observation = rows.get(k.observation), rows.get((keys.NEXT, *keys.as_tuple(k.observation)))
         n = observation.shape[0]
-        values = self.soft_value(torch.cat([observation, next_observation]))  # one actor and one critic call
-        alive = (~rows.get(k.terminated).reshape(-1)).to(values.dtype)
-        next_value = self.gamma * alive * values[n:]
-        return self._q(observation, rows.get(k.action)) - next_value, values[:n], next_value
+        if self.target_qvalue_network is None:
+            values = self.soft_value(torch.cat([observation, next_observation]))  # one actor and one critic call
+            value, next_value = values[:n], values[n:]
+        else:
+            value = self.soft_value(observation)
+            with torch.no_grad():
+                next_value = self.soft_value(next_observation, self.target_qvalue_network)
+        alive = (~rows.get(k.terminated).reshape(-1)).to(value.dtype)
+        next_value = self.gamma * alive * next_value
+        return self._q(observation, rows.get(k.action)) - next_value, value, next_value
 
     def reward(self, rows: TensorDictBase) -> torch.Tensor:
         """The recovered reward r(s, a) = Q(s, a) − γ (1 − terminated) V(s') of each row, [N, 1]

@@ -69,6 +69,7 @@ def train(cfg: DictConfig) -> dict:
     def update() -> dict:
         groups = {"expert": expert_buffer.sample(), **({"policy": buffer.sample()} if cfg.online else {})}
         stats = optimizer_step(loss(TensorDict(groups, [])), [critic_optimizer, actor_optimizer], step=run.counters["updates"])
+        loss.update_target()  # the target critic's Polyak step, with loss.target_tau
         run.counters["updates"] += 1
         if not cfg.online:
             run.counters["samples_seen"] += cfg.batch_size
@@ -81,7 +82,8 @@ def train(cfg: DictConfig) -> dict:
 
     stats = {}
     if not cfg.online:
-        run.register(actor=actor, critic=critic, critic_optimizer=critic_optimizer, actor_optimizer=actor_optimizer, **register_env_state(env, setup.normalizer))
+        run.register(loss=loss, critic_optimizer=critic_optimizer, actor_optimizer=actor_optimizer,
+                     **register_env_state(env, setup.normalizer))
         for step in run.steps(cfg.updates):
             stats = update()
             if (step + 1) % cfg.eval_every == 0:
@@ -89,7 +91,7 @@ def train(cfg: DictConfig) -> dict:
     else:
         budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
         # What a checkpoint holds: a resumed run ends where an uninterrupted one does.
-        run.register(actor=actor, critic=critic, critic_optimizer=critic_optimizer, actor_optimizer=actor_optimizer, buffer=buffer,
+        run.register(loss=loss, critic_optimizer=critic_optimizer, actor_optimizer=actor_optimizer, buffer=buffer,
                      **register_env_state(env, setup.normalizer), budget=budget)
         collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                     init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)

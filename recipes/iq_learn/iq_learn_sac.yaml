@@ -34,6 +34,7 @@ loss:                         # ilrl.objectives.ContinuousIQLearnLoss kwargs
   temperature: 0.01           # α, fixed (the authors' MuJoCo setting)
   regularizer: chi2           # chi2 | tv (φ the identity)
   chi2_coef: 0.5              # the χ² regulariser r² / (4 chi2_coef)
+  target_tau: null            # null: V(s') from the critic itself; a number τ: from a Polyak-averaged target critic (θ' ← (1 − τ) θ' + τ θ)
   value: v0                   # online (V(s) − γV(s') over both groups) | expert (over the expert's rows) | v0 ((1 − γ) V over the expert's states)
 actor_optim:
   name: adam

@@ -300,3 +300,20 @@ def test_continuous_contracts():
         ContinuousIQLearnLoss(TensorDictModule(torch.nn.Linear(2, 1), ["observation"], ["action"]), critic)
     with pytest.raises(KeyError, match="'policy'"):
         continuous_loss()(TensorDict({"expert": continuous_rows(3, 0)}, []))
+
+
+def test_continuous_target_critic_gives_the_next_value_without_gradient_and_follows_by_polyak():
+    torch.manual_seed(0)
+    loss = continuous_loss(gamma=0.9, temperature=0.2, target_tau=0.5)
+    with torch.no_grad():
+        loss.qvalue_network.module.u.add_(1.0)  # the critic moves away from its target copy
+    rows = continuous_rows(4, 0)
+    _, _, next_value = loss._terms(rows)
+    assert not next_value.requires_grad  # V(s') from the target: no gradient
+    a = rows["next", "observation"] @ torch.tensor([[0.3], [0.7]])
+    target_q = rows["next", "observation"] @ torch.tensor([1.0, -2.0]) + a @ torch.tensor([0.5])
+    assert torch.allclose(next_value, 0.9 * (target_q + 0.2 * (a ** 2).sum(-1)))
+    loss.update_target()
+    assert torch.allclose(loss.target_qvalue_network.module.u, torch.tensor([1.5, -1.5]))
+    with pytest.raises(ValueError, match="target_tau"):
+        continuous_loss(target_tau=0.0)
