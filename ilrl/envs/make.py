@@ -9,6 +9,9 @@ Accepted ids:
   ``"lane"``, both lanes drivable);
 - ``"goal-chain"``: a 1-D point between a pit and a goal, both terminal (:class:`ilrl.envs.GoalChainEnv`,
   the termination-bias test of absorbing states; ``max_episode_steps`` sets its ``horizon``, 50);
+- ``"highway:racetrack-v0"``: lane keeping with continuous steering on highway-env's racetrack, scored
+  by the driving paper's metric (:class:`ilrl.envs.highway.HighwayDrivingEnv`; the ``highway`` extra;
+  200 steps unless ``max_episode_steps`` says otherwise; ``keep_lane``, ``starts``, ``start_jitter``);
 - ``"gym:<id>"``: a gymnasium environment, e.g. ``gym:Hopper-v5``, ``gym:HalfCheetah-v5``;
 - ``"dmc:<domain>-<task>"``: a dm-control suite task, e.g. ``dmc:cheetah-run``, ``dmc:walker-walk``.
 
@@ -59,6 +62,7 @@ ACCEPTED_IDS = (
     '"lane"',
     '"lane-multimodal"',
     '"goal-chain"',
+    '"highway:racetrack-v0"',
     '"gym:<gymnasium id>" (e.g. "gym:Hopper-v5")',
     '"dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")',
 )
@@ -79,7 +83,8 @@ def make_env(
     """Build the environment ``env_id`` with ``num_envs`` simulators behind one TorchRL env.
 
     Args:
-        env_id: ``"doors"``, ``"doors-multimodal"``, ``"lane"``, ``"lane-multimodal"``, ``"gym:<id>"``
+        env_id: ``"doors"``, ``"doors-multimodal"``, ``"lane"``, ``"lane-multimodal"``, ``"goal-chain"``,
+            ``"highway:racetrack-v0"``, ``"gym:<id>"``
             or ``"dmc:<domain>-<task>"``.
         num_envs: simulators stepped together; the env's batch size is ``[num_envs]``.
         seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
@@ -98,7 +103,8 @@ def make_env(
             :class:`~ilrl.fast.envs.LeanTransformedEnv`, which steps an empty transform without its
             machinery; ``False``: in TorchRL's ``TransformedEnv`` itself (the same TensorDicts).
         **kwargs (Any): forwarded to the env: ``DoorsEnv`` (``start_column``), ``LaneEnv`` (``drivable``,
-            ``lane``, ``horizon``, the noise options), ``gymnasium.make``
+            ``lane``, ``horizon``, the noise options), ``HighwayDrivingEnv`` (``keep_lane``, ``starts``,
+            ``start_jitter``, ``config``), ``gymnasium.make``
             (e.g. ``forward_reward_weight``) or the dm-control task (e.g. ``time_limit`` in seconds).
 
     Returns:
@@ -137,6 +143,9 @@ def make_env(
             kwargs = {**kwargs, "horizon": max_episode_steps}
         # No StepCounter: GoalChainEnv writes step_count and truncates at its horizon itself.
         env = TransformedEnv(GoalChainEnv(batch_size=num_envs, device=grid_device, seed=seed, **kwargs))
+    elif env_id.startswith("highway:"):
+        env = _make_highway(env_id.removeprefix("highway:"), num_envs, device, max_episode_steps, from_pixels, lean,
+                            kwargs)
     elif env_id.startswith("gym:") and len(env_id) > len("gym:"):
         env = _make_gym(env_id.removeprefix("gym:"), num_envs, device, max_episode_steps, from_pixels, lean, kwargs)
     elif env_id.startswith("dmc:") and "-" in env_id:
@@ -194,6 +203,20 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, lean, kwar
     from ilrl.fast.envs import LeanTransformedEnv  # here: ilrl.fast.envs reads ilrl.envs.vector as it loads
 
     return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, max_episode_steps, device=device))
+
+
+def _make_highway(task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:
+    from ilrl.envs.highway import HORIZON, TASKS, HighwayDrivingEnv  # here: highway-env is an optional extra
+
+    if task not in TASKS:
+        raise ValueError(f"unknown env id 'highway:{task}'; accepted forms: {', '.join(ACCEPTED_IDS)}")
+    if from_pixels:
+        raise ValueError("the highway-env tasks observe kinematics here, not pixels")
+    vector = sync_vector_env(partial(HighwayDrivingEnv, task, **kwargs), num_envs)
+    from ilrl.fast.envs import LeanTransformedEnv  # here: ilrl.fast.envs reads ilrl.envs.vector as it loads
+
+    horizon = HORIZON if max_episode_steps is None else max_episode_steps
+    return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, horizon, device=device))
 
 
 def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:
