@@ -10,7 +10,8 @@ from each of ``--train-starts`` (6) start positions; BC fits them; DAgger starts
 in each of ``--iterations`` (4) iterations, drives ``--per-iteration`` (20) trajectories from the
 demonstration starts with the β-mixture of expert and learner (β0·0.5ⁱ, ``--beta0``), labels every
 visited state with the expert's action, aggregates and trains ``--updates`` more BC updates on the
-whole set. Every policy is evaluated (deterministically) on ``--eval-episodes`` episodes from
+whole set. ``--bc-sizes 38 58`` adds BC on that many expert trajectories (the control: more
+expert data instead of relabelled learner states). Every policy is evaluated (deterministically) on ``--eval-episodes`` episodes from
 ``--test-starts`` (4) start positions held out from the demonstrations (:func:`held_out_starts`, by
 the seed). Prints the table (mean ± std over seeds of the mean score) and writes it as CSV.
 (It defines no ``train``, so ``ilrl.recipes.available_recipes`` does not list it: a study built
@@ -41,32 +42,55 @@ ENV_ID = "highway:racetrack-v0"
 PAPER_CARLA = {"BC": (237.4, 18), "DAgger 1": (465.82, 38), "DAgger 2": (427.52, 58)}  # score (of 660), trajectories
 
 
+def expert_trajectories(expert, seed: int, starts: list[float], n: int, horizon: int):
+    """``n`` expert trajectories spread over ``starts`` (start ``i`` gives ``n // len(starts)``, one
+    more for the first ``n % len(starts)``), as one TensorDict of (observation, action) rows. The
+    sets are nested: a larger ``n`` keeps the trajectories of a smaller one."""
+    demos = []
+    for index, start in enumerate(starts):
+        count = n // len(starts) + int(index < n % len(starts))
+        if count:
+            env = make_env(ENV_ID, num_envs=count, seed=10_000 * seed + 100 * index, starts=[start],
+                           max_episode_steps=horizon)
+            demos.append(collect_demonstrations(env, expert, count, max_steps=horizon)[:])
+            env.close()
+    return torch.cat(demos).select(keys.OBSERVATION, keys.ACTION)
+
+
+def learner(args, env):
+    """A fresh policy, its BC loss and optimiser."""
+    actor = build_actor({"hidden_sizes": args.hidden_sizes, "activation": "relu"}, env)
+    loss = build_bc_loss({}, actor, env)
+    return actor, loss, build_optimizer(loss.parameters(), {"name": "adam", "lr": args.lr})
+
+
 def one_seed(seed: int, args) -> list[dict]:
-    """BC and the DAgger iterations on one seed: one row per policy."""
+    """BC, the DAgger iterations and the BC controls on one seed: one row per policy."""
     torch.manual_seed(seed)
     train_starts, test_starts = held_out_starts(seed, args.train_starts, args.test_starts)
     expert = PurePursuitExpert()
-    demos = []
-    for index, start in enumerate(train_starts):  # --per-start trajectories from each demonstration start
-        env = make_env(ENV_ID, num_envs=args.per_start, seed=10_000 * seed + 100 * index, starts=[start],
-                       max_episode_steps=args.horizon)
-        demos.append(collect_demonstrations(env, expert, args.per_start, max_steps=args.horizon)[:])
-        env.close()
-    demos = torch.cat(demos).select(keys.OBSERVATION, keys.ACTION)
+    initial = args.train_starts * args.per_start  # --per-start trajectories from each demonstration start
+    demos = expert_trajectories(expert, seed, train_starts, initial, args.horizon)
     normalizer = ObservationNormalizer.fit(demos)
     eval_env = make_env(ENV_ID, num_envs=args.eval_episodes, seed=10_000 * seed + 5000, starts=test_starts,
                         max_episode_steps=args.horizon, normalizer=normalizer)
     collect_env = make_env(ENV_ID, num_envs=args.per_iteration, seed=10_000 * seed + 7000, starts=train_starts,
                            max_episode_steps=args.horizon, normalizer=normalizer)
-    policy = {"hidden_sizes": args.hidden_sizes, "activation": "relu"}
-    actor = build_actor(policy, eval_env)
-    loss = build_bc_loss({}, actor, eval_env)
-    optimizer = build_optimizer(loss.parameters(), {"name": "adam", "lr": args.lr})
+    actor, loss, optimizer = learner(args, eval_env)
     raw_expert = RawObservationExpert(expert, normalizer)  # the learner sees normalised observations
     capacity = len(demos) + args.iterations * args.per_iteration * args.horizon
     aggregate = TensorDictReplayBuffer(storage=LazyTensorStorage(capacity), batch_size=args.batch_size)
     aggregate.extend(normalizer.apply_to(demos))
-    rows, trajectories = [], args.train_starts * args.per_start
+    rows, trajectories = [], initial
+
+    def record(method: str, policy, trajectories: int, transitions: int, updates: int) -> None:
+        metrics = evaluate(policy, eval_env, args.eval_episodes, seed=10_000 * seed + 5000)
+        rows.append({"seed": seed, "method": method, "trajectories": trajectories, "transitions": transitions,
+                     "updates": updates, "score_mean": metrics["return_mean"], "score_std": metrics["return_std"],
+                     "length_mean": metrics["episode_length_mean"]})
+        print(f"seed {seed} {method:>9}: {metrics['return_mean']:7.1f} ± {metrics['return_std']:5.1f} "
+              f"({trajectories} trajectories, episode length {metrics['episode_length_mean']:.0f})", flush=True)
+
     for iteration in range(args.iterations + 1):
         if iteration > 0:
             beta = beta_schedule("exponential", iteration - 1, beta0=args.beta0, decay=0.5)
@@ -76,20 +100,24 @@ def one_seed(seed: int, args) -> list[dict]:
             trajectories += args.per_iteration
         for _ in range(args.updates):
             optimizer_step(loss(aggregate.sample()), optimizer)
-        metrics = evaluate(actor, eval_env, args.eval_episodes, seed=10_000 * seed + 5000)
-        rows.append({"seed": seed, "method": "BC" if iteration == 0 else f"DAgger {iteration}",
-                     "trajectories": trajectories, "transitions": len(aggregate),
-                     "score_mean": metrics["return_mean"], "score_std": metrics["return_std"],
-                     "length_mean": metrics["episode_length_mean"]})
-        print(f"seed {seed} {rows[-1]['method']:>9}: {rows[-1]['score_mean']:7.1f} ± {rows[-1]['score_std']:5.1f} "
-              f"({trajectories} trajectories, episode length {rows[-1]['length_mean']:.0f})", flush=True)
-    expert_score = evaluate(expert, make_env(ENV_ID, num_envs=args.eval_episodes, seed=10_000 * seed + 5000,
-                                             starts=test_starts, max_episode_steps=args.horizon),
-                            args.eval_episodes, seed=10_000 * seed + 5000)["return_mean"]
-    rows.append({"seed": seed, "method": "expert", "trajectories": 0, "transitions": 0, "score_mean": expert_score,
-                 "score_std": 0.0, "length_mean": float(args.horizon)})
+        record("BC" if iteration == 0 else f"DAgger {iteration}", actor, trajectories, len(aggregate),
+               args.updates * (iteration + 1))
+    for size in args.bc_sizes:  # BC on as many expert trajectories as a DAgger iteration has, all from the expert
+        expert_demos = normalizer.apply_to(expert_trajectories(expert, seed, train_starts, size, args.horizon))
+        buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(len(expert_demos)), batch_size=args.batch_size)
+        buffer.extend(expert_demos)
+        bc_actor, bc_loss, bc_optimizer = learner(args, eval_env)
+        bc_updates = args.bc_updates or args.updates * (args.iterations + 1)
+        for _ in range(bc_updates):
+            optimizer_step(bc_loss(buffer.sample()), bc_optimizer)
+        record(f"BC {size}", bc_actor, size, len(buffer), bc_updates)
     collect_env.close()
     eval_env.close()
+    expert_env = make_env(ENV_ID, num_envs=args.eval_episodes, seed=10_000 * seed + 5000, starts=test_starts,
+                          max_episode_steps=args.horizon)
+    expert_score = evaluate(expert, expert_env, args.eval_episodes, seed=10_000 * seed + 5000)["return_mean"]
+    rows.append({"seed": seed, "method": "expert", "trajectories": 0, "transitions": 0, "score_mean": expert_score,
+                 "updates": 0, "score_std": 0.0, "length_mean": float(args.horizon)})
     return rows
 
 
@@ -101,8 +129,11 @@ def table(rows: list[dict], horizon: int) -> str:
         values = [row["score_mean"] for row in rows if row["method"] == method]
         spread = statistics.pstdev(values) if len(values) > 1 else 0.0
         cells.append(f"{statistics.mean(values):.1f} ± {spread:.1f}")
-        counts.append(next(row["trajectories"] for row in rows if row["method"] == method))
-    header = [f"{m} ({n})" if m != "expert" else m for m, n in zip(methods, counts)]
+        first = next(row for row in rows if row["method"] == method)
+        counts.append(f"{first['trajectories']}, {first['updates']} updates" if method.startswith("BC ")
+                      else first["trajectories"])
+    header = [f"{m.split(' ')[0] if m.startswith('BC ') else m} ({n})" if m != "expert" else m
+              for m, n in zip(methods, counts)]
     seeds = sorted({row["seed"] for row in rows})
     return "\n".join([f"| {' | '.join(header)} |", f"|{'---:|' * len(header)}", f"| {' | '.join(cells)} |", "",
                       f"score per {horizon}-step episode (at most {1.5 * horizon:.0f}) on held-out starts; "
@@ -122,6 +153,11 @@ def main() -> None:
     parser.add_argument("--batch-size", type=int, default=256)
     parser.add_argument("--lr", type=float, default=1e-3)
     parser.add_argument("--hidden-sizes", type=int, nargs="+", default=[256, 256])
+    parser.add_argument("--bc-sizes", type=int, nargs="*", default=[],
+                        help="also BC on this many expert trajectories each (from the demonstration starts), "
+                             "trained --bc-updates updates")
+    parser.add_argument("--bc-updates", type=int, default=None,
+                        help="updates of those BC controls (default: as many as DAgger's last iteration has had)")
     parser.add_argument("--eval-episodes", type=int, default=20)
     parser.add_argument("--horizon", type=int, default=HORIZON)
     parser.add_argument("--out", type=Path, default=Path("experiments/highway/racetrack_dagger.csv"))
