@@ -42,19 +42,33 @@ ENV_ID = "highway:racetrack-v0"
 PAPER_CARLA = {"BC": (237.4, 18), "DAgger 1": (465.82, 38), "DAgger 2": (427.52, 58)}  # score (of 660), trajectories
 
 
-def expert_trajectories(expert, seed: int, starts: list[float], n: int, horizon: int):
-    """``n`` expert trajectories spread over ``starts`` (start ``i`` gives ``n // len(starts)``, one
-    more for the first ``n % len(starts)``), as one TensorDict of (observation, action) rows. The
-    sets are nested: a larger ``n`` keeps the trajectories of a smaller one."""
-    demos = []
-    for index, start in enumerate(starts):
-        count = n // len(starts) + int(index < n % len(starts))
-        if count:
-            env = make_env(ENV_ID, num_envs=count, seed=10_000 * seed + 100 * index, starts=[start],
-                           max_episode_steps=horizon)
-            demos.append(collect_demonstrations(env, expert, count, max_steps=horizon)[:])
-            env.close()
-    return torch.cat(demos).select(keys.OBSERVATION, keys.ACTION)
+def per_start(n: int, n_starts: int) -> list[int]:
+    """Trajectories from each start for ``n`` in all: ``n // n_starts``, one more for the first ``n % n_starts``."""
+    return [n // n_starts + int(index < n % n_starts) for index in range(n_starts)]
+
+
+def expert_trajectories(expert, seed: int, starts: list[float], n: int, horizon: int) -> list[list]:
+    """``n`` expert trajectories spread over ``starts`` (:func:`per_start`), one list of episodes
+    (TensorDicts of (observation, action) rows) per start. Start ``i``'s ``j``-th episode is
+    sub-env ``j`` of an env seeded by (seed, i), so a larger ``n`` keeps a smaller one's episodes:
+    :func:`first_trajectories` takes those."""
+    episodes = []
+    for index, (start, count) in enumerate(zip(starts, per_start(n, len(starts)))):
+        if not count:
+            episodes.append([])
+            continue
+        env = make_env(ENV_ID, num_envs=count, seed=10_000 * seed + 100 * index, starts=[start],
+                       max_episode_steps=horizon)
+        demos = collect_demonstrations(env, expert, count, max_steps=horizon)[:]
+        env.close()
+        episodes.append([demos[demos[keys.EPISODE] == j].select(keys.OBSERVATION, keys.ACTION) for j in range(count)])
+    return episodes
+
+
+def first_trajectories(episodes: list[list], n: int):
+    """The (observation, action) rows of the first ``n`` of :func:`expert_trajectories`' episodes."""
+    counts = per_start(n, len(episodes))
+    return torch.cat([episode for start, count in zip(episodes, counts) for episode in start[:count]])
 
 
 def learner(args, env):
@@ -70,7 +84,8 @@ def one_seed(seed: int, args) -> list[dict]:
     train_starts, test_starts = held_out_starts(seed, args.train_starts, args.test_starts)
     expert = PurePursuitExpert()
     initial = args.train_starts * args.per_start  # --per-start trajectories from each demonstration start
-    demos = expert_trajectories(expert, seed, train_starts, initial, args.horizon)
+    episodes = expert_trajectories(expert, seed, train_starts, max([initial, *args.bc_sizes]), args.horizon)
+    demos = first_trajectories(episodes, initial)
     normalizer = ObservationNormalizer.fit(demos)
     eval_env = make_env(ENV_ID, num_envs=args.eval_episodes, seed=10_000 * seed + 5000, starts=test_starts,
                         max_episode_steps=args.horizon, normalizer=normalizer)
@@ -103,7 +118,7 @@ def one_seed(seed: int, args) -> list[dict]:
         record("BC" if iteration == 0 else f"DAgger {iteration}", actor, trajectories, len(aggregate),
                args.updates * (iteration + 1))
     for size in args.bc_sizes:  # BC on as many expert trajectories as a DAgger iteration has, all from the expert
-        expert_demos = normalizer.apply_to(expert_trajectories(expert, seed, train_starts, size, args.horizon))
+        expert_demos = normalizer.apply_to(first_trajectories(episodes, size))
         buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(len(expert_demos)), batch_size=args.batch_size)
         buffer.extend(expert_demos)
         bc_actor, bc_loss, bc_optimizer = learner(args, eval_env)
