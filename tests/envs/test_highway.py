@@ -16,7 +16,7 @@ from ilrl.evaluation.driving import driving_score, lane_shares, road_area_fracti
 def test_make_env_contract():
     env = make_env("highway:racetrack-v0", num_envs=2, seed=0, max_episode_steps=4)
     assert env.batch_size == torch.Size([2])
-    rollout = env.rollout(4, break_when_any_done=False)
+    rollout = env.rollout(4, PurePursuitExpert(), break_when_any_done=False)  # random steering may leave the road
     assert rollout["observation"].shape == (2, 4, 8) and rollout["observation"].dtype == torch.float32
     assert rollout["next", "reward"].dtype == torch.float32
     assert rollout["action"].shape == (2, 4, 1)
