@@ -25,7 +25,7 @@ tables:
         p: Ross, Gordon & Bagnell, "A Reduction of Imitation Learning and Structured Prediction to No-Regret Online Learning", 2011
         l: '`ilrl.objectives.BCLoss`'
         r: '`recipes/dagger/dagger.py`'
-        h: '[Doors {doors:dagger-ego.mean:.2f}, the expert''s ({doors:dagger-ego.n_seeds} seeds)](docs/results/doors.md); [lane keeping](docs/results/lane.md)'
+        h: '[Doors {doors:dagger-ego.mean:.2f}, the expert''s ({doors:dagger-ego.n_seeds} seeds)](docs/results/doors.md); [racetrack {driving:dagger-1.mean:.0f} after one iteration vs BC {driving:bc.mean:.0f}, of 300 ({driving:bc.n_seeds} seeds)](docs/results/lane.md)'
     - cells:
         a: MaxEnt IRL (tabular)
         p: Ziebart, Maas, Bagnell & Dey, "Maximum Entropy Inverse Reinforcement Learning", 2008
@@ -67,7 +67,7 @@ tables:
         p: Dadashi, Hussenot, Geist & Pietquin, "Primal Wasserstein Imitation Learning", 2021
         l: '`ilrl.rewards.PWILReward`'
         r: '`recipes/pwil/pwil_sac.py`'
-        h: not measured yet
+        h: '[InvertedPendulum {offpolicy:pwil-ip.mean:.0f} of 1000 at 20k steps ({offpolicy:pwil-ip.n_seeds} seed)](recipes/pwil/README.md)'
     - cells:
         a: IQ-Learn (discrete, continuous)
         p: 'Garg, Chakraborty, Cundy, Song & Ermon, "IQ-Learn: Inverse soft-Q Learning for Imitation", 2021'

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import statistics
 import time
 from pathlib import Path
@@ -185,10 +186,15 @@ def main() -> None:
         writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
+    # The same scores by method, each a list over the seeds (what the results registry reads).
+    seeds = list(dict.fromkeys(row["seed"] for row in rows))
+    per_seed = {method: [next(r["score_mean"] for r in rows if r["seed"] == seed and r["method"] == method)
+                         for seed in seeds] for method in dict.fromkeys(row["method"] for row in rows)}
+    args.out.with_suffix(".json").write_text(json.dumps({"seeds": seeds, "per_seed": per_seed}, indent=2))
     print(table(rows, args.horizon))
     print("\nthe paper (CARLA, 440 steps, at most 660): "
           + ", ".join(f"{m} ({n}) {s}" for m, (s, n) in PAPER_CARLA.items()))
-    print(f"wrote {args.out} in {time.perf_counter() - start:.0f} s")
+    print(f"wrote {args.out} and {args.out.with_suffix('.json').name} in {time.perf_counter() - start:.0f} s")
 
 
 if __name__ == "__main__":
