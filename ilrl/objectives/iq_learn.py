@@ -20,6 +20,18 @@ from ilrl.objectives.functional import IQ_VALUE_TERMS as VALUE_TERMS
 from ilrl.objectives.functional import iq_learn_terms
 
 
+def check_options(*, gamma: float, temperature: float, regularizer: str, chi2_coef: float, value: str) -> None:
+    """Clear errors for the IQ-Learn losses' options, naming the one that is wrong."""
+    if regularizer not in REGULARIZERS:
+        raise ValueError(f"regularizer must be one of {REGULARIZERS}, got {regularizer!r}")
+    if value not in VALUE_TERMS:
+        raise ValueError(f"value must be one of {VALUE_TERMS}, got {value!r}")
+    if not 0.0 <= gamma < 1.0:
+        raise ValueError(f"gamma must be in [0, 1), got {gamma}")
+    if temperature <= 0 or chi2_coef <= 0:
+        raise ValueError(f"temperature and chi2_coef must be > 0, got {temperature} and {chi2_coef}")
+
+
 def groups(tensordict: TensorDictBase, value: str, loss: str) -> tuple[TensorDictBase, TensorDictBase | None]:
     """The ``expert`` group (required) and the ``policy`` group (required with ``value="online"``,
     read when present otherwise), each flattened to [N]; a clear error naming a missing one."""
@@ -94,14 +106,8 @@ class IQLearnLoss(LossModule):
 
     def __init__(self, value_network: TensorDictModule, *, gamma: float = 0.99, temperature: float = 1.0,
                  regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online"):
-        if regularizer not in REGULARIZERS:
-            raise ValueError(f"regularizer must be one of {REGULARIZERS}, got {regularizer!r}")
-        if value not in VALUE_TERMS:
-            raise ValueError(f"value must be one of {VALUE_TERMS}, got {value!r}")
-        if not 0.0 <= gamma < 1.0:
-            raise ValueError(f"gamma must be in [0, 1), got {gamma}")
-        if temperature <= 0 or chi2_coef <= 0:
-            raise ValueError(f"temperature and chi2_coef must be > 0, got {temperature} and {chi2_coef}")
+        check_options(gamma=gamma, temperature=temperature, regularizer=regularizer, chi2_coef=chi2_coef,
+                      value=value)
         if len(value_network.in_keys) != 1:
             raise ValueError(f"the value network must read one observation key, got {value_network.in_keys}")
         super().__init__()
@@ -210,14 +216,8 @@ class ContinuousIQLearnLoss(LossModule):
     def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
                  temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online",
                  target_tau: float | None = None):
-        if regularizer not in REGULARIZERS:
-            raise ValueError(f"regularizer must be one of {REGULARIZERS}, got {regularizer!r}")
-        if value not in VALUE_TERMS:
-            raise ValueError(f"value must be one of {VALUE_TERMS}, got {value!r}")
-        if not 0.0 <= gamma < 1.0:
-            raise ValueError(f"gamma must be in [0, 1), got {gamma}")
-        if temperature <= 0 or chi2_coef <= 0:
-            raise ValueError(f"temperature and chi2_coef must be > 0, got {temperature} and {chi2_coef}")
+        check_options(gamma=gamma, temperature=temperature, regularizer=regularizer, chi2_coef=chi2_coef,
+                      value=value)
         if not hasattr(actor_network, "get_dist"):
             raise TypeError("actor_network must be a stochastic actor with get_dist (a ProbabilisticActor, "
                             f"e.g. ilrl.modules.make_actor), got {type(actor_network).__name__}")
