@@ -31,6 +31,11 @@ LATENT_CODE = "latent_code"  # float32 [code_dim]: the episode's latent code c (
 POSTERIOR_LOGITS = "posterior_logits"  # float32 [code_dim]: Q(c | s, a) logits over discrete codes
 POSTERIOR_LOC = "posterior_loc"  # float32 [code_dim]: mean of the unit-variance Gaussian Q(c | s, a), continuous codes
 
+# Diverse-quality demonstrations (VILD)
+DEMONSTRATOR = "demonstrator"  # int64 []: the index k of the demonstrator who recorded the transition; written only on request (mix_demonstrations(demonstrator_key=...)), never for RIL-Co's label-free sets
+CLEAN_ACTION_LOC = "clean_action_loc"  # float32 [act_dim]: pre-tanh mean of VILD's posterior q(a | s, u, k) over the clean action
+CLEAN_ACTION_SCALE = "clean_action_scale"  # float32 [act_dim]: pre-tanh standard deviation of that posterior
+
 # Policy outputs
 LOGITS = "logits"  # float32 [n_actions]: categorical policy logits
 LOC = "loc"  # float32 [act_dim]: Gaussian mean

@@ -26,6 +26,13 @@ order nor ids tell expert from non-expert, and no field says which is which. The
 realised rate, counts per source, units, seed, and each episode's source for diagnostics) lives
 in ``buffer.metadata["noise"]`` only. What TorchRL lacks: nothing here is in TorchRL.
 
+**Demonstrator labels, on request.** Methods that model each demonstrator's quality (VILD:
+Tangkaratt, Han, Khan & Sugiyama, "Variational Imitation Learning with Diverse-quality
+Demonstrations") are given who recorded each trajectory, not how good they are.
+``demonstrator_key`` (e.g. ``keys.DEMONSTRATOR``) writes each transition's source index k there
+(0: the expert part, i > 0: the i-th non-expert source); without it no such field exists, so a
+label-free method (RIL-Co) never sees one.
+
 The mixing here takes any demonstration sets; :func:`ilrl.experts.noisy_demonstrations` builds
 noisy sets from the expert zoo's demonstrations and snapshots with it.
 
@@ -144,6 +151,7 @@ def mix_demonstrations(
     counts: str = "fraction",
     seed: int = 0,
     metadata: dict | None = None,
+    demonstrator_key: str | None = None,
 ) -> TensorDictReplayBuffer:
     """Expert demonstrations mixed with the ``non_expert`` sources (name -> demonstrations) at
     ``noise_rate``, as one shuffled, unlabelled TED buffer (module docstring: counts, units,
@@ -159,6 +167,9 @@ def mix_demonstrations(
         segment_length: the length of a drawn segment.
         seed: the draw's and the shuffle's seed.
         metadata: extra metadata (e.g. the env id) for the buffer.
+        demonstrator_key: where to write each transition's source index k (int64 []), for
+            methods given the demonstrator of each trajectory (VILD); None (default) writes no
+            such field.
     """
     if unit not in UNITS:
         raise ValueError(f"unit must be one of {UNITS}, got {unit!r}")
@@ -193,6 +204,11 @@ def mix_demonstrations(
     lengths = torch.tensor([part.shape[0] for part in parts])
     mixed = torch.cat(parts)
     mixed.set(keys.EPISODE, torch.repeat_interleave(torch.arange(len(parts), dtype=torch.int64), lengths))
+    if demonstrator_key is not None:
+        if demonstrator_key in fields:
+            raise DemonstrationError(f"the demonstrations already hold a {demonstrator_key!r} field")
+        source_index = torch.tensor([i for i, _ in pieces], dtype=torch.int64)
+        mixed.set(demonstrator_key, torch.repeat_interleave(source_index, lengths))
     source_names = ["expert", *names]
     taken = {name: int(sum(len(p) for i, p in pieces if i == index)) for index, name in enumerate(source_names)}
     noise = {
@@ -205,7 +221,8 @@ def mix_demonstrations(
         "seed": int(seed),
         "sources": {name: _source_summary(non_expert.get(name, expert)) for name in source_names},
         "source_names": source_names,
-        "episode_sources": [i for i, _ in pieces],  # for diagnostics only: never in a field a learner reads
+        "episode_sources": [i for i, _ in pieces],  # diagnostics; in a field only as demonstrator_key asks
+        "demonstrator_key": demonstrator_key,
     }
     return demonstration_buffer(mixed, {**(metadata or {}), "noise": noise})
 

@@ -12,6 +12,7 @@ from collections.abc import Mapping, Sequence
 import torch
 from torchrl.data import TensorDictReplayBuffer
 
+from ilrl.data import keys
 from ilrl.data.demos import demonstration_buffer, load_demonstrations
 from ilrl.data.noisy import gaussian_action_noise, mix_demonstrations, noise_count
 from ilrl.data.validate import as_tensordict
@@ -33,6 +34,7 @@ def noisy_demonstrations(
     segment_length: int = 50,
     counts: str = "fraction",
     seed: int = 0,
+    label_demonstrators: bool = False,
 ) -> TensorDictReplayBuffer:
     """A noisy demonstration set for ``env_id`` from the expert zoo (:mod:`ilrl.experts.zoo`).
 
@@ -42,6 +44,9 @@ def noisy_demonstrations(
     transitions beyond the expert part (all of them if too few remain) with
     :func:`~ilrl.data.gaussian_action_noise` clipped to the env's action bounds. The rest as
     :func:`~ilrl.data.mix_demonstrations`; the metadata also records ``env_name`` and the builder's arguments.
+    ``label_demonstrators``: also write each transition's demonstrator index k under
+    ``keys.DEMONSTRATOR`` (0 the expert, i the i-th source: a σ of ``action_noise_std`` or a
+    snapshot), for VILD; off by default, so RIL-Co's sets carry no label.
 
     Example:
         >>> demos = noisy_demonstrations("gym:Pendulum-v1", noise_rate=0.4, n_expert_samples=3000, seed=1)
@@ -69,13 +74,14 @@ def noisy_demonstrations(
                  "action_noise_std": list(action_noise_std) if noise == "gaussian" else None}
     buffer = mix_demonstrations(expert, sources, noise_rate=noise_rate, n_expert_samples=n_expert, unit=unit,
                                 segment_length=segment_length, counts=counts, seed=seed,
-                                metadata={"env_name": env_id})
+                                metadata={"env_name": env_id},
+                                demonstrator_key=keys.DEMONSTRATOR if label_demonstrators else None)
     buffer.metadata["noise"].update(arguments)
     return buffer
 
 
 NOISY_OPTIONS = ("noise_rate", "n_expert_samples", "noise", "snapshots", "action_noise_std", "unit",
-                 "segment_length", "counts", "seed")
+                 "segment_length", "counts", "seed", "label_demonstrators")
 
 
 def build_noisy_demonstrations(env_id: str, demos: Mapping, *, seed: int) -> TensorDictReplayBuffer:

@@ -12,12 +12,13 @@ from ilrl.modules.discriminators import (
 )
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
 from ilrl.modules.from_config import actor_from_config, deterministic_actor_from_config, encoder_from_config
-from ilrl.modules.posteriors import make_posterior
+from ilrl.modules.posteriors import make_clean_action_posterior, make_posterior
 
 __all__ = [
     "AIRLDiscriminator",
     "make_airl_reward_net",
     "make_airl_shaping_net",
+    "make_clean_action_posterior",
     "make_discriminator",
     "DoorsEgocentricEncoder",
     "actor_distribution",

@@ -8,6 +8,7 @@ from ilrl.objectives.iq_learn import IQLearnLoss
 from ilrl.objectives.rilco import RILCoLoss
 from ilrl.objectives.sac import AbsorbingSACLoss
 from ilrl.objectives.valuedice import ValueDICELoss
+from ilrl.objectives.vild import VILDLoss
 
 __all__ = ["AIRLLoss", "AbsorbingSACLoss", "BCLoss", "DiscriminatorLoss", "IQLearnLoss", "InfoGAILPosteriorLoss",
-           "RILCoLoss", "ValueDICELoss"]
+           "RILCoLoss", "VILDLoss", "ValueDICELoss"]

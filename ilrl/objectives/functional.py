@@ -330,3 +330,74 @@ def orthogonal_regularization(weights: list[torch.Tensor]) -> torch.Tensor:
         gram = weight @ weight.T
         total = total + (gram * (1 - torch.eye(gram.shape[0], device=gram.device))).pow(2).sum()
     return total
+
+
+# ---------------------------------------------------------------------------------------------
+# VILD: per-demonstrator Gaussian action noise and the posterior over the clean action
+# ---------------------------------------------------------------------------------------------
+
+
+def tanh_normal_rsample(
+    loc: torch.Tensor,
+    scale: torch.Tensor,
+    noise: torch.Tensor,
+    low: torch.Tensor | float | None = None,
+    high: torch.Tensor | float | None = None,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """A reparameterised tanh-Gaussian sample and its log-density: with u = loc + scale·noise,
+    a = low + (high - low)(tanh(u) + 1)/2 (``low``/``high`` None: the box [-1, 1]) and
+    log q(a) = log N(u; loc, scale²) - Σ log|da/du|, summed over the last dimension. Taking the
+    density at the pre-image it came from avoids the atanh of :func:`tanh_normal_log_prob`.
+
+    Example:
+        >>> a, log_q = tanh_normal_rsample(torch.zeros(2), torch.ones(2), torch.zeros(2), low=-2.0, high=2.0)
+        >>> a.tolist(), round(log_q.item(), 4)  # 2·(-log √(2π)) - 2·log 2
+        ([0.0, 0.0], -3.2242)
+    """
+    pre_tanh = loc + scale * noise
+    log_det = tanh_log_abs_det_jacobian(pre_tanh)
+    unit = torch.tanh(pre_tanh)
+    if low is None and high is None:
+        action = unit
+    else:
+        low = torch.as_tensor(-1.0 if low is None else low, dtype=loc.dtype, device=loc.device)
+        high = torch.as_tensor(1.0 if high is None else high, dtype=loc.dtype, device=loc.device)
+        half_range = (high - low) / 2
+        action = low + half_range * (unit + 1)
+        log_det = log_det + torch.log(half_range).expand_as(log_det)
+    return action, normal_log_prob(loc, scale, pre_tanh) - log_det.sum(-1)
+
+
+def gaussian_noise_log_likelihood(noisy: torch.Tensor, clean: torch.Tensor, log_variance: torch.Tensor) -> torch.Tensor:
+    """VILD's noise model log p(u | a, k) = log N(u; a, diag(c_k)) [...] of noisy actions u
+    [..., d] around clean ones a, with c_k = exp(``log_variance``) [..., d], summed over d:
+    -½ Σ_d ((u_d - a_d)² / c_kd + log c_kd + log 2π).
+
+    Example:
+        >>> round(gaussian_noise_log_likelihood(torch.tensor([1.0]), torch.tensor([0.0]), torch.tensor([0.0])).item(), 4)
+        -1.4189
+    """
+    return (-0.5 * ((noisy - clean).pow(2) * torch.exp(-log_variance) + log_variance) - _LOG_SQRT_2PI).sum(-1)
+
+
+def demonstrator_importance_weights(noise_variance: torch.Tensor, frequencies: torch.Tensor) -> torch.Tensor:
+    """VILD's truncated importance weights [K] of the demonstrators for the reward's expert term.
+    VILD's code draws demonstrator k with probability p̃(k) ∝ 1 / mean_d c_kd (the less noisy,
+    the likelier) instead of its data share p(k), and weights its samples min(1, p(k) / p̃(k));
+    the expert term's expectation is then Σ_k min(p(k), p̃(k)) E_k[·]. On samples drawn by
+    their data share, as a replay buffer draws them, the weight min(1, p̃(k) / p(k)) has that
+    same expectation: the noisy demonstrators are down-weighted, the precise ones kept at 1.
+
+    ``noise_variance`` [K, d] holds c_k, ``frequencies`` [K] the data shares p(k) (summing to 1).
+
+    Example:
+        >>> w = demonstrator_importance_weights(torch.tensor([[0.01], [0.01], [1.0]]), torch.tensor([0.5, 0.25, 0.25]))
+        >>> [round(x, 3) for x in w.tolist()]
+        [0.995, 1.0, 0.02]
+    """
+    if noise_variance.shape[:1] != frequencies.shape:
+        raise ValueError(f"noise_variance {tuple(noise_variance.shape)} and frequencies {tuple(frequencies.shape)} "
+                         f"must have one row per demonstrator")
+    proposal = 1.0 / noise_variance.mean(-1)
+    proposal = proposal / proposal.sum()
+    return (proposal / frequencies).clamp(max=1.0)
