@@ -17,7 +17,6 @@ from ilrl.data import keys
 from ilrl.modules.discriminators import NEXT_OBSERVATION
 from ilrl.objectives import functional as Fn
 from ilrl.objectives.discriminator import DiscriminatorLoss
-from ilrl.rewards.functional import reward_function
 
 
 def demonstrator_frequencies(demonstrator: torch.Tensor, n_demonstrators: int | None = None) -> torch.Tensor:
@@ -166,6 +165,8 @@ class VILDLoss(LossModule):
             raise ValueError(f"need 0 < min_noise_std < initial_noise_std, got {min_noise_std} and {initial_noise_std}")
         if posterior_entropy_coef < 0:
             raise ValueError(f"posterior_entropy_coef must be >= 0, got {posterior_entropy_coef}")
+        from ilrl.rewards.functional import reward_function  # here: ilrl.rewards imports this package
+
         super().__init__()
         self._set_deprecated_ctor_keys()
         self.risk = DiscriminatorLoss(discriminator, loss=loss, gradient_penalty=gradient_penalty, gp_target=gp_target,

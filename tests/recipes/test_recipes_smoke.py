@@ -27,6 +27,8 @@ SMOKE = {
                      "discriminator_optim.policy_buffer_size=3000", "bc_warm_start.updates=5", "reward.env_coef=0.5"],
     "rilco_ppo": ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1",
                   "eval_num_envs=1", "demos.n_expert_samples=2000"],
+    "vild_ppo": ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1",
+                 "eval_num_envs=1", "demos.n_expert_samples=2000", "vild_optim.posterior_cloning_updates=20"],
     "valuedice": ["updates=60", "eval_every=30", "batch_size=32", "eval_episodes=1", "eval_num_envs=1",
                   "demos.n_trajectories=2"],
     "sqil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
