@@ -54,9 +54,10 @@ class VILDLoss(LossModule):
       (:func:`~ilrl.objectives.functional.demonstrator_importance_weights`: the noisier the
       demonstrator, the lower; 1 for all with ``importance_weighting=False``);
     * ``loss_gradient_penalty`` (when on) as in :class:`DiscriminatorLoss`, on (s, ã) and π's rows;
-    * ``loss_posterior`` = -mean_E[r(s, ã) + log p_ω(u | ã, k) - α log q_ψ(ã | s, u, k)] · c_min / d,
+    * ``loss_posterior`` = -mean_E[β r(s, ã) + log p_ω(u | ã, k) - α log q_ψ(ã | s, u, k)] · c_min / d,
       the evidence lower bound VILD maximises over ψ, with r = ``reward`` form of the logit (the
-      policy's reward) under a frozen φ and c_k detached; α is ``posterior_entropy_coef``. As in
+      policy's reward) under a frozen φ and c_k detached; α is ``posterior_entropy_coef`` and β
+      ``posterior_reward_coef`` (1; VILD's code: 1 / ``psi_coef``, 1 by default). As in
       VILD's code the terms are means over the d action dimensions and the loss is scaled by
       the smallest noise variance c_min (detached), so that its gradients keep one magnitude
       while the precise demonstrators' c_k shrink;
@@ -92,6 +93,8 @@ class VILDLoss(LossModule):
             (:func:`demonstrator_frequencies` of the set; default uniform).
         importance_weighting: weight the expert term by w_k (VILD's default, truncated IS).
         posterior_entropy_coef: α (VILD's code: the RL learner's entropy coefficient, 1e-4).
+        posterior_reward_coef: β, the weight of the reward (the prior over clean actions) in the
+            posterior's bound.
         initial_noise_std: √c_k at the start, every k and dimension (VILD's code: c = e^-1).
         min_noise_std: a floor on √c_k, so the precise demonstrators' 1/c_k stays finite.
         gradient_penalty, gp_target, gp_mode: as in :class:`DiscriminatorLoss`.
@@ -153,6 +156,7 @@ class VILDLoss(LossModule):
         demonstrator_frequencies: torch.Tensor | None = None,
         importance_weighting: bool = True,
         posterior_entropy_coef: float = 1e-4,
+        posterior_reward_coef: float = 1.0,
         initial_noise_std: float = math.exp(-0.5),
         min_noise_std: float = 1e-3,
         gradient_penalty: float = 0.0,
@@ -180,6 +184,7 @@ class VILDLoss(LossModule):
         self._reward = reward_function(reward)
         self.importance_weighting = bool(importance_weighting)
         self.posterior_entropy_coef = float(posterior_entropy_coef)
+        self.posterior_reward_coef = float(posterior_reward_coef)
         self.gradient_penalty = float(gradient_penalty)
         self.min_log_variance = 2 * math.log(min_noise_std)
         # log c_kd: a log keeps c positive without a clamp on the way up (VILD's code).
@@ -299,7 +304,7 @@ class VILDLoss(LossModule):
         with frozen.to_module(self.discriminator):
             reward = self._reward(self.risk.logits(denoised)).reshape(-1)
         fixed_log_variance = log_variance.detach()[demonstrator]
-        bound = (reward - self.posterior_entropy_coef * log_q
+        bound = (self.posterior_reward_coef * reward - self.posterior_entropy_coef * log_q
                  + Fn.gaussian_noise_log_likelihood(noisy, clean, fixed_log_variance)) / d
         loss_posterior = -bound.mean() * fixed_log_variance.exp().min()
 

@@ -60,6 +60,7 @@ posterior:                     # q(a | s, u, k): ilrl.modules.make_clean_action_
 vild:                          # ilrl.objectives.VILDLoss
   importance_weighting: true   # VILD's truncated importance weights on the expert term
   posterior_entropy_coef: 0.0001   # α (VILD's code: the RL learner's entropy coefficient)
+  posterior_reward_coef: 1.0   # β, the reward's weight in q's bound (VILD's code: 1 / psi_coef = 1)
   initial_noise_std: 0.6065    # √c_k at the start (VILD's code: c = e^-1)
   min_noise_std: 0.001
 vild_optim:
@@ -73,6 +74,11 @@ reward:
   form: gail                   # gail | airl | log_d | fairl | ap, of the logit (also the reward in q's bound)
   clip: null
   env_coef: 0.0
+bc_warm_start:                 # BC steps of π on the noisy set before the loop (not in VILD)
+  updates: 0
+  lr: 0.001
+  batch_size: 64
+  critic_iterations: 0         # > 0: the first PPO iterations train the critic alone
 collector:
   backend: direct
   num_workers: 2

@@ -34,6 +34,7 @@ from tensordict import TensorDict
 from omegaconf import DictConfig, open_dict
 
 from ilrl.builders import (
+    action_bounds,
     build_actor,
     build_collector,
     build_discriminator,
@@ -52,6 +53,7 @@ from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eva
 from ilrl.modules import make_clean_action_posterior
 from ilrl.modules.from_config import observation_dim
 from ilrl.objectives import VILDLoss
+from ilrl.objectives.bc import pretrain_bc
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.objectives.vild import demonstrator_frequencies
 from ilrl.recipes import print_result
@@ -132,6 +134,12 @@ def train(cfg: DictConfig) -> dict:
             rows = gather_rows(setup.expert, torch.randint(setup.expert.shape[0], (optim.batch_size,)))
             optimizer_step(loss.posterior_cloning_loss(TensorDict({keys.EXPERT: rows}, [])), vild_optimizer)
 
+    # Optional BC warm start of π on the noisy demonstrations (not in VILD; as the rilco recipe's).
+    warm = cfg.bc_warm_start
+    if warm.updates and not run.will_resume():
+        pretrain_bc(actor, setup.demos, updates=warm.updates, lr=warm.lr, batch_size=warm.batch_size,
+                    normalizer=setup.normalizer, **action_bounds(actor, setup.env))
+
     collector = build_collector(setup.env, actor, frames_per_batch=cfg.frames_per_batch, options=cfg.collector,
                                 seed=cfg.seed)
     restart_episodes_at_checkpoints(run, collector, cfg.seed)
@@ -153,7 +161,7 @@ def train(cfg: DictConfig) -> dict:
             reward(batch)
 
         # 4. One PPO update on that reward.
-        ppo_stats = ppo.update(batch)
+        ppo_stats = ppo.update(batch, critic_only=iteration < warm.critic_iterations)
         run.counters["updates"] += 1
         sync_weights(collector)
 
