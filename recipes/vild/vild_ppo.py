@@ -30,8 +30,8 @@ from functools import partial
 
 import hydra
 import torch
-from tensordict import TensorDict
 from omegaconf import DictConfig, open_dict
+from tensordict import TensorDict
 
 from ilrl.builders import (
     action_bounds,
