@@ -145,3 +145,21 @@ def test_gaussian_action_noise_is_clipped_and_seeded():
     unclipped = gaussian_action_noise(clean, 0.3, generator=torch.Generator().manual_seed(0))
     assert (unclipped["action"] - 0.9).std().item() == pytest.approx(0.3, rel=0.05)
     assert torch.equal(clean["action"], torch.full((4000, 2), 0.9))  # the input is not modified
+
+
+def test_demonstrator_labels_only_on_request(sources, tmp_path):
+    """demonstrator_key writes each transition's source index (VILD's k) and nothing else changes;
+    without it the set has no such field (RIL-Co's label-free sets)."""
+    expert, others = sources
+    plain = mix_demonstrations(expert, others, noise_rate=0.4, n_expert_samples=252, seed=3)
+    labelled = mix_demonstrations(expert, others, noise_rate=0.4, n_expert_samples=252, seed=3,
+                                  demonstrator_key="demonstrator")
+    td = labelled[:]
+    assert "demonstrator" not in plain[:].keys() and plain.metadata["noise"]["demonstrator_key"] is None
+    assert torch.equal(td["demonstrator"], td["tag"])  # the source index: 0 expert, i the i-th source
+    assert torch.equal(td["demonstrator"], source_of_transitions(td, labelled.metadata))
+    assert torch.equal(td.exclude("demonstrator")["action"], plain[:]["action"])
+    reloaded = load_demonstrations(save_demonstrations(labelled, tmp_path / "labelled"))
+    assert torch.equal(reloaded[:]["demonstrator"], td["demonstrator"])
+    with pytest.raises(DemonstrationError, match="already hold a 'tag' field"):
+        mix_demonstrations(expert, others, noise_rate=0.4, n_expert_samples=252, demonstrator_key="tag")

@@ -27,8 +27,6 @@ SMOKE = {
                      "discriminator_optim.policy_buffer_size=3000", "bc_warm_start.updates=5", "reward.env_coef=0.5"],
     "rilco_ppo": ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1",
                   "eval_num_envs=1", "demos.n_expert_samples=2000"],
-    "vild_ppo": ["total_frames=4096", "frames_per_batch=2048", "eval_every=1", "eval_episodes=1",
-                 "eval_num_envs=1", "demos.n_expert_samples=2000", "vild_optim.posterior_cloning_updates=20"],
     "valuedice": ["updates=60", "eval_every=30", "batch_size=32", "eval_episodes=1", "eval_num_envs=1",
                   "demos.n_trajectories=2"],
     "sqil_sac": ["total_frames=96", "init_random_frames=48", "eval_every=48", "eval_episodes=1", "eval_num_envs=1",
@@ -45,7 +43,8 @@ DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail
 
 
 # Recipes whose output is not one policy's return have smoke tests of their own.
-SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py"}
+SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py",
+                    "vild_ppo": "tests/recipes/test_vild_recipe.py"}  # its smoke run also checks the noise report
 
 
 def test_every_recipe_has_a_smoke_run():
