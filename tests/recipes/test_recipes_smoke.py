@@ -42,7 +42,7 @@ SMOKE = {
 DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo", "sqil_dqn", "iq_learn"}
 
 
-# Recipes whose output is not one policy's return have smoke tests of their own.
+# Recipes with smoke tests of their own: output that is not one policy's return, or more to check.
 SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py",
                     "vild_ppo": "tests/recipes/test_vild_recipe.py"}  # its smoke run also checks the noise report
 
