@@ -85,7 +85,8 @@ class VILDLoss(LossModule):
             ``demonstrator`` and writing ``clean_action_loc`` and ``clean_action_scale``.
         n_demonstrators: K.
         action_dim: d.
-        low, high: the action box q_ψ's tanh maps to (None: [-1, 1]).
+        low: the low end of the action box q_ψ's tanh maps to (None with ``high`` None: [-1, 1]).
+        high: its high end.
         loss: the discriminator's margin loss (as :class:`DiscriminatorLoss`).
         reward: the reward form of the logit in the posterior's bound (``gail``, ``airl``, ...:
             :func:`ilrl.rewards.functional.reward_function`); give the policy's reward the same.
@@ -97,7 +98,9 @@ class VILDLoss(LossModule):
             posterior's bound.
         initial_noise_std: √c_k at the start, every k and dimension (VILD's code: c = e^-1).
         min_noise_std: a floor on √c_k, so the precise demonstrators' 1/c_k stays finite.
-        gradient_penalty, gp_target, gp_mode: as in :class:`DiscriminatorLoss`.
+        gradient_penalty: as in :class:`DiscriminatorLoss` (VILD's code: 10).
+        gp_target: as in :class:`DiscriminatorLoss`.
+        gp_mode: as in :class:`DiscriminatorLoss`.
 
     Raises (on a call): ``KeyError`` naming a missing group or a missing key of the expert
     group (``demonstrator`` among them); ``ValueError`` for a demonstrator id outside [0, K).
