@@ -12,7 +12,7 @@ clean action and importance weights that trust the precise demonstrators most.
             c_k to the variance of u - ã
         reward the batch with the discriminator (reward.form of its logit)
         one PPO update of π (TorchRL's ClipPPOLoss and GAE) on that reward
-        every eval_every iterations: evaluate π
+        every eval_every iterations: evaluate π, and how the reward ranks the noisy set
 
     python recipes/vild/vild_ppo.py                                      # InvertedPendulum-v5, Gaussian noise
     python recipes/vild/vild_ppo.py demos.noise=snapshots                # the zoo's snapshots as demonstrators
@@ -45,10 +45,12 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, collector_options, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.data import keys, save_demonstrations
+from ilrl.data import keys, save_demonstrations, source_of_transitions
 from ilrl.data.rows import gather_rows
-from ilrl.evaluation import evaluate
+from ilrl.data.validate import as_tensordict
+from ilrl.evaluation import evaluate, ranking_auc
 from ilrl.experts import build_noisy_demonstrations, reference_returns
+from ilrl.fast.direct import module_output
 from ilrl.imitation.adversarial import DiscriminatorTrainer, ImitationSetup, eval_curves, iteration_metrics
 from ilrl.modules import make_clean_action_posterior
 from ilrl.modules.from_config import observation_dim
@@ -69,6 +71,18 @@ def noise_report(loss: VILDLoss, metadata: dict) -> dict:
     true = [0.0] + [noise.get("sources", {}).get(name, {}).get("action_noise_std") for name in noise["source_names"][1:]]
     return {"noise_std": loss.noise_std().mean(-1).tolist(), "true_noise_std": true,
             "demonstrators": noise["source_names"]}
+
+
+def demo_expert_auc(discriminator, demonstrations, metadata: dict) -> dict:
+    """``demo_expert_auc``: how well the reward's logit on the recorded (s, u) ranks the expert
+    part's transitions above the noisy demonstrators' (ROC AUC; 0.5: not at all), the rilco
+    recipe's diagnostic of the same name. From the mix's metadata, for this diagnostic only."""
+    sources = source_of_transitions(demonstrations, metadata)
+    if sources is None:
+        return {}
+    with torch.no_grad():
+        z = module_output(discriminator, demonstrations)
+    return {"demo_expert_auc": ranking_auc(z, sources == 0)}
 
 
 def train(cfg: DictConfig) -> dict:
@@ -125,8 +139,13 @@ def train(cfg: DictConfig) -> dict:
 
     reference = reference_returns(cfg.env)
 
+    demos = as_tensordict(setup.expert)
+
     def evaluation(policy) -> dict:
         return evaluate(policy, setup.eval_env, eval_episodes(cfg), **reference)
+
+    def demo_view() -> dict:
+        return demo_expert_auc(discriminator, demos, setup.demos.metadata)
 
     # Warm start of q: its mode clones the recorded actions (VILD's code), so ã starts at u.
     if optim.posterior_cloning_updates and not run.will_resume():
@@ -169,12 +188,13 @@ def train(cfg: DictConfig) -> dict:
         run.log(iteration_metrics(ppo_stats, batch, vild_stats), iteration + 1)
         if (iteration + 1) % cfg.eval_every == 0:
             run.log(eval_curves(evaluation(actor)), iteration + 1)
+            run.log(eval_curves(demo_view()), iteration + 1)
     collector.shutdown()
 
     run.record_video(actor, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=setup.normalizer))
     noise = setup.demos.metadata.get("noise", {})
     return run.finish(
-        {**evaluation(actor)}, **noise_report(loss, setup.demos.metadata),
+        {**evaluation(actor), **demo_view()}, **noise_report(loss, setup.demos.metadata),
         n_demo_transitions=len(setup.demos), loss=cfg.loss, reward_form=cfg.reward.form,
         noise=noise.get("noise"), noise_rate=noise.get("noise_rate"),
         realised_noise_rate=noise.get("realised_noise_rate"),

@@ -20,6 +20,7 @@ def test_vild_reports_the_noise_of_each_demonstrator(tmp_path):
     assert (tmp_path / "vild" / "config.yaml").exists()
     assert metrics["demonstrators"] == ["expert", "gaussian0.1", "gaussian0.25", "gaussian0.5", "gaussian1"]
     assert metrics["true_noise_std"] == [0.0, 0.1, 0.25, 0.5, 1.0] and len(metrics["noise_std"]) == 5
+    assert 0.0 <= metrics["demo_expert_auc"] <= 1.0  # the reward's ranking of the expert part
     saved = json.loads((tmp_path / "vild" / "demos" / "metadata.json").read_text())
     assert saved["noise"]["demonstrator_key"] == "demonstrator"
     curve = (tmp_path / "vild" / "logs" / "scalars" / "train" / "noise_std_4.csv").read_text().splitlines()
