@@ -44,8 +44,9 @@ SMOKE = {
 DOORS_RECIPES = {"bc", "dagger", "ppo", "dqn", "gail_ppo", "airl_ppo", "infogail_ppo", "sqil_dqn", "iq_learn"}
 
 
-# Recipes whose output is not one policy's return have smoke tests of their own.
-SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py"}
+# Recipes with smoke tests of their own: output that is not one policy's return, or more to check.
+SMOKED_ELSEWHERE = {"sample_complexity": "tests/tabular/test_tabular_recipe.py",
+                    "vild_ppo": "tests/recipes/test_vild_recipe.py"}  # its smoke run also checks the noise report
 
 
 def test_every_recipe_has_a_smoke_run():
