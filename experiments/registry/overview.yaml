@@ -87,6 +87,12 @@ tables:
         r: '`recipes/rilco/rilco_ppo.py`'
         h: '[noise 0.4: {rilco:cap.rilco_ap.halfcheetah.mean:.3f} / {rilco:cap.rilco_ap.hopper.mean:.3f} / {rilco:cap.rilco_ap.walker2d.mean:.3f} normalised ({rilco:cap.rilco_ap.hopper.n_seeds} seeds)](docs/results/rilco.md)'
     - cells:
+        a: VILD
+        p: Tangkaratt, Han, Khan & Sugiyama, "Variational Imitation Learning with Diverse-quality Demonstrations", 2020
+        l: '`ilrl.objectives.VILDLoss`'
+        r: '`recipes/vild/vild_ppo.py`'
+        h: '[Hopper, Gaussian noise 0.4: {vild:hopper-gauss-vild.mean:.0f} vs RIL-Co {vild:hopper-gauss-rilco.mean:.0f}, GAIL {vild:hopper-gauss-gail.mean:.0f} ({vild:hopper-gauss-vild.n_seeds} seeds)](docs/results/rilco.md)'
+    - cells:
         a: ValueDICE (offline, online)
         p: Kostrikov, Nachum & Tompson, "Imitation Learning via Off-Policy Distribution Matching", 2020
         l: '`ilrl.objectives.ValueDICELoss`, `ilrl.tabular.valuedice`'

@@ -1,0 +1,111 @@
+study: vild
+title: VILD against GAIL and RIL-Co (AP) on noisy demonstrations (noise rate 0.4)
+defaults:
+  tags: [vild, slow]
+rows:
+  hopper-gauss-vild:
+    label: 'VILD (PPO), Hopper-v5, Gaussian noise'
+    command: python recipes/vild/vild_ppo.py env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1]
+    metric: {key: return_mean}
+    value: {mean: 2960.27, std: 331.39}
+    per_seed: [2725.94, 3194.59]
+    tolerance: 662.8
+    commit: 250a695
+    cells: {normalised: '0.822, 0.964', env: Hopper-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  hopper-gauss-gail:
+    label: 'GAIL (logistic), Hopper-v5, Gaussian noise'
+    command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1]
+    metric: {key: return_mean}
+    value: {mean: 3052.70, std: 275.18}
+    per_seed: [2858.12, 3247.29]
+    tolerance: 550.4
+    commit: 250a695
+    cells: {normalised: '0.862, 0.980', env: Hopper-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  hopper-gauss-rilco:
+    label: 'RIL-Co (AP), Hopper-v5, Gaussian noise'
+    command: python recipes/rilco/rilco_ppo.py demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1]
+    metric: {key: return_mean}
+    value: {mean: 2469.52, std: 24.52}
+    per_seed: [2452.18, 2486.86]
+    tolerance: 100.0
+    commit: 250a695
+    cells: {normalised: '0.739, 0.749', env: Hopper-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  hopper-snap-vild:
+    label: 'VILD (PPO), Hopper-v5, snapshot mixture'
+    command: python recipes/vild/vild_ppo.py demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 1069.50, std: 0.00}
+    per_seed: [1069.5]
+    tolerance: 100.0
+    commit: 250a695
+    cells: {normalised: '0.320', env: Hopper-v5, noise: snapshots}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  hopper-snap-gail:
+    label: 'GAIL (logistic), Hopper-v5, snapshot mixture'
+    command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 3317.67, std: 0.00}
+    per_seed: [3317.67]
+    tolerance: 100.0
+    commit: 250a695
+    cells: {normalised: '1.001', env: Hopper-v5, noise: snapshots}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  ip-gauss-vild:
+    label: 'VILD (PPO), InvertedPendulum-v5, Gaussian noise'
+    command: python recipes/vild/vild_ppo.py total_frames=102400 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [1]
+    metric: {key: return_mean}
+    value: {mean: 1000.00, std: 0.00}
+    per_seed: [1000.0]
+    tolerance: 50.0
+    commit: 250a695
+    cells: {normalised: '1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  ip-gauss-gail:
+    label: 'GAIL (logistic), InvertedPendulum-v5, Gaussian noise'
+    command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian total_frames=102400 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1]
+    metric: {key: return_mean}
+    value: {mean: 1000.00, std: 0.00}
+    per_seed: [1000.0, 1000.0]
+    tolerance: 50.0
+    commit: 250a695
+    cells: {normalised: '1.000, 1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+  ip-gauss-rilco:
+    label: 'RIL-Co (AP), InvertedPendulum-v5, Gaussian noise'
+    command: python recipes/rilco/rilco_ppo.py demos.noise=gaussian total_frames=102400 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 1000.00, std: 0.00}
+    per_seed: [1000.0]
+    tolerance: 50.0
+    commit: 250a695
+    cells: {normalised: '1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+tables:
+  noisy:
+    columns:
+    - {header: method, field: label}
+    - {header: seeds, field: seeds}
+    - {header: return (mean ± std over seeds), template: '**{mean:.1f}** ± {std:.1f}', align: right}
+    - {header: per seed, field: per_seed, format: .1f}
+    - {header: normalised per seed, field: cells.normalised}
+    - {header: measured at, field: commit}
+    rows: [hopper-gauss-vild, hopper-gauss-gail, hopper-gauss-rilco, hopper-snap-vild, hopper-snap-gail, ip-gauss-vild, ip-gauss-gail, ip-gauss-rilco]
