@@ -7,38 +7,38 @@ rows:
     label: 'VILD (PPO), Hopper-v5, Gaussian noise'
     command: python recipes/vild/vild_ppo.py env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 2960.27, std: 331.39}
-    per_seed: [2725.94, 3194.59]
-    tolerance: 662.8
-    commit: 250a695
-    cells: {normalised: '0.822, 0.964', env: Hopper-v5, noise: Gaussian}
-    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+    value: {mean: 3002.96, std: 245.72}
+    per_seed: [2725.94, 3194.59, 3088.36]
+    tolerance: 491.4
+    commit: 2abb261
+    cells: {normalised: '0.822, 0.964, 0.932', env: Hopper-v5, noise: Gaussian}
+    note: 'Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).'
   hopper-gauss-gail:
     label: 'GAIL (logistic), Hopper-v5, Gaussian noise'
     command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 3052.70, std: 275.18}
-    per_seed: [2858.12, 3247.29]
-    tolerance: 550.4
-    commit: 250a695
-    cells: {normalised: '0.862, 0.980', env: Hopper-v5, noise: Gaussian}
-    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+    value: {mean: 3068.27, std: 196.44}
+    per_seed: [2858.12, 3247.29, 3099.41]
+    tolerance: 392.9
+    commit: 2abb261
+    cells: {normalised: '0.862, 0.980, 0.935', env: Hopper-v5, noise: Gaussian}
+    note: 'Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).'
   hopper-gauss-rilco:
     label: 'RIL-Co (AP), Hopper-v5, Gaussian noise'
     command: python recipes/rilco/rilco_ppo.py demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 2469.52, std: 24.52}
-    per_seed: [2452.18, 2486.86]
-    tolerance: 100.0
-    commit: 250a695
-    cells: {normalised: '0.739, 0.749', env: Hopper-v5, noise: Gaussian}
-    note: 'Ran eager PPO updates (before compile=auto); the current default compiles them (add ppo.compile=false to re-run as measured).'
+    value: {mean: 2569.19, std: 173.51}
+    per_seed: [2452.18, 2486.86, 2768.54]
+    tolerance: 347.0
+    commit: 2abb261
+    cells: {normalised: '0.739, 0.749, 0.835', env: Hopper-v5, noise: Gaussian}
+    note: 'Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).'
   hopper-snap-vild:
     label: 'VILD (PPO), Hopper-v5, snapshot mixture'
     command: python recipes/vild/vild_ppo.py demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
