@@ -14,7 +14,7 @@ rows:
     tolerance: 491.4
     commit: 2abb261
     cells: {normalised: '0.822, 0.964, 0.932', env: Hopper-v5, noise: Gaussian}
-    note: 'Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).'
+    note: 'All three seeds ran eager PPO updates (the recipe had ppo.compile=false then; seeds 0-1 at 250a695, seed 2 at 2abb261); the default now compiles them (add ppo.compile=false to re-run as measured).'
   hopper-gauss-gail:
     label: 'GAIL (logistic), Hopper-v5, Gaussian noise'
     command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}

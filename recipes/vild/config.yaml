@@ -43,7 +43,7 @@ ppo:
   lr: 0.0003
   max_grad_norm: 0.5
   anneal_lr: false
-  compile: false
+  compile: auto                # torch.compile each minibatch step where a C++ compiler works (~3x faster on CPU); true | false (eager)
   target_kl: null
 discriminator:                 # r(s, a): ilrl.modules.make_discriminator
   input: state_action          # VILD's reward reads the (clean) action
