@@ -47,6 +47,21 @@ def groups(tensordict: TensorDictBase, value: str, loss: str) -> tuple[TensorDic
     return expert.reshape(-1), (policy.reshape(-1) if policy is not None else None)
 
 
+def critic_terms(loss, tensordict: TensorDictBase) -> tuple[dict, TensorDictBase, TensorDictBase | None]:
+    """The inverse objective's terms of an IQ-Learn loss (its ``_terms`` of each group, then
+    :func:`~ilrl.objectives.functional.iq_learn_terms`) with the mean recovered reward of each
+    group as detached diagnostics; also returns the groups' rows."""
+    expert_rows, policy_rows = groups(tensordict, loss.value, type(loss).__name__)
+    expert = loss._terms(expert_rows)
+    policy = loss._terms(policy_rows) if policy_rows is not None else None
+    out = iq_learn_terms(expert, policy, gamma=loss.gamma, value=loss.value, regularizer=loss.regularizer,
+                         chi2_coef=loss.chi2_coef)
+    out["reward_expert"] = expert[0].mean().detach()
+    if policy is not None:
+        out["reward_policy"] = policy[0].mean().detach()
+    return out, expert_rows, policy_rows
+
+
 class IQLearnLoss(LossModule):
     """IQ-Learn (Garg, Chakraborty, Cundy, Song & Ermon 2021, "IQ-Learn: Inverse soft-Q Learning for
     Imitation") for discrete actions: one soft Q-function Q(s, ·) is both the policy,
@@ -146,15 +161,7 @@ class IQLearnLoss(LossModule):
             return self._terms(rows)[0].unsqueeze(-1)
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert_rows, policy_rows = groups(tensordict, self.value, type(self).__name__)
-        expert = self._terms(expert_rows)
-        policy = self._terms(policy_rows) if policy_rows is not None else None
-        out = iq_learn_terms(expert, policy, gamma=self.gamma, value=self.value, regularizer=self.regularizer,
-                             chi2_coef=self.chi2_coef)
-        out["reward_expert"] = expert[0].mean().detach()
-        if policy is not None:
-            out["reward_policy"] = policy[0].mean().detach()
-        return TensorDict(out, [])
+        return TensorDict(critic_terms(self, tensordict)[0], [])
 
 
 class ContinuousIQLearnLoss(LossModule):
@@ -288,11 +295,7 @@ class ContinuousIQLearnLoss(LossModule):
             return self._terms(rows.reshape(-1))[0].unsqueeze(-1)
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
-        expert_rows, policy_rows = groups(tensordict, self.value, type(self).__name__)
-        expert = self._terms(expert_rows)
-        policy = self._terms(policy_rows) if policy_rows is not None else None
-        out = iq_learn_terms(expert, policy, gamma=self.gamma, value=self.value, regularizer=self.regularizer,
-                             chi2_coef=self.chi2_coef)
+        out, expert_rows, policy_rows = critic_terms(self, tensordict)
         # The actor's SAC term on every state given, through the critic with its parameters detached.
         states = torch.cat([rows.get(self.tensor_keys.observation)
                             for rows in (expert_rows, policy_rows) if rows is not None])
@@ -300,8 +303,5 @@ class ContinuousIQLearnLoss(LossModule):
         with TensorDict.from_module(self.qvalue_network).detach().to_module(self.qvalue_network):
             q = self._q(states, action)
         out["loss_actor"] = (self.temperature * log_prob - q).mean()
-        out["reward_expert"] = expert[0].mean().detach()
-        if policy is not None:
-            out["reward_policy"] = policy[0].mean().detach()
         out["log_prob"] = log_prob.mean().detach()
         return TensorDict(out, [])
