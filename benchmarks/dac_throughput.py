@@ -59,7 +59,7 @@ from pathlib import Path
 
 import torch
 from omegaconf import OmegaConf
-from reporting import command_line, machine_note, timed, write_report
+from reporting import command_line, interleaved, machine_note, timed, write_report
 from tensordict import TensorDict
 from torch import nn
 from torch.nn import functional as F
@@ -474,13 +474,7 @@ def run_shape(name: str, cfg, args) -> dict:
             (ROW_BEFORE_DAC, ROW_PLAIN_DAC, timed(before_dac.update)),
             (ROW_BEFORE_SAC, ROW_PLAIN_SAC, timed(before_sac.update)),
         ]
-    times: dict[str, list[tuple[float, float]]] = {row: [] for row, *_ in rows}
-    for _, _, chunk in rows:  # warm-up: allocator, autograd caches, first-call paths
-        chunk(max(2, args.updates // 5))
-    for repeat in range(args.repeats):
-        shift = repeat % len(rows)
-        for row, _, chunk in rows[shift:] + rows[:shift]:
-            times[row].append(chunk(args.updates))
+    times = interleaved({row: chunk for row, _, chunk in rows}, args.updates, args.repeats)
 
     wall = {row: args.updates / statistics.median(t for t, _ in ts) for row, ts in times.items()}
     cpu = {row: args.updates / statistics.median(c for _, c in ts) for row, ts in times.items()}

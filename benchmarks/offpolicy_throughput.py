@@ -36,7 +36,7 @@ from pathlib import Path
 import torch
 from dac_throughput import IlrlDAC, random_transitions
 from omegaconf import OmegaConf
-from reporting import command_line, machine_note, timed, write_report
+from reporting import command_line, interleaved, machine_note, timed, write_report
 from tensordict import TensorDict
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 
@@ -183,13 +183,7 @@ def main(argv: list[str] | None = None) -> dict:
     torch.set_num_threads(args.threads)
     machine = machine_note()
     rows = [(name, timed(step)) for name, step in build_rows(args)]
-    times: dict[str, list[tuple[float, float]]] = {name: [] for name, _ in rows}
-    for _, chunk in rows:  # warm-up: allocator, autograd caches, first-call paths
-        chunk(max(2, args.updates // 5))
-    for repeat in range(args.repeats):
-        shift = repeat % len(rows)
-        for name, chunk in rows[shift:] + rows[:shift]:
-            times[name].append(chunk(args.updates))
+    times = interleaved(dict(rows), args.updates, args.repeats)
     wall = {name: args.updates / statistics.median(t for t, _ in ts) for name, ts in times.items()}
     cpu = {name: args.updates / statistics.median(c for _, c in ts) for name, ts in times.items()}
     base = rows[0][0]

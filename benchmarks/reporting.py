@@ -67,6 +67,21 @@ def timed(step: Callable[[], object]) -> Callable[[int], tuple[float, float]]:
     return chunk
 
 
+def interleaved(chunks: dict[str, Callable[[int], tuple[float, float]]], n: int, repeats: int) -> dict[str, list]:
+    """Each chunk function (:func:`timed`'s) once on ``max(2, n // 5)`` steps as a warm-up
+    (allocator, autograd caches, first-call paths), then ``repeats`` rounds of ``n`` steps each,
+    the rows' order rotating every round; returns each row's (wall, CPU) seconds per round."""
+    names = list(chunks)
+    for name in names:
+        chunks[name](max(2, n // 5))
+    times: dict[str, list] = {name: [] for name in names}
+    for repeat in range(repeats):
+        shift = repeat % len(names)
+        for name in names[shift:] + names[:shift]:
+            times[name].append(chunks[name](n))
+    return times
+
+
 def cprofile(run: Callable[[], object], top: int) -> str:
     """cProfile of one call of ``run``: the ``top`` functions by own time, then by cumulative time."""
     profiler = cProfile.Profile()
