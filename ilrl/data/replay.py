@@ -10,7 +10,7 @@ from tensordict import NestedKey, TensorDictBase
 from torchrl.data import TensorDictReplayBuffer
 
 from ilrl.data import keys as K
-from ilrl.fast.replay import stored_rows
+from ilrl.fast.replay import stored_index, stored_rows
 
 NEXT_REWARD = (K.NEXT, K.REWARD)
 # What an actor-critic update reads from a transition; a mixed batch must keep each of them.
@@ -43,11 +43,13 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
     size = buffer.batch_size if batch_size is None else batch_size
     if size is None or size < 1:
         raise ValueError(f"batch_size must be >= 1 (or the buffer's own batch_size), got {size}")
-    index, _ = buffer.sampler.sample(buffer.storage, size)
     if direct:
+        index = stored_index(buffer, size)
         rows = stored_rows(buffer.storage, index, keys)
         if rows is not None:
             return rows
+    else:
+        index, _ = buffer.sampler.sample(buffer.storage, size)
     rows = buffer.storage[index]
     return rows if keys is None else rows.select(*keys)
 

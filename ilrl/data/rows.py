@@ -16,7 +16,8 @@ from tensordict import NestedKey, TensorDict, TensorDictBase, is_tensor_collecti
 def gather_rows(td: TensorDictBase, index: torch.Tensor, keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
     """The rows ``index`` (a 1-D integer tensor) of ``td``, equal to ``td[index]``: one
     ``index_select`` per leaf when ``td`` is a plain ``TensorDict`` of tensors with one batch
-    dimension, ``td[index]`` itself for anything else (lazy stacks, non-tensor data, other indices).
+    dimension, ``td[index]`` itself for anything else (lazy stacks, non-tensor data, nested batch
+    dimensions, other indices).
     ``keys``: only these entries, ``td[index].select(*keys)``. A consumer that reads two of a replay
     buffer's ten fields (DAC's discriminator) then skips the rest; on a large buffer each skipped
     field is 256 random reads that miss the cache.
@@ -29,8 +30,7 @@ def gather_rows(td: TensorDictBase, index: torch.Tensor, keys: Sequence[NestedKe
         >>> list(gather_rows(td, torch.tensor([1]), keys=[("next", "y")]).keys(True, True))
         [('next', 'y')]
     """
-    if (isinstance(index, torch.Tensor) and index.ndim == 1 and not index.is_floating_point()
-            and index.dtype != torch.bool and td.batch_dims == 1 and _plain_tensors(td)):
+    if selects_rows(td, index) and _plain_tensors(td):
         if keys is None:
             return _gather(td, index)
         rows = TensorDict({}, batch_size=index.shape, device=td.device)
@@ -40,8 +40,17 @@ def gather_rows(td: TensorDictBase, index: torch.Tensor, keys: Sequence[NestedKe
     return td[index] if keys is None else td[index].select(*keys)
 
 
+def selects_rows(td: TensorDictBase, index) -> bool:
+    """Whether ``index`` picks rows of ``td`` by ``index_select``: a 1-D integer tensor, and ``td``
+    of one batch dimension."""
+    return (isinstance(index, torch.Tensor) and index.ndim == 1 and not index.is_floating_point()
+            and index.dtype != torch.bool and td.batch_dims == 1)
+
+
 def _plain_tensors(td) -> bool:
-    return type(td) is TensorDict and all(
+    """A plain TensorDict of tensors whose nested TensorDicts have one batch dimension too (a
+    nested one of more keeps them in ``td[index]``: that layout is left to TensorDict indexing)."""
+    return type(td) is TensorDict and td.batch_dims == 1 and all(
         _plain_tensors(value) if is_tensor_collection(value) else isinstance(value, torch.Tensor)
         for value in td.values())
 
