@@ -131,7 +131,11 @@ class BCLoss(LossModule):
                 log_prob = Fn.tanh_normal_log_prob(loc, scale, action, *bounds)
                 # No closed form: the sampled estimate is computed only when the bonus needs it.
                 entropy = Fn.tanh_normal_entropy_estimate(loc, scale) if self.entropy_coef else None
-        out = {"loss_bc": self._reduce(-log_prob), "log_prob": log_prob.mean().detach(), **diagnostics}
+        mean_log_prob = log_prob.mean()
+        # The mean of -log π is minus the mean of log π bit for bit (negation rounds exactly): one
+        # reduction serves the loss and its diagnostic, the negation on a scalar.
+        loss_bc = -mean_log_prob if self.reduction == "mean" else self._reduce(-log_prob)
+        out = {"loss_bc": loss_bc, "log_prob": mean_log_prob.detach(), **diagnostics}
         if entropy is not None:
             out["entropy"] = entropy.mean().detach()
         if self.entropy_coef:

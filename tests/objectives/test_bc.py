@@ -63,6 +63,36 @@ def test_tanh_normal_matches_change_of_variables_and_bounds():
     assert torch.isfinite(edge).all()
 
 
+@pytest.mark.parametrize("distribution", ["categorical", "normal", "tanh_normal"])
+def test_mean_loss_is_minus_the_log_prob_diagnostic_bitwise(distribution):
+    """loss_bc = -mean log π is computed from the diagnostic's mean: the same value and gradient,
+    bit for bit, as the mean of -log π."""
+    torch.manual_seed(0)
+    out_keys = ["logits"] if distribution == "categorical" else ["loc", "scale"]
+    body = nn.Linear(5, 3) if distribution == "categorical" else nn.Linear(5, 4)
+
+    class Params(nn.Module):
+        def forward(self, x):
+            y = body(x)
+            return y if distribution == "categorical" else (y[..., :2], nn.functional.softplus(y[..., 2:]) + 0.1)
+
+    loss = BCLoss(TensorDictModule(Params(), ["observation"], out_keys), distribution=distribution)
+    action = torch.randint(3, (257,)) if distribution == "categorical" else torch.rand(257, 2) * 1.8 - 0.9
+    batch = TensorDict({"observation": torch.randn(257, 5), "action": action}, [257])
+    out = loss(batch)
+    assert torch.equal(out["loss_bc"], -out["log_prob"])
+    (grad,) = torch.autograd.grad(out["loss_bc"], body.weight)
+    loc_scale = Params()(batch["observation"])
+    if distribution == "categorical":
+        log_prob = Fn.categorical_log_prob(loc_scale, action)
+    elif distribution == "normal":
+        log_prob = Fn.normal_log_prob(*loc_scale, action)
+    else:
+        log_prob = Fn.tanh_normal_log_prob(*loc_scale, action)
+    (expected,) = torch.autograd.grad((-log_prob).mean(), body.weight)
+    assert torch.equal(grad, expected)
+
+
 def test_contract_keys_and_set_keys():
     net = TensorDictModule(nn.Linear(2, 3), ["observation"], ["my_logits"])
     loss = BCLoss(net)
