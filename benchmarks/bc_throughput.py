@@ -54,7 +54,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import torch
-from reporting import command_line, machine_note, timed, write_report
+from reporting import command_line, interleaved, machine_note, timed, write_report
 from tensordict import TensorDict
 from tensordict.nn import TensorDictModule
 from torch import nn
@@ -460,14 +460,8 @@ def main(argv: list[str] | None = None) -> dict:
             worker.close()
             del workers[name]
 
-    times: dict[str, list[tuple[float, float]]] = {name: [] for name, *_ in rows}
     try:
-        for _, _, _, chunk in rows:  # warm-up: allocator, autograd caches, first-call paths
-            chunk(max(2, args.updates // 5))
-        for repeat in range(args.repeats):
-            shift = repeat % len(rows)
-            for name, _, _, chunk in rows[shift:] + rows[:shift]:
-                times[name].append(chunk(args.updates))
+        times = interleaved({name: chunk for name, _, _, chunk in rows}, args.updates, args.repeats)
     finally:
         for worker in workers.values():
             worker.close()

@@ -155,6 +155,7 @@ class IlrlDAC:
             self.expert_buffer.extend(expert)
             self.discriminator = build_discriminator(cfg.discriminator, env)
             self.disc_loss = DiscriminatorLoss(self.discriminator, **cfg.discriminator_loss)
+            self.disc_loss.diagnostics = False  # as the recipe: it logs D's loss terms alone
             self.disc_optimizer = adam(self.discriminator.parameters(), lr=cfg.discriminator_optim.lr)
             transform = DiscriminatorReward(self.discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
         self.buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(agent.shape[0]), batch_size=cfg.batch_size,

@@ -27,9 +27,10 @@ def stored_sample(buffer: TensorDictReplayBuffer, batch_size: int | None = None,
     discriminator's batch read from a buffer whose transform is a
     :class:`~ilrl.rewards.DiscriminatorReward`) or a buffer with none. It draws the indices
     ``buffer.sample()`` would. ``keys``: only these entries of the rows (cheaper reads of a large
-    buffer, :func:`~ilrl.data.rows.gather_rows`). ``direct`` (default): the rows are read from the
-    storage's TensorDict (:func:`~ilrl.fast.replay.stored_rows`); ``False``: by TorchRL's
-    ``buffer.storage[index]`` (the same rows). Returns a TensorDict [batch_size].
+    buffer, :func:`~ilrl.data.rows.gather_rows`). ``direct`` (default): a random sampler's indices drawn
+    directly (:func:`~ilrl.fast.replay.stored_index`) and the rows read from the storage's
+    TensorDict (:func:`~ilrl.fast.replay.stored_rows`); ``False``: by TorchRL's
+    ``buffer.sampler.sample`` and ``buffer.storage[index]`` (the same indices and rows). Returns a TensorDict [batch_size].
 
     Example:
         >>> import torch

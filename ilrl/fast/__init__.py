@@ -29,9 +29,10 @@ path instead, and has an equivalence test against that path under ``tests/fast/`
 - :class:`~ilrl.fast.envs.LeanTransformedEnv`: TorchRL's ``TransformedEnv`` around ``make_env``'s
   gym and dm-control ``VectorGymEnv``, its empty transform stepped without the machinery. Stock
   path: ``make_env(..., lean=False)``. Test: ``tests/fast/test_lean_env.py``.
-- :func:`~ilrl.fast.replay.stored_rows`: ``buffer.storage[index]`` in
-  :func:`~ilrl.data.replay.stored_sample`, read from the storage's TensorDict. Stock path:
-  ``stored_sample(..., direct=False)``. Test: ``tests/fast/test_replay.py``.
+- :func:`~ilrl.fast.replay.stored_index` and :func:`~ilrl.fast.replay.stored_rows`:
+  ``buffer.sampler.sample`` and ``buffer.storage[index]`` in :func:`~ilrl.data.replay.stored_sample`,
+  the random sampler's ``torch.randint`` drawn directly and the rows read from the storage's
+  TensorDict. Stock path: ``stored_sample(..., direct=False)``. Test: ``tests/fast/test_replay.py``.
 
 Helpers the fast paths share (:mod:`ilrl.fast.direct`): :func:`~ilrl.fast.direct.direct_network`
 (the ``nn.Module`` inside a plain ``TensorDictModule``, or ``None`` for any other module),
@@ -46,7 +47,7 @@ where that is exactly what the ``TensorDictModule`` computes (``tests/fast/test_
 
 Not here, because they use TorchRL's public API only: :func:`~ilrl.data.replay.stored_sample`
 (rows drawn by the buffer's own ``sampler.sample`` and read without the buffer's transform; only
-its read from the storage's TensorDict, :func:`~ilrl.fast.replay.stored_rows`, is a fast path) and
+its draw and its read from the storage's TensorDict, :mod:`ilrl.fast.replay`, are fast paths) and
 :func:`~ilrl.data.rows.gather_rows` (``td[index]`` by ``index_select``, ``tests/data/test_rows.py``).
 ``ilrl.envs.vector.VectorGymEnv`` is an environment of its own, not a replacement of a TorchRL
 path, and stays with the environments: it gives the TensorDicts of TorchRL's ``GymWrapper`` +
@@ -76,6 +77,7 @@ _EXPORTS = {
     "parameter_module": "ilrl.fast.direct",
     "resolve_compile": "ilrl.fast.toolchain",
     "run_layer_calls": "ilrl.fast.direct",
+    "stored_index": "ilrl.fast.replay",
     "stored_rows": "ilrl.fast.replay",
     "toolchain_problem": "ilrl.fast.toolchain",
 }

@@ -67,6 +67,7 @@ def train(cfg: DictConfig) -> dict:
     else:
         discriminator = build_discriminator(cfg.discriminator, env)
         disc_loss = DiscriminatorLoss(discriminator, **cfg.discriminator_loss)
+    disc_loss.diagnostics = False  # the loop logs D's loss terms alone: no accuracy or logit-mean ops
     disc_optimizer = adam(discriminator.parameters(), lr=cfg.discriminator_optim.lr)
     # The replay buffer rewards each sampled batch with D as it is at that update (DAC).
     reward = DiscriminatorReward(discriminator, reward=cfg.reward.form, clip=cfg.reward.clip)
