@@ -16,6 +16,8 @@ with the task; :mod:`ilrl.experts` exports it beside the expert zoo.
 
 from __future__ import annotations
 
+import functools
+
 import torch
 from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import TensorDictModuleBase
@@ -71,17 +73,49 @@ def observe(position: torch.Tensor, start_column: torch.Tensor) -> torch.Tensor:
     return flat
 
 
+# (row, column) of each cell index
+_CELL_POSITION = torch.stack(torch.meshgrid(torch.arange(SIZE), torch.arange(SIZE), indexing="ij"), -1).reshape(-1, 2)
+# _decode_cells' weights are cell index + _SHIFT; the walls (12 cells of -1) add _WALL_WEIGHT.
+_SHIFT = 256
+_WALL_WEIGHT = -float((wall_mask().flatten().nonzero() + _SHIFT).sum())
+
+
+def _decode_cells(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(agent cell row * 15 + column, start column), int64 [...] each, of observations of
+    :func:`observe`. Why sums rather than a search over the 225 cells: such an observation is fixed
+    by two sums, the bottom row's value x (value - 1) x column (twice the start column, as only the
+    start cell shows 2) and all cells' value x (index + 256) (the walls' and the start cell's known
+    share, plus the agent's index + 256 where it shows 1), and a sum costs a fraction of a
+    comparison and an argmax over the grid. Every partial sum is an integer far below 2**24, so
+    the float32 sums are exact in any order."""
+    cells = observation.float()
+    bottom = cells[..., START_ROW * SIZE :]
+    columns = torch.arange(SIZE, dtype=cells.dtype, device=cells.device)
+    start_column = (bottom * (bottom - 1) * columns).sum(-1) / 2
+    start_cell = START_ROW * SIZE + start_column
+    weights = torch.arange(_SHIFT, _SHIFT + SIZE * SIZE, dtype=cells.dtype, device=cells.device)
+    agent = (cells * weights).sum(-1) - _WALL_WEIGHT - START * (start_cell + _SHIFT)  # 0 if not shown
+    agent_cell = torch.where(agent >= _SHIFT, agent - _SHIFT, start_cell)
+    return agent_cell.long(), start_column.long()
+
+
 def decode(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """Inverse of :func:`observe`: (position [..., 2], start_column [...]) from observations.
 
-    When no cell shows 1 the agent stands on its start cell.
+    When no cell shows 1 the agent stands on its start cell. Read for the observations of the
+    grid's states (an agent on a free cell).
     """
-    start_index = (observation == START).float().argmax(-1)
-    start_column = start_index - START_ROW * SIZE
-    on_agent = observation == AGENT
-    agent_index = torch.where(on_agent.any(-1), on_agent.float().argmax(-1), start_index)
-    position = torch.stack([agent_index // SIZE, agent_index % SIZE], -1)
-    return position, start_column
+    agent_cell, start_column = _decode_cells(observation)
+    return _CELL_POSITION.to(agent_cell.device)[agent_cell], start_column
+
+
+# The rules of move, goal_of and observe as look-up tables over the 225 cells, which is how DoorsEnv
+# steps: one gather per rule instead of the arithmetic on every grid of the batch.
+_NEXT_CELL = move(_CELL_POSITION.unsqueeze(1).expand(-1, N_ACTIONS, 2), torch.arange(N_ACTIONS).expand(SIZE * SIZE, -1))
+_NEXT_CELL = (_NEXT_CELL[..., 0] * SIZE + _NEXT_CELL[..., 1]).flatten()  # [cell * 5 + action]
+# distance of each cell to each start column's goal, computed as a step computed it on positions
+_GOAL_DISTANCE = (_CELL_POSITION.float() - goal_of(torch.arange(SIZE)).float().unsqueeze(1)).norm(dim=-1).flatten()
+_BACKGROUND = torch.where(wall_mask(), WALL, EMPTY).flatten()
 
 
 class DoorsEnv(EnvBase):
@@ -148,10 +182,19 @@ class DoorsEnv(EnvBase):
             shape=(n,),
         )
         set_reward_done_and_rng(self, n, seed)
-        self._position = torch.zeros(n, 2, dtype=torch.int64, device=self.device)
-        self._start_column = torch.zeros(n, dtype=torch.int64, device=self.device)
-        self._door = torch.zeros(n, dtype=torch.int64, device=self.device)
-        self._steps = torch.zeros(n, 1, dtype=torch.int64, device=self.device)
+        device = self.device
+        self._next_cell = _NEXT_CELL.to(device)
+        self._goal_distance = _GOAL_DISTANCE.to(device)
+        self._cell_position = _CELL_POSITION.to(device)
+        self._background = _BACKGROUND.to(device)
+        # each grid's first cell in the flattened batch of observations
+        self._grid_offset = torch.arange(n, device=device) * (SIZE * SIZE)
+        self._cell = torch.zeros(n, dtype=torch.int64, device=device)  # the agent's cell, row * 15 + column
+        self._start_column = torch.zeros(n, dtype=torch.int64, device=device)
+        self._start_cell = torch.zeros(n, dtype=torch.int64, device=device)  # in the flattened batch
+        self._goal_row = torch.zeros(n, dtype=torch.int64, device=device)  # start column * 225
+        self._door = torch.zeros(n, dtype=torch.int64, device=device)
+        self._steps = torch.zeros(n, 1, dtype=torch.int64, device=device)
 
     def _set_seed(self, seed: int | None) -> None:
         self._generator.manual_seed(0 if seed is None else seed)
@@ -174,40 +217,48 @@ class DoorsEnv(EnvBase):
         if ((start < 0) | (start >= SIZE)).any():
             raise ValueError(f"start_column must be in 0..{SIZE - 1}, got {start.tolist()}")
         self._start_column[mask] = start
-        self._position[mask] = torch.stack([torch.full_like(start, START_ROW), start], -1)
+        self._cell[mask] = START_ROW * SIZE + start
+        self._start_cell = self._grid_offset + START_ROW * SIZE + self._start_column
+        self._goal_row = self._start_column * (SIZE * SIZE)
         self._steps[mask] = 0
         if self.multimodal:
             if tensordict is not None and keys.DOOR in tensordict.keys():
                 self._door[mask] = tensordict[keys.DOOR].reshape(n)[mask].to(self.device)
             else:
                 self._door[mask] = self._draw(len(DOOR_COLUMNS), count)
-        return self._state_td()
+        return TensorDict(self._state(), batch_size=self.batch_size, device=self.device)
 
-    def _state_td(self) -> TensorDictBase:
+    def _state(self) -> dict[str, torch.Tensor]:
+        """This step's observation (observe's grid, written as the background with two cells set)
+        and the state keys, each a tensor of its own."""
+        n = self.batch_size[0]
+        observation = self._background.expand(n, SIZE * SIZE).clone()
+        flat = observation.view(-1)
+        flat.index_fill_(0, self._grid_offset + self._cell, AGENT)
+        flat.index_fill_(0, self._start_cell, START)  # the start cell overrides the agent
         state = {
-            keys.OBSERVATION: observe(self._position, self._start_column),
-            keys.POSITION: self._position.clone(),
+            keys.OBSERVATION: observation,
+            keys.POSITION: self._cell_position[self._cell],
             keys.START_COLUMN: self._start_column.clone(),
             keys.STEP_COUNT: self._steps.clone(),
         }
         if self.multimodal:
             state[keys.DOOR] = self._door.clone()
-        return TensorDict(state, batch_size=self.batch_size, device=self.device)
+        return state
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict[keys.ACTION].reshape(self.batch_size[0]).long()
-        goal = goal_of(self._start_column).float()
-        before = (self._position.float() - goal).norm(dim=-1)
-        self._position = move(self._position, action)
-        after = (self._position.float() - goal).norm(dim=-1)
+        before = self._goal_distance[self._goal_row + self._cell]
+        self._cell = self._next_cell[self._cell * N_ACTIONS + action]
+        after = self._goal_distance[self._goal_row + self._cell]
         self._steps = self._steps + 1
-        out = self._state_td()
+        state = self._state()
         truncated = self._steps >= HORIZON
-        out.set(keys.REWARD, (before - after).unsqueeze(-1))
-        out.set(keys.TERMINATED, torch.zeros_like(truncated))
-        out.set(keys.TRUNCATED, truncated)
-        out.set(keys.DONE, truncated.clone())
-        return out
+        state[keys.REWARD] = (before - after).unsqueeze(-1)
+        state[keys.TERMINATED] = torch.zeros_like(truncated)
+        state[keys.TRUNCATED] = truncated
+        state[keys.DONE] = truncated.clone()
+        return TensorDict(state, batch_size=self.batch_size, device=self.device)
 
 
 # -- the scripted expert ------------------------------------------------------------------------
@@ -248,6 +299,19 @@ def doors_expert_action(
     return torch.where(at_goal, torch.zeros_like(action), action)
 
 
+@functools.cache
+def _expert_actions(device: torch.device) -> torch.Tensor:
+    """:func:`doors_expert_action` of every (door choice, start column, cell), int64 [4 * 15 * 225]:
+    the index is (door choice * 15 + start column) * 225 + cell, door choice 0 for the nearest door
+    and 1 + k for door k. Why a table: the rule is a dozen tensor operations per grid; the table
+    is the rule evaluated once, on every state, and read with one gather."""
+    start_column = torch.arange(SIZE).repeat_interleave(SIZE * SIZE)
+    position = _CELL_POSITION.repeat(SIZE, 1)
+    nearest = doors_expert_action(position, start_column)
+    pinned = [doors_expert_action(position, start_column, torch.full_like(start_column, k)) for k in range(len(DOOR_COLUMNS))]
+    return torch.cat([nearest, *pinned]).to(device)
+
+
 class DoorsExpert(TensorDictModuleBase):
     """The scripted Doors expert of the "Hands-On Imitation Learning" blog as a batched
     TensorDictModule.
@@ -276,11 +340,12 @@ class DoorsExpert(TensorDictModuleBase):
             self.in_keys = [keys.OBSERVATION, keys.DOOR]
 
     def forward(self, tensordict):
-        position, start_column = decode(tensordict[keys.OBSERVATION])
-        door = self.door
-        if door == "from_env":
-            door = tensordict[keys.DOOR]
-        elif door is not None:
-            door = torch.full_like(start_column, door)
-        tensordict.set(keys.ACTION, doors_expert_action(position, start_column, door))
+        observation = tensordict[keys.OBSERVATION]
+        cell, start_column = _decode_cells(observation)
+        if self.door == "from_env":
+            choice = tensordict[keys.DOOR].to(cell.device) + 1
+        else:
+            choice = 0 if self.door is None else self.door + 1
+        index = (choice * SIZE + start_column) * (SIZE * SIZE) + cell
+        tensordict.set(keys.ACTION, _expert_actions(observation.device)[index])
         return tensordict
