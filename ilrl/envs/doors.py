@@ -113,9 +113,27 @@ def decode(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
 # steps: one gather per rule instead of the arithmetic on every grid of the batch.
 _NEXT_CELL = move(_CELL_POSITION.unsqueeze(1).expand(-1, N_ACTIONS, 2), torch.arange(N_ACTIONS).expand(SIZE * SIZE, -1))
 _NEXT_CELL = (_NEXT_CELL[..., 0] * SIZE + _NEXT_CELL[..., 1]).flatten()  # [cell * 5 + action]
-# distance of each cell to each start column's goal, computed as a step computed it on positions
-_GOAL_DISTANCE = (_CELL_POSITION.float() - goal_of(torch.arange(SIZE)).float().unsqueeze(1)).norm(dim=-1).flatten()
+# each cell's distance to each start column's goal [start, cell], as a step computes it on positions
+_GOAL_DISTANCE = (_CELL_POSITION.float() - goal_of(torch.arange(SIZE)).float().unsqueeze(1)).norm(dim=-1)
+# the reward, distance before - distance after, of every [(start * 225 + cell) * 5 + action]
+_REWARD = (_GOAL_DISTANCE.unsqueeze(-1) - _GOAL_DISTANCE[:, _NEXT_CELL].view(SIZE, SIZE * SIZE, N_ACTIONS)).flatten()
 _BACKGROUND = torch.where(wall_mask(), WALL, EMPTY).flatten()
+
+
+class _Grids:
+    """DoorsEnv's state, a plain object (an env attribute's assignment goes through
+    ``nn.Module.__setattr__``, a sizeable share of a step at small batches)."""
+
+    __slots__ = ("cell", "start_column", "start_cell", "reward_offset", "door", "steps")
+
+    def __init__(self, n: int, device: torch.device):
+        zeros = functools.partial(torch.zeros, n, dtype=torch.int64, device=device)
+        self.cell = zeros()  # the agent's cell, row * 15 + column
+        self.start_column = zeros()
+        self.start_cell = zeros()  # the start cell's index in the flattened batch of observations
+        self.reward_offset = zeros()  # start column * 225 * 5, the start's block of _REWARD
+        self.door = zeros()
+        self.steps = torch.zeros(n, 1, dtype=torch.int64, device=device)
 
 
 class DoorsEnv(EnvBase):
@@ -184,17 +202,11 @@ class DoorsEnv(EnvBase):
         set_reward_done_and_rng(self, n, seed)
         device = self.device
         self._next_cell = _NEXT_CELL.to(device)
-        self._goal_distance = _GOAL_DISTANCE.to(device)
+        self._reward = _REWARD.to(device)
         self._cell_position = _CELL_POSITION.to(device)
         self._background = _BACKGROUND.to(device)
-        # each grid's first cell in the flattened batch of observations
-        self._grid_offset = torch.arange(n, device=device) * (SIZE * SIZE)
-        self._cell = torch.zeros(n, dtype=torch.int64, device=device)  # the agent's cell, row * 15 + column
-        self._start_column = torch.zeros(n, dtype=torch.int64, device=device)
-        self._start_cell = torch.zeros(n, dtype=torch.int64, device=device)  # in the flattened batch
-        self._goal_row = torch.zeros(n, dtype=torch.int64, device=device)  # start column * 225
-        self._door = torch.zeros(n, dtype=torch.int64, device=device)
-        self._steps = torch.zeros(n, 1, dtype=torch.int64, device=device)
+        self._grid_offset = torch.arange(n, device=device) * (SIZE * SIZE)  # each grid's first cell
+        self._grids = _Grids(n, device)
 
     def _set_seed(self, seed: int | None) -> None:
         self._generator.manual_seed(0 if seed is None else seed)
@@ -216,45 +228,47 @@ class DoorsEnv(EnvBase):
             start = self._draw(SIZE, count)
         if ((start < 0) | (start >= SIZE)).any():
             raise ValueError(f"start_column must be in 0..{SIZE - 1}, got {start.tolist()}")
-        self._start_column[mask] = start
-        self._cell[mask] = START_ROW * SIZE + start
-        self._start_cell = self._grid_offset + START_ROW * SIZE + self._start_column
-        self._goal_row = self._start_column * (SIZE * SIZE)
-        self._steps[mask] = 0
+        grids = self._grids
+        grids.start_column[mask] = start
+        grids.cell[mask] = START_ROW * SIZE + start
+        grids.start_cell = self._grid_offset + START_ROW * SIZE + grids.start_column
+        grids.reward_offset = grids.start_column * (SIZE * SIZE * N_ACTIONS)
+        grids.steps[mask] = 0
         if self.multimodal:
             if tensordict is not None and keys.DOOR in tensordict.keys():
-                self._door[mask] = tensordict[keys.DOOR].reshape(n)[mask].to(self.device)
+                grids.door[mask] = tensordict[keys.DOOR].reshape(n)[mask].to(self.device)
             else:
-                self._door[mask] = self._draw(len(DOOR_COLUMNS), count)
+                grids.door[mask] = self._draw(len(DOOR_COLUMNS), count)
         return TensorDict(self._state(), batch_size=self.batch_size, device=self.device)
 
     def _state(self) -> dict[str, torch.Tensor]:
         """This step's observation (observe's grid, written as the background with two cells set)
-        and the state keys, each a tensor of its own."""
-        n = self.batch_size[0]
+        and state keys, each a tensor of its own."""
+        grids, n = self._grids, self.batch_size[0]
         observation = self._background.expand(n, SIZE * SIZE).clone()
         flat = observation.view(-1)
-        flat.index_fill_(0, self._grid_offset + self._cell, AGENT)
-        flat.index_fill_(0, self._start_cell, START)  # the start cell overrides the agent
+        flat.index_fill_(0, self._grid_offset + grids.cell, AGENT)
+        flat.index_fill_(0, grids.start_cell, START)  # the start cell overrides the agent
         state = {
             keys.OBSERVATION: observation,
-            keys.POSITION: self._cell_position[self._cell],
-            keys.START_COLUMN: self._start_column.clone(),
-            keys.STEP_COUNT: self._steps.clone(),
+            keys.POSITION: self._cell_position.index_select(0, grids.cell),
+            keys.START_COLUMN: grids.start_column.clone(),
+            keys.STEP_COUNT: grids.steps.clone(),
         }
         if self.multimodal:
-            state[keys.DOOR] = self._door.clone()
+            state[keys.DOOR] = grids.door.clone()
         return state
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
-        action = tensordict[keys.ACTION].reshape(self.batch_size[0]).long()
-        before = self._goal_distance[self._goal_row + self._cell]
-        self._cell = self._next_cell[self._cell * N_ACTIONS + action]
-        after = self._goal_distance[self._goal_row + self._cell]
-        self._steps = self._steps + 1
+        grids = self._grids
+        action = tensordict.get(keys.ACTION).reshape(self.batch_size[0]).long()
+        move_index = torch.add(action, grids.cell, alpha=N_ACTIONS)  # cell * 5 + action
+        reward = self._reward.index_select(0, move_index + grids.reward_offset)
+        grids.cell = self._next_cell.index_select(0, move_index)
+        grids.steps = grids.steps + 1
         state = self._state()
-        truncated = self._steps >= HORIZON
-        state[keys.REWARD] = (before - after).unsqueeze(-1)
+        truncated = grids.steps >= HORIZON
+        state[keys.REWARD] = reward.unsqueeze(-1)
         state[keys.TERMINATED] = torch.zeros_like(truncated)
         state[keys.TRUNCATED] = truncated
         state[keys.DONE] = truncated.clone()
