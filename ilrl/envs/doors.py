@@ -146,6 +146,9 @@ class DoorsEnv(EnvBase):
         multimodal: draw a door per episode (InfoGAIL's three modes), written under ``"door"``.
         device: torch device of the tensors.
         seed: seed of the env's own generator.
+        lean: :meth:`step_and_maybe_reset`, a collector's per-step call, written out
+            (:func:`ilrl.fast.envs.lean_doors_step_and_maybe_reset`, the same TensorDicts bitwise) rather
+            than TorchRL's generic ``step`` and ``step_mdp``; ``False`` for TorchRL's own.
 
     Keys: ``observation`` float32 [225]; ``action`` int64 index in 0..4 (stay, right, down, left,
     up); ``position`` int64 [2] and ``start_column`` int64 [] for metrics; ``door`` int64 [] when
@@ -171,6 +174,7 @@ class DoorsEnv(EnvBase):
         multimodal: bool = False,
         device: str | torch.device = "cpu",
         seed: int | None = None,
+        lean: bool = True,
     ):
         if isinstance(batch_size, int):
             batch_size = (batch_size,)
@@ -181,6 +185,7 @@ class DoorsEnv(EnvBase):
         super().__init__(batch_size=torch.Size(batch_size), device=device)
         self.start_column = start_column
         self.multimodal = multimodal
+        self.lean = lean
         n = self.batch_size[0]
         self.observation_spec = Composite(
             {
@@ -273,6 +278,18 @@ class DoorsEnv(EnvBase):
         state[keys.TRUNCATED] = truncated
         state[keys.DONE] = truncated.clone()
         return TensorDict(state, batch_size=self.batch_size, device=self.device)
+
+    def step_and_maybe_reset(self, tensordict: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase]:
+        """TorchRL's ``step_and_maybe_reset``; with ``lean`` (the default) written out where it
+        would take its generic path only (no device cast, partial step, preset ``"next"``, type
+        checks, hooks or compiled step)."""
+        if self.lean:
+            from ilrl.fast.envs import lean_doors_step_and_maybe_reset
+
+            stepped = lean_doors_step_and_maybe_reset(self, tensordict)
+            if stepped is not None:
+                return stepped
+        return super().step_and_maybe_reset(tensordict)
 
 
 # -- the scripted expert ------------------------------------------------------------------------

@@ -29,6 +29,10 @@ path instead, and has an equivalence test against that path under ``tests/fast/`
 - :class:`~ilrl.fast.envs.LeanTransformedEnv`: TorchRL's ``TransformedEnv`` around ``make_env``'s
   gym and dm-control ``VectorGymEnv``, its empty transform stepped without the machinery. Stock
   path: ``make_env(..., lean=False)``. Test: ``tests/fast/test_lean_env.py``.
+- :func:`~ilrl.fast.envs.lean_doors_step_and_maybe_reset`: ``DoorsEnv.step_and_maybe_reset``, a
+  collector's per-step call, without ``EnvBase.step``'s and ``step_mdp``'s generic key handling
+  (:func:`~ilrl.fast.envs.lean_step_and_maybe_reset`, which ``LeanTransformedEnv`` also takes).
+  Stock path: ``DoorsEnv(lean=False)``. Test: ``tests/fast/test_lean_doors.py``.
 - :func:`~ilrl.fast.replay.stored_rows`: ``buffer.storage[index]`` in
   :func:`~ilrl.data.replay.stored_sample`, read from the storage's TensorDict. Stock path:
   ``stored_sample(..., direct=False)``. Test: ``tests/fast/test_replay.py``.
@@ -69,6 +73,8 @@ _EXPORTS = {
     "DirectSampler": "ilrl.fast.direct",
     "ForeachSoftUpdate": "ilrl.fast.targets",
     "LeanTransformedEnv": "ilrl.fast.envs",
+    "lean_doors_step_and_maybe_reset": "ilrl.fast.envs",
+    "lean_step_and_maybe_reset": "ilrl.fast.envs",
     "direct_network": "ilrl.fast.direct",
     "layer_calls": "ilrl.fast.direct",
     "module_output": "ilrl.fast.direct",

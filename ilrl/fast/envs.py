@@ -1,7 +1,10 @@
 """A ``TransformedEnv`` that skips an empty transform's machinery (:class:`LeanTransformedEnv`),
 what ``make_env`` wraps its gym and dm-control envs in by default. The stock path is
 ``make_env(..., lean=False)``: TorchRL's ``TransformedEnv`` itself. ``tests/fast/test_lean_env.py``
-checks the two give the same rollouts and collected batches, bitwise. It calls the base env's
+checks the two give the same rollouts and collected batches, bitwise. Its step_and_maybe_reset,
+:func:`lean_step_and_maybe_reset`, is also :class:`~ilrl.envs.DoorsEnv`'s (stock path:
+``DoorsEnv(lean=False)``; ``tests/fast/test_lean_doors.py``), through
+:func:`lean_doors_step_and_maybe_reset`. It calls the base env's
 ``_step`` and ``_complete_done`` and builds TensorDicts with ``TensorDict._new_unsafe``, which is
 why it lives here.
 """
@@ -10,7 +13,7 @@ from __future__ import annotations
 
 import torch
 from tensordict import TensorDict, TensorDictBase
-from torchrl.envs import Compose, TransformedEnv
+from torchrl.envs import Compose, EnvBase, TransformedEnv
 
 from ilrl.data import keys
 from ilrl.envs.vector import VectorGymEnv
@@ -55,12 +58,49 @@ class LeanTransformedEnv(TransformedEnv):
                 and not self.__dict__.get("_torchrl_native_autoreset", False)
                 and self.__dict__.get("_compiled_step_and_maybe_reset") is None):
             return super().step_and_maybe_reset(tensordict)
-        entries = {key: value for key, value in tensordict.items() if key not in _NOT_CARRIED}
-        if not all(isinstance(value, torch.Tensor) for value in entries.values()):
-            return super().step_and_maybe_reset(tensordict)
-        next_tensordict = base._step(tensordict)
-        tensordict.set("next", next_tensordict)
-        # step_mdp: this step's policy outputs, then the next observation, step count and flags
-        entries.update((key, value) for key, value in next_tensordict.items() if key != keys.REWARD)
-        carrier = TensorDict._new_unsafe(entries, batch_size=tensordict.batch_size, device=tensordict.device)
-        return tensordict, self.maybe_reset(carrier)
+        stepped = lean_step_and_maybe_reset(self, base, tensordict, nested=False)
+        return super().step_and_maybe_reset(tensordict) if stepped is None else stepped
+
+
+def lean_step_and_maybe_reset(
+    env: EnvBase, base: EnvBase, tensordict: TensorDictBase, nested: bool = True
+) -> tuple[TensorDictBase, TensorDictBase] | None:
+    """``EnvBase.step_and_maybe_reset`` written out for an env ``base`` whose ``_step`` writes the
+    reward and every done flag at the spec's shapes with flat keys
+    (:class:`~ilrl.envs.vector.VectorGymEnv`, :class:`~ilrl.envs.DoorsEnv`): ``base._step``, ``"next"`` set on the input, ``step_mdp``'s
+    carrier (the input's entries but ``"next"``, ``"_reset"``, the reward and the done flags, then
+    the next step's entries but the reward; a nested TensorDict copied shallowly, as ``step_mdp``
+    copies it) and ``env.maybe_reset`` of it (``env`` is ``base`` or the ``TransformedEnv``
+    around it). The caller checks what the stock path would do differently (a device cast, a
+    ``"_step"`` or a preset ``"next"``, type checks, hooks). ``None``, for the caller's stock
+    path, where an entry of the input is neither a tensor nor (with ``nested``) a TensorDict.
+    """
+    entries = {}
+    for key, value in tensordict.items():
+        if key in _NOT_CARRIED:
+            continue
+        if not isinstance(value, torch.Tensor):
+            if not (nested and type(value) is TensorDict):
+                return None
+            value = value.copy()
+        entries[key] = value
+    next_tensordict = base._step(tensordict)
+    tensordict.set("next", next_tensordict)
+    # step_mdp: this step's policy outputs, then the next observation, step count and flags
+    entries.update((key, value) for key, value in next_tensordict.items() if key != keys.REWARD)
+    carrier = TensorDict._new_unsafe(entries, batch_size=tensordict.batch_size, device=tensordict.device)
+    return tensordict, env.maybe_reset(carrier)
+
+
+def lean_doors_step_and_maybe_reset(env: EnvBase, tensordict: TensorDictBase) -> tuple[TensorDictBase, TensorDictBase] | None:
+    """:class:`~ilrl.envs.DoorsEnv`'s ``step_and_maybe_reset`` by :func:`lean_step_and_maybe_reset`,
+    or ``None`` (the caller then takes TorchRL's own) where TorchRL's would do more than its
+    generic bookkeeping: a device cast, a partial step (``"_step"``), a preset ``"next"``, type
+    checks, post-``step_mdp`` hooks, native auto-reset or a compiled step."""
+    if not (tensordict.device == env.device and tensordict.batch_size == env.batch_size
+            and "_step" not in tensordict.keys() and "next" not in tensordict.keys()
+            and not env.run_type_checks and env._post_step_mdp_hooks is None
+            and not env.__dict__.get("_torchrl_native_autoreset", False)
+            and env.__dict__.get("_compiled_step_and_maybe_reset") is None):
+        return None
+    return lean_step_and_maybe_reset(env, env, tensordict)
