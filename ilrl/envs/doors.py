@@ -146,11 +146,16 @@ class DoorsEnv(EnvBase):
         multimodal: draw a door per episode (InfoGAIL's three modes), written under ``"door"``.
         device: torch device of the tensors.
         seed: seed of the env's own generator.
+        observation_dtype: ``torch.float32`` (the default) or ``torch.int8``, which holds the
+            same cell values in a quarter of the memory (what a collector stores and copies each
+            step); a policy reads it through a Doors encoder (:func:`~ilrl.modules.make_doors_encoder`
+            ``egocentric`` and ``position`` decode either) or a cast to float, after which every
+            figure is the float32 one.
         lean: :meth:`step_and_maybe_reset`, a collector's per-step call, written out
             (:func:`ilrl.fast.envs.lean_doors_step_and_maybe_reset`, the same TensorDicts bitwise) rather
             than TorchRL's generic ``step`` and ``step_mdp``; ``False`` for TorchRL's own.
 
-    Keys: ``observation`` float32 [225]; ``action`` int64 index in 0..4 (stay, right, down, left,
+    Keys: ``observation`` float32 (or ``observation_dtype``) [225]; ``action`` int64 index in 0..4 (stay, right, down, left,
     up); ``position`` int64 [2] and ``start_column`` int64 [] for metrics; ``door`` int64 [] when
     ``multimodal``; ``step_count`` int64 [1]. Episodes are truncated after 32 steps.
 
@@ -174,6 +179,7 @@ class DoorsEnv(EnvBase):
         multimodal: bool = False,
         device: str | torch.device = "cpu",
         seed: int | None = None,
+        observation_dtype: torch.dtype = torch.float32,
         lean: bool = True,
     ):
         if isinstance(batch_size, int):
@@ -182,6 +188,8 @@ class DoorsEnv(EnvBase):
             raise ValueError(f"DoorsEnv takes a 1-d batch_size, got {batch_size}")
         if start_column is not None and not 0 <= start_column < SIZE:
             raise ValueError(f"start_column must be in 0..{SIZE - 1}, got {start_column}")
+        if observation_dtype not in (torch.float32, torch.int8):
+            raise ValueError(f"observation_dtype must be torch.float32 or torch.int8, got {observation_dtype}")
         super().__init__(batch_size=torch.Size(batch_size), device=device)
         self.start_column = start_column
         self.multimodal = multimodal
@@ -189,7 +197,7 @@ class DoorsEnv(EnvBase):
         n = self.batch_size[0]
         self.observation_spec = Composite(
             {
-                keys.OBSERVATION: Bounded(-1.0, 2.0, shape=(n, SIZE * SIZE), dtype=torch.float32),
+                keys.OBSERVATION: Bounded(-1, 2, shape=(n, SIZE * SIZE), dtype=observation_dtype),
                 keys.POSITION: Bounded(0, SIZE - 1, shape=(n, 2), dtype=torch.int64),
                 keys.START_COLUMN: Bounded(0, SIZE - 1, shape=(n,), dtype=torch.int64),
                 keys.STEP_COUNT: Bounded(0, HORIZON, shape=(n, 1), dtype=torch.int64),
@@ -209,7 +217,7 @@ class DoorsEnv(EnvBase):
         self._next_cell = _NEXT_CELL.to(device)
         self._reward = _REWARD.to(device)
         self._cell_position = _CELL_POSITION.to(device)
-        self._background = _BACKGROUND.to(device)
+        self._background = _BACKGROUND.to(device, observation_dtype)
         self._grid_offset = torch.arange(n, device=device) * (SIZE * SIZE)  # each grid's first cell
         self._grids = _Grids(n, device)
 

@@ -116,3 +116,53 @@ def test_large_batch_steps_as_tensors():
     env = DoorsEnv(batch_size=4096)
     rollout = env.rollout(3)
     assert rollout.shape == (4096, 3)
+
+
+def free_states():
+    """(position [N, 2], start column [N]) of every state: the agent on a free cell, any start."""
+    cells = torch.cartesian_prod(torch.arange(15), torch.arange(15))
+    cells = cells[~wall_mask()[cells[:, 0], cells[:, 1]]]
+    return cells.repeat(15, 1), torch.arange(15).repeat_interleave(len(cells))
+
+
+def test_decode_inverts_observe_on_every_state():
+    position, start = free_states()
+    observation = observe(position, start)
+    for obs in (observation, observation.to(torch.int8), observation.view(15, -1, 225)):
+        got_position, got_start = decode(obs)
+        assert torch.equal(got_position.reshape(-1, 2), position) and torch.equal(got_start.flatten(), start)
+
+
+def test_step_tables_follow_move_and_distance():
+    from ilrl.envs import doors
+
+    position, start = free_states()
+    for action in range(5):
+        moved = move(position, torch.full_like(start, action))
+        cell = position[:, 0] * 15 + position[:, 1]
+        assert torch.equal(doors._NEXT_CELL[cell * 5 + action], moved[:, 0] * 15 + moved[:, 1])
+        goal = torch.stack([torch.zeros_like(start), 14 - start], -1).float()
+        reward = (position.float() - goal).norm(dim=-1) - (moved.float() - goal).norm(dim=-1)
+        assert torch.equal(doors._REWARD[(start * 225 + cell) * 5 + action], reward)
+
+
+def test_int8_observation_holds_the_same_cells():
+    from ilrl.experts import DoorsExpert
+    from ilrl.modules import make_doors_encoder
+
+    compact, full = (DoorsEnv(batch_size=16, multimodal=True, observation_dtype=dtype) for dtype in (torch.int8, torch.float32))
+    check_env_specs(DoorsEnv(batch_size=2, observation_dtype=torch.int8))
+    for policy in (None, DoorsExpert(door="from_env")):
+        torch.manual_seed(0)
+        a = compact.rollout(40, policy, break_when_any_done=False)
+        torch.manual_seed(0)
+        b = full.rollout(40, policy, break_when_any_done=False)
+        assert a["observation"].dtype == torch.int8 and torch.equal(a["observation"].float(), b["observation"])
+        for key in b.keys(True, True):
+            if key[-1] != "observation":
+                assert torch.equal(a[key], b[key]), key
+    for encoding in ("egocentric", "egocentric_position", "position"):
+        encoder = make_doors_encoder(encoding)
+        assert torch.equal(encoder(a["observation"]), encoder(b["observation"])), encoding
+    with pytest.raises(ValueError, match="observation_dtype"):
+        DoorsEnv(observation_dtype=torch.float64)

@@ -50,3 +50,21 @@ def test_from_env_door_and_bad_door():
         assert (rollout["position"][i, :, 1][crossing[i]] == columns[i]).all()
     with pytest.raises(ValueError, match="door"):
         DoorsExpert(door=3)
+
+
+def test_table_expert_is_the_rule_on_every_state():
+    """DoorsExpert reads doors_expert_action from a table of every state; each state alone gives it."""
+    from ilrl.envs.doors import observe, wall_mask
+
+    cells = torch.cartesian_prod(torch.arange(15), torch.arange(15))
+    cells = cells[~wall_mask()[cells[:, 0], cells[:, 1]]]
+    position, start = cells.repeat(15, 1), torch.arange(15).repeat_interleave(len(cells))
+    observation = observe(position, start)
+    door = torch.arange(len(start)) % 3
+    for choice in (None, 0, 1, 2, "from_env"):
+        pinned = door if choice == "from_env" else None if choice is None else torch.full_like(start, choice)
+        got = DoorsExpert(choice)(TensorDict({"observation": observation, "door": door}, [len(start)]))["action"]
+        one_by_one = [doors_expert_action(position[i : i + 1], start[i : i + 1], None if pinned is None else pinned[i : i + 1])
+                      for i in range(0, len(start), 7)]
+        assert torch.equal(got[::7], torch.cat(one_by_one)), choice
+        assert torch.equal(got, doors_expert_action(position, start, pinned)), choice
