@@ -10,7 +10,9 @@
 - expert, ``step_and_maybe_reset`` loop with the expert computing each action;
 
 plus a TorchRL ``Collector`` over ``DoorsEnv(batch_size=4096)`` (random and expert policy; one
-collector batch = 4096 x 32 frames, one full episode of every grid), and the baseline: the same rules
+collector batch = 4096 x 32 frames, one full episode of every grid), the random loop and Collector
+at the largest batch again with the compact ``observation_dtype=torch.int8`` option (context rows:
+the default env is float32), and the baseline: the same rules
 written as a plain per-env numpy loop (:class:`NumpyDoors`, one grid stepped at a time, the way a
 gymnasium env is written; checked step by step against ``DoorsEnv`` before timing).
 
@@ -239,6 +241,12 @@ def main(argv: list[str] | None = None) -> dict:
                 "chunk": maybe_reset_chunk(env, steps, expert),
             },
         ]
+    if args.batch_sizes:
+        batch = max(args.batch_sizes)
+        steps = args.steps or steps_for.get(batch, 32)
+        rows.append({"batch": batch, "policy": "random", "method": "step_and_maybe_reset loop, int8 observation",
+                     "steps": steps,
+                     "chunk": maybe_reset_chunk(DoorsEnv(batch_size=batch, seed=0, observation_dtype=torch.int8), steps)})
     collectors = []
     if args.collector_batch:
         batch = args.collector_batch
@@ -254,6 +262,10 @@ def main(argv: list[str] | None = None) -> dict:
                     "chunk": chunk,
                 }
             )
+        chunk = collector_chunk(DoorsEnv(batch_size=batch, seed=1, observation_dtype=torch.int8), None, batches=1)
+        collectors.append(chunk.collector)
+        rows.append({"batch": batch, "policy": "random", "method": f"Collector ({batch * HORIZON} frames/batch), int8 observation",
+                     "steps": HORIZON, "chunk": chunk})
 
     times: list[list[float]] = [[] for _ in rows]
     try:

@@ -102,8 +102,8 @@ def _decode_cells(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor
 def decode(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """Inverse of :func:`observe`: (position [..., 2], start_column [...]) from observations.
 
-    When no cell shows 1 the agent stands on its start cell. Read for the observations of the
-    grid's states (an agent on a free cell).
+    When no cell shows 1 the agent stands on its start cell. For observations of the grid's
+    states (the agent on a free cell), float32 or int8.
     """
     agent_cell, start_column = _decode_cells(observation)
     return _CELL_POSITION.to(agent_cell.device)[agent_cell], start_column
@@ -149,14 +149,14 @@ class DoorsEnv(EnvBase):
         observation_dtype: ``torch.float32`` (the default) or ``torch.int8``, which holds the
             same cell values in a quarter of the memory (what a collector stores and copies each
             step); a policy reads it through a Doors encoder (:func:`~ilrl.modules.make_doors_encoder`
-            ``egocentric`` and ``position`` decode either) or a cast to float, after which every
-            figure is the float32 one.
+            ``egocentric`` and ``position`` decode either) or a cast to float, and then computes
+            exactly what it computes on the float32 observation.
         lean: :meth:`step_and_maybe_reset`, a collector's per-step call, written out
             (:func:`ilrl.fast.envs.lean_doors_step_and_maybe_reset`, the same TensorDicts bitwise) rather
             than TorchRL's generic ``step`` and ``step_mdp``; ``False`` for TorchRL's own.
 
-    Keys: ``observation`` float32 (or ``observation_dtype``) [225]; ``action`` int64 index in 0..4 (stay, right, down, left,
-    up); ``position`` int64 [2] and ``start_column`` int64 [] for metrics; ``door`` int64 [] when
+    Keys: ``observation`` float32 (or ``observation_dtype``) [225]; ``action`` int64 index in 0..4
+    (stay, right, down, left, up); ``position`` int64 [2] and ``start_column`` int64 [] for metrics; ``door`` int64 [] when
     ``multimodal``; ``step_count`` int64 [1]. Episodes are truncated after 32 steps.
 
     A reset TensorDict may carry ``start_column`` (and ``door``) to choose them per env.
