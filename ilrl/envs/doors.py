@@ -81,8 +81,8 @@ _WALL_WEIGHT = -float((wall_mask().flatten().nonzero() + _SHIFT).sum())
 
 
 def _decode_cells(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """(agent cell row * 15 + column, start column), int64 [...] each, of observations of
-    :func:`observe`. Why sums rather than a search over the 225 cells: such an observation is fixed
+    """(agent cell row * 15 + column, start column), int64 [...] each, of observations of the
+    grid's states (:func:`observe` of an agent on a free cell), float32 or int8. Why sums rather than a search over the 225 cells: such an observation is fixed
     by two sums, the bottom row's value x (value - 1) x column (twice the start column, as only the
     start cell shows 2) and all cells' value x (index + 256) (the walls' and the start cell's known
     share, plus the agent's index + 256 where it shows 1), and a sum costs a fraction of a
@@ -102,11 +102,16 @@ def _decode_cells(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor
 def decode(observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """Inverse of :func:`observe`: (position [..., 2], start_column [...]) from observations.
 
-    When no cell shows 1 the agent stands on its start cell. For observations of the grid's
-    states (the agent on a free cell), float32 or int8.
+    When no cell shows 1 the agent stands on its start cell. A search over the cells, so that it
+    reads any input the same way, such as a gradient penalty's interpolates between observations
+    (:class:`DoorsExpert` decodes the env's own observations by two sums instead).
     """
-    agent_cell, start_column = _decode_cells(observation)
-    return _CELL_POSITION.to(agent_cell.device)[agent_cell], start_column
+    start_index = (observation == START).float().argmax(-1)
+    start_column = start_index - START_ROW * SIZE
+    on_agent = observation == AGENT
+    agent_index = torch.where(on_agent.any(-1), on_agent.float().argmax(-1), start_index)
+    position = torch.stack([agent_index // SIZE, agent_index % SIZE], -1)
+    return position, start_column
 
 
 # The rules of move, goal_of and observe as look-up tables over the 225 cells, which is how DoorsEnv

@@ -126,11 +126,15 @@ def free_states():
 
 
 def test_decode_inverts_observe_on_every_state():
+    from ilrl.envs.doors import _CELL_POSITION, _decode_cells
+
     position, start = free_states()
     observation = observe(position, start)
     for obs in (observation, observation.to(torch.int8), observation.view(15, -1, 225)):
         got_position, got_start = decode(obs)
         assert torch.equal(got_position.reshape(-1, 2), position) and torch.equal(got_start.flatten(), start)
+        cell, got_start = _decode_cells(obs)  # DoorsExpert's decoding
+        assert torch.equal(_CELL_POSITION[cell].reshape(-1, 2), position) and torch.equal(got_start.flatten(), start)
 
 
 def test_step_tables_follow_move_and_distance():
