@@ -54,7 +54,7 @@ def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
             buffer = load_demonstrations(demos["path"], env=env, env_id=env_id,
                                          float64_to_float32=bool(demos.get("float64_to_float32")))
         else:
-            buffer = expert_demonstrations(env_id)
+            buffer = expert_demonstrations(env_id, demos.get("n_trajectories"))
             try:
                 validate_demonstrations(buffer, env)
             except DemonstrationError as error:

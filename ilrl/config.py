@@ -76,6 +76,8 @@ LOGGERS = ("csv", "wandb", "tensorboard", "mlflow", "none")
 WANDB_MODES = ("offline", "online", "disabled")
 # Env ids make_env builds itself (gymnasium and dm-control ids are checked in their registries).
 LOCAL_ENV_IDS = ("doors", "doors-multimodal", "lane", "lane-multimodal", "goal-chain")
+# highway-env's tasks (the highway extra), built by ilrl.envs.highway.
+HIGHWAY_ENV_IDS = ("highway:racetrack-v0", "highway:racetrack-multimodal")
 
 # Types of keys whose default says too little (null) or too much (an int that may be fractional).
 # A type is one of "bool", "int", "number", "str", "list", "any", or a tuple of alternatives; a
@@ -113,7 +115,7 @@ TYPES: dict[str, Any] = {
 }
 # Keys that take null although their default is not null.
 NULLABLE = frozenset({"key_metric", "divergence_factor", "divergence_warmup", "max_grad_norm", "n_trajectories",
-                      "n_transitions"})
+                      "n_transitions", "policy_average_decay"})  # policy_average_decay=null: evaluate the policy itself
 
 
 def _at_least(low: float, *, strict: bool = False) -> tuple[Callable[[float], bool], str]:
@@ -386,11 +388,11 @@ def check_env_id(env_id) -> str:
         >>> check_env_id("doorz")
         Traceback (most recent call last):
         ...
-        ilrl.config.UnknownEnvError: unknown env id 'doorz' (did you mean 'doors'?); accepted forms: "doors", "doors-multimodal", "lane", "lane-multimodal", "goal-chain", "gym:<gymnasium id>" (e.g. "gym:Hopper-v5"), "dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")
+        ilrl.config.UnknownEnvError: unknown env id 'doorz' (did you mean 'doors'?); accepted forms: "doors", "doors-multimodal", "lane", "lane-multimodal", "goal-chain", "highway:racetrack-v0", "highway:racetrack-multimodal", "gym:<gymnasium id>" (e.g. "gym:Hopper-v5"), "dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")
     """
     if not isinstance(env_id, str):
         raise UnknownEnvError(f"an env id is a string, got {env_id!r}")
-    if env_id in LOCAL_ENV_IDS:
+    if env_id in LOCAL_ENV_IDS or env_id in HIGHWAY_ENV_IDS:
         return env_id
     if env_id.startswith("gym:") and len(env_id) > len("gym:"):
         _check_gym_id(env_id.removeprefix("gym:"), env_id)
@@ -398,7 +400,7 @@ def check_env_id(env_id) -> str:
     if env_id.startswith("dmc:"):
         _check_dmc_id(env_id)
         return env_id
-    suggestion = difflib.get_close_matches(env_id, LOCAL_ENV_IDS, n=1, cutoff=0.6)
+    suggestion = difflib.get_close_matches(env_id, LOCAL_ENV_IDS + HIGHWAY_ENV_IDS, n=1, cutoff=0.6)
     if not suggestion and _gym_knows(env_id):
         suggestion = [f"gym:{env_id}"]
     hint = f" (did you mean {suggestion[0]!r}?)" if suggestion else ""
@@ -406,7 +408,7 @@ def check_env_id(env_id) -> str:
 
 
 ACCEPTED_IDS = (
-    *(f'"{env_id}"' for env_id in LOCAL_ENV_IDS),
+    *(f'"{env_id}"' for env_id in LOCAL_ENV_IDS + HIGHWAY_ENV_IDS),
     '"gym:<gymnasium id>" (e.g. "gym:Hopper-v5")',
     '"dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")',
 )

@@ -25,6 +25,7 @@ DOOR = "door"  # int64 []: multi-modal Doors, the door index (0, 1, 2) the episo
 # Lane keeping (ilrl.envs.lane)
 POSE = "pose"  # float32 [4]: (x, y, heading, speed) of the car; for metrics and pictures, not for policies
 LANE = "lane"  # int64 []: multi-modal lane keeping, the episode's target lane (0 left, 1 right), hidden from policies
+ROAD_LANE = "road_lane"  # int64 []: highway-env's racetrack, the lane the car is on (0 left, 1 right); for metrics, not for policies
 
 # Multi-modal imitation (InfoGAIL)
 LATENT_CODE = "latent_code"  # float32 [code_dim]: the episode's latent code c (one-hot or continuous), fixed within an episode

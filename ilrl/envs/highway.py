@@ -28,7 +28,14 @@ lane), and it observes a dict of state, derivative and reference.
 - **the paper's score as reward** (:mod:`ilrl.evaluation.driving`): per step ``1.5 - 300 *
   collision - 10 * (p_offroad + p_wrong_lane)``, the kept lane being ``keep_lane`` ("right": the
   outer lane of highway-env's lane order, whose ids grow to the driver's right); an episode of
-  ``horizon`` steps scores at most ``1.5 * horizon``.
+  ``horizon`` steps scores at most ``1.5 * horizon``;
+- **the lane the car is on** (``info["road_lane"]``, 0 left, 1 right), for metrics: policies do
+  not observe it.
+
+``keep_lane=None`` is the two-style task of InfoGAIL (``make_env("highway:racetrack-multimodal")``,
+as ``lane-multimodal`` is on the straight road): either lane is fine (no wrong lane, so
+``p_wrong_lane`` is 0), and each episode starts on the centre line between the two lanes, so a
+driving style has to pick its lane.
 
 The expert (:class:`PurePursuitExpert`) reads the same road geometry.
 """
@@ -46,11 +53,12 @@ from tensordict import TensorDictBase
 from tensordict.nn import TensorDictModuleBase
 
 from ilrl.data import keys
-from ilrl.evaluation.driving import driving_score, road_area_fractions
+from ilrl.evaluation.driving import driving_score, lane_shares, road_area_fractions
 
 TASKS = ("racetrack-v0",)
 HORIZON = 200  # steps of 0.2 s: 400 m, a lap and a bit
-KEEP_LANES = ("right", "left")
+MULTIMODAL_HORIZON = 150  # the two-style task: the driving paper's InfoGAIL trajectories of 150 steps (300 m)
+KEEP_LANES = ("right", "left")  # and None: either lane (the two-style task)
 FEATURES = ("x", "y", "vx", "vy", "cos_h", "sin_h", "lat_off", "ang_off")
 OBS_X, OBS_Y, OBS_COS_H, OBS_SIN_H = 0, 1, 4, 5
 SPEED = 10.0  # m/s, the racetrack's speed limit, kept constant (steering only)
@@ -155,14 +163,16 @@ class HighwayDrivingEnv(gym.Env):
 
     Args:
         task: a highway-env id of :data:`TASKS` (``"racetrack-v0"``).
-        keep_lane: ``"right"`` (the paper's rule: the other lane is the wrong one) or ``"left"``.
+        keep_lane: ``"right"`` (the paper's rule: the other lane is the wrong one), ``"left"``, or
+            ``None``: either lane (no wrong lane; episodes start on the centre line between them).
         starts: lap fractions in [0, 1) to start from (one drawn per episode); ``None``: anywhere.
         start_jitter: (lateral metres, heading radians): the half-widths of the uniform start
-            offset from the kept lane's centre and heading.
+            offset from the kept lane's centre (the centre line with ``keep_lane=None``) and heading.
         config: highway-env config entries that override the task's.
 
     Reward: the score per step (high is good, 1.5 at most). ``info`` holds ``collision``,
-    ``p_offroad`` and ``p_wrong_lane``.
+    ``p_offroad``, ``p_wrong_lane`` and ``road_lane`` (the lane the car is on: 0 left, 1 right;
+    also at reset).
 
     Example:
         >>> env = HighwayDrivingEnv(starts=[0.5])
@@ -176,11 +186,12 @@ class HighwayDrivingEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, task: str = "racetrack-v0", *, keep_lane: str = "right", starts: Sequence[float] | None = None,
-                 start_jitter: tuple[float, float] = (1.0, 0.1), config: dict | None = None):
+    def __init__(self, task: str = "racetrack-v0", *, keep_lane: str | None = "right",
+                 starts: Sequence[float] | None = None, start_jitter: tuple[float, float] = (1.0, 0.1),
+                 config: dict | None = None):
         _require_highway_env()
-        if keep_lane not in KEEP_LANES:
-            raise ValueError(f"keep_lane must be one of {KEEP_LANES}, got {keep_lane!r}")
+        if keep_lane not in (*KEEP_LANES, None):
+            raise ValueError(f"keep_lane must be one of {KEEP_LANES} or None (either lane), got {keep_lane!r}")
         if starts is not None:
             starts = [float(u) for u in starts]
             if not starts or not all(0.0 <= u < 1.0 for u in starts):
@@ -204,12 +215,22 @@ class HighwayDrivingEnv(gym.Env):
         return self._env.unwrapped.vehicle
 
     def _observe(self) -> np.ndarray:
-        return np.asarray(self._env.unwrapped.observation_type.observe(), dtype=np.float32).reshape(-1)
+        """highway-env's ``Kinematics`` observation of the ego car (:data:`FEATURES`, absolute,
+        unnormalised), read from the vehicle directly: the env's own builds a pandas frame per
+        step, most of a step's cost (``tests/envs/test_highway.py`` checks that they agree)."""
+        vehicle = self.vehicle
+        _, lateral, angle = vehicle.lane_offset
+        return np.array([*vehicle.position, *vehicle.velocity, *vehicle.direction, lateral, angle], dtype=np.float32)
+
+    def _road_lane(self) -> int:
+        """The id of the lane the car is on (0 left, 1 right on the racetrack's two lanes)."""
+        return int(self.vehicle.lane_index[2])
 
     def _place(self, fraction: float) -> None:
-        """Put the ego car ``fraction`` of the lap along the kept lane, jittered."""
+        """Put the ego car ``fraction`` of the lap along the kept lane (with ``keep_lane=None``:
+        on the centre line, the left lane's right edge), jittered."""
         network = self.road.network
-        route = lap_route(network, self.keep_lane)
+        route = lap_route(network, self.keep_lane or "left")
         lengths = np.array([network.get_lane(index).length for index in route])
         distance = fraction * lengths.sum()
         segment = int(np.searchsorted(np.cumsum(lengths), distance, side="right"))
@@ -219,7 +240,8 @@ class HighwayDrivingEnv(gym.Env):
         lateral_jitter, heading_jitter = self.start_jitter
         rng = self.np_random
         vehicle = self.vehicle
-        vehicle.position = lane.position(longitudinal, rng.uniform(-lateral_jitter, lateral_jitter))
+        centre = lane.width_at(longitudinal) / 2 if self.keep_lane is None else 0.0
+        vehicle.position = lane.position(longitudinal, centre + rng.uniform(-lateral_jitter, lateral_jitter))
         vehicle.heading = lane.heading_at(longitudinal) + rng.uniform(-heading_jitter, heading_jitter)
         vehicle.speed = SPEED
         vehicle.lane_index = network.get_closest_lane_index(vehicle.position, vehicle.heading)
@@ -231,18 +253,27 @@ class HighwayDrivingEnv(gym.Env):
         self._env.reset(seed=int(self.np_random.integers(2**31)))
         fraction = self.np_random.choice(self.starts) if self.starts is not None else self.np_random.uniform()
         self._place(float(fraction))
-        return self._observe(), {}
+        return self._observe(), {keys.ROAD_LANE: self._road_lane()}
 
     def step(self, action):
-        _, _, terminated, truncated, _ = self._env.step(np.asarray(action, dtype=np.float32).reshape(1))
+        # highway-env's step (AbstractEnv.step) without its observation, reward and info, which
+        # this env computes itself: the same simulation at a fraction of the cost.
+        env = self._env.unwrapped
+        env.time += 1 / env.config["policy_frequency"]
+        env._simulate(np.asarray(action, dtype=np.float32).reshape(1))
+        terminated, truncated = env._is_terminated(), env._is_truncated()
         vehicle, network = self.vehicle, self.road.network
         collision = bool(vehicle.crashed or not vehicle.on_road)
         segment = vehicle.lane_index
         lanes = network.graph[segment[0]][segment[1]]
-        p_offroad, p_wrong_lane = road_area_fractions(lanes, kept_lane_id(network, segment, self.keep_lane),
-                                                 vehicle.position, vehicle.WIDTH)
+        if self.keep_lane is None:  # either lane: only leaving the road costs
+            p_offroad, p_wrong_lane = max(0.0, 1.0 - float(lane_shares(lanes, vehicle.position, vehicle.WIDTH).sum())), 0.0
+        else:
+            p_offroad, p_wrong_lane = road_area_fractions(lanes, kept_lane_id(network, segment, self.keep_lane),
+                                                         vehicle.position, vehicle.WIDTH)
         reward = driving_score(collision, p_offroad, p_wrong_lane)
-        info = {"collision": collision, "p_offroad": p_offroad, "p_wrong_lane": p_wrong_lane}
+        info = {"collision": collision, "p_offroad": p_offroad, "p_wrong_lane": p_wrong_lane,
+                keys.ROAD_LANE: self._road_lane()}
         return self._observe(), reward, bool(terminated or collision), bool(truncated), info
 
     def close(self):
@@ -256,7 +287,10 @@ class PurePursuitExpert(TensorDictModuleBase):
 
     Args:
         task: the highway-env task id (``"racetrack-v0"``).
-        keep_lane: ``"right"`` or ``"left"``: the driving style, which lane it keeps.
+        keep_lane: ``"right"`` or ``"left"``: the driving style, which lane it keeps; or a sequence
+            of them, one style per sub-env: row ``b`` of the batch's leading dimension keeps
+            ``keep_lane[b % len(keep_lane)]`` (``("left", "right")``: the two-style demonstrations
+            of ``highway:racetrack-multimodal``, alternating by episode).
         lookahead: metres ahead of the car's projection on the lane where it aims.
 
     Reads raw ``observation`` [..., 8] (wrap it in :class:`ilrl.collectors.RawObservationExpert`
@@ -270,25 +304,29 @@ class PurePursuitExpert(TensorDictModuleBase):
         True
     """
 
-    def __init__(self, task: str = "racetrack-v0", keep_lane: str = "right", lookahead: float = 8.0):
+    def __init__(self, task: str = "racetrack-v0", keep_lane: str | Sequence[str] = "right", lookahead: float = 8.0):
         super().__init__()
-        if keep_lane not in KEEP_LANES:
-            raise ValueError(f"keep_lane must be one of {KEEP_LANES}, got {keep_lane!r}")
+        styles = [keep_lane] if isinstance(keep_lane, str) else list(keep_lane)
+        if not styles or any(style not in KEEP_LANES for style in styles):
+            raise ValueError(f"keep_lane must be one of {KEEP_LANES} or a non-empty sequence of them, got {keep_lane!r}")
         if lookahead <= 0:
             raise ValueError(f"lookahead must be positive, got {lookahead}")
-        env = HighwayDrivingEnv(task, keep_lane=keep_lane)
+        env = HighwayDrivingEnv(task, keep_lane=styles[0])
         env.reset(seed=0)
         self.network, self.wheelbase = env.road.network, float(env.vehicle.LENGTH)
         env.close()
-        self.keep_lane, self.lookahead = keep_lane, float(lookahead)
+        self.keep_lane, self.styles, self.lookahead = keep_lane, styles, float(lookahead)
         self.in_keys, self.out_keys = [keys.OBSERVATION], [keys.ACTION]
 
     @torch.no_grad()
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
         obs = tensordict.get(keys.OBSERVATION)
         flat = obs.reshape(-1, obs.shape[-1]).double().cpu().numpy()
+        # The style of each flat row: that of its index along the leading batch dimension.
+        rows_per_lead = flat.shape[0] // obs.shape[0] if obs.dim() > 1 else 1
+        styles = [self.styles[(index // rows_per_lead) % len(self.styles)] for index in range(flat.shape[0])]
         steer = [pure_pursuit_steering(self.network, row[[OBS_X, OBS_Y]], math.atan2(row[OBS_SIN_H], row[OBS_COS_H]),
-                                       self.keep_lane, self.lookahead, self.wheelbase) for row in flat]
+                                       style, self.lookahead, self.wheelbase) for row, style in zip(flat, styles)]
         action = torch.tensor(steer, dtype=torch.float32).div(STEERING_RANGE).clamp(-1.0, 1.0)
         tensordict.set(keys.ACTION, action.reshape(*obs.shape[:-1], 1).to(obs.device))
         return tensordict

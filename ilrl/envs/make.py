@@ -12,6 +12,9 @@ Accepted ids:
 - ``"highway:racetrack-v0"``: lane keeping with continuous steering on highway-env's racetrack, scored
   by the driving paper's metric (:class:`ilrl.envs.highway.HighwayDrivingEnv`; the ``highway`` extra;
   200 steps unless ``max_episode_steps`` says otherwise; ``keep_lane``, ``starts``, ``start_jitter``);
+  ``"highway:racetrack-multimodal"``: its two-style task (``keep_lane=None``: either lane, starts on
+  the centre line; 150 steps), as ``"lane-multimodal"`` is on the straight road. Both write
+  ``road_lane``, the lane the car is on (for metrics);
 - ``"gym:<id>"``: a gymnasium environment, e.g. ``gym:Hopper-v5``, ``gym:HalfCheetah-v5``;
 - ``"dmc:<domain>-<task>"``: a dm-control suite task, e.g. ``dmc:cheetah-run``, ``dmc:walker-walk``.
 
@@ -50,6 +53,7 @@ from torchrl.envs import (
     TransformedEnv,
 )
 
+from ilrl.data import keys
 from ilrl.data.normalize import ObservationNormalizer
 from ilrl.envs.doors import HORIZON, DoorsEnv
 from ilrl.envs.goal_chain import GoalChainEnv
@@ -63,6 +67,7 @@ ACCEPTED_IDS = (
     '"lane-multimodal"',
     '"goal-chain"',
     '"highway:racetrack-v0"',
+    '"highway:racetrack-multimodal"',
     '"gym:<gymnasium id>" (e.g. "gym:Hopper-v5")',
     '"dmc:<domain>-<task>" (e.g. "dmc:cheetah-run")',
 )
@@ -84,7 +89,7 @@ def make_env(
 
     Args:
         env_id: ``"doors"``, ``"doors-multimodal"``, ``"lane"``, ``"lane-multimodal"``, ``"goal-chain"``,
-            ``"highway:racetrack-v0"``, ``"gym:<id>"``
+            ``"highway:racetrack-v0"``, ``"highway:racetrack-multimodal"``, ``"gym:<id>"``
             or ``"dmc:<domain>-<task>"``.
         num_envs: simulators stepped together; the env's batch size is ``[num_envs]``.
         seed: passed to ``env.set_seed`` (gym and dm-control sub-env ``i`` gets ``seed + i``).
@@ -206,8 +211,11 @@ def _make_gym(name, num_envs, device, max_episode_steps, from_pixels, lean, kwar
 
 
 def _make_highway(task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:
-    from ilrl.envs.highway import HORIZON, TASKS, HighwayDrivingEnv  # here: highway-env is an optional extra
+    from ilrl.envs.highway import HORIZON, MULTIMODAL_HORIZON, TASKS, HighwayDrivingEnv  # an optional extra
 
+    horizon = HORIZON
+    if task == "racetrack-multimodal":  # the two-style task: either lane, from the centre line
+        task, horizon, kwargs = "racetrack-v0", MULTIMODAL_HORIZON, {"keep_lane": None, **kwargs}
     if task not in TASKS:
         raise ValueError(f"unknown env id 'highway:{task}'; accepted forms: {', '.join(ACCEPTED_IDS)}")
     if from_pixels:
@@ -215,8 +223,9 @@ def _make_highway(task, num_envs, device, max_episode_steps, from_pixels, lean, 
     vector = sync_vector_env(partial(HighwayDrivingEnv, task, **kwargs), num_envs)
     from ilrl.fast.envs import LeanTransformedEnv  # here: ilrl.fast.envs reads ilrl.envs.vector as it loads
 
-    horizon = HORIZON if max_episode_steps is None else max_episode_steps
-    return (LeanTransformedEnv if lean else TransformedEnv)(VectorGymEnv(vector, horizon, device=device))
+    horizon = horizon if max_episode_steps is None else max_episode_steps
+    env = VectorGymEnv(vector, horizon, device=device, info_keys={keys.ROAD_LANE: torch.int64})
+    return (LeanTransformedEnv if lean else TransformedEnv)(env)
 
 
 def _make_dmc(domain, task, num_envs, device, max_episode_steps, from_pixels, lean, kwargs) -> TransformedEnv:

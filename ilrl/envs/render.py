@@ -204,8 +204,11 @@ def render_doors_paths(rollout: TensorDictBase, path: str | Path, *, title: str 
 def render_code_rollouts(rollouts: list[TensorDictBase], folder: str | Path, *, prefix: str = "code") -> list[Path]:
     """One PNG per latent code (``rollouts[k]``: code k's rollout, as
     :func:`ilrl.evaluation.evaluate_modes` keeps them): Doors paths or lane paths, by what the
-    rollout holds."""
+    rollout holds (``position`` or ``pose``); none (an empty list) for a rollout with neither,
+    e.g. highway-env's racetrack."""
     folder = Path(folder)
+    if keys.POSITION not in rollouts[0].keys() and keys.POSE not in rollouts[0].keys():
+        return []
     draw = render_doors_paths if keys.POSITION in rollouts[0].keys() else render_lane
     return [draw(rollout, folder / f"{prefix}{code}.png", title=f"latent code {code}")
             for code, rollout in enumerate(rollouts)]

@@ -22,7 +22,7 @@ episode is never replaced by the first one of the next.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import gymnasium as gym
 import numpy as np
@@ -143,6 +143,9 @@ class VectorGymEnv(EnvBase):
         step_sub_envs: for a ``SyncVectorEnv``, call its sub-envs' ``step`` directly (the same calls
             in the same order, without merging their info dicts, which ``_step`` drops); ``False``
             goes through ``SyncVectorEnv.step``, for comparison (``benchmarks/collection_throughput.py``).
+        info_keys: sub-env ``info`` entries (one scalar each, at every step and reset) written as
+            TensorDict entries of that name and dtype, e.g. ``{"road_lane": torch.int64}`` (the
+            lane the car is on, :mod:`ilrl.envs.highway`); the rest of ``info`` is dropped.
 
     Example:
         >>> env = VectorGymEnv(sync_vector_env(lambda: gym.make("Pendulum-v1"), 3), max_episode_steps=5)
@@ -153,7 +156,8 @@ class VectorGymEnv(EnvBase):
     """
 
     def __init__(self, vector_env: gym.vector.VectorEnv, max_episode_steps: int | None = None,
-                 device: str | torch.device | None = None, step_sub_envs: bool = True):
+                 device: str | torch.device | None = None, step_sub_envs: bool = True,
+                 info_keys: Mapping[str, torch.dtype] | None = None):
         if getattr(vector_env, "autoreset_mode", None) != gym.vector.AutoresetMode.DISABLED:
             raise ValueError("VectorGymEnv needs a vector env with autoreset_mode=AutoresetMode.DISABLED "
                              "(sync_vector_env builds one): TorchRL resets finished sub-envs itself")
@@ -163,12 +167,14 @@ class VectorGymEnv(EnvBase):
         n = vector_env.num_envs
         super().__init__(batch_size=torch.Size([n]), device=device)
         self.vector_env, self.max_episode_steps = vector_env, max_episode_steps
+        self.info_keys = dict(info_keys or {})
         obs_shape = (n, *vector_env.single_observation_space.shape)
         action_space = vector_env.single_action_space
         limit = torch.iinfo(torch.int64).max if max_episode_steps is None else max_episode_steps
         self.observation_spec = Composite(
             {keys.OBSERVATION: Unbounded(shape=obs_shape, dtype=torch.float32, device=device),
-             keys.STEP_COUNT: Bounded(0, limit, shape=(n, 1), dtype=torch.int64, device=device)},
+             keys.STEP_COUNT: Bounded(0, limit, shape=(n, 1), dtype=torch.int64, device=device),
+             **{key: Unbounded(shape=(n,), dtype=dtype, device=device) for key, dtype in self.info_keys.items()}},
             shape=(n,), device=device)
         low = torch.as_tensor(action_space.low, dtype=torch.float32).expand(n, *action_space.shape)
         high = torch.as_tensor(action_space.high, dtype=torch.float32).expand(n, *action_space.shape)
@@ -199,22 +205,29 @@ class VectorGymEnv(EnvBase):
         mask = None if tensordict is None else tensordict.get("_reset", None)
         options = {} if mask is None else {"options": {"reset_mask": mask.reshape(-1).cpu().numpy()}}
         seed, self._seed = self._seed, None
-        observation, _ = self.vector_env.reset(seed=seed, **options)
+        observation, info = self.vector_env.reset(seed=seed, **options)
         step_count = self._zeros(torch.int64)
         if mask is not None and tensordict.get(keys.STEP_COUNT, None) is not None:
             step_count = torch.where(mask.reshape(-1, 1), step_count, tensordict.get(keys.STEP_COUNT))
         false = self._zeros(torch.bool)
-        return TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32), keys.STEP_COUNT: step_count,
-                           keys.DONE: false, keys.TERMINATED: false.clone(), keys.TRUNCATED: false.clone()},
-                          batch_size=self.batch_size, device=self.device)
+        out = TensorDict({keys.OBSERVATION: self._tensor(observation, torch.float32), keys.STEP_COUNT: step_count,
+                          keys.DONE: false, keys.TERMINATED: false.clone(), keys.TRUNCATED: false.clone()},
+                         batch_size=self.batch_size, device=self.device)
+        for key, dtype in self.info_keys.items():
+            # The vector env's merged info: values where a sub-env reset, "_<key>" marks which did.
+            value = self._tensor(info[key], dtype).reshape(-1)
+            if mask is not None and tensordict.get(key, None) is not None:
+                value = torch.where(self._tensor(info[f"_{key}"], torch.bool).reshape(-1), value, tensordict.get(key))
+            out.set(key, value)
+        return out
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         # detach: an actor called outside no_grad (env.rollout(n, actor)) returns actions requiring grad
         action = tensordict.get(keys.ACTION).detach().cpu().numpy()
         if self._sub_envs is None:
-            observation, reward, terminated, truncated, _ = self.vector_env.step(action)
+            observation, reward, terminated, truncated, info = self.vector_env.step(action)
         else:
-            observation, reward, terminated, truncated = self._step_sub_envs(action)
+            observation, reward, terminated, truncated, info = self._step_sub_envs(action)
         previous = tensordict.get(keys.STEP_COUNT, None)  # absent in a hand-built TensorDict: a fresh episode
         step_count = (self._zeros(torch.int64) if previous is None else previous) + 1
         terminated = self._tensor(terminated, torch.bool).reshape(-1, 1)
@@ -227,18 +240,22 @@ class VectorGymEnv(EnvBase):
             {keys.OBSERVATION: self._tensor(observation, torch.float32),
              keys.REWARD: self._tensor(reward, torch.float32).reshape(-1, 1),
              keys.STEP_COUNT: step_count, keys.DONE: terminated | truncated,
-             keys.TERMINATED: terminated, keys.TRUNCATED: truncated},
+             keys.TERMINATED: terminated, keys.TRUNCATED: truncated,
+             **{key: self._tensor(info[key], dtype).reshape(-1) for key, dtype in self.info_keys.items()}},
             batch_size=self.batch_size, device=self.device)
 
-    def _step_sub_envs(self, action: np.ndarray) -> tuple[np.ndarray, ...]:
-        """``SyncVectorEnv.step`` without the infos: fresh arrays each step, since the tensors
-        made from them may share their memory."""
+    def _step_sub_envs(self, action: np.ndarray) -> tuple:
+        """``SyncVectorEnv.step`` without merging the infos (only ``info_keys`` are kept, one
+        array each): fresh arrays each step, since the tensors made from them may share their memory."""
         n = len(self._sub_envs)
         observation = np.empty((n, *self._observation_shape), dtype=self._observation_dtype)
         reward, terminated, truncated = np.empty(n), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+        kept = {key: [None] * n for key in self.info_keys}
         for i, env in enumerate(self._sub_envs):
-            observation[i], reward[i], terminated[i], truncated[i], _ = env.step(action[i])
-        return observation, reward, terminated, truncated
+            observation[i], reward[i], terminated[i], truncated[i], info = env.step(action[i])
+            for key, values in kept.items():
+                values[i] = info[key]
+        return observation, reward, terminated, truncated, kept
 
     def _set_seed(self, seed: int | None) -> None:
         # As GymWrapper: the seed reaches gymnasium with the next reset, which restarts every sub-env.

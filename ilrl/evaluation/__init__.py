@@ -21,7 +21,7 @@ from ilrl.envs.make import base_env
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation.doors import doors_door_modes, doors_eval_env, doors_reference_returns
 from ilrl.evaluation.driving import driving_score, lane_shares, road_area_fractions
-from ilrl.evaluation.lane import lane_step_modes
+from ilrl.evaluation.lane import lane_step_modes, road_lane_modes
 from ilrl.evaluation.rollouts import UniformRandomPolicy, episode_quotas, rollout_returns
 
 __all__ = [
@@ -45,6 +45,7 @@ __all__ = [
     "ranking_auc",
     "reward_correlation",
     "road_area_fractions",
+    "road_lane_modes",
     "rollout_returns",
 ]
 
@@ -284,7 +285,8 @@ def evaluate_modes(
 
 
 # Multi-modal env ids: how a rollout's mode is read, and how many modes there are.
-MODES = {"doors-multimodal": (doors_door_modes, 3), "lane-multimodal": (lane_step_modes, 2)}
+MODES = {"doors-multimodal": (doors_door_modes, 3), "lane-multimodal": (lane_step_modes, 2),
+         "highway:racetrack-multimodal": (road_lane_modes, 2)}
 
 
 def evaluate_with_modes(policy: TensorDictModuleBase, env: EnvBase, env_id: str, n_episodes: int | None = None, *,
@@ -296,7 +298,8 @@ def evaluate_with_modes(policy: TensorDictModuleBase, env: EnvBase, env_id: str,
     metrics = evaluate(policy, env, n_episodes, **reference)
     if env_id in MODES:
         mode_fn, n_modes = MODES[env_id]
-        steps = getattr(base_env(env), "horizon", None)
+        base = base_env(env)  # the episode length: Lane's horizon, a gymnasium vector env's time limit
+        steps = getattr(base, "horizon", None) or getattr(base, "max_episode_steps", None)
         metrics.update(evaluate_modes(policy, env, mode_fn, n_modes, steps=steps, threshold=threshold,
                                       keep_rollouts=keep_rollouts))
     return metrics

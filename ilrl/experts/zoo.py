@@ -24,6 +24,7 @@ from tensordict.nn import TensorDictModuleBase
 from ilrl.data import keys
 from ilrl.envs.doors import SIZE, DoorsEnv, DoorsExpert
 from ilrl.envs.goal_chain import GoalChainExpert
+from ilrl.envs.highway import PurePursuitExpert
 from ilrl.envs.lane import LaneExpert
 from ilrl.modules.from_config import actor_from_config, deterministic_actor_from_config
 
@@ -37,8 +38,11 @@ SCRIPTED = {
     "lane": LaneExpert,  # the right-lane driver (the driving paper's lane keeping)
     "lane-multimodal": lambda: LaneExpert(lane=None),  # follows the episode's "lane"
     "goal-chain": GoalChainExpert,  # full speed to the goal (terminates early, on purpose)
+    # the left- and the right-lane driver by sub-env, so by episode (the highway extra)
+    "highway:racetrack-multimodal": lambda: PurePursuitExpert(keep_lane=("left", "right")),
 }
 LANE_DEMOS = 50  # trajectories in the scripted lane-keeping demonstration sets
+RACETRACK_DEMOS = 30  # the two-style racetrack set: the driving paper's 30 InfoGAIL trajectories
 LANE_DEMO_SEED = 1000  # the env seed of those sets, apart from the seeds that runs use (0, 1, ...)
 
 
@@ -255,7 +259,8 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
 
     Args:
         env_id: an id of :func:`shipped_envs` (scripted: ``doors``, ``doors-multimodal``, ``lane``,
-            ``lane-multimodal``, ``goal-chain``; shipped: ``gym:...`` and ``dmc:...`` ids).
+            ``lane-multimodal``, ``goal-chain``, ``highway:racetrack-multimodal``; shipped:
+            ``gym:...`` and ``dmc:...`` ids).
         n_trajectories: keep only the first that many episodes (by episode id); ``None``: all.
         quality: ``"expert"``, or a snapshot (``"snapshot1"``, ...: weaker policies saved during
             the expert's training) of a shipped env; scripted envs have ``"expert"`` only.
@@ -282,7 +287,10 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
     with ``door`` kept. On ``lane``: 50 (or ``n_trajectories``) episodes of the right-lane driver,
     150 steps each (env seed 1000); on ``lane-multimodal`` the target lane alternates left, right,
     ... by episode, so any prefix holds both styles (``lane`` kept for metrics, hidden from the
-    learner). On ``goal-chain``: 50 (or ``n_trajectories``) episodes of the full-speed expert, each
+    learner). On ``highway:racetrack-multimodal`` (the ``highway`` extra): 30 (or
+    ``n_trajectories``) episodes of 150 steps from anywhere on the lap (env seed 1000), the
+    left-lane pure-pursuit driver on even episodes and the right-lane one on odd ones (``road_lane``
+    kept for metrics). On ``goal-chain``: 50 (or ``n_trajectories``) episodes of the full-speed expert, each
     ending at the goal (terminated) after 17 or 18 steps (env seed 1000).
 
     The gym and dm-control sets are read from ``ilrl/experts/zoo/<env>/demos/<quality>/`` and
@@ -327,15 +335,19 @@ def expert_demonstrations(env_id: str, n_trajectories: int | None = None, *, qua
         door = torch.arange(width) // (SIZE * multimodal_doors_per_start)
         start = TensorDict({keys.START_COLUMN: torch.arange(width) % SIZE, keys.DOOR: door}, [width])
         buffer = collect_demonstrations(env, DoorsExpert(door="from_env"), width, reset_tensordict=start, env_name=env_id)
-    elif env_id in ("lane", "lane-multimodal", "goal-chain"):
+    elif env_id in ("lane", "lane-multimodal", "goal-chain", "highway:racetrack-multimodal"):
         from ilrl.envs import make_env
 
-        width = max(n_trajectories or 0, LANE_DEMOS)
+        if env_id.startswith("highway:"):  # sub-env i is seeded seed + i: a smaller set is the larger one's prefix
+            width = n_trajectories or RACETRACK_DEMOS
+        else:  # one generator for the batch: always the whole set, then its prefix
+            width = max(n_trajectories or 0, LANE_DEMOS)
         env = make_env(env_id, num_envs=width, seed=LANE_DEMO_SEED)
         reset = None
         if env_id == "lane-multimodal":
             reset = TensorDict({keys.LANE: torch.arange(width) % 2}, [width])
         buffer = collect_demonstrations(env, SCRIPTED[env_id](), width, reset_tensordict=reset, env_name=env_id)
+        env.close()
     else:
         from ilrl.data import load_demonstrations
 

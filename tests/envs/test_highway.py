@@ -4,6 +4,7 @@ score, the driving paper's score on constructed states, held-out starts."""
 import numpy as np
 import pytest
 import torch
+from tensordict.nn import TensorDictModuleBase
 
 pytest.importorskip("highway_env")
 
@@ -114,3 +115,77 @@ def test_dagger_table_smoke(tmp_path, monkeypatch, capsys):
     assert [int(row["trajectories"]) for row in rows[:2]] == [2, 4]
     assert float(rows[2]["score_mean"]) == pytest.approx(15.0)
     assert "| BC (2) | DAgger 1 (4) | expert |" in capsys.readouterr().out
+
+
+def test_observation_is_highway_envs_own():
+    """The observation read from the vehicle is highway-env's Kinematics observation, bit for bit,
+    along a drive that changes lanes and curves."""
+    env = HighwayDrivingEnv(starts=[0.3])
+    env.reset(seed=0)
+    for step in range(60):
+        obs, *_ = env.step(np.array([0.05 if step < 30 else -0.05], dtype=np.float32))
+        own = np.asarray(env._env.unwrapped.observation_type.observe(), dtype=np.float32).reshape(-1)
+        np.testing.assert_array_equal(obs, own)
+
+
+def test_two_style_racetrack():
+    """``highway:racetrack-multimodal``: either lane scores 1.5 per step, episodes start on the
+    centre line and last 150 steps, ``road_lane`` says which lane the car is on; its demonstrations
+    alternate the left- and the right-lane driver by episode."""
+    from ilrl.experts import expert_demonstrations, load_expert
+
+    env = make_env("highway:racetrack-multimodal", num_envs=2, seed=0)
+    start = env.reset()
+    assert start["observation"][:, 6].abs().gt(1.0).all()  # about half a lane (2.5 m) from either lane's centre
+    expert = PurePursuitExpert(keep_lane=("left", "right"))
+    rollout = env.rollout(150, expert, tensordict=start, auto_reset=False, break_when_any_done=False)
+    assert rollout["next", "truncated"][:, -1].all() and rollout.shape == (2, 150)
+    assert rollout["next", "road_lane"][:, 10:].eq(torch.tensor([[0], [1]])).all()
+    assert rollout["next", "reward"][:, 10:].eq(1.5).all()
+    assert type(load_expert("highway:racetrack-multimodal")).__name__ == "PurePursuitExpert"
+    demos = expert_demonstrations("highway:racetrack-multimodal", n_trajectories=4)[:]
+    lanes = [demos["next", "road_lane"][demos["episode"] == episode][10:].float().mean().item() for episode in range(4)]
+    assert lanes == [0.0, 1.0, 0.0, 1.0] and len(demos) == 4 * 150
+    with pytest.raises(ValueError, match="keep_lane"):
+        PurePursuitExpert(keep_lane=("left", "middle"))
+
+
+def test_road_lane_follows_partial_resets():
+    """A sub-env reset alone gets its own ``road_lane``; the others keep theirs."""
+    env = make_env("highway:racetrack-multimodal", num_envs=2, seed=0, max_episode_steps=3)
+    rollout = env.rollout(5, PurePursuitExpert(keep_lane="right"), break_when_any_done=False)
+    assert rollout["road_lane"].shape == (2, 5) and rollout["road_lane"].dtype == torch.int64
+    assert rollout["next", "road_lane"][:, 1].eq(1).all()
+
+
+class CodeToRacetrackLane(TensorDictModuleBase):
+    """Code 0 keeps the left lane, code 1 the right one (the two pure-pursuit drivers)."""
+
+    in_keys = ["observation", "latent_code"]
+    out_keys = ["action"]
+
+    def __init__(self):
+        super().__init__()
+        self.experts = [PurePursuitExpert(keep_lane="left"), PurePursuitExpert(keep_lane="right")]
+
+    def forward(self, td):
+        right = td["latent_code"].argmax(-1, keepdim=True).bool()
+        actions = [expert(td.clone())["action"] for expert in self.experts]
+        return td.set("action", torch.where(right, actions[1], actions[0]))
+
+
+def test_per_code_lane_keeping_on_the_racetrack():
+    """The per-code lane metric of ``highway:racetrack-multimodal``: the share of each code's steps
+    in each lane; a driver that follows its code keeps two lanes, one that ignores it keeps one."""
+    from ilrl.envs.transforms import LatentCodeTransform
+    from ilrl.evaluation import MODES, evaluate_with_modes
+
+    env = make_env("highway:racetrack-multimodal", num_envs=2, seed=0, max_episode_steps=20)
+    env.append_transform(LatentCodeTransform(2, seed=0))
+    styles = evaluate_with_modes(CodeToRacetrackLane(), env, "highway:racetrack-multimodal", 2)
+    assert styles["modes_recovered"] == 2 and styles["assignment"] == [0, 1]
+    assert styles["mode_share"][0][0] > 0.9 and styles["mode_share"][1][1] > 0.9
+    assert styles["return_per_code"] == pytest.approx([30.0, 30.0], abs=0.5)  # either lane scores 1.5 a step
+    ignores = evaluate_with_modes(PurePursuitExpert(keep_lane="right"), env, "highway:racetrack-multimodal", 2)
+    assert ignores["modes_recovered"] == 1 and ignores["mode_share"][0] == ignores["mode_share"][1]
+    assert MODES["highway:racetrack-multimodal"][1] == 2
