@@ -35,7 +35,10 @@ lane), and it observes a dict of state, derivative and reference.
 ``keep_lane=None`` is the two-style task of InfoGAIL (``make_env("highway:racetrack-multimodal")``,
 as ``lane-multimodal`` is on the straight road): either lane is fine (no wrong lane, so
 ``p_wrong_lane`` is 0), and each episode starts on the centre line between the two lanes, so a
-driving style has to pick its lane.
+driving style has to pick its lane. That task also observes ``road_off`` (``road_offset=True``),
+the car's lateral offset from the road's centre line (m, positive towards the right lane), as the
+straight road's observation holds the distances to its centre line: ``lat_off`` is measured from
+the *nearest* lane's centre, so in it the two lanes look alike.
 
 The expert (:class:`PurePursuitExpert`) reads the same road geometry.
 """
@@ -60,6 +63,7 @@ HORIZON = 200  # steps of 0.2 s: 400 m, a lap and a bit
 MULTIMODAL_HORIZON = 150  # the two-style task: the driving paper's InfoGAIL trajectories of 150 steps (300 m)
 KEEP_LANES = ("right", "left")  # and None: either lane (the two-style task)
 FEATURES = ("x", "y", "vx", "vy", "cos_h", "sin_h", "lat_off", "ang_off")
+ROAD_OFFSET = "road_off"  # the two-style task's ninth feature: lateral offset from the road's centre line
 OBS_X, OBS_Y, OBS_COS_H, OBS_SIN_H = 0, 1, 4, 5
 SPEED = 10.0  # m/s, the racetrack's speed limit, kept constant (steering only)
 STEERING_RANGE = math.pi / 4  # rad at |action| = 1 (highway-env's ContinuousAction default)
@@ -169,6 +173,8 @@ class HighwayDrivingEnv(gym.Env):
         start_jitter: (lateral metres, heading radians): the half-widths of the uniform start
             offset from the kept lane's centre (the centre line with ``keep_lane=None``) and heading.
         config: highway-env config entries that override the task's.
+        road_offset: also observe ``road_off`` (a ninth feature): the lateral offset from the road's
+            centre line, the left lane's right edge (m, positive towards the right lane).
 
     Reward: the score per step (high is good, 1.5 at most). ``info`` holds ``collision``,
     ``p_offroad``, ``p_wrong_lane`` and ``road_lane`` (the lane the car is on: 0 left, 1 right;
@@ -188,7 +194,7 @@ class HighwayDrivingEnv(gym.Env):
 
     def __init__(self, task: str = "racetrack-v0", *, keep_lane: str | None = "right",
                  starts: Sequence[float] | None = None, start_jitter: tuple[float, float] = (1.0, 0.1),
-                 config: dict | None = None):
+                 config: dict | None = None, road_offset: bool = False):
         _require_highway_env()
         if keep_lane not in (*KEEP_LANES, None):
             raise ValueError(f"keep_lane must be one of {KEEP_LANES} or None (either lane), got {keep_lane!r}")
@@ -198,12 +204,13 @@ class HighwayDrivingEnv(gym.Env):
                 raise ValueError(f"starts must be a non-empty list of lap fractions in [0, 1), got {starts}")
         if len(start_jitter) != 2 or min(start_jitter) < 0:
             raise ValueError(f"start_jitter must be two non-negative numbers (metres, radians), got {start_jitter}")
-        self.task, self.keep_lane, self.starts = task, keep_lane, starts
+        self.task, self.keep_lane, self.starts, self.road_offset = task, keep_lane, starts, bool(road_offset)
         self.start_jitter = tuple(float(j) for j in start_jitter)
         with warnings.catch_warnings():  # racetrack-v1 differs only in how traffic perceives neighbour lanes
             warnings.filterwarnings("ignore", message=".*is out of date.*")
             self._env = gym.make(task, config={**task_config(task), **(config or {})})
-        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(len(FEATURES),), dtype=np.float32)
+        width = len(FEATURES) + int(self.road_offset)
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(width,), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
 
     @property
@@ -220,7 +227,13 @@ class HighwayDrivingEnv(gym.Env):
         step, most of a step's cost (``tests/envs/test_highway.py`` checks that they agree)."""
         vehicle = self.vehicle
         _, lateral, angle = vehicle.lane_offset
-        return np.array([*vehicle.position, *vehicle.velocity, *vehicle.direction, lateral, angle], dtype=np.float32)
+        features = [*vehicle.position, *vehicle.velocity, *vehicle.direction, lateral, angle]
+        if self.road_offset:
+            segment = vehicle.lane_index
+            left = self.road.network.get_lane((segment[0], segment[1], 0))
+            longitudinal, lateral_from_left = left.local_coordinates(vehicle.position)
+            features.append(lateral_from_left - left.width_at(longitudinal) / 2)
+        return np.array(features, dtype=np.float32)
 
     def _road_lane(self) -> int:
         """The id of the lane the car is on (0 left, 1 right on the racetrack's two lanes)."""

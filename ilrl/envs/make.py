@@ -13,7 +13,8 @@ Accepted ids:
   by the driving paper's metric (:class:`ilrl.envs.highway.HighwayDrivingEnv`; the ``highway`` extra;
   200 steps unless ``max_episode_steps`` says otherwise; ``keep_lane``, ``starts``, ``start_jitter``);
   ``"highway:racetrack-multimodal"``: its two-style task (``keep_lane=None``: either lane, starts on
-  the centre line; 150 steps), as ``"lane-multimodal"`` is on the straight road. Both write
+  the centre line; 150 steps; ``road_offset=True``: a ninth feature, the offset from the road's
+  centre line), as ``"lane-multimodal"`` is on the straight road. Both write
   ``road_lane``, the lane the car is on (for metrics);
 - ``"gym:<id>"``: a gymnasium environment, e.g. ``gym:Hopper-v5``, ``gym:HalfCheetah-v5``;
 - ``"dmc:<domain>-<task>"``: a dm-control suite task, e.g. ``dmc:cheetah-run``, ``dmc:walker-walk``.
@@ -215,7 +216,7 @@ def _make_highway(task, num_envs, device, max_episode_steps, from_pixels, lean, 
 
     horizon = HORIZON
     if task == "racetrack-multimodal":  # the two-style task: either lane, from the centre line
-        task, horizon, kwargs = "racetrack-v0", MULTIMODAL_HORIZON, {"keep_lane": None, **kwargs}
+        task, horizon, kwargs = "racetrack-v0", MULTIMODAL_HORIZON, {"keep_lane": None, "road_offset": True, **kwargs}
     if task not in TASKS:
         raise ValueError(f"unknown env id 'highway:{task}'; accepted forms: {', '.join(ACCEPTED_IDS)}")
     if from_pixels:

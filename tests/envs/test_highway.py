@@ -136,11 +136,15 @@ def test_two_style_racetrack():
 
     env = make_env("highway:racetrack-multimodal", num_envs=2, seed=0)
     start = env.reset()
+    assert start["observation"].shape == (2, 9)  # the kinematics, then road_off: the offset from the centre line
     assert start["observation"][:, 6].abs().gt(1.0).all()  # about half a lane (2.5 m) from either lane's centre
+    assert start["observation"][:, 8].abs().le(1.0 + 1e-6).all()  # on the centre line, jittered by 1 m at most
     expert = PurePursuitExpert(keep_lane=("left", "right"))
     rollout = env.rollout(150, expert, tensordict=start, auto_reset=False, break_when_any_done=False)
     assert rollout["next", "truncated"][:, -1].all() and rollout.shape == (2, 150)
     assert rollout["next", "road_lane"][:, 10:].eq(torch.tensor([[0], [1]])).all()
+    torch.testing.assert_close(rollout["next", "observation"][:, 10:, 8].mean(1), torch.tensor([-2.5, 2.5]), atol=0.5,
+                               rtol=0)  # each lane's centre, half a 5 m lane from the centre line
     assert rollout["next", "reward"][:, 10:].eq(1.5).all()
     assert type(load_expert("highway:racetrack-multimodal")).__name__ == "PurePursuitExpert"
     demos = expert_demonstrations("highway:racetrack-multimodal", n_trajectories=4)[:]
