@@ -11,7 +11,12 @@ from ilrl.modules.discriminators import (
     make_discriminator,
 )
 from ilrl.modules.doors import DoorsEgocentricEncoder, make_doors_encoder
-from ilrl.modules.from_config import actor_from_config, deterministic_actor_from_config, encoder_from_config
+from ilrl.modules.from_config import (
+    SelectFeatures,
+    actor_from_config,
+    deterministic_actor_from_config,
+    encoder_from_config,
+)
 from ilrl.modules.posteriors import make_clean_action_posterior, make_posterior
 
 __all__ = [
@@ -21,6 +26,7 @@ __all__ = [
     "make_clean_action_posterior",
     "make_discriminator",
     "DoorsEgocentricEncoder",
+    "SelectFeatures",
     "actor_distribution",
     "actor_from_config",
     "deterministic_actor_from_config",

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import torch
 from torch import nn
 from torchrl.envs import EnvBase
 
@@ -17,11 +18,35 @@ from ilrl.modules.actors import make_actor, make_deterministic_actor
 from ilrl.modules.doors import make_doors_encoder
 
 
+class SelectFeatures(nn.Module):
+    """The observation's features at ``indices`` alone (``out_features`` of them): a network that
+    reads only part of a flat observation. Why: InfoGAIL's posterior reading only the car's position
+    (``posterior.features=[0,1]`` on highway-env's racetrack) pays for codes that drive in different
+    places, not for codes told apart by a small lateral offset within the same lane.
+
+    Example:
+        >>> SelectFeatures([0, 2])(torch.tensor([[1.0, 2.0, 3.0]])).tolist()
+        [[1.0, 3.0]]
+    """
+
+    def __init__(self, indices):
+        super().__init__()
+        indices = [int(i) for i in indices]
+        if not indices or min(indices) < 0:
+            raise ValueError(f"features must be a non-empty list of observation indices >= 0, got {indices}")
+        self.register_buffer("indices", torch.tensor(indices), persistent=False)
+        self.out_features = len(indices)
+
+    def forward(self, observation: torch.Tensor) -> torch.Tensor:
+        return observation.index_select(-1, self.indices)
+
+
 def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
-    """Pop ``encoding`` (``grid`` by default) and ``radius`` (3) from a network sub-config ``network``
-    (a dict, changed in place) and build the Doors observation encoder they name
-    (:func:`~ilrl.modules.make_doors_encoder`); ``None`` for the raw observation. Elsewhere than on
-    Doors only ``grid`` is accepted.
+    """Pop ``encoding`` (``grid`` by default), ``radius`` (3) and ``features`` (null) from a network
+    sub-config ``network`` (a dict, changed in place) and build the Doors observation encoder they
+    name (:func:`~ilrl.modules.make_doors_encoder`); ``None`` for the raw observation. Elsewhere than
+    on Doors only ``grid`` is accepted, and ``features`` (a list of observation indices) makes the
+    network read only those (:class:`SelectFeatures`).
 
     Example:
         >>> from ilrl.envs import make_env
@@ -31,10 +56,18 @@ def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
     """
     encoding = network.pop("encoding", "grid")
     radius = network.pop("radius", 3)
+    features = network.pop("features", None)
     if isinstance(base_env(env), DoorsEnv):
+        if features is not None:
+            raise ValueError("features is for flat observations; on Doors choose an encoding")
         return make_doors_encoder(encoding, **({"radius": radius} if encoding.startswith("egocentric") else {}))
     if encoding != "grid":
         raise ValueError(f"encoding={encoding!r} is for Doors envs only")
+    if features is not None:
+        width = observation_dim(env)
+        if any(int(i) >= width for i in features):
+            raise ValueError(f"features {list(features)} index past the observation's {width} features")
+        return SelectFeatures(features)
     return None
 
 

@@ -64,6 +64,7 @@ posterior:                     # ilrl.modules.make_posterior: the discriminator'
   hidden_sizes: [64, 64]
   activation: tanh
   encoding: position           # Q reads only where the agent is, so a code must name the same door from every start (egocentric_position: also the local view, see README)
+  features: null               # flat observations: the indices Q reads alone (highway:racetrack-multimodal: [0,1], the car's x, y)
 posterior_optim:
   lr: 0.001
   updates_per_iteration: 4

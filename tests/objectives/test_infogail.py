@@ -115,3 +115,23 @@ def test_centered_bonus_is_zero_when_the_posterior_knows_nothing():
                           torch.ones(2, 1))
     with pytest.raises(ValueError, match="categorical"):
         MutualInformationBonus(fixed("continuous"), centered=True)
+
+
+def test_a_posterior_reads_only_the_features_asked():
+    """``posterior.features``: Q(c | s) of a flat observation reads those indices alone (the car's
+    position on the racetrack); a change in any other feature leaves its logits as they are."""
+    from ilrl.builders import build_posterior
+    from ilrl.envs import make_env
+
+    env = make_env("lane")
+    width = env.observation_spec["observation"].shape[-1]
+    posterior = build_posterior({"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [0]}, env, 2)
+    observation = torch.randn(5, width)
+    changed = observation.clone()
+    changed[:, 1:] += 1.0
+    logits = [posterior(TensorDict({"observation": obs}, [5]))["posterior_logits"] for obs in (observation, changed)]
+    torch.testing.assert_close(logits[0], logits[1])
+    with pytest.raises(ValueError, match="features"):
+        build_posterior({"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [width]}, env, 2)
+    with pytest.raises(ValueError, match="features"):
+        build_posterior({"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [0]}, DoorsEnv(), 3)

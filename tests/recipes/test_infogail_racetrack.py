@@ -11,12 +11,13 @@ from ilrl.recipes import run_recipe  # noqa: E402
 
 RACETRACK = ["env=highway:racetrack-multimodal", "normalize=true", "latent.dim=2", "policy.encoding=grid",
              "critic.encoding=grid", "discriminator.encoding=grid", "posterior.encoding=grid", "posterior.input=state",
-             "policy_average_decay=null", "demos.n_trajectories=4"]
+             "posterior.features=[0,1]", "policy_average_decay=null", "demos.n_trajectories=4"]
 
 
 def test_infogail_on_the_two_style_racetrack(tmp_path):
+    # one PPO iteration, then the final evaluation only (eval_every past the run)
     metrics = run_recipe("infogail_ppo", [*RACETRACK, "num_envs=2", "frames_per_batch=300", "total_frames=300",
-                                          "eval_every=1", "eval_episodes=1", "eval_num_envs=1",
+                                          "eval_every=10", "eval_episodes=1", "eval_num_envs=1",
                                           "bc_warm_start.updates=5", "ppo.minibatch_size=100",
                                           "discriminator_optim.batch_size=64", "posterior_optim.batch_size=64",
                                           f"run_dir={tmp_path}", "progress=false"])
