@@ -161,6 +161,129 @@ rows:
     commit: 6c319b8
     duration_s: 187.5
     tags: [cheap]
+  racetrack-styles:
+    label: InfoGAIL, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0]
+    tolerance: 0.5
+    commit: c4dbbcd
+    tags: [slow, highway]
+  racetrack-lanes:
+    label: InfoGAIL, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.55, std: 0.0}
+    per_seed: [0.55]
+    tolerance: 0.2
+    commit: c4dbbcd
+    tags: [slow, highway]
+  racetrack-score:
+    label: InfoGAIL, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0]
+    tolerance: 10.0
+    commit: c4dbbcd
+    duration_s: 958.9
+    tags: [slow, highway]
+  racetrack-fullq-styles:
+    label: InfoGAIL, Q reads the whole observation, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0]
+    tolerance: 0.5
+    commit: 860bcd0
+    tags: [slow, highway]
+  racetrack-fullq-lanes:
+    label: InfoGAIL, Q reads the whole observation, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.5, std: 0.0}
+    per_seed: [0.5]
+    tolerance: 0.2
+    commit: 860bcd0
+    tags: [slow, highway]
+  racetrack-fullq-score:
+    label: InfoGAIL, Q reads the whole observation, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 224.908, std: 0.0}
+    per_seed: [224.908]
+    tolerance: 10.0
+    commit: 860bcd0
+    duration_s: 1099.9
+    tags: [slow, highway]
+  racetrack-bc-styles:
+    label: BC, styles recovered
+    command: python recipes/bc/bc.py env=highway:racetrack-multimodal normalize=true demos.n_transitions=null updates=5000
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0, 0.0, 0.0]
+    tolerance: 0.5
+    commit: c4dbbcd
+    tags: [cheap, highway]
+  racetrack-bc-lanes:
+    label: BC, share of steps in the code's lane
+    command: python recipes/bc/bc.py env=highway:racetrack-multimodal normalize=true demos.n_transitions=null updates=5000
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.4987, std: 0.0145}
+    per_seed: [0.5118, 0.4832, 0.5012]
+    tolerance: 0.2
+    commit: c4dbbcd
+    tags: [cheap, highway]
+  racetrack-bc-score:
+    label: BC, score
+    command: python recipes/bc/bc.py env=highway:racetrack-multimodal normalize=true demos.n_transitions=null updates=5000
+      seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: -245.838, std: 12.8432}
+    per_seed: [-257.553, -247.856, -232.105]
+    tolerance: 60.0
+    commit: c4dbbcd
+    duration_s: 168.8
+    tags: [cheap, highway]
 tables:
   doors-seeds:
     columns:
@@ -204,6 +327,31 @@ tables:
       cells: {seeds: '{infogail:lane-styles.per_seed:g}'}
     - row: lane-score
       cells: {seeds: '{infogail:lane-score.per_seed:.1f}'}
+  racetrack:
+    columns:
+    - {header: figure, field: label}
+    - {header: per seed, template: '{line.seeds}'}
+    - {header: mean, field: mean, format: .2f, align: right}
+    - {header: measured at, field: commit}
+    rows:
+    - row: racetrack-styles
+      cells: {seeds: '{infogail:racetrack-styles.per_seed:g}'}
+    - row: racetrack-lanes
+      cells: {seeds: '{infogail:racetrack-lanes.per_seed:.2f}'}
+    - row: racetrack-score
+      cells: {seeds: '{infogail:racetrack-score.per_seed:.1f}'}
+    - row: racetrack-fullq-styles
+      cells: {seeds: '{infogail:racetrack-fullq-styles.per_seed:g}'}
+    - row: racetrack-fullq-lanes
+      cells: {seeds: '{infogail:racetrack-fullq-lanes.per_seed:.2f}'}
+    - row: racetrack-fullq-score
+      cells: {seeds: '{infogail:racetrack-fullq-score.per_seed:.1f}'}
+    - row: racetrack-bc-styles
+      cells: {seeds: '{infogail:racetrack-bc-styles.per_seed:g}'}
+    - row: racetrack-bc-lanes
+      cells: {seeds: '{infogail:racetrack-bc-lanes.per_seed:.2f}'}
+    - row: racetrack-bc-score
+      cells: {seeds: '{infogail:racetrack-bc-score.per_seed:.1f}'}
   doors-summary:
     columns:
     - {header: method, field: cells.method}
