@@ -168,10 +168,10 @@ rows:
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
       posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: modes_recovered}
     value: {mean: 0.0, std: 0.0}
-    per_seed: [0.0]
+    per_seed: [0.0, 0.0, 0.0]
     tolerance: 0.5
     commit: c4dbbcd
     tags: [slow, highway]
@@ -182,10 +182,10 @@ rows:
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
       posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: mode_accuracy}
-    value: {mean: 0.55, std: 0.0}
-    per_seed: [0.55]
+    value: {mean: 0.5333, std: 0.0289}
+    per_seed: [0.55, 0.55, 0.5]
     tolerance: 0.2
     commit: c4dbbcd
     tags: [slow, highway]
@@ -196,13 +196,13 @@ rows:
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
       posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 225.0, std: 0.0}
-    per_seed: [225.0]
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 10.0
     commit: c4dbbcd
-    duration_s: 958.9
+    duration_s: 682.4
     tags: [slow, highway]
   racetrack-fullq-styles:
     label: InfoGAIL, Q reads the whole observation, styles recovered
