@@ -12,6 +12,7 @@ from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import TensorDictModule
 from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
+from torchrl.objectives.sac import compute_rsample_log_prob
 
 from ilrl.data import keys
 from ilrl.fast.direct import module_output
@@ -258,11 +259,15 @@ class ContinuousIQLearnLoss(LossModule):
         return (network or self.qvalue_network)(batch).get(k.state_action_value).reshape(-1)
 
     def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
-        """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]."""
+        """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]. The density is
+        taken at the draw's own pre-image (TorchRL's ``compute_rsample_log_prob``, as SAC's loss
+        does): recovering it through the atanh of a saturated tanh action gives log π of order
+        −10⁴, which would swamp V(s) = Q − α log π."""
         batch = TensorDict({self.actor_network.in_keys[0]: observation}, observation.shape[:1])
         dist = self.actor_network.get_dist(batch)
-        action = dist.rsample() if reparameterise else dist.sample()
-        return action, dist.log_prob(action).reshape(-1)
+        with torch.set_grad_enabled(reparameterise and torch.is_grad_enabled()):
+            action, log_prob = compute_rsample_log_prob(dist)
+        return action, log_prob.reshape(-1)
 
     def soft_value(self, observation: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N];

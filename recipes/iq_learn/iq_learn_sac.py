@@ -102,7 +102,7 @@ def train(cfg: DictConfig) -> dict:
         for iteration in run.steps(math.ceil(cfg.total_frames / cfg.frames_per_batch)):
             # 1. Collect with π (uniform random actions for the first init_random_frames).
             transitions = next(collected).reshape(-1)
-            buffer.extend(transitions)
+            buffer.extend(setup.store(transitions))  # with absorbing states, a self-loop after each termination
             run.counters["env_steps"] += transitions.numel()
             # 2. The updates owed, expert rows against replay rows.
             if run.counters["env_steps"] >= cfg.init_random_frames:

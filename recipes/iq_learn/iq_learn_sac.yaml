@@ -13,6 +13,8 @@ demos:
   n_trajectories: 1           # the paper's one-trajectory setting
   n_transitions: null
 normalize: false              # true standardises by the expert's statistics (agent and expert alike)
+absorbing: false              # true: DAC's absorbing states on termination (never on truncation); false: V(s') = 0 after a termination, as the authors' code (see README)
+absorbing_indicator: 1.0      # the absorbing state's indicator feature (the DAC paper's 1), with absorbing=true
 num_envs: 1
 frames_per_batch: 8
 total_frames: 200000
@@ -34,7 +36,7 @@ loss:                         # ilrl.objectives.ContinuousIQLearnLoss kwargs
   temperature: 0.01           # α, fixed (the authors' MuJoCo setting)
   regularizer: chi2           # chi2 | tv (φ the identity)
   chi2_coef: 0.5              # the χ² regulariser r² / (4 chi2_coef)
-  target_tau: null            # null: V(s') from the critic itself; a number τ: from a Polyak-averaged target critic (θ' ← (1 − τ) θ' + τ θ)
+  target_tau: 0.005           # V(s') from a Polyak-averaged target critic, θ' ← (1 − τ) θ' + τ θ (the authors' MuJoCo setting); null: from the critic itself
   value: v0                   # online (V(s) − γV(s') over both groups) | expert (over the expert's rows) | v0 ((1 − γ) V over the expert's states)
 actor_optim:
   name: adam

@@ -161,10 +161,10 @@ class PointDistribution:
     def __init__(self, action):
         self.action = action
 
-    def rsample(self):
+    def rsample(self, sample_shape=torch.Size()):
         return self.action
 
-    def sample(self):
+    def sample(self, sample_shape=torch.Size()):
         return self.action.detach()
 
     def log_prob(self, action):
@@ -317,3 +317,28 @@ def test_continuous_target_critic_gives_the_next_value_without_gradient_and_foll
     assert torch.allclose(loss.target_qvalue_network.module.u, torch.tensor([1.5, -1.5]))
     with pytest.raises(ValueError, match="target_tau"):
         continuous_loss(target_tau=0.0)
+
+
+def test_continuous_soft_value_reads_the_density_at_the_draws_own_preimage():
+    """A saturated tanh-Gaussian actor (|loc| = 40, scale 0.1): log π(ã | s) is the density at the
+    pre-image ã came from, not at the atanh of the clamped action (which is off by orders of
+    magnitude there), so V(s) = Q − α log π stays of the critic's scale."""
+    from torchrl.data import Bounded
+
+    from ilrl.modules import make_actor
+    from ilrl.objectives import ContinuousIQLearnLoss
+
+    torch.manual_seed(0)
+    actor = make_actor(2, Bounded(-1.0, 1.0, shape=(1,)), hidden_sizes=[8], activation="relu")
+    last = [m for m in actor.modules() if isinstance(m, torch.nn.Linear)][-1]
+    with torch.no_grad():
+        last.weight.zero_()
+        last.bias.copy_(torch.tensor([40.0, -2.3]))  # loc 40 and a small scale, for every state
+    loss = ContinuousIQLearnLoss(actor, TensorDictModule(LinearQ(), ["observation", "action"], ["state_action_value"]))
+    action, log_prob = loss._act(torch.randn(64, 2), reparameterise=False)
+    dist = actor.get_dist(TensorDict({"observation": torch.randn(64, 2)}, [64]))
+    assert torch.isfinite(log_prob).all()
+    # the pre-image density of a unit-box tanh-Gaussian is bounded above by the Gaussian's peak
+    # plus the log-Jacobian; far below the atanh estimate's order of magnitude
+    assert log_prob.abs().max() < 1e3
+    assert dist.log_prob(action).abs().max() > 1e3

@@ -92,6 +92,14 @@ def test_iq_learn_sac_offline_reads_expert_data_only(tmp_path):
         run_recipe("iq_learn_sac", ["online=false", "loss.value=online", f"run_dir={tmp_path / 'bad'}"])
 
 
+def test_iq_learn_sac_with_absorbing_states(tmp_path):
+    """absorbing=true: the replay buffer stores OffPolicySetup.store's transitions (an absorbing
+    self-loop after each termination, tested in tests/imitation) and the run completes."""
+    metrics = run_recipe("iq_learn_sac", [*SMOKE["iq_learn_sac"], "absorbing=true", f"run_dir={tmp_path}",
+                                          "progress=false"])
+    assert metrics["env_steps"] == 96 and metrics["updates"] > 0
+
+
 def test_bc_recipe_rejects_unknown_demos_option(tmp_path):
     with pytest.raises(ValueError, match="n_trajectory"):
         run_recipe("bc", ["+demos.n_trajectory=3", f"run_dir={tmp_path}", "progress=false"])
