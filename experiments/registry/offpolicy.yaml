@@ -16,6 +16,19 @@ rows:
     duration_s: 1180.0
     cells: {curve: '34.6, 67.8, 112.4, 146.4, 88.6, 85.2, 107.4, 141.0, 116.0, 1000.0'}
     note: The evaluation at 18k env steps was 116.0; the run reached 1000 at its last evaluation, so one seed and one budget say little yet.
+  iq-learn-ip:
+    label: IQ-Learn (continuous), InvertedPendulum-v5, 10 zoo trajectories, 14k env steps
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 demos.n_trajectories=10 total_frames=14000 init_random_frames=1000 eval_every=2000 eval_episodes=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 611.667, std: 446.763}
+    per_seed: [1000.0, 711.6, 123.4]
+    tolerance: 893.5
+    commit: 62c17ee
+    duration_s: 1500.0
+    cells: {curve: 'seed 0: 54.8, 71.4, 103.0, 1000.0, 858.0, 1000.0, 1000.0 / seed 1: 63.6, 200.8, 1000.0, 65.4, 67.0, 115.0, 711.6 / seed 2: 43.6, 83.0, 116.0, 70.2, 119.8, 101.0, 123.4'}
+    note: Seed 0 reaches 1000 at 8k env steps and ends there (858 once between); seed 1 reaches 1000 at 6k, falls to about 100 and ends at 711.6; seed 2 stays near 100. The tolerance is twice the spread over seeds, which is that wide.
 tables:
   pwil:
     columns:
@@ -25,3 +38,12 @@ tables:
     - {header: 'evaluations every 2k env steps', field: cells.curve}
     - {header: measured at, field: commit}
     rows: [pwil-ip]
+  iq-learn:
+    columns:
+    - {header: run, field: label}
+    - {header: seeds, field: seeds}
+    - {header: final return (of 1000), template: '**{mean:.1f}** ± {std:.1f}', align: right}
+    - {header: per seed, field: per_seed}
+    - {header: 'evaluations every 2k env steps, per seed', field: cells.curve}
+    - {header: measured at, field: commit}
+    rows: [iq-learn-ip]
