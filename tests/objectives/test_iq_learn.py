@@ -161,10 +161,10 @@ class PointDistribution:
     def __init__(self, action):
         self.action = action
 
-    def rsample(self, sample_shape=torch.Size()):
+    def rsample(self, sample_shape=()):
         return self.action
 
-    def sample(self, sample_shape=torch.Size()):
+    def sample(self, sample_shape=()):
         return self.action.detach()
 
     def log_prob(self, action):
