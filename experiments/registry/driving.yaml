@@ -12,7 +12,7 @@ rows:
     value: {mean: -225.534, std: 88.308}
     per_seed: [-173.161, -327.49, -175.95]
     tolerance: 176.6
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '18', paper: '237.4 (18)'}
   dagger-1:
     label: 'DAgger, iteration 1'
@@ -23,7 +23,7 @@ rows:
     value: {mean: 250.977, std: 84.837}
     per_seed: [153.016, 300.0, 299.915]
     tolerance: 169.7
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '38', paper: '465.82 (38)'}
   dagger-2:
     label: 'DAgger, iteration 2'
@@ -34,7 +34,7 @@ rows:
     value: {mean: 270.330, std: 51.390}
     per_seed: [210.989, 300.0, 300.0]
     tolerance: 102.8
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '58', paper: '427.52 (58)'}
   dagger-3:
     label: 'DAgger, iteration 3'
@@ -45,7 +45,7 @@ rows:
     value: {mean: 270.344, std: 51.366}
     per_seed: [211.031, 300.0, 300.0]
     tolerance: 102.8
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '78', paper: '—'}
   dagger-4:
     label: 'DAgger, iteration 4'
@@ -56,7 +56,7 @@ rows:
     value: {mean: 280.006, std: 34.630}
     per_seed: [240.018, 300.0, 300.0]
     tolerance: 69.3
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '98', paper: '—'}
   expert:
     label: 'Expert (pure pursuit)'
@@ -67,7 +67,7 @@ rows:
     value: {mean: 300.000, std: 0.000}
     per_seed: [300.0, 300.0, 300.0]
     tolerance: 5.0
-    commit: d2ea736
+    commit: f513a8a
     cells: {trajectories: '—', paper: '—'}
   bc-38:
     label: 'BC on 38 expert trajectories (10k updates)'
