@@ -54,9 +54,7 @@ class LeanTransformedEnv(TransformedEnv):
         step) goes through ``TransformedEnv``'s own."""
         base = self.base_env
         # (an empty Compose has no post-step_mdp hooks to run)
-        if not (type(base) is VectorGymEnv and self._is_lean(tensordict) and tensordict.device == self.device
-                and not self.__dict__.get("_torchrl_native_autoreset", False)
-                and self.__dict__.get("_compiled_step_and_maybe_reset") is None):
+        if not (type(base) is VectorGymEnv and self._is_lean(tensordict) and _plain_call(self, tensordict)):
             return super().step_and_maybe_reset(tensordict)
         stepped = lean_step_and_maybe_reset(self, base, tensordict, nested=False)
         return super().step_and_maybe_reset(tensordict) if stepped is None else stepped
@@ -97,10 +95,15 @@ def lean_doors_step_and_maybe_reset(env: EnvBase, tensordict: TensorDictBase) ->
     or ``None`` (the caller then takes TorchRL's own) where TorchRL's would do more than its
     generic bookkeeping: a device cast, a partial step (``"_step"``), a preset ``"next"``, type
     checks, post-``step_mdp`` hooks, native auto-reset or a compiled step."""
-    if not (tensordict.device == env.device and tensordict.batch_size == env.batch_size
+    if not (_plain_call(env, tensordict) and tensordict.batch_size == env.batch_size
             and "_step" not in tensordict.keys() and "next" not in tensordict.keys()
-            and not env.run_type_checks and env._post_step_mdp_hooks is None
-            and not env.__dict__.get("_torchrl_native_autoreset", False)
-            and env.__dict__.get("_compiled_step_and_maybe_reset") is None):
+            and not env.run_type_checks and env._post_step_mdp_hooks is None):
         return None
     return lean_step_and_maybe_reset(env, env, tensordict)
+
+
+def _plain_call(env: EnvBase, tensordict: TensorDictBase) -> bool:
+    """What both lean steps need of a ``step_and_maybe_reset`` call: no device cast, no native
+    auto-reset and no compiled step, each of which TorchRL's own path handles."""
+    return (tensordict.device == env.device and not env.__dict__.get("_torchrl_native_autoreset", False)
+            and env.__dict__.get("_compiled_step_and_maybe_reset") is None)
