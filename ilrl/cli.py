@@ -109,6 +109,9 @@ def main(argv: list[str] | None = None) -> int:
     repro.add_argument("--row", action="append", help="only this row, <study>:<id> or <id> (repeatable)")
     repro.add_argument("--tag", action="append", help="only rows with this tag, e.g. cheap (repeatable: all of them)")
     repro.add_argument("--jobs", type=int, default=1, help="runs at a time (default 1)")
+    repro.add_argument("--seeds", type=int, nargs="+", default=None,
+                       help="a spot check: re-run only these of each row's seeds, held against the row's "
+                            "spread; with --update it is added to the row's spot_checks")
     repro.add_argument("--check", action="store_true", help="exit with status 1 when a row drifted or failed")
     repro.add_argument("--update", action="store_true", help="write the re-runs into their rows, with the commit, "
                        "and regenerate the pages' tables")

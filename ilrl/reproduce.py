@@ -49,6 +49,10 @@ A row's fields (:data:`ROW_FIELDS`):
   of the row (a paper's figure); ``note``.
 - ``reproducible: false``: the figure has no recoverable command; ``ilrl reproduce`` skips it and
   the pages say so through the row's ``note``.
+- ``spot_checks``: re-runs of some of the row's seeds on later code (``ilrl reproduce --seeds 0
+  --update``), each ``{commit, seeds, per_seed}``; a spot check holds when each re-run value lies
+  within the recorded seeds' range widened by ``tolerance``. The row's own figure is left as
+  measured; a page reads the latest check through the ``spot.*`` fields.
 
 :class:`RegistryError` names the file, the row and the field of a bad entry.
 """
@@ -112,6 +116,7 @@ ROW_FIELDS: dict[str, str] = {
     "cells": "a mapping of column name -> text",
     "note": "a string",
     "reproducible": "true or false",
+    "spot_checks": "a list of mappings (commit, seeds, per_seed)",
 }
 REQUIRED = ("label", "command", "seeds", "metric", "value", "tolerance", "commit")
 COLUMN_FIELDS = ("header", "field", "template", "otherwise", "of", "format", "align", "bold", "empty")
@@ -169,6 +174,7 @@ class Row:
     cells: dict[str, str] = field(default_factory=dict)
     note: str = ""
     reproducible: bool = True
+    spot_checks: list[dict[str, Any]] = field(default_factory=list)
 
     @classmethod
     def from_dict(cls, row_id: str, data: Mapping, *, where: str = "", study: str = "") -> Row:
@@ -231,12 +237,24 @@ class Row:
         reproducible = data.get("reproducible", True)
         if not isinstance(reproducible, bool):
             raise bad("reproducible", reproducible)
+        spot_checks = data.get("spot_checks", [])
+        if not isinstance(spot_checks, list):
+            raise bad("spot_checks", spot_checks)
+        for i, check in enumerate(spot_checks):
+            if not isinstance(check, Mapping) or set(check) != {"commit", "seeds", "per_seed"} \
+                    or not isinstance(check["commit"], str) or not isinstance(check["seeds"], list) \
+                    or not isinstance(check["per_seed"], list) or len(check["seeds"]) != len(check["per_seed"]) \
+                    or not all(isinstance(v, int) and v in seeds for v in check["seeds"]) \
+                    or not all(_number(v) for v in check["per_seed"]):
+                raise RegistryError(f"{at}: spot_checks[{i}]: expects {{commit, seeds (some of {seeds}), per_seed "
+                                    f"(one number per seed)}}, got {check!r}")
         return cls(id=row_id, label=data["label"], command=data["command"], seeds=list(seeds), metric=metric,
                    value={"mean": float(value["mean"]), "std": float(value.get("std", 0.0))},
                    tolerance=float(tolerance), commit=data["commit"], study=study, run_args=data.get("run_args", ""),
                    per_seed=list(per_seed) if per_seed is not None else None,
                    robust=dict(robust) if robust is not None else None, duration_s=duration, tags=list(tags),
-                   ci=list(ci) if ci is not None else None, cells={k: str(v) for k, v in cells.items()}, note=data.get("note", ""), reproducible=reproducible)
+                   ci=list(ci) if ci is not None else None, cells={k: str(v) for k, v in cells.items()}, note=data.get("note", ""), reproducible=reproducible,
+                   spot_checks=[dict(c) for c in spot_checks])
 
     @staticmethod
     def _metric(metric, at: str) -> dict[str, Any]:
@@ -290,6 +308,9 @@ class Row:
                 out[name] = getattr(self, name)
         if not self.reproducible:
             out["reproducible"] = False
+        if self.spot_checks:
+            out["spot_checks"] = [{"commit": c["commit"], "seeds": list(c["seeds"]),
+                                   "per_seed": [_round(v) for v in c["per_seed"]]} for c in self.spot_checks]
         for key, default in (defaults or {}).items():
             if key == "tags":
                 own = [t for t in out.get("tags", []) if t not in default]
@@ -519,6 +540,7 @@ def _seeds_text(seeds: Sequence[int]) -> str:
 
 def _namespace(row: Row) -> dict[str, Any]:
     robust = (row.robust or {}).get("value") or {}
+    spot = row.spot_checks[-1] if row.spot_checks else {}
     return {
         "label": row.label, "command": f"`{row.shown_command()}`", "seeds": _seeds_text(row.seeds),
         "n_seeds": len(row.seeds), "commit": row.commit, "note": row.note or None,
@@ -526,12 +548,15 @@ def _namespace(row: Row) -> dict[str, Any]:
         "robust.mean": robust.get("mean"), "robust.std": robust.get("std"),
         "robust.per_seed": (row.robust or {}).get("per_seed"), "robust.k": (row.robust or {}).get("k"),
         "ci.low": row.ci[0] if row.ci else None, "ci.high": row.ci[1] if row.ci else None,
+        "spot.commit": spot.get("commit"), "spot.seeds": _seeds_text(spot["seeds"]) if spot else None,
+        "spot.per_seed": spot.get("per_seed"),
         **{f"cells.{k}": v for k, v in row.cells.items()},
     }
 
 
 FIELDS = ("label", "command", "seeds", "n_seeds", "commit", "note", "mean", "std", "per_seed", "robust.mean",
-          "robust.std", "robust.per_seed", "robust.k", "ci.low", "ci.high", "cells.<name>", "line.<name>",
+          "robust.std", "robust.per_seed", "robust.k", "ci.low", "ci.high", "spot.commit", "spot.seeds",
+          "spot.per_seed", "cells.<name>", "line.<name>",
           "<study>:<row>.<field>")
 # {field}, {field:spec} or {study:row.field:spec}; a spec starts with a non-letter (.2f, +.3f, ,)
 TEMPLATE_FIELD = re.compile(r"\{((?:[\w-]+:)?\w[\w.<>-]*)(?::([^{}]*))?\}")
@@ -764,6 +789,7 @@ class RunResult:
     """A re-run of one row: its per-seed values (and robust ones), wall time, error, and verdict."""
 
     row: Row
+    seeds: list[int] | None = None  # a spot check: the seeds re-run, some of the row's
     per_seed: list[float] = field(default_factory=list)
     robust_per_seed: list[float] | None = None
     ci: list[float] | None = None
@@ -782,6 +808,11 @@ class RunResult:
         """``holds`` (within the row's tolerance), ``drifted`` or ``failed`` (the command failed)."""
         if self.error or self.mean is None:
             return "failed"
+        if self.seeds is not None:
+            ok = _within_spread(self.per_seed, self.row.per_seed or [self.row.value["mean"]], self.row.tolerance)
+            if ok and self.robust_per_seed and self.row.robust and self.row.robust.get("per_seed"):
+                ok = _within_spread(self.robust_per_seed, self.row.robust["per_seed"], self.row.tolerance)
+            return "holds" if ok else "drifted"
         ok = abs(self.mean - self.row.value["mean"]) <= self.row.tolerance + 1e-9
         if ok and self.robust_per_seed and self.row.robust and "value" in self.row.robust:
             ok = abs(statistics.fmean(self.robust_per_seed) - self.row.robust["value"]["mean"]) \
@@ -789,8 +820,30 @@ class RunResult:
         return "holds" if ok else "drifted"
 
 
-def _jobs(row: Row, out: Path) -> list[tuple[str, int | None, Path]]:
-    seeds = row.seeds if row.per_run else [None]
+def _within_spread(values: Sequence[float], recorded: Sequence[float | None], tolerance: float) -> bool:
+    """Whether every value lies within the recorded values' range widened by ``tolerance``."""
+    known = [v for v in recorded if v is not None]
+    return bool(known) and all(min(known) - tolerance - 1e-9 <= v <= max(known) + tolerance + 1e-9 for v in values)
+
+
+def spot_seeds(row: Row, seeds: Sequence[int] | None) -> list[int] | None:
+    """The seeds of ``row`` a spot check over ``seeds`` re-runs: ``None`` for the whole row (no
+    ``seeds`` asked, or a command that runs every seed at once), ``[]`` when none of them is the row's.
+
+    Example:
+        >>> row = Row.from_dict("r", {"label": "x", "command": "true {seed}", "seeds": [0, 1, 2],
+        ...                           "metric": {"key": "k"}, "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "c"})
+        >>> spot_seeds(row, [0]), spot_seeds(row, None), spot_seeds(row, [7])
+        ([0], None, [])
+    """
+    if seeds is None or not row.per_run:
+        return None
+    return [s for s in row.seeds if s in seeds]
+
+
+def _jobs(row: Row, out: Path, seeds: Sequence[int] | None = None) -> list[tuple[str, int | None, Path]]:
+    subset = spot_seeds(row, seeds)
+    seeds = [None] if not row.per_run else row.seeds if subset is None else subset
     jobs = []
     for seed in seeds:
         run_dir = out / row.study / row.id / (f"seed{seed}" if seed is not None else "all")
@@ -818,18 +871,22 @@ def _execute(command: str, run_args: str, run_dir: Path, log: Path) -> tuple[flo
 
 
 def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce", jobs: int = 1,
-              progress: bool = True) -> list[RunResult]:
+              progress: bool = True, seeds: Sequence[int] | None = None) -> list[RunResult]:
     """Re-run ``rows`` (their commands over their seeds, ``jobs`` at a time) and read each run's
     metric; runs shared by rows (the same command and seed) run once. Returns one
-    :class:`RunResult` per row, in order. Rows marked ``reproducible: false`` are skipped."""
+    :class:`RunResult` per row, in order. Rows marked ``reproducible: false`` are skipped.
+
+    ``seeds`` makes it a spot check: only those of each row's seeds run (a row holding none of
+    them is skipped; a command that runs every seed at once runs whole), and a re-run holds when
+    each value lies within the row's recorded spread widened by its tolerance."""
     from tqdm.auto import tqdm
 
     out = Path(out)
-    rows = [r for r in rows if r.reproducible]
+    rows = [r for r in rows if r.reproducible and spot_seeds(r, seeds) != []]
     planned: dict[tuple[str, str], tuple[Row, int | None, Path]] = {}
     row_jobs: dict[str, list[tuple[tuple[str, str], int | None]]] = {}
     for row in rows:
-        for command, seed, run_dir in _jobs(row, out):
+        for command, seed, run_dir in _jobs(row, out, seeds):
             key = (command, row.run_args)
             planned.setdefault(key, (row, seed, run_dir))
             row_jobs.setdefault(f"{row.study}:{row.id}", []).append((key, seed))
@@ -851,7 +908,7 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
     bar.close()
     results = []
     for row in rows:
-        result = RunResult(row)
+        result = RunResult(row, seeds=spot_seeds(row, seeds))
         for key, seed in row_jobs[f"{row.study}:{row.id}"]:
             elapsed, error = done[key]
             result.duration_s += elapsed
@@ -911,7 +968,13 @@ def check_report(results: Sequence[RunResult]) -> str:
         new = "—" if r.mean is None else f"{r.mean:.4g}"
         diff = "—" if r.mean is None else f"{r.mean - r.row.value['mean']:+.3g}"
         verdict = r.status + (f": {r.error}" if r.error else "")
-        lines.append(f"| {r.row.study}:{r.row.id} | {r.row.value['mean']:.4g} | {new} | {diff} | {r.row.tolerance:g} "
+        name, published = f"{r.row.study}:{r.row.id}", f"{r.row.value['mean']:.4g}"
+        if r.seeds is not None:  # a spot check reads against the recorded spread
+            known = [v for v in (r.row.per_seed or [r.row.value["mean"]]) if v is not None]
+            name += f" (seed {_seeds_text(r.seeds)})"
+            published = f"{min(known):.4g} to {max(known):.4g}"
+            new = "—" if r.mean is None else ", ".join(f"{v:.4g}" for v in r.per_seed)
+        lines.append(f"| {name} | {published} | {new} | {diff} | {r.row.tolerance:g} "
                      f"| {r.duration_s:.0f} s | {verdict} |")
     return "\n".join(lines) + "\n"
 
@@ -934,12 +997,19 @@ def current_commit(root: str | os.PathLike = ".") -> str:
 
 def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], commit: str) -> list[Path]:
     """Write each re-run that did not fail into its row (values, spread, commit, wall time) and
-    save the changed studies atomically; returns the files written."""
+    save the changed studies atomically; returns the files written. A spot check (some of the
+    row's seeds) is added to the row's ``spot_checks`` instead, replacing an earlier check of the
+    same seeds; the row's own figure stays as measured."""
     touched = {}
     for r in results:
         if r.error:
             continue
         row = studies[r.row.study].rows[r.row.id]
+        touched[r.row.study] = studies[r.row.study]
+        if r.seeds is not None:
+            row.spot_checks = [c for c in row.spot_checks if c["seeds"] != r.seeds]
+            row.spot_checks.append({"commit": commit, "seeds": list(r.seeds), "per_seed": list(r.per_seed)})
+            continue
         if r.pooled is not None:
             row.per_seed, row.value = None, {"mean": r.pooled, "std": 0.0}
         else:
@@ -949,11 +1019,10 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
         if r.ci is not None:
             row.ci = r.ci
         row.commit, row.duration_s = commit, r.duration_s
-        touched[r.row.study] = studies[r.row.study]
     return [save_study(study) for study in touched.values()]
 
 
-def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
+def estimate_s(rows: Sequence[Row], jobs: int = 1, seeds: Sequence[int] | None = None) -> float:
     """The recorded wall time of ``rows``' runs divided over ``jobs`` (a run that rows share counts
     once; rows with no record count 0).
 
@@ -968,10 +1037,10 @@ def estimate_s(rows: Sequence[Row], jobs: int = 1) -> float:
     per_run: dict[tuple[str, str], float] = {}
     for r in rows:
         if r.reproducible:
-            jobs_of_row = _jobs(r, Path("."))
-            for command, _, _ in jobs_of_row:  # rows sharing a run count it once
+            every_seed = len(_jobs(r, Path(".")))
+            for command, _, _ in _jobs(r, Path("."), seeds):  # rows sharing a run count it once
                 key = (command, r.run_args)
-                per_run[key] = max(per_run.get(key, 0.0), (r.duration_s or 0.0) / len(jobs_of_row))
+                per_run[key] = max(per_run.get(key, 0.0), (r.duration_s or 0.0) / every_seed)
     return sum(per_run.values()) / max(1, jobs)
 
 
@@ -984,14 +1053,18 @@ def main(args) -> int:
         print("\n".join(f"rewrote {p}" for p in changed) or "every table agrees with the registry")
         return 0
     rows = select_rows(studies, study=args.study or (), row=args.row or (), tag=args.tag or ())
+    seeds = getattr(args, "seeds", None)
+    if seeds is not None:
+        rows = [r for r in rows if spot_seeds(r, seeds) != []]
     if not rows:
         print("no rows selected", file=sys.stderr)
         return 1
     skipped = [r for r in rows if not r.reproducible]
     rows = [r for r in rows if r.reproducible]
-    runs = {(command, r.run_args) for r in rows for command, _, _ in _jobs(r, Path("."))}
-    print(f"{len(rows)} rows, {len(runs)} runs; recorded wall time "
-          f"{estimate_s(rows, args.jobs) / 60:.1f} min with --jobs {args.jobs}"
+    runs = {(command, r.run_args) for r in rows for command, _, _ in _jobs(r, Path("."), seeds)}
+    print(f"{len(rows)} rows, {len(runs)} runs"
+          + (f" (a spot check of seed {_seeds_text(seeds)})" if seeds is not None else "")
+          + f"; recorded wall time {estimate_s(rows, args.jobs, seeds) / 60:.1f} min with --jobs {args.jobs}"
           + (f"; {len(skipped)} rows without a command skipped" if skipped else ""))
     if args.list:
         for r in rows:
@@ -1000,7 +1073,7 @@ def main(args) -> int:
         return 0
     start = time.monotonic()
     results = reproduce(rows, out=root / args.out if not Path(args.out).is_absolute() else args.out,
-                        jobs=args.jobs, progress=not args.no_progress)
+                        jobs=args.jobs, progress=not args.no_progress, seeds=seeds)
     elapsed = time.monotonic() - start
     print(check_report(results), end="")
     counts = {s: sum(r.status == s for r in results) for s in ("holds", "drifted", "failed")}

@@ -58,6 +58,8 @@ def _load_row(row: dict, tmp_path: Path):
     ({"robust": {"k": 0}}, "robust.k: expects an integer >= 1"),
     ({"tags": "cheap"}, "tags: expects a list of strings"),
     ({"reproducible": "no"}, "reproducible: expects true or false"),
+    ({"spot_checks": [{"commit": "c", "seeds": [5], "per_seed": [1.0]}]}, "spot_checks[0]: expects {commit, seeds"),
+    ({"spot_checks": [{"commit": "c", "seeds": [0]}]}, "spot_checks[0]: expects {commit, seeds"),
 ])
 def test_a_bad_field_is_named(tmp_path, change, message):
     with pytest.raises(rp.RegistryError) as error:
@@ -114,6 +116,31 @@ def test_rows_are_selected_by_study_row_and_tag(tmp_path, capsys):
         rp.select_rows(studies, study=["dors"])
     assert _reproduce(repo, "--list", "--tag", "slow") == 0
     assert "recorded wall time 10.0 min" in capsys.readouterr().out
+
+
+def test_a_spot_check_runs_some_seeds_against_the_recorded_spread(tmp_path, capsys, monkeypatch):
+    # seed 0 re-runs at 10.9: not its own recorded 10.0, but within the seeds' range 10.0-11.0
+    spot = FAKE.replace("float(s) + float(o)", "float(o) + 0.9 + float(s)") + " 10 {seed}"
+    repo = _repo(tmp_path, {"r": _row(command=spot), "far": _row(command=FAKE + " 12 {seed}"),
+                            "other": _row(seeds=[3], per_seed=[13.0])},
+                 {"t": {"columns": [{"header": "check", "template": "seed {spot.seeds}: {spot.per_seed} at {spot.commit}",
+                                     "otherwise": "none"}], "rows": ["r", "other"]}},
+                 page="<!-- registry:toy:t -->\n<!-- /registry -->\n")
+    assert _reproduce(repo, "--seeds", "0", "--check") == 1  # 'far' drifted
+    out = capsys.readouterr().out
+    assert "2 rows, 2 runs (a spot check of seed 0)" in out  # 'other' has no seed 0: skipped
+    assert "| toy:r (seed 0) | 10 to 11 | 10.9 |" in out and "| toy:far (seed 0) | 10 to 11 | 12 |" in out
+    assert not (repo / "runs" / "toy" / "r" / "seed1").exists()
+    monkeypatch.setattr(rp, "current_commit", lambda root=".": "def5678")
+    assert _reproduce(repo, "--seeds", "0", "--row", "r", "--update") == 0
+    row = rp.load_study(repo / "experiments" / "registry" / "toy.yaml").rows["r"]
+    # the row's own figure stays as measured; the check is recorded beside it
+    assert row.per_seed == [10.0, 11.0] and row.commit == "abc1234"
+    assert row.spot_checks == [{"commit": "def5678", "seeds": [0], "per_seed": [10.9]}]
+    assert (repo / "docs" / "page.md").read_text().splitlines()[3:5] == ["| seed 0: 10.9 at def5678 |", "| none |"]
+    # a second check of the same seeds replaces the first
+    assert _reproduce(repo, "--seeds", "0", "--row", "r", "--update") == 0
+    assert len(rp.load_study(repo / "experiments" / "registry" / "toy.yaml").rows["r"].spot_checks) == 1
 
 
 def test_update_rewrites_the_rows_it_ran_atomically(tmp_path, monkeypatch):
