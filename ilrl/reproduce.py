@@ -243,11 +243,11 @@ class Row:
         for i, check in enumerate(spot_checks):
             if not isinstance(check, Mapping) or set(check) != {"commit", "seeds", "per_seed"} \
                     or not isinstance(check["commit"], str) or not isinstance(check["seeds"], list) \
-                    or not isinstance(check["per_seed"], list) or len(check["seeds"]) != len(check["per_seed"]) \
+                    or not isinstance(check["per_seed"], list) or len(check["per_seed"]) not in (1, len(check["seeds"])) \
                     or not all(isinstance(v, int) and v in seeds for v in check["seeds"]) \
                     or not all(_number(v) for v in check["per_seed"]):
                 raise RegistryError(f"{at}: spot_checks[{i}]: expects {{commit, seeds (some of {seeds}), per_seed "
-                                    f"(one number per seed)}}, got {check!r}")
+                                    f"(one number per seed, or one pooled over them)}}, got {check!r}")
         return cls(id=row_id, label=data["label"], command=data["command"], seeds=list(seeds), metric=metric,
                    value={"mean": float(value["mean"]), "std": float(value.get("std", 0.0))},
                    tolerance=float(tolerance), commit=data["commit"], study=study, run_args=data.get("run_args", ""),
@@ -809,7 +809,7 @@ class RunResult:
         if self.error or self.mean is None:
             return "failed"
         if self.seeds is not None:
-            ok = _within_spread(self.per_seed, self.row.per_seed or [self.row.value["mean"]], self.row.tolerance)
+            ok = _within_spread(self.per_seed or [self.pooled], self.row.per_seed or [self.row.value["mean"]], self.row.tolerance)
             if ok and self.robust_per_seed and self.row.robust and self.row.robust.get("per_seed"):
                 ok = _within_spread(self.robust_per_seed, self.row.robust["per_seed"], self.row.tolerance)
             return "holds" if ok else "drifted"
@@ -827,8 +827,9 @@ def _within_spread(values: Sequence[float], recorded: Sequence[float | None], to
 
 
 def spot_seeds(row: Row, seeds: Sequence[int] | None) -> list[int] | None:
-    """The seeds of ``row`` a spot check over ``seeds`` re-runs: ``None`` for the whole row (no
-    ``seeds`` asked, or a command that runs every seed at once), ``[]`` when none of them is the row's.
+    """The seeds of ``row`` that a spot check over ``seeds`` re-runs: ``None`` when no ``seeds``
+    are asked (a full re-run), every seed of a command that runs them all at once, ``[]`` when
+    none of them is the row's.
 
     Example:
         >>> row = Row.from_dict("r", {"label": "x", "command": "true {seed}", "seeds": [0, 1, 2],
@@ -836,9 +837,9 @@ def spot_seeds(row: Row, seeds: Sequence[int] | None) -> list[int] | None:
         >>> spot_seeds(row, [0]), spot_seeds(row, None), spot_seeds(row, [7])
         ([0], None, [])
     """
-    if seeds is None or not row.per_run:
+    if seeds is None:
         return None
-    return [s for s in row.seeds if s in seeds]
+    return [s for s in row.seeds if s in seeds] if row.per_run else list(row.seeds)
 
 
 def _jobs(row: Row, out: Path, seeds: Sequence[int] | None = None) -> list[tuple[str, int | None, Path]]:
@@ -973,7 +974,7 @@ def check_report(results: Sequence[RunResult]) -> str:
             known = [v for v in (r.row.per_seed or [r.row.value["mean"]]) if v is not None]
             name += f" (seed {_seeds_text(r.seeds)})"
             published = f"{min(known):.4g} to {max(known):.4g}"
-            new = "—" if r.mean is None else ", ".join(f"{v:.4g}" for v in r.per_seed)
+            new = "—" if r.mean is None else ", ".join(f"{v:.4g}" for v in r.per_seed or [r.mean])
         lines.append(f"| {name} | {published} | {new} | {diff} | {r.row.tolerance:g} "
                      f"| {r.duration_s:.0f} s | {verdict} |")
     return "\n".join(lines) + "\n"
@@ -1008,7 +1009,7 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
         touched[r.row.study] = studies[r.row.study]
         if r.seeds is not None:
             row.spot_checks = [c for c in row.spot_checks if c["seeds"] != r.seeds]
-            row.spot_checks.append({"commit": commit, "seeds": list(r.seeds), "per_seed": list(r.per_seed)})
+            row.spot_checks.append({"commit": commit, "seeds": list(r.seeds), "per_seed": list(r.per_seed) or [r.pooled]})
             continue
         if r.pooled is not None:
             row.per_seed, row.value = None, {"mean": r.pooled, "std": 0.0}

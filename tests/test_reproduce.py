@@ -122,17 +122,21 @@ def test_a_spot_check_runs_some_seeds_against_the_recorded_spread(tmp_path, caps
     # seed 0 re-runs at 10.9: not its own recorded 10.0, but within the seeds' range 10.0-11.0
     spot = FAKE.replace("float(s) + float(o)", "float(o) + 0.9 + float(s)") + " 10 {seed}"
     repo = _repo(tmp_path, {"r": _row(command=spot), "far": _row(command=FAKE + " 12 {seed}"),
-                            "other": _row(seeds=[3], per_seed=[13.0])},
+                            "other": _row(seeds=[3], per_seed=[13.0]),
+                            "whole": _row(command=FAKE + " 10 0", per_seed=None, value={"mean": 10.0})},
                  {"t": {"columns": [{"header": "check", "template": "seed {spot.seeds}: {spot.per_seed} at {spot.commit}",
                                      "otherwise": "none"}], "rows": ["r", "other"]}},
                  page="<!-- registry:toy:t -->\n<!-- /registry -->\n")
     assert _reproduce(repo, "--seeds", "0", "--check") == 1  # 'far' drifted
     out = capsys.readouterr().out
-    assert "2 rows, 2 runs (a spot check of seed 0)" in out  # 'other' has no seed 0: skipped
+    assert "3 rows, 3 runs (a spot check of seed 0)" in out  # 'other' has no seed 0: skipped
     assert "| toy:r (seed 0) | 10 to 11 | 10.9 |" in out and "| toy:far (seed 0) | 10 to 11 | 12 |" in out
     assert not (repo / "runs" / "toy" / "r" / "seed1").exists()
     monkeypatch.setattr(rp, "current_commit", lambda root=".": "def5678")
-    assert _reproduce(repo, "--seeds", "0", "--row", "r", "--update") == 0
+    assert _reproduce(repo, "--seeds", "0", "--row", "r", "--row", "whole", "--update") == 0
+    whole = rp.load_study(repo / "experiments" / "registry" / "toy.yaml").rows["whole"]
+    # a command that runs every seed at once runs whole, and is recorded as a check of them all
+    assert whole.value["mean"] == 10.0 and whole.spot_checks == [{"commit": "def5678", "seeds": [0, 1], "per_seed": [10.0]}]
     row = rp.load_study(repo / "experiments" / "registry" / "toy.yaml").rows["r"]
     # the row's own figure stays as measured; the check is recorded beside it
     assert row.per_seed == [10.0, 11.0] and row.commit == "abc1234"
