@@ -10,7 +10,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import torch
-from tensordict import NestedKey, TensorDict, TensorDictBase, is_tensor_collection
+from tensordict import NestedKey, TensorDict, TensorDictBase
+from tensordict.utils import unravel_key
 
 
 def gather_rows(td: TensorDictBase, index: torch.Tensor, keys: Sequence[NestedKey] | None = None) -> TensorDictBase:
@@ -30,14 +31,45 @@ def gather_rows(td: TensorDictBase, index: torch.Tensor, keys: Sequence[NestedKe
         >>> list(gather_rows(td, torch.tensor([1]), keys=[("next", "y")]).keys(True, True))
         [('next', 'y')]
     """
-    if selects_rows(td, index) and _plain_tensors(td):
-        if keys is None:
-            return _gather(td, index)
-        rows = TensorDict({}, batch_size=index.shape, device=td.device)
-        for key in keys:
-            rows.set(key, td.get(key).index_select(0, index))
-        return rows
+    if type(td) is TensorDict and selects_rows(td, index):
+        arrays = row_arrays(td, index, keys)
+        if arrays is not None:
+            return TensorDict(arrays, batch_size=index.shape, device=td.device)
     return td[index] if keys is None else td[index].select(*keys)
+
+
+def row_arrays(td: TensorDict, index: torch.Tensor, keys: Sequence[NestedKey] | None = None) -> dict | None:
+    """The rows ``index`` of a plain ``TensorDict`` of one batch dimension as nested dicts of
+    ``index_select``-ed tensors (only ``keys``, if given), ready for a TensorDict constructor;
+    ``None`` for a layout left to TensorDict indexing (non-tensor entries, lazy stacks, a nested
+    TensorDict of another type or batch shape, a key and an entry below it both asked).
+
+    Example:
+        >>> td = TensorDict({"x": torch.arange(3.0), "next": {"y": torch.arange(3)}}, [3])
+        >>> row_arrays(td, torch.tensor([2]), keys=[("next", "y")])
+        {'next': {'y': tensor([2])}}
+    """
+    if keys is None:
+        return _all_arrays(td, index)
+    arrays: dict = {}
+    for key in keys:
+        value = td.get(key)  # a missing key raises, as td[index].select(key) does
+        if not isinstance(value, torch.Tensor):
+            return None
+        path = unravel_key(key)
+        path = (path,) if isinstance(path, str) else path
+        node = arrays
+        for depth, name in enumerate(path[:-1], 1):
+            parent = td.get(path[:depth])
+            if type(parent) is not TensorDict or parent.batch_dims != 1:
+                return None
+            node = node.setdefault(name, {})
+            if not isinstance(node, dict):
+                return None
+        if isinstance(node.get(path[-1]), dict):
+            return None
+        node[path[-1]] = value.index_select(0, index)
+    return arrays
 
 
 def selects_rows(td: TensorDictBase, index) -> bool:
@@ -47,14 +79,16 @@ def selects_rows(td: TensorDictBase, index) -> bool:
             and index.dtype != torch.bool and td.batch_dims == 1)
 
 
-def _plain_tensors(td) -> bool:
-    """A plain TensorDict of tensors whose nested TensorDicts have one batch dimension too (a
-    nested one of more keeps them in ``td[index]``: that layout is left to TensorDict indexing)."""
-    return type(td) is TensorDict and td.batch_dims == 1 and all(
-        _plain_tensors(value) if is_tensor_collection(value) else isinstance(value, torch.Tensor)
-        for value in td.values())
-
-
-def _gather(td: TensorDict, index: torch.Tensor) -> TensorDict:
-    return TensorDict({key: _gather(value, index) if isinstance(value, TensorDict) else value.index_select(0, index)
-                       for key, value in td.items()}, batch_size=index.shape, device=td.device)
+def _all_arrays(td: TensorDict, index: torch.Tensor) -> dict | None:
+    arrays = {}
+    for key, value in td.items():
+        if isinstance(value, torch.Tensor):
+            arrays[key] = value.index_select(0, index)
+        elif type(value) is TensorDict and value.batch_dims == 1:
+            value = _all_arrays(value, index)
+            if value is None:
+                return None
+            arrays[key] = value
+        else:
+            return None
+    return arrays

@@ -13,11 +13,10 @@ from collections.abc import Sequence
 
 import torch
 from tensordict import NestedKey, TensorDict, TensorDictBase
-from tensordict.utils import unravel_key
 from torchrl.data import LazyTensorStorage, TensorStorage
 from torchrl.data.replay_buffers import RandomSampler, Storage
 
-from ilrl.data.rows import gather_rows, selects_rows
+from ilrl.data.rows import gather_rows, row_arrays, selects_rows
 
 # Storages whose random draw is RandomSampler's torch.randint over len(storage) (ndim 1).
 _RANDINT_STORAGES = (LazyTensorStorage, TensorStorage)
@@ -66,46 +65,8 @@ def stored_rows(storage: Storage, index, keys: Sequence[NestedKey] | None = None
     stored = getattr(storage, "_storage", None)
     if not (isinstance(stored, TensorDictBase) and isinstance(index, torch.Tensor)):
         return None
-    rows = None
     if type(stored) is TensorDict and selects_rows(stored, index):
-        rows = _all_rows(stored, index, index.shape) if keys is None else _key_rows(stored, index, keys)
-    return rows if rows is not None else gather_rows(stored, index, keys)
-
-
-def _all_rows(td: TensorDict, index: torch.Tensor, batch_size: torch.Size) -> TensorDict | None:
-    """``td[index]`` for a TensorDict of tensors and plain sub-TensorDicts of one batch dimension."""
-    source = {}
-    for key, value in td.items():
-        if isinstance(value, torch.Tensor):
-            source[key] = value.index_select(0, index)
-        elif type(value) is TensorDict and value.batch_dims == 1:
-            value = _all_rows(value, index, batch_size)
-            if value is None:
-                return None
-            source[key] = value
-        else:
-            return None
-    return TensorDict._new_unsafe(source, batch_size=batch_size, device=td.device)
-
-
-def _key_rows(td: TensorDict, index: torch.Tensor, keys: Sequence[NestedKey]) -> TensorDict | None:
-    """``td[index].select(*keys)``, the nested entries under plain sub-TensorDicts as ``set`` makes them."""
-    source: dict = {}
-    for key in keys:
-        value = td.get(key)  # a missing key raises here, as gather_rows does
-        if not isinstance(value, torch.Tensor):
-            return None
-        path = unravel_key(key)
-        path = (path,) if isinstance(path, str) else path
-        node = source
-        for depth, name in enumerate(path[:-1], 1):
-            parent = td.get(path[:depth])
-            if type(parent) is not TensorDict or parent.batch_dims != 1:
-                return None
-            node = node.setdefault(name, {})
-            if not isinstance(node, dict):  # a key and an entry below it: leave it to gather_rows
-                return None
-        if isinstance(node.get(path[-1]), dict):
-            return None
-        node[path[-1]] = value.index_select(0, index)
-    return TensorDict._new_unsafe(source, batch_size=index.shape, device=td.device)
+        arrays = row_arrays(stored, index, keys)
+        if arrays is not None:
+            return TensorDict._new_unsafe(arrays, batch_size=index.shape, device=stored.device)
+    return gather_rows(stored, index, keys)
