@@ -352,3 +352,12 @@ tables:
     - {header: first evaluation at 1000, field: cells.first}
     - {header: measured at, field: commit}
     rows: [ip-default]
+  spot:
+    columns:
+    - {header: row, field: label}
+    - {header: recorded seeds, field: seeds}
+    - {header: 'recorded, per seed', field: per_seed, format: .3f}
+    - {header: measured at, field: commit}
+    - {header: re-run on later code, template: 'seed {spot.seeds}: {spot.per_seed:.3f}'}
+    - {header: re-run at, field: spot.commit}
+    rows: [hopper]

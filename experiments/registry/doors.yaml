@@ -417,11 +417,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 15.612, std: 0.8171}
-    per_seed: [16.27, 16.13, 14.4, 16.13, 15.13]
-    robust: {k: 5}
+    value: {mean: 16.1202, std: 0.109544}
+    per_seed: [16.2002, 16.1335, 16.2002, 16.1335, 15.9335]
+    robust:
+      k: 5
+      value: {mean: 15.4053, std: 0.271642}
+      per_seed: [15.3868, 15.3997, 15.5863, 14.9735, 15.6802]
     tolerance: 0.8
-    commit: 9bb5b7d
+    commit: bb2d78a
+    duration_s: 351.1
     cells: {blog: 15.26 ± 3.03, overrides: (none), method: 'PPO, env reward (`recipes/ppo/ppo.py`)', episode_std: '2.57'}
     tags: [slow]
   dqn:
@@ -430,11 +434,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 15.56, std: 0.2418}
-    per_seed: [15.53, 15.78, 15.17, 15.54, 15.74]
-    robust: {k: 5}
+    value: {mean: 15.3385, std: 0.208626}
+    per_seed: [15.4073, 15.4116, 15.6116, 15.0897, 15.1725]
+    robust:
+      k: 5
+      value: {mean: 15.5707, std: 0.159459}
+      per_seed: [15.4476, 15.4163, 15.5833, 15.5858, 15.8203]
     tolerance: 0.3
-    commit: 9bb5b7d
+    commit: bb2d78a
+    duration_s: 307.9
     cells: {blog: 15.15 ± 4.42, overrides: (none), method: 'DQN, env reward (`recipes/dqn/dqn.py`)', episode_std: '2.27'}
     tags: [slow]
   gail-grid:
@@ -443,11 +451,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 6.63, std: 0.0}
-    per_seed: [6.63]
-    robust: {k: 5}
+    value: {mean: 5.35134, std: 0.0}
+    per_seed: [5.35134]
+    robust:
+      k: 5
+      value: {mean: 7.323, std: 0.0}
+      per_seed: [7.323]
     tolerance: 2.0
-    commit: 452d08a
+    commit: bb2d78a
+    duration_s: 64.2
     cells:
       blog: 12.07 ± 3.42
       overrides: '(none: flat grid)'
@@ -462,11 +474,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 10.31, std: 0.0}
-    per_seed: [10.31]
-    robust: {k: 5}
+    value: {mean: 6.07439, std: 0.0}
+    per_seed: [6.07439]
+    robust:
+      k: 5
+      value: {mean: 5.94343, std: 0.0}
+      per_seed: [5.94343]
     tolerance: 2.0
-    commit: 452d08a
+    commit: bb2d78a
+    duration_s: 78.3
     cells:
       blog: 12.07 ± 3.42
       overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
@@ -482,11 +498,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 10.89, std: 0.0}
-    per_seed: [10.89]
-    robust: {k: 5}
+    value: {mean: 11.1869, std: 0.0}
+    per_seed: [11.1869]
+    robust:
+      k: 5
+      value: {mean: 11.4852, std: 0.0}
+      per_seed: [11.4852]
     tolerance: 2.0
-    commit: 452d08a
+    commit: bb2d78a
+    duration_s: 95.3
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
@@ -502,38 +522,22 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 13.37, std: 0.9366}
-    per_seed: [14.54, 12.77, 13.8, 13.61, 12.13]
-    robust: {k: 5}
+    value: {mean: 12.2899, std: 1.62473}
+    per_seed: [10.0668, 14.4668, 11.9011, 11.9451, 13.0695]
+    robust:
+      k: 5
+      value: {mean: 12.9626, std: 0.828703}
+      per_seed: [12.9313, 11.7748, 14.0869, 12.8277, 13.1925]
     tolerance: 2.0
-    commit: 29b7eeb
+    commit: bb2d78a
+    duration_s: 441.7
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
       method: GAIL-PPO
       readme_overrides: the same `+ bc_warm_start.updates=2000`
-    note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
-      evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
-      10.56 at the end, 14.39 ten iterations earlier (row gail-ego-seed0).'
-    tags: [slow]
-  gail-ego-seed0:
-    label: GAIL-PPO, egocentric + BC warm start, seed 0 re-run
-    command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
-      bc_warm_start.updates=2000 seed={seed}
-    run_args: run_dir={run_dir} progress=false
-    seeds: [0]
-    metric: {key: return_mean}
-    value: {mean: 10.56, std: 0.0}
-    per_seed: [10.56]
-    robust: {k: 5}
-    tolerance: 2.0
-    commit: 9dc9977
-    cells:
-      blog: 12.07 ± 3.42
-      overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
-      method: GAIL-PPO, seed 0 re-run
-    note: 'The re-run of seed 0 on main at 9dc9977: its last evaluation is 10.56, the evaluation ten iterations earlier 14.39,
-      and the last ten evaluations lie between 12 and 15.'
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
     tags: [slow]
   airl-grid:
     label: AIRL-PPO, flat grid
@@ -541,11 +545,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 9.7967, std: 0.3612}
-    per_seed: [10.08, 9.39, 9.92]
-    robust: {k: 5}
+    value: {mean: 9.22476, std: 0.445529}
+    per_seed: [9.48364, 9.48034, 8.71031]
+    robust:
+      k: 5
+      value: {mean: 9.73481, std: 0.365654}
+      per_seed: [9.7177, 9.37801, 10.1087]
     tolerance: 2.0
-    commit: b15f37d
+    commit: bb2d78a
+    duration_s: 232.4
     cells: {blog: 10.74 ± 4.27, overrides: '(none: flat grid)', method: AIRL-PPO (`recipes/airl/airl_ppo.py`)}
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
@@ -557,36 +565,21 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 13.124, std: 1.3342}
-    per_seed: [11.77, 11.65, 13.63, 14.0, 14.57]
-    robust: {k: 5}
+    value: {mean: 14.1981, std: 1.30967}
+    per_seed: [14.6627, 12.0304, 15.5335, 14.6002, 14.164]
+    robust:
+      k: 5
+      value: {mean: 12.8602, std: 0.714327}
+      per_seed: [13.5911, 11.6713, 13.0141, 12.9041, 13.1204]
     tolerance: 2.0
-    commit: 29b7eeb
+    commit: bb2d78a
+    duration_s: 568.8
     cells:
       blog: 10.74 ± 4.27
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
       method: AIRL-PPO
-    note: 'Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
-      evaluations, so a single seed''s last evaluation swings; robust.* is the mean of the last 5. Seed 0 re-run at 9dc9977:
-      14.93 (row airl-ego-seed0).'
-    tags: [slow]
-  airl-ego-seed0:
-    label: AIRL-PPO, egocentric + BC warm start, seed 0 re-run
-    command: python recipes/airl/airl_ppo.py policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric
-      bc_warm_start.updates=2000 seed={seed}
-    run_args: run_dir={run_dir} progress=false
-    seeds: [0]
-    metric: {key: return_mean}
-    value: {mean: 14.93, std: 0.0}
-    per_seed: [14.93]
-    robust: {k: 5}
-    tolerance: 2.0
-    commit: 9dc9977
-    cells:
-      blog: 10.74 ± 4.27
-      overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
-      method: AIRL-PPO, seed 0 re-run
-    note: The re-run of seed 0 on main at 9dc9977 (published 11.77 at 29b7eeb).
+    note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
+      evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
     tags: [slow]
   ppo-airl-g:
     label: PPO on AIRL's learned g (seed 1's)
@@ -608,7 +601,7 @@ rows:
     reproducible: false
     tags: [slow]
   sqil-grid:
-    label: 'SQIL-DQN, grid (100k steps)'
+    label: SQIL-DQN, grid (100k steps)
     command: ilrl main --seeds 5 --row 'SQIL-DQN, grid (100k steps)'
     run_args: --out {run_dir} logger=none
     seeds: [0, 1, 2, 3, 4]
@@ -616,15 +609,16 @@ rows:
       file: table.json
       where: {label: 'SQIL-DQN, grid (100k steps)'}
       key: per_seed
-    value: {mean: 8.5080, std: 0.5190}
+    value: {mean: 8.508, std: 0.519}
     per_seed: [9.29, 8.64, 7.97, 8.53, 8.11]
     tolerance: 0.5
     commit: 2c0869e
     cells: {normalised: '0.443'}
-    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-grid --update` re-runs it.
+    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-grid --update` re-runs
+      it.
     tags: [slow]
   sqil-ego:
-    label: 'SQIL-DQN, egocentric (100k steps)'
+    label: SQIL-DQN, egocentric (100k steps)
     command: ilrl main --seeds 5 --row 'SQIL-DQN, egocentric (100k steps)'
     run_args: --out {run_dir} logger=none
     seeds: [0, 1, 2, 3, 4]
@@ -632,7 +626,7 @@ rows:
       file: table.json
       where: {label: 'SQIL-DQN, egocentric (100k steps)'}
       key: per_seed
-    value: {mean: 12.2920, std: 1.6260}
+    value: {mean: 12.292, std: 1.626}
     per_seed: [12.84, 9.4, 13.08, 12.87, 13.27]
     tolerance: 1.45
     commit: 2c0869e
@@ -640,20 +634,22 @@ rows:
     note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-ego --update` re-runs it.
     tags: [slow]
   iq-learn-ego:
-    label: 'IQ-Learn (discrete), egocentric (100k steps)'
+    label: IQ-Learn (discrete), egocentric (100k steps)
     command: ilrl main --seeds 5 --row 'IQ-Learn (discrete), egocentric (100k steps)'
     run_args: --out {run_dir} logger=none
     seeds: [0, 1, 2, 3, 4]
     metric:
       file: table.json
-      where: {label: 'IQ-Learn (discrete), egocentric (100k steps)'}
+      where:
+        label: IQ-Learn (discrete), egocentric (100k steps)
       key: per_seed
-    value: {mean: 9.6060, std: 2.0580}
+    value: {mean: 9.606, std: 2.058}
     per_seed: [8.5, 8.5, 13.22, 9.38, 8.43]
     tolerance: 1.84
     commit: 2c0869e
     cells: {normalised: '0.522'}
-    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row iq-learn-ego --update` re-runs it.
+    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row iq-learn-ego --update` re-runs
+      it.
     tags: [slow]
 tables:
   bc-dagger:
@@ -684,7 +680,7 @@ tables:
     - {header: mean of the last 5 evaluations, template: '{robust.mean:.2f} ± {robust.std:.2f}', empty: not recorded, align: right}
     - {header: the blog post, field: cells.blog, align: right}
     - {header: measured at, field: commit}
-    rows: [ppo, dqn, gail-grid, gail-ego, gail-ego-seed0, airl-grid, airl-ego, airl-ego-seed0, ppo-airl-g]
+    rows: [ppo, dqn, gail-grid, gail-ego, airl-grid, airl-ego, ppo-airl-g]
   bc-readme:
     columns:
     - {header: overrides, field: cells.overrides}
@@ -747,7 +743,7 @@ tables:
       empty: not recorded
       align: right
     - {header: measured at, field: commit}
-    rows: [gail-grid, gail-gp-warm, gail-ego-cold, gail-ego, gail-ego-seed0]
+    rows: [gail-grid, gail-gp-warm, gail-ego-cold, gail-ego]
   airl-readme:
     columns:
     - {header: command, field: command}
@@ -760,7 +756,7 @@ tables:
       empty: not recorded
       align: right
     - {header: measured at, field: commit}
-    rows: [airl-grid, airl-ego, airl-ego-seed0, ppo-airl-g]
+    rows: [airl-grid, airl-ego, ppo-airl-g]
   sqil:
     columns:
     - {header: row, field: label}

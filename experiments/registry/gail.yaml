@@ -169,3 +169,12 @@ tables:
     - {header: measured at, field: commit}
     rows: [hopper, hopper-seed1, hopper-cold, halfcheetah, halfcheetah-cold, cheetah-run, cheetah-run-big, walker2d-cold,
       walker-walk-cold]
+  spot:
+    columns:
+    - {header: row, field: label}
+    - {header: recorded seeds, field: seeds}
+    - {header: 'recorded, per seed', field: per_seed, format: .3f}
+    - {header: measured at, field: commit}
+    - {header: re-run on later code, template: 'seed {spot.seeds}: {spot.per_seed:.3f}'}
+    - {header: re-run at, field: spot.commit}
+    rows: [hopper]

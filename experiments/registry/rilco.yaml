@@ -2042,3 +2042,18 @@ tables:
         rilco: '{rilco:cap0.rilco_ap.walker2d.mean:.3f} ± {rilco:cap0.rilco_ap.walker2d.std:.3f}'
         baseline: BC
         score: '{rilco:grid.bc.walker2d.0.mean:.3f} ± {rilco:grid.bc.walker2d.0.std:.3f}'
+  spot:
+    columns:
+    - {header: row, field: label}
+    - {header: recorded seeds, field: seeds}
+    - {header: 'recorded, per seed', field: per_seed, format: .3f}
+    - {header: measured at, field: commit}
+    - {header: re-run on later code, template: 'seed {spot.seeds}: {spot.per_seed:.3f}'}
+    - {header: re-run at, field: spot.commit}
+    rows:
+    - cap.rilco_ap.hopper
+    - cap.gail_logistic.hopper
+    - cap.rilco_ap.halfcheetah
+    - cap.gail_logistic.halfcheetah
+    - cap.rilco_ap.walker2d
+    - cap.gail_logistic.walker2d
