@@ -56,6 +56,24 @@ def test_reference_returns_for_trained_experts_only():
     assert reference_returns("gym:Ant-v5") == {}  # not in the zoo
 
 
+def test_the_zoo_figures_are_the_shipped_demonstrations_own_returns():
+    # README.md's zoo table reads metadata.json's demo_return_mean: it must be the mean return of
+    # the shipped expert trajectories, summed here from their stored rewards
+    from ilrl.experts import zoo_metadata
+
+    trained = [env_id for env_id in zoo.shipped_envs() if env_id.startswith(("gym:", "dmc:"))]
+    assert {"gym:Hopper-v5", "gym:HalfCheetah-v5", "gym:Walker2d-v5", "dmc:walker-walk"} <= set(trained)
+    for env_id in trained:
+        rows = expert_demonstrations(env_id)[:]
+        episodes = rows["episode"]
+        returns = torch.zeros(int(episodes.max()) + 1, dtype=torch.float64).index_add_(
+            0, episodes, rows["next", "reward"].reshape(-1).double())
+        present = torch.unique(episodes)
+        meta = zoo_metadata(env_id)["expert"]
+        assert len(present) == expert_demonstrations(env_id).metadata["n_episodes"], env_id
+        assert returns[present].mean().item() == pytest.approx(meta["demo_return_mean"], abs=1e-3), env_id
+
+
 def test_every_shipped_entry_matches_its_manifest():
     for folder in sorted(p for p in zoo.ZOO_DIR.iterdir() if p.is_dir()):
         zoo.verify_files(folder)  # raises on any missing, truncated or corrupted file
