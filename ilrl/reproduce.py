@@ -92,6 +92,7 @@ __all__ = [
     "reproduce",
     "check_report",
     "update_rows",
+    "add_spot_check",
     "current_commit",
     "estimate_s",
 ]
@@ -996,6 +997,31 @@ def current_commit(root: str | os.PathLike = ".") -> str:
     return commit + ("+dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
 
 
+def add_spot_check(row: Row, commit: str, seeds: Sequence[int], per_seed: Sequence[float]) -> None:
+    """Record a spot check of ``seeds`` at ``commit`` in ``row.spot_checks``: merged into the
+    check already there at the same commit (a seed run again takes its new value), else added,
+    replacing an earlier check of the same seeds. ``per_seed`` holds one value per seed, or one
+    pooled over them (then it is not merged).
+
+    Example:
+        >>> row = Row.from_dict("r", {"label": "x", "command": "true {seed}", "seeds": [0, 1, 2],
+        ...                           "metric": {"key": "k"}, "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "c"})
+        >>> add_spot_check(row, "abc", [0], [0.9]); add_spot_check(row, "abc", [2, 1], [1.1, 1.0])
+        >>> row.spot_checks
+        [{'commit': 'abc', 'seeds': [0, 1, 2], 'per_seed': [0.9, 1.0, 1.1]}]
+    """
+    seeds, per_seed = list(seeds), [float(v) for v in per_seed]
+    for check in row.spot_checks:
+        if check["commit"] == commit and len(check["per_seed"]) == len(check["seeds"]) \
+                and len(per_seed) == len(seeds):
+            values = {**dict(zip(check["seeds"], check["per_seed"])), **dict(zip(seeds, per_seed))}
+            check["seeds"] = [s for s in row.seeds if s in values]
+            check["per_seed"] = [values[s] for s in check["seeds"]]
+            return
+    row.spot_checks = [c for c in row.spot_checks if c["seeds"] != seeds]
+    row.spot_checks.append({"commit": commit, "seeds": seeds, "per_seed": per_seed})
+
+
 def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], commit: str) -> list[Path]:
     """Write each re-run that did not fail into its row (values, spread, commit, wall time) and
     save the changed studies atomically; returns the files written. A spot check (some of the
@@ -1008,8 +1034,7 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
         row = studies[r.row.study].rows[r.row.id]
         touched[r.row.study] = studies[r.row.study]
         if r.seeds is not None:
-            row.spot_checks = [c for c in row.spot_checks if c["seeds"] != r.seeds]
-            row.spot_checks.append({"commit": commit, "seeds": list(r.seeds), "per_seed": list(r.per_seed) or [r.pooled]})
+            add_spot_check(row, commit, r.seeds, list(r.per_seed) or [r.pooled])
             continue
         if r.pooled is not None:
             row.per_seed, row.value = None, {"mean": r.pooled, "std": 0.0}

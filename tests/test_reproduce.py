@@ -142,7 +142,7 @@ def test_a_spot_check_runs_some_seeds_against_the_recorded_spread(tmp_path, caps
     assert row.per_seed == [10.0, 11.0] and row.commit == "abc1234"
     assert row.spot_checks == [{"commit": "def5678", "seeds": [0], "per_seed": [10.9]}]
     assert (repo / "docs" / "page.md").read_text().splitlines()[3:5] == ["| seed 0: 10.9 at def5678 |", "| none |"]
-    # a second check of the same seeds replaces the first
+    # a second check of the same seeds at the same commit merges into the first
     assert _reproduce(repo, "--seeds", "0", "--row", "r", "--update") == 0
     assert len(rp.load_study(repo / "experiments" / "registry" / "toy.yaml").rows["r"].spot_checks) == 1
 
