@@ -93,6 +93,7 @@ __all__ = [
     "check_report",
     "update_rows",
     "add_spot_check",
+    "spot_seeds",
     "current_commit",
     "estimate_s",
 ]

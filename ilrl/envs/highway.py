@@ -25,7 +25,7 @@ lane), and it observes a dict of state, derivative and reference.
   ``starts`` is None, with a uniform lateral offset (±``start_jitter[0]`` m) and heading error
   (±``start_jitter[1]`` rad). :func:`held_out_starts` splits the lap into demonstration and
   evaluation starts by a seed;
-- **the paper's score as reward** (:mod:`ilrl.evaluation.driving`): per step ``1.5 - 300 *
+- **the paper's score as reward** (:mod:`ilrl.envs.driving`): per step ``1.5 - 300 *
   collision - 10 * (p_offroad + p_wrong_lane)``, the kept lane being ``keep_lane`` ("right": the
   outer lane of highway-env's lane order, whose ids grow to the driver's right); an episode of
   ``horizon`` steps scores at most ``1.5 * horizon``;
@@ -56,7 +56,7 @@ from tensordict import TensorDictBase
 from tensordict.nn import TensorDictModuleBase
 
 from ilrl.data import keys
-from ilrl.evaluation.driving import driving_score, lane_shares, road_area_fractions
+from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions
 
 TASKS = ("racetrack-v0",)
 HORIZON = 200  # steps of 0.2 s: 400 m, a lap and a bit

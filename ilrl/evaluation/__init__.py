@@ -4,7 +4,9 @@ score and imitation gap, and mode recovery for multi-modal imitation. Every reci
 
 The generic part is here; :mod:`ilrl.evaluation.rollouts` counts the episodes of a batched env,
 :mod:`ilrl.evaluation.doors` and :mod:`ilrl.evaluation.lane` hold what is specific to the Doors
-grid and the two-lane road, :mod:`ilrl.evaluation.driving` the driving paper's score on a road's lanes. Every name is exported from ``ilrl.evaluation``."""
+grid and the two-lane road. The driving paper's score on a road's lanes lives with the envs that
+pay it as reward (:mod:`ilrl.envs.driving`) and is exported here too. Every name is exported from
+``ilrl.evaluation``."""
 
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ from ilrl.envs.doors import HORIZON, SIZE, DoorsEnv
 from ilrl.envs.make import base_env
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation.doors import doors_door_modes, doors_eval_env, doors_reference_returns
-from ilrl.evaluation.driving import driving_score, lane_shares, road_area_fractions
+from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions
 from ilrl.evaluation.lane import lane_step_modes, road_lane_modes
 from ilrl.evaluation.rollouts import UniformRandomPolicy, episode_quotas, rollout_returns
 
