@@ -41,7 +41,7 @@ from ilrl.builders import (
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
 from ilrl.data.replay import MixedBatchSampler
-from ilrl.imitation import OffPolicySetup, bc_warm_start, check_dac_config, discriminator_batch
+from ilrl.imitation import OffPolicySetup, bc_warm_start, check_dac_config, discriminator_batch, eval_curves
 from ilrl.objectives import DiscriminatorLoss
 from ilrl.objectives.training import adam, optimizer_step
 from ilrl.recipes import print_result
@@ -117,8 +117,8 @@ def train(cfg: DictConfig) -> dict:
 
         # 4. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = setup.evaluate(actor, cfg.eval_episodes)
-            run.log({"eval/return_mean": evaluated["return_mean"],
+            evaluated = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+            run.log({**eval_curves(evaluated),
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
 

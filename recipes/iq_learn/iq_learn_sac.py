@@ -38,7 +38,7 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import ConfigError, user_errors
-from ilrl.imitation import OffPolicySetup
+from ilrl.imitation import OffPolicySetup, eval_curves
 from ilrl.objectives import ContinuousIQLearnLoss
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
@@ -76,8 +76,8 @@ def train(cfg: DictConfig) -> dict:
         return stats
 
     def log(stats: dict, step: int) -> None:
-        evaluated = setup.evaluate(actor, cfg.eval_episodes)
-        run.log({"eval/return_mean": evaluated["return_mean"],
+        evaluated = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+        run.log({**eval_curves(evaluated),
                  **{f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}}, step)
 
     stats = {}

@@ -34,7 +34,7 @@ from ilrl.builders import (
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.imitation import OffPolicySetup, sqil_sampler
+from ilrl.imitation import OffPolicySetup, eval_curves, sqil_sampler
 from ilrl.recipes import print_result
 from ilrl.rl.sac import SACUpdater
 from ilrl.run import Run, UpdateBudget
@@ -86,8 +86,8 @@ def train(cfg: DictConfig) -> dict:
 
         # 3. Evaluate and log.
         if (iteration + 1) % eval_period == 0:
-            evaluated = setup.evaluate(actor, cfg.eval_episodes)
-            run.log({"eval/return_mean": evaluated["return_mean"],
+            evaluated = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+            run.log({**eval_curves(evaluated),
                      **{f"loss/{k}": v for k, v in stats.items() if k.startswith("loss")}}, run.counters["env_steps"])
     collector.shutdown()
 

@@ -41,6 +41,7 @@ from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, s
 from ilrl.config import user_errors
 from ilrl.evaluation import evaluate
 from ilrl.experts import reference_returns
+from ilrl.imitation import eval_curves
 from ilrl.imitation.dac import expert_transitions
 from ilrl.objectives import ValueDICELoss
 from ilrl.objectives.training import optimizer_step_per_loss
@@ -82,8 +83,8 @@ def train(cfg: DictConfig) -> dict:
         return stats
 
     def log(stats: dict, step: int) -> None:
-        evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed)
-        run.log({"eval/return_mean": evaluated["return_mean"],
+        evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+        run.log({**eval_curves(evaluated),
                  **{f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}}, step)
 
     stats = {}

@@ -70,6 +70,9 @@ def test_recipe_smoke(name, tmp_path):
     evaluations = [row.split(",")[0] for row in (scalars / "eval" / "return_mean.csv").read_text().split()]
     assert float(evaluations[-1]) == on_disk[axis] > 0 and set(evaluations) <= {x for x, _ in column}
     assert (scalars / "time" / "wall_s.csv").exists() and (scalars / "time" / "steps_per_s.csv").exists()
+    if on_disk["normalized_return"] is not None and name not in DOORS_RECIPES:  # the zoo's demonstrations
+        # the normalised learning curve too, which the results registry's robust figures read
+        assert (scalars / "eval" / "normalized_return.csv").exists()
     if name in ("ppo", "gail_ppo"):  # PPO's statistics are logged; a categorical policy has no scale
         train_curves = tmp_path / "logs" / "scalars" / "train"
         assert (train_curves / "ppo_kl_approx.csv").exists() and not (train_curves / "policy_scale_mean.csv").exists()
