@@ -983,8 +983,10 @@ def check_report(results: Sequence[RunResult]) -> str:
 
 
 def current_commit(root: str | os.PathLike = ".") -> str:
-    """The repository's short commit (``+dirty`` when the work tree has uncommitted changes;
-    ``unknown`` outside a git checkout).
+    """The repository's short commit (``+dirty`` when the work tree has uncommitted changes
+    outside what ``ilrl reproduce --update`` itself writes, the registry and the Markdown pages, so
+    that one update's rewrites do not mark the next re-run's code as changed; ``unknown`` outside a
+    git checkout).
 
     Example:
         >>> import tempfile
@@ -995,7 +997,9 @@ def current_commit(root: str | os.PathLike = ".") -> str:
         return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True, check=False).stdout.strip()
 
     commit = git("rev-parse", "--short", "HEAD") or "unknown"
-    return commit + ("+dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
+    changed = git("status", "--porcelain", "--untracked-files=no", "--", ".", f":(exclude){REGISTRY_DIR.as_posix()}",
+                  ":(exclude)*.md")
+    return commit + ("+dirty" if changed else "")
 
 
 def add_spot_check(row: Row, commit: str, seeds: Sequence[int], per_seed: Sequence[float]) -> None:

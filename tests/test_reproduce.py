@@ -280,3 +280,22 @@ def test_the_robust_figure_is_the_mean_of_the_last_k_evaluations(tmp_path):
     study.rows["r"].robust["value"]["mean"] = 12.0
     rp.save_study(study)
     assert _reproduce(repo, "--check") == 1
+
+
+def test_the_commit_is_dirty_for_code_changes_not_for_what_update_writes(tmp_path):
+    def git(*args):
+        subprocess.run(["git", "-c", "user.email=t@t", "-c", "user.name=t", *args], cwd=tmp_path, check=True,
+                       capture_output=True)
+
+    repo = _repo(tmp_path, {"r": _row()}, page="# Page\n")
+    (repo / "recipe.py").write_text("x = 1\n")
+    git("init", "-q")
+    git("add", "-A")
+    git("commit", "-qm", "start")
+    clean = rp.current_commit(repo)
+    assert len(clean) >= 7 and not clean.endswith("+dirty")
+    (repo / "experiments" / "registry" / "toy.yaml").write_text("changed\n")
+    (repo / "docs" / "page.md").write_text("# Page, rewritten\n")
+    assert rp.current_commit(repo) == clean  # the registry and the pages, as --update writes them
+    (repo / "recipe.py").write_text("x = 2\n")
+    assert rp.current_commit(repo) == clean + "+dirty"

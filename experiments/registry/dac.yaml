@@ -17,6 +17,10 @@ rows:
     commit: 53ba425
     cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**7.0x** (563k / 80k on the means)', ratio_short: 7.0x fewer
         steps than GAIL-PPO}
+    spot_checks:
+    - commit: fa34414
+      seeds: [0]
+      per_seed: [0.929253]
     tags: [slow]
   halfcheetah:
     label: DAC-SAC, gym:HalfCheetah-v5, 10 trajectories, 200k steps

@@ -17,6 +17,10 @@ rows:
     tolerance: 0.05
     commit: 95245ee
     cells: {env: Hopper-v5, setting: BC warm start 5000}
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [1.00998]
     tags: [slow]
   hopper-cold:
     label: GAIL-PPO, gym:Hopper-v5, `bc_warm_start.updates=0 total_frames=716800`

@@ -14,6 +14,10 @@ rows:
     tolerance: 0.5
     commit: 17c0af9
     cells: {summary: all 3 Doors modes in 4 of 5 seeds}
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [3.0]
     tags: [slow]
   doors-accuracy:
     label: mode accuracy
@@ -25,6 +29,10 @@ rows:
     per_seed: [1.0, 1.0, 0.89, 1.0, 1.0]
     tolerance: 0.05
     commit: 17c0af9
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [1.0]
     tags: [slow]
   doors-return:
     label: return (random codes)
@@ -42,30 +50,10 @@ rows:
       blog: 10.27 ± 4.30 (2 of 3 modes)
       method: InfoGAIL-PPO (1.6M steps, averaged policy)
     note: The final evaluation is the averaged policy's (policy_average_decay=0.98); robust.* is the mean of its last 5 evaluations.
-    tags: [slow]
-  doors-seed0:
-    label: return (random codes), seed 0 re-run
-    command: python recipes/infogail/infogail_ppo.py seed={seed}
-    run_args: run_dir={run_dir} progress=false
-    seeds: [0]
-    metric: {key: return_mean}
-    value: {mean: 9.3, std: 0.0}
-    per_seed: [9.3]
-    robust: {k: 5, curve: eval/averaged_return_mean}
-    tolerance: 1.0
-    commit: 9dc9977
-    note: 'The re-run of seed 0 on main at or before 9dc9977: 3 modes at iteration 640, 2 at the end.'
-    tags: [slow]
-  doors-seed0.modes:
-    label: modes recovered, seed 0 re-run
-    command: python recipes/infogail/infogail_ppo.py seed={seed}
-    run_args: run_dir={run_dir} progress=false
-    seeds: [0]
-    metric: {key: modes_recovered}
-    value: {mean: 2.0, std: 0.0}
-    per_seed: [2.0]
-    tolerance: 0.5
-    commit: 9dc9977
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [12.0801]
     tags: [slow]
   mm-bc:
     label: BC, egocentric + position encoding
@@ -207,9 +195,9 @@ rows:
   racetrack-fullq-styles:
     label: InfoGAIL, Q reads the whole observation, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
-      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
-      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
+      eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
+      total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: modes_recovered}
@@ -221,9 +209,9 @@ rows:
   racetrack-fullq-lanes:
     label: InfoGAIL, Q reads the whole observation, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
-      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
-      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
+      eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
+      total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: mode_accuracy}
@@ -235,9 +223,9 @@ rows:
   racetrack-fullq-score:
     label: InfoGAIL, Q reads the whole observation, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
-      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
-      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
+      eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
+      total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
@@ -296,6 +284,8 @@ tables:
       empty: not recorded
       align: right
     - {header: measured at, field: commit}
+    - {header: seed 0 re-run on the current recipe, template: '{spot.per_seed:.4g}', empty: —, align: right}
+    - {header: re-run at, field: spot.commit}
     rows:
     - row: doors-modes
       cells: {seeds: '{infogail:doors-modes.per_seed:g}'}
@@ -303,10 +293,6 @@ tables:
       cells: {seeds: '{infogail:doors-accuracy.per_seed:.2f}'}
     - row: doors-return
       cells: {seeds: '{infogail:doors-return.per_seed:.2f}'}
-    - row: doors-seed0.modes
-      cells: {seeds: '{infogail:doors-seed0.modes.per_seed:g}'}
-    - row: doors-seed0
-      cells: {seeds: '{infogail:doors-seed0.per_seed:.2f}'}
   doors-nocode:
     columns:
     - {header: method, template: '{cells.method}'}
@@ -341,17 +327,23 @@ tables:
     - row: racetrack-score
       cells: {seeds: '{infogail:racetrack-score.per_seed:.1f}'}
     - row: racetrack-fullq-styles
-      cells: {seeds: '{infogail:racetrack-fullq-styles.per_seed:g}'}
+      cells:
+        seeds: '{infogail:racetrack-fullq-styles.per_seed:g}'
     - row: racetrack-fullq-lanes
-      cells: {seeds: '{infogail:racetrack-fullq-lanes.per_seed:.2f}'}
+      cells:
+        seeds: '{infogail:racetrack-fullq-lanes.per_seed:.2f}'
     - row: racetrack-fullq-score
-      cells: {seeds: '{infogail:racetrack-fullq-score.per_seed:.1f}'}
+      cells:
+        seeds: '{infogail:racetrack-fullq-score.per_seed:.1f}'
     - row: racetrack-bc-styles
-      cells: {seeds: '{infogail:racetrack-bc-styles.per_seed:g}'}
+      cells:
+        seeds: '{infogail:racetrack-bc-styles.per_seed:g}'
     - row: racetrack-bc-lanes
-      cells: {seeds: '{infogail:racetrack-bc-lanes.per_seed:.2f}'}
+      cells:
+        seeds: '{infogail:racetrack-bc-lanes.per_seed:.2f}'
     - row: racetrack-bc-score
-      cells: {seeds: '{infogail:racetrack-bc-score.per_seed:.1f}'}
+      cells:
+        seeds: '{infogail:racetrack-bc-score.per_seed:.1f}'
   doors-summary:
     columns:
     - {header: method, field: cells.method}

@@ -1417,6 +1417,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 1125.3
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [0.34643]
     tags: [slow]
   cap.rilco_logistic.hopper:
     label: RIL-Co (logistic), the ablation, Hopper, noise 0.4, policy.max_scale=1.0
@@ -1461,6 +1465,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 1113.6
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [0.909338]
     tags: [slow]
   cap.gail_ap.hopper:
     label: GAIL (AP), Hopper, noise 0.4, policy.max_scale=1.0
@@ -1579,6 +1587,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 1950.6
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [0.978673]
     tags: [slow]
   cap.rilco_logistic.halfcheetah:
     label: RIL-Co (logistic), the ablation, HalfCheetah, noise 0.4, policy.max_scale=1.0
@@ -1623,6 +1635,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 1609.1
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [1.00021]
     tags: [slow]
   cap.gail_ap.halfcheetah:
     label: GAIL (AP), HalfCheetah, noise 0.4, policy.max_scale=1.0
@@ -1740,6 +1756,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 2037.6
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [0.857489]
     tags: [slow]
   cap.rilco_logistic.walker2d:
     label: RIL-Co (logistic), the ablation, Walker2d, noise 0.4, policy.max_scale=1.0
@@ -1782,6 +1802,10 @@ rows:
     commit: b0af266..62653dc
     duration_s: 2294.0
     note: Measured one cell at a time between commits b0af266 and 62653dc.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [0.625892]
     tags: [slow]
   cap.gail_ap.walker2d:
     label: GAIL (AP), Walker2d, noise 0.4, policy.max_scale=1.0

@@ -19,10 +19,10 @@ from torchrl.envs.utils import ExplorationType, set_exploration_type
 from ilrl.data import keys
 from ilrl.data.demos import first_episode_mask
 from ilrl.envs.doors import HORIZON, SIZE, DoorsEnv
+from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions
 from ilrl.envs.make import base_env
 from ilrl.envs.transforms import LatentCodeTransform
 from ilrl.evaluation.doors import doors_door_modes, doors_eval_env, doors_reference_returns
-from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions
 from ilrl.evaluation.lane import lane_step_modes, road_lane_modes
 from ilrl.evaluation.rollouts import UniformRandomPolicy, episode_quotas, rollout_returns
 

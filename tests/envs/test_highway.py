@@ -9,9 +9,9 @@ from tensordict.nn import TensorDictModuleBase
 pytest.importorskip("highway_env")
 
 from ilrl.envs import make_env  # noqa: E402
+from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions  # noqa: E402
 from ilrl.envs.highway import HighwayDrivingEnv, PurePursuitExpert, held_out_starts, lap_route  # noqa: E402
 from ilrl.evaluation import evaluate  # noqa: E402
-from ilrl.envs.driving import driving_score, lane_shares, road_area_fractions  # noqa: E402
 
 
 def test_make_env_contract():
