@@ -1419,8 +1419,8 @@ rows:
     note: Measured one cell at a time between commits b0af266 and 62653dc.
     spot_checks:
     - commit: bb2d78a
-      seeds: [0]
-      per_seed: [0.34643]
+      seeds: [0, 1, 2]
+      per_seed: [0.34643, 1.01218, 1.01236]
     tags: [slow]
   cap.rilco_logistic.hopper:
     label: RIL-Co (logistic), the ablation, Hopper, noise 0.4, policy.max_scale=1.0

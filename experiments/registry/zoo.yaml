@@ -15,6 +15,10 @@ rows:
     commit: d647983
     cells: {env: 'gym:Pendulum-v1', steps: 12k, when: ''}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [-143.137]
     tags: [slow]
   pendulum-v1.random:
     label: 'the zoo''s gym:Pendulum-v1 entry: a random policy''s return'
@@ -26,6 +30,10 @@ rows:
     per_seed: [-1107.4]
     tolerance: 110.74000000000001
     commit: d647983
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [-1107.38]
     tags: [slow]
   invertedpendulum-v5:
     label: 'the zoo''s gym:InvertedPendulum-v5 expert: return of its demonstrations'
@@ -39,6 +47,10 @@ rows:
     commit: d61e41b
     cells: {env: 'gym:InvertedPendulum-v5', steps: 15k, when: ''}
     note: The shipped entry in ilrl/experts/zoo/ holds the figure (metadata.json); --out keeps a re-run from replacing it.
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [323.64]
     tags: [slow]
   invertedpendulum-v5.random:
     label: 'the zoo''s gym:InvertedPendulum-v5 entry: a random policy''s return'
@@ -50,6 +62,10 @@ rows:
     per_seed: [3.8]
     tolerance: 5.0
     commit: d61e41b
+    spot_checks:
+    - commit: bb2d78a
+      seeds: [0]
+      per_seed: [4.8]
     tags: [slow]
   hopper-v5:
     label: 'the zoo''s gym:Hopper-v5 expert: return of its demonstrations'
@@ -195,4 +211,5 @@ tables:
     - {header: env steps, field: cells.steps, align: right}
     - {header: command, field: command}
     - {header: measured at, field: commit}
+    - {header: re-trained on the current recipe, template: '{spot.per_seed:.1f} at {spot.commit}', empty: —, align: right}
     rows: *id001
