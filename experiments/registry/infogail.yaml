@@ -9,15 +9,12 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: modes_recovered}
-    value: {mean: 2.8, std: 0.447214}
-    per_seed: [3.0, 3.0, 2.0, 3.0, 3.0]
+    value: {mean: 3.0, std: 0.0}
+    per_seed: [3.0, 3.0, 3.0, 3.0, 3.0]
     tolerance: 0.5
-    commit: 17c0af9
-    cells: {summary: all 3 Doors modes in 4 of 5 seeds}
-    spot_checks:
-    - commit: bb2d78a
-      seeds: [0]
-      per_seed: [3.0]
+    commit: a97071c
+    duration_s: 1144.6
+    cells: {summary: all 3 Doors modes in 5 of 5 seeds}
     tags: [slow]
   doors-accuracy:
     label: mode accuracy
@@ -25,14 +22,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: mode_accuracy}
-    value: {mean: 0.978, std: 0.049193}
-    per_seed: [1.0, 1.0, 0.89, 1.0, 1.0]
+    value: {mean: 1.0, std: 0.0}
+    per_seed: [1.0, 1.0, 1.0, 1.0, 1.0]
     tolerance: 0.05
-    commit: 17c0af9
-    spot_checks:
-    - commit: bb2d78a
-      seeds: [0]
-      per_seed: [1.0]
+    commit: a97071c
+    duration_s: 1144.6
     tags: [slow]
   doors-return:
     label: return (random codes)
@@ -40,20 +34,21 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 11.528, std: 0.801199}
-    per_seed: [11.07, 11.53, 12.07, 10.47, 12.5]
-    robust: {k: 5, curve: eval/averaged_return_mean}
+    value: {mean: 12.2751, std: 0.491746}
+    per_seed: [12.0801, 11.5617, 12.8668, 12.3335, 12.5335]
+    robust:
+      k: 5
+      curve: eval/averaged_return_mean
+      value: {mean: 11.7545, std: 0.504266}
+      per_seed: [12.4185, 11.1638, 11.4562, 12.1048, 11.6293]
     tolerance: 1.0
-    commit: 17c0af9
+    commit: a97071c
+    duration_s: 1144.6
     cells:
       per_code: 13.0 / 9.0 / 12.1; 13.1 / 11.9 / 11.7; 12.7 / 12.2 / 8.6; 10.7 / 10.2 / 12.9; 13.3 / 11.0 / 10.1
       blog: 10.27 ± 4.30 (2 of 3 modes)
       method: InfoGAIL-PPO (1.6M steps, averaged policy)
     note: The final evaluation is the averaged policy's (policy_average_decay=0.98); robust.* is the mean of its last 5 evaluations.
-    spot_checks:
-    - commit: bb2d78a
-      seeds: [0]
-      per_seed: [12.0801]
     tags: [slow]
   mm-bc:
     label: BC, egocentric + position encoding
@@ -284,8 +279,6 @@ tables:
       empty: not recorded
       align: right
     - {header: measured at, field: commit}
-    - {header: seed 0 re-run on the current recipe, template: '{spot.per_seed:.4g}', empty: —, align: right}
-    - {header: re-run at, field: spot.commit}
     rows:
     - row: doors-modes
       cells: {seeds: '{infogail:doors-modes.per_seed:g}'}
