@@ -811,7 +811,7 @@ class RunResult:
         if self.error or self.mean is None:
             return "failed"
         if self.seeds is not None:
-            ok = _within_spread(self.per_seed or [self.pooled], self.row.per_seed or [self.row.value["mean"]], self.row.tolerance)
+            ok = _within_spread(self.per_seed or [self.pooled], _recorded(self.row), self.row.tolerance)
             if ok and self.robust_per_seed and self.row.robust and self.row.robust.get("per_seed"):
                 ok = _within_spread(self.robust_per_seed, self.row.robust["per_seed"], self.row.tolerance)
             return "holds" if ok else "drifted"
@@ -820,6 +820,11 @@ class RunResult:
             ok = abs(statistics.fmean(self.robust_per_seed) - self.row.robust["value"]["mean"]) \
                 <= self.row.tolerance + 1e-9
         return "holds" if ok else "drifted"
+
+
+def _recorded(row: Row) -> list[float]:
+    """The row's recorded per-seed values (its mean where none are recorded), the unrecorded left out."""
+    return [v for v in (row.per_seed or [row.value["mean"]]) if v is not None]
 
 
 def _within_spread(values: Sequence[float], recorded: Sequence[float | None], tolerance: float) -> bool:
@@ -973,7 +978,7 @@ def check_report(results: Sequence[RunResult]) -> str:
         verdict = r.status + (f": {r.error}" if r.error else "")
         name, published = f"{r.row.study}:{r.row.id}", f"{r.row.value['mean']:.4g}"
         if r.seeds is not None:  # a spot check reads against the recorded spread
-            known = [v for v in (r.row.per_seed or [r.row.value["mean"]]) if v is not None]
+            known = _recorded(r.row)
             name += f" (seed {_seeds_text(r.seeds)})"
             published = f"{min(known):.4g} to {max(known):.4g}"
             new = "—" if r.mean is None else ", ".join(f"{v:.4g}" for v in r.per_seed or [r.mean])
