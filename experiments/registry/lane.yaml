@@ -9,9 +9,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.1}
-    value: {mean: -351.9, std: 1.3}
+    value: {mean: -361.084, std: 12.825}
+    per_seed: [-356.351, -351.297, -375.602]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
     tags: [slow]
   bc2000-k2:
@@ -20,9 +22,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.2}
-    value: {mean: 114.3, std: 90.7}
+    value: {mean: 139.424, std: 62.9754}
+    per_seed: [158.118, 190.936, 69.2182]
     tolerance: 181.4
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   bc2000-k3:
     label: lane, BC, k expert trajectories, 2000 updates, k = 3
@@ -30,9 +34,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.3}
-    value: {mean: 224.8, std: 0.2}
+    value: {mean: 224.842, std: 0.213752}
+    per_seed: [224.934, 224.994, 224.598]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   bc2000-k5:
     label: lane, BC, k expert trajectories, 2000 updates, k = 5
@@ -40,9 +46,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.5}
-    value: {mean: 225.0, std: 0.0}
+    value: {mean: 225.0, std: 2.6429e-05}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   bc2000-k10:
     label: lane, BC, k expert trajectories, 2000 updates, k = 10
@@ -51,8 +59,10 @@ rows:
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.10}
     value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   bc2000-k20:
     label: lane, BC, k expert trajectories, 2000 updates, k = 20
@@ -60,9 +70,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc2000.json, key: scores.20}
-    value: {mean: 197.4, std: 34.3}
+    value: {mean: 197.344, std: 41.9395}
+    per_seed: [148.991, 219.198, 223.844]
     tolerance: 68.6
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   bc8000-k1:
     label: lane, BC, k expert trajectories, 8000 updates, k = 1
@@ -70,9 +82,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.1}
-    value: {mean: -349.4, std: 3.4}
+    value: {mean: -366.101, std: 13.709}
+    per_seed: [-364.518, -353.252, -380.533]
     tolerance: 6.8
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
     tags: [slow]
   bc8000-k2:
@@ -81,9 +95,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.2}
-    value: {mean: 179.2, std: 37.9}
+    value: {mean: 181.424, std: 42.4948}
+    per_seed: [205.423, 206.49, 132.359]
     tolerance: 75.8
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     tags: [slow]
   bc8000-k3:
     label: lane, BC, k expert trajectories, 8000 updates, k = 3
@@ -91,9 +107,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.3}
-    value: {mean: 224.8, std: 0.3}
+    value: {mean: 224.797, std: 0.351647}
+    per_seed: [225.0, 225.0, 224.391]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     tags: [slow]
   bc8000-k5:
     label: lane, BC, k expert trajectories, 8000 updates, k = 5
@@ -101,9 +119,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.5}
-    value: {mean: 219.0, std: 8.5}
+    value: {mean: 220.289, std: 8.15972}
+    per_seed: [225.0, 225.0, 210.867]
     tolerance: 17.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     tags: [slow]
   bc8000-k10:
     label: lane, BC, k expert trajectories, 8000 updates, k = 10
@@ -112,8 +132,10 @@ rows:
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.10}
     value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     tags: [slow]
   bc8000-k20:
     label: lane, BC, k expert trajectories, 8000 updates, k = 20
@@ -122,8 +144,10 @@ rows:
     seeds: [0, 1, 2]
     metric: {file: bc8000.json, key: scores.20}
     value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 802.5
     tags: [slow]
   dagger-k1:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 1
@@ -131,9 +155,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.1}
-    value: {mean: -345.2, std: 1.7}
+    value: {mean: -363.285, std: 12.584}
+    per_seed: [-372.26, -348.901, -368.695]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     note: Published as mean ± population std over seeds (lane_table.py's table); per-seed values not recorded.
     tags: [slow]
   dagger-k2:
@@ -142,9 +168,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.2}
-    value: {mean: -336.5, std: 18.3}
+    value: {mean: -346.946, std: 27.5155}
+    per_seed: [-315.742, -357.363, -367.731]
     tolerance: 36.6
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   dagger-k3:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 3
@@ -152,9 +180,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.3}
-    value: {mean: -240.6, std: 177.5}
+    value: {mean: -235.993, std: 251.149}
+    per_seed: [-394.612, -366.936, 53.5684]
     tolerance: 355.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   dagger-k5:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 5
@@ -162,9 +192,11 @@ rows:
     run_args: --out {run_dir}
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.5}
-    value: {mean: -149.2, std: 265.6}
+    value: {mean: -58.8341, std: 299.75}
+    per_seed: [222.8, -373.897, -25.405]
     tolerance: 531.2
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   dagger-k10:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 10
@@ -173,8 +205,10 @@ rows:
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.10}
     value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   dagger-k20:
     label: lane, DAgger, 1 expert + k − 1 relabelled, k = 20
@@ -183,8 +217,10 @@ rows:
     seeds: [0, 1, 2]
     metric: {file: dagger2000.json, key: scores.20}
     value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0, 225.0, 225.0]
     tolerance: 5.0
-    commit: 77ed8e5
+    commit: 907d8af
+    duration_s: 415.8
     tags: [slow]
   pendulum-bc:
     label: Pendulum-v1, BC on 2 trajectories (10k updates)
@@ -196,8 +232,8 @@ rows:
     value: {mean: -438.28, std: 0.0}
     per_seed: [-438.28]
     tolerance: 50.0
-    commit: 674a616
-    duration_s: 70.2
+    commit: 907d8af
+    duration_s: 78.6
     cells: {env_steps: '0'}
     tags: [cheap]
   pendulum-bc.episode_std:
@@ -210,8 +246,8 @@ rows:
     value: {mean: 93.3895, std: 0.0}
     per_seed: [93.3895]
     tolerance: 50.0
-    commit: 674a616
-    duration_s: 70.2
+    commit: 907d8af
+    duration_s: 78.6
     tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
@@ -224,8 +260,8 @@ rows:
     value: {mean: -119.337, std: 0.0}
     per_seed: [-119.337]
     tolerance: 50.0
-    commit: 674a616
-    duration_s: 52.5
+    commit: 907d8af
+    duration_s: 63.7
     cells: {env_steps: '8000'}
     tags: [cheap]
   pendulum-dagger.episode_std:
@@ -239,8 +275,8 @@ rows:
     value: {mean: 51.8036, std: 0.0}
     per_seed: [51.8036]
     tolerance: 50.0
-    commit: 674a616
-    duration_s: 52.5
+    commit: 907d8af
+    duration_s: 63.7
     tags: [cheap]
 tables:
   lane:

@@ -42,7 +42,8 @@ Helpers the fast paths share (:mod:`ilrl.fast.direct`): :func:`~ilrl.fast.direct
 (the ``nn.Module`` inside a plain ``TensorDictModule``, or ``None`` for any other module),
 :func:`~ilrl.fast.direct.module_outputs` / :func:`~ilrl.fast.direct.module_output` (what a
 module writes, by its network called on the tensors where :func:`~ilrl.fast.direct.direct_network`
-finds one, else by the module itself), :func:`~ilrl.fast.direct.layer_calls`, and the sampling and
+finds one, layer by layer where :func:`~ilrl.fast.direct.layer_calls` reads it as a stack of plain
+layers, else by the module itself), and the sampling and
 log-probabilities of TorchRL's ``TanhNormal`` and torch's ``Categorical`` written out op for op.
 ilrl's own losses and reward transforms (``BCLoss``, ``DiscriminatorLoss``, the InfoGAIL and RIL-Co
 losses, ``DiscriminatorReward``, ``MutualInformationBonus``, ``AIRLDiscriminator``) call their networks

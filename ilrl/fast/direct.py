@@ -106,7 +106,8 @@ def run_layer_calls(calls: list, x: torch.Tensor):
 
 def module_outputs(module: TensorDictModuleBase, tensordict: TensorDictBase) -> dict:
     """``{out_key: tensor}`` of what ``module`` writes on ``tensordict``, without writing it back;
-    through :func:`direct_network` when it can.
+    through :func:`direct_network` when it can, and layer by layer (:func:`layer_calls`) when that
+    network is a one-input stack of plain layers.
 
     Example:
         >>> import torch
@@ -120,7 +121,13 @@ def module_outputs(module: TensorDictModuleBase, tensordict: TensorDictBase) -> 
     if network is None:
         out = module(tensordict.select(*module.in_keys, strict=True))
         return {key: out.get(key) for key in module.out_keys}
-    outputs = network(*(tensordict.get(key) for key in module.in_keys))
+    # One input through a stack of plain layers: the layers' own calls, without nn.Module's dispatch
+    # of each (read afresh on every call, so a hook or a replaced layer is always seen).
+    calls = layer_calls(network) if len(module.in_keys) == 1 else None
+    if calls is not None:
+        outputs = run_layer_calls(calls, tensordict.get(module.in_keys[0]))
+    else:
+        outputs = network(*(tensordict.get(key) for key in module.in_keys))
     if not isinstance(outputs, tuple):
         outputs = (outputs,)
     if len(outputs) != len(module.out_keys):

@@ -25,6 +25,7 @@ from torchrl.objectives.value import TD0Estimator
 from ilrl.fast.direct import (
     direct_network,
     is_unit_tanh_normal,
+    module_outputs,
     parameter_module,
     unit_tanh_normal_rsample,
 )
@@ -47,13 +48,11 @@ class DirectSACLoss:
     ``applies_to`` is false for batches SACLoss would treat specially (priority weights, loss masks,
     multi-step ``steps_to_next_obs``): :class:`~ilrl.rl.sac.SACUpdater` then runs SACLoss itself."""
 
-    def __init__(self, loss: SACLoss, params_network: nn.Module, critic_layers: list[nn.Module],
-                 no_entropy_key=None):
+    def __init__(self, loss: SACLoss, critic_layers: list[nn.Module], no_entropy_key=None):
         self.loss = loss
         self.no_entropy_key = no_entropy_key
         actor = loss.actor_network
         self.params_module = parameter_module(actor)
-        self.params_network = params_network
         self.dist_module = actor.module[1]
         self.critic_layers = critic_layers
         self.absorbing_critic = loss.qvalue_network.module.absorbing
@@ -122,7 +121,7 @@ class DirectSACLoss:
         for params in (loss.qvalue_network_params, loss.target_qvalue_network_params):
             if set(params.keys(True, True)) != expected:  # Linear layers without bias, buffers, ...
                 return None
-        return cls(loss, params_network, layers, no_entropy_key=no_entropy_key)
+        return cls(loss, layers, no_entropy_key=no_entropy_key)
 
     def applies_to(self, batch: TensorDictBase) -> bool:
         estimator = self.loss.value_estimator  # (a value estimator set after build: SACLoss's own path)
@@ -171,10 +170,7 @@ class DirectSACLoss:
 
     def _sample(self, tensordict: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor]:
         """A reparameterised action and its log-probability from the actor's distribution."""
-        outputs = self.params_network(*(tensordict.get(key) for key in self.params_module.in_keys))
-        if not isinstance(outputs, tuple):
-            outputs = (outputs,)
-        by_key = dict(zip(self.params_module.out_keys, outputs))
+        by_key = module_outputs(self.params_module, tensordict)
         dist_module = self.dist_module
         kwargs = {}
         for dist_key, key in zip(dist_module.dist_keys, dist_module.in_keys):

@@ -100,3 +100,16 @@ def test_discriminator_loss_and_reward_equal_them_through_the_modules_own_call()
     assert set(direct_loss.keys()) == set(stock_loss.keys())
     for key in stock_loss.keys():  # the penalty's norm sums its squares in another order
         torch.testing.assert_close(direct_loss[key], stock_loss[key], rtol=1e-6, atol=1e-7, msg=key)
+
+
+def test_a_stack_of_layers_is_called_layer_by_layer_and_a_later_hook_is_seen():
+    # module_outputs calls a Linear/ReLU stack's layers one by one; it reads them afresh on every
+    # call, so a hook registered on an inner layer after a first call still runs.
+    network = torch.nn.Sequential(torch.nn.Linear(4, 6), torch.nn.ReLU(), torch.nn.Linear(6, 2))
+    module = TensorDictModule(network, ["observation"], ["logits"])
+    data = observations()
+    assert torch.equal(module_output(module, data), module(data.clone())["logits"])
+    calls = []
+    network[2].register_forward_hook(lambda *args: calls.append(1))
+    assert torch.equal(module_output(module, data), module(data.clone())["logits"])
+    assert len(calls) == 2  # the direct call and the module's own
