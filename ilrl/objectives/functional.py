@@ -338,7 +338,8 @@ IQ_REGULARIZERS = ("chi2", "tv", "none")
 
 def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
                    policy: tuple[torch.Tensor, torch.Tensor, torch.Tensor] | None, *, gamma: float,
-                   value: str = "online", regularizer: str = "chi2", chi2_coef: float = 0.5) -> dict[str, torch.Tensor]:
+                   value: str = "online", regularizer: str = "chi2", chi2_coef: float = 0.5,
+                   chi2_policy: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
     """IQ-Learn's inverse soft-Q objective (Garg et al. 2021), negated to be minimised, from each
     group's per-row ``(r, V(s), γ (1 − terminated) V(s'))`` with r = Q(s, a) − γ (1 − terminated) V(s'):
 
@@ -350,7 +351,9 @@ def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
 
     ``regularizer="tv"`` (or ``"none"``) leaves φ the identity, the total-variation form, without
     its range constraint. ``policy`` is ``None`` offline (``value`` "expert" or "v0"): every
-    mean is then over the expert rows.
+    mean is then over the expert rows. ``chi2_policy``: the policy group's rewards that the χ² term
+    reads in place of ``policy``'s own (the authors' ``method.regularize``: Q at the actor's fresh
+    actions in the policy's states, where ``policy`` holds the replay rows' actions).
 
     Example:
         >>> r, v, nv = torch.tensor([1.0, 3.0]), torch.tensor([2.0, 2.0]), torch.tensor([0.5, 0.5])
@@ -373,7 +376,12 @@ def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
     else:
         out["loss_value"] = (1 - gamma) * value_e.mean()
     if regularizer == "chi2":
-        out["loss_chi2"] = torch.cat([r for r, _, _ in groups]).pow(2).mean() / (4 * chi2_coef)
+        rewards = [r for r, _, _ in groups]
+        if chi2_policy is not None:
+            if policy is None:
+                raise ValueError("chi2_policy replaces the policy group's rewards, which offline runs do not have")
+            rewards[1] = chi2_policy
+        out["loss_chi2"] = torch.cat(rewards).pow(2).mean() / (4 * chi2_coef)
     return out
 
 

@@ -20,6 +20,8 @@ from ilrl.objectives.functional import IQ_REGULARIZERS as REGULARIZERS
 from ilrl.objectives.functional import IQ_VALUE_TERMS as VALUE_TERMS
 from ilrl.objectives.functional import iq_learn_terms
 
+CHI2_ACTIONS = ("replay", "actor")  # the policy rows' actions the continuous loss's χ² term reads
+
 
 def check_options(*, gamma: float, temperature: float, regularizer: str, chi2_coef: float, value: str) -> None:
     """Clear errors for the IQ-Learn losses' options, naming the one that is wrong."""
@@ -51,12 +53,19 @@ def groups(tensordict: TensorDictBase, value: str, loss: str) -> tuple[TensorDic
 def critic_terms(loss, tensordict: TensorDictBase) -> tuple[dict, TensorDictBase, TensorDictBase | None]:
     """The inverse objective's terms of an IQ-Learn loss (its ``_terms`` of each group, then
     :func:`~ilrl.objectives.functional.iq_learn_terms`) with the mean recovered reward of each
-    group as detached diagnostics; also returns the groups' rows."""
+    group as detached diagnostics; also returns the groups' rows. A loss with a ``_policy_terms``
+    gives the policy group's terms through it, with the rewards its χ² term reads instead (or None)."""
     expert_rows, policy_rows = groups(tensordict, loss.value, type(loss).__name__)
     expert = loss._terms(expert_rows)
-    policy = loss._terms(policy_rows) if policy_rows is not None else None
+    policy_terms = getattr(loss, "_policy_terms", None)
+    if policy_rows is None:
+        policy, chi2_policy = None, None
+    elif policy_terms is not None:
+        policy, chi2_policy = policy_terms(policy_rows)
+    else:
+        policy, chi2_policy = loss._terms(policy_rows), None
     out = iq_learn_terms(expert, policy, gamma=loss.gamma, value=loss.value, regularizer=loss.regularizer,
-                         chi2_coef=loss.chi2_coef)
+                         chi2_coef=loss.chi2_coef, chi2_policy=chi2_policy)
     out["reward_expert"] = expert[0].mean().detach()
     if policy is not None:
         out["reward_policy"] = policy[0].mean().detach()
@@ -185,6 +194,9 @@ class ContinuousIQLearnLoss(LossModule):
     ``temperature`` (the authors' MuJoCo runs fix it too). With ``target_tau``, V(s') is read from
     a Polyak-averaged copy of the critic, without gradient (call :meth:`update_target` after each
     optimizer step); without it (the default), from the critic itself, differentiated.
+    ``chi2_actions``: which actions the χ² term reads in the policy group's states, ``"replay"`` (the
+    replay rows' own, the authors' ``method.chi``) or ``"actor"`` (the actor's fresh ones ã, as the
+    authors' ``method.regularize``: r = Q(s, ã) − γ (1 − terminated) V(s')).
 
     Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
     Diagnostics (detached): ``reward_expert``, ``reward_policy``, ``log_prob`` (the mean log π of
@@ -223,9 +235,11 @@ class ContinuousIQLearnLoss(LossModule):
 
     def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
                  temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online",
-                 target_tau: float | None = None):
+                 target_tau: float | None = None, chi2_actions: str = "replay"):
         check_options(gamma=gamma, temperature=temperature, regularizer=regularizer, chi2_coef=chi2_coef,
                       value=value)
+        if chi2_actions not in CHI2_ACTIONS:
+            raise ValueError(f"chi2_actions must be one of {CHI2_ACTIONS}, got {chi2_actions!r}")
         if not hasattr(actor_network, "get_dist"):
             raise TypeError("actor_network must be a stochastic actor with get_dist (a ProbabilisticActor, "
                             f"e.g. ilrl.modules.make_actor), got {type(actor_network).__name__}")
@@ -235,7 +249,7 @@ class ContinuousIQLearnLoss(LossModule):
         self._set_deprecated_ctor_keys()
         self.actor_network, self.qvalue_network = actor_network, qvalue_network
         self.gamma, self.temperature, self.chi2_coef = float(gamma), float(temperature), float(chi2_coef)
-        self.regularizer, self.value = regularizer, value
+        self.regularizer, self.value, self.chi2_actions = regularizer, value, chi2_actions
         self.target_tau = None if target_tau is None else float(target_tau)
         # A Polyak-averaged copy of the critic for V(s') (update_target after each step), or none.
         self.target_qvalue_network = (copy.deepcopy(qvalue_network).requires_grad_(False)
@@ -272,26 +286,41 @@ class ContinuousIQLearnLoss(LossModule):
     def soft_value(self, observation: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N];
         Q is ``network`` (default: the critic)."""
+        return self._soft_value_parts(observation, network)[0]
+
+    def _soft_value_parts(self, observation: torch.Tensor, network: TensorDictModule | None = None):
+        """(V(s), α log π(ã | s)) for one ã ~ π(· | s): Q(s, ã) is their sum."""
         with torch.no_grad():
             action, log_prob = self._act(observation, reparameterise=False)
-        return self._q(observation, action, network) - self.temperature * log_prob
+        entropy_term = self.temperature * log_prob
+        return self._q(observation, action, network) - entropy_term, entropy_term
 
     def _terms(self, rows: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(r(s, a), V(s), γ (1 − terminated) V(s')) of each row, [N]; V(s') from the target
         critic, without gradient, when there is one."""
+        return self._policy_terms(rows, actor_rewards=False)[0]
+
+    def _policy_terms(self, rows: TensorDictBase, actor_rewards: bool | None = None):
+        """``_terms`` of ``rows`` and, with ``chi2_actions="actor"``, the rewards at the actor's
+        actions, Q(s, ã) − γ (1 − terminated) V(s'), which the χ² term reads (else None). The ã is
+        the one V(s) was estimated with, so Q(s, ã) costs no extra critic call."""
+        if actor_rewards is None:
+            actor_rewards = self.chi2_actions == "actor"
         k = self.tensor_keys
         observation, next_observation = rows.get(k.observation), rows.get((keys.NEXT, *keys.as_tuple(k.observation)))
         n = observation.shape[0]
         if self.target_qvalue_network is None:
-            values = self.soft_value(torch.cat([observation, next_observation]))  # one actor and one critic call
-            value, next_value = values[:n], values[n:]
+            # one actor and one critic call for both
+            values, entropy_terms = self._soft_value_parts(torch.cat([observation, next_observation]))
+            value, next_value, entropy_term = values[:n], values[n:], entropy_terms[:n]
         else:
-            value = self.soft_value(observation)
+            value, entropy_term = self._soft_value_parts(observation)
             with torch.no_grad():
                 next_value = self.soft_value(next_observation, self.target_qvalue_network)
         alive = (~rows.get(k.terminated).reshape(-1)).to(value.dtype)
         next_value = self.gamma * alive * next_value
-        return self._q(observation, rows.get(k.action)) - next_value, value, next_value
+        terms = (self._q(observation, rows.get(k.action)) - next_value, value, next_value)
+        return terms, (value + entropy_term - next_value if actor_rewards else None)
 
     def reward(self, rows: TensorDictBase) -> torch.Tensor:
         """The recovered reward r(s, a) = Q(s, a) − γ (1 − terminated) V(s') of each row, [N, 1]

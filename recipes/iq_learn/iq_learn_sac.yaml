@@ -38,6 +38,7 @@ loss:                         # ilrl.objectives.ContinuousIQLearnLoss kwargs
   chi2_coef: 0.5              # the χ² regulariser r² / (4 chi2_coef)
   target_tau: 0.005           # V(s') from a Polyak-averaged target critic, θ' ← (1 − τ) θ' + τ θ (the authors' MuJoCo setting); null: from the critic itself
   value: v0                   # online (V(s) − γV(s') over both groups) | expert (over the expert's rows) | v0 ((1 − γ) V over the expert's states)
+  chi2_actions: replay         # the χ² term on the agent's states at the replay actions (replay) or at the actor's fresh ones (actor)
 actor_optim:
   name: adam
   lr: 0.00003                 # the authors' MuJoCo actor learning rate

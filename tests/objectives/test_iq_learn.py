@@ -191,7 +191,7 @@ def continuous_rows(n, seed, terminated_every=0):
                        "next": {"observation": torch.randn(n, 2, generator=g), "terminated": terminated}}, [n])
 
 
-def continuous_by_hand(expert, policy, gamma, alpha, value, regularizer, chi2_coef):
+def continuous_by_hand(expert, policy, gamma, alpha, value, regularizer, chi2_coef, chi2_actions="replay"):
     u, w, m = torch.tensor([1.0, -2.0]), torch.tensor([0.5]), torch.tensor([[0.3], [0.7]])
 
     def q(s, a):
@@ -215,7 +215,10 @@ def continuous_by_hand(expert, policy, gamma, alpha, value, regularizer, chi2_co
     else:
         out["loss_value"] = (1 - gamma) * groups[0][1].mean()
     if regularizer == "chi2":
-        out["loss_chi2"] = torch.cat([r for r, _, _ in groups]).pow(2).mean() / (4 * chi2_coef)
+        rewards = [r for r, _, _ in groups]
+        if chi2_actions == "actor" and policy is not None:  # Q at the actor's action ã = s · m
+            rewards[1] = q(policy["observation"], policy["observation"] @ m) - groups[1][2]
+        out["loss_chi2"] = torch.cat(rewards).pow(2).mean() / (4 * chi2_coef)
     states = torch.cat([expert["observation"]] + ([policy["observation"]] if policy is not None else []))
     a = states @ m
     out["loss_actor"] = (alpha * -(a ** 2).sum(-1) - q(states, a)).mean()
@@ -231,12 +234,15 @@ def continuous_loss(**kwargs):
 
 @pytest.mark.parametrize("value,online", [("online", True), ("expert", True), ("expert", False), ("v0", False)])
 @pytest.mark.parametrize("regularizer", ["chi2", "tv"])
-def test_continuous_loss_matches_a_hand_computation(value, online, regularizer):
+@pytest.mark.parametrize("chi2_actions", ["replay", "actor"])
+def test_continuous_loss_matches_a_hand_computation(value, online, regularizer, chi2_actions):
     expert, policy = continuous_rows(6, 0, terminated_every=3), continuous_rows(5, 1)
-    loss = continuous_loss(gamma=0.9, temperature=0.2, regularizer=regularizer, chi2_coef=0.5, value=value)
+    loss = continuous_loss(gamma=0.9, temperature=0.2, regularizer=regularizer, chi2_coef=0.5, value=value,
+                           chi2_actions=chi2_actions)
     data = {"expert": expert, "policy": policy} if online else {"expert": expert}
     out = loss(TensorDict(data, []))
-    expected = continuous_by_hand(expert, policy if online else None, 0.9, 0.2, value, regularizer, 0.5)
+    expected = continuous_by_hand(expert, policy if online else None, 0.9, 0.2, value, regularizer, 0.5,
+                                  chi2_actions)
     assert sorted(k for k in out.keys() if k.startswith("loss")) == sorted(expected)
     for key, target in expected.items():
         assert out[key].item() == pytest.approx(target.item(), rel=1e-5, abs=1e-6), key
@@ -293,6 +299,13 @@ def test_continuous_contracts():
         continuous_loss(value="offline")
     with pytest.raises(ValueError, match="temperature"):
         continuous_loss(temperature=0.0)
+    with pytest.raises(ValueError, match="chi2_actions"):
+        continuous_loss(chi2_actions="policy")
+    from ilrl.objectives.functional import iq_learn_terms
+
+    r = (torch.ones(2), torch.ones(2), torch.zeros(2))
+    with pytest.raises(ValueError, match="offline"):
+        iq_learn_terms(r, None, gamma=0.9, value="v0", chi2_policy=torch.ones(2))
     from ilrl.objectives import ContinuousIQLearnLoss
 
     critic = TensorDictModule(LinearQ(), ["observation", "action"], ["state_action_value"])
