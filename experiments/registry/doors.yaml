@@ -609,13 +609,13 @@ rows:
       file: table.json
       where: {label: 'SQIL-DQN, grid (100k steps)'}
       key: per_seed
-    value: {mean: 8.508, std: 0.519}
-    per_seed: [9.29, 8.64, 7.97, 8.53, 8.11]
+    value: {mean: 8.50761, std: 0.519788}
+    per_seed: [9.29003, 8.64371, 7.96674, 8.52635, 8.11121]
     tolerance: 0.5
-    commit: 2c0869e
+    commit: 907d8af
+    duration_s: 120.9
     cells: {normalised: '0.443'}
-    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-grid --update` re-runs
-      it.
+    note: Measured with logger=none (the run_args).
     tags: [slow]
   sqil-ego:
     label: SQIL-DQN, egocentric (100k steps)
@@ -626,12 +626,13 @@ rows:
       file: table.json
       where: {label: 'SQIL-DQN, egocentric (100k steps)'}
       key: per_seed
-    value: {mean: 12.292, std: 1.626}
-    per_seed: [12.84, 9.4, 13.08, 12.87, 13.27]
+    value: {mean: 12.2903, std: 1.62633}
+    per_seed: [12.8401, 9.39763, 13.0802, 12.8668, 13.2668]
     tolerance: 1.45
-    commit: 2c0869e
+    commit: 907d8af
+    duration_s: 792.0
     cells: {normalised: '0.712'}
-    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row sqil-ego --update` re-runs it.
+    note: Measured with logger=none (the run_args).
     tags: [slow]
   iq-learn-ego:
     label: IQ-Learn (discrete), egocentric (100k steps)
@@ -643,13 +644,13 @@ rows:
       where:
         label: IQ-Learn (discrete), egocentric (100k steps)
       key: per_seed
-    value: {mean: 9.606, std: 2.058}
-    per_seed: [8.5, 8.5, 13.22, 9.38, 8.43]
+    value: {mean: 9.60614, std: 2.05801}
+    per_seed: [8.50008, 8.50008, 13.2209, 9.37622, 8.43341]
     tolerance: 1.84
-    commit: 2c0869e
+    commit: 907d8af
+    duration_s: 149.5
     cells: {normalised: '0.522'}
-    note: Measured with logger=none as the recipe landed; `ilrl reproduce --study doors --row iq-learn-ego --update` re-runs
-      it.
+    note: Measured with logger=none (the run_args).
     tags: [slow]
 tables:
   bc-dagger:

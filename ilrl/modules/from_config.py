@@ -24,29 +24,39 @@ class SelectFeatures(nn.Module):
     (``posterior.features=[0,1]`` on highway-env's racetrack) pays for codes that drive in different
     places, not for codes told apart by a small lateral offset within the same lane.
 
+    ``squash``: read tanh(squash · x) of each selected feature instead, which saturates away from
+    0. On the racetrack, the posterior reading the squashed offset from the road's centre line sees
+    which side of the road the car is on, and hardly where it is within its lane.
+
     Example:
         >>> SelectFeatures([0, 2])(torch.tensor([[1.0, 2.0, 3.0]])).tolist()
         [[1.0, 3.0]]
+        >>> SelectFeatures([1], squash=100.0)(torch.tensor([[0.0, -0.5]])).tolist()
+        [[-1.0]]
     """
 
-    def __init__(self, indices):
+    def __init__(self, indices, squash: float | None = None):
         super().__init__()
         indices = [int(i) for i in indices]
         if not indices or min(indices) < 0:
             raise ValueError(f"features must be a non-empty list of observation indices >= 0, got {indices}")
+        if squash is not None and not squash > 0:
+            raise ValueError(f"squash must be None or > 0, got {squash}")
         self.register_buffer("indices", torch.tensor(indices), persistent=False)
         self.out_features = len(indices)
+        self.squash = None if squash is None else float(squash)
 
     def forward(self, observation: torch.Tensor) -> torch.Tensor:
-        return observation.index_select(-1, self.indices)
+        selected = observation.index_select(-1, self.indices)
+        return selected if self.squash is None else torch.tanh(self.squash * selected)
 
 
 def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
-    """Pop ``encoding`` (``grid`` by default), ``radius`` (3) and ``features`` (null) from a network
-    sub-config ``network`` (a dict, changed in place) and build the Doors observation encoder they
-    name (:func:`~ilrl.modules.make_doors_encoder`); ``None`` for the raw observation. Elsewhere than
-    on Doors only ``grid`` is accepted, and ``features`` (a list of observation indices) makes the
-    network read only those (:class:`SelectFeatures`).
+    """Pop ``encoding`` (``grid`` by default), ``radius`` (3), ``features`` and ``squash`` (null) from a
+    network sub-config ``network`` (a dict, changed in place) and build the Doors observation encoder
+    they name (:func:`~ilrl.modules.make_doors_encoder`); ``None`` for the raw observation. Elsewhere
+    than on Doors only ``grid`` is accepted, and ``features`` (a list of observation indices) makes
+    the network read only those, squashed by tanh(squash · x) with ``squash`` (:class:`SelectFeatures`).
 
     Example:
         >>> from ilrl.envs import make_env
@@ -57,6 +67,9 @@ def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
     encoding = network.pop("encoding", "grid")
     radius = network.pop("radius", 3)
     features = network.pop("features", None)
+    squash = network.pop("squash", None)
+    if squash is not None and features is None:
+        raise ValueError("squash applies to the selected features: set features too")
     if isinstance(base_env(env), DoorsEnv):
         if features is not None:
             raise ValueError("features is for flat observations; on Doors choose an encoding")
@@ -67,7 +80,7 @@ def encoder_from_config(network: dict, env: EnvBase) -> nn.Module | None:
         width = observation_dim(env)
         if any(int(i) >= width for i in features):
             raise ValueError(f"features {list(features)} index past the observation's {width} features")
-        return SelectFeatures(features)
+        return SelectFeatures(features, squash=squash)
     return None
 
 

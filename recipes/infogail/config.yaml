@@ -65,6 +65,7 @@ posterior:                     # ilrl.modules.make_posterior: the discriminator'
   activation: tanh
   encoding: position           # Q reads only where the agent is, so a code must name the same door from every start (egocentric_position: also the local view, see README)
   features: null               # flat observations: the indices Q reads alone (highway:racetrack-multimodal: [0,1], the car's x, y)
+  squash: null                 # with features: Q reads tanh(squash * x) of them (saturates away from 0)
 posterior_optim:
   lr: 0.001
   updates_per_iteration: 4

@@ -135,3 +135,27 @@ def test_a_posterior_reads_only_the_features_asked():
         build_posterior({"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [width]}, env, 2)
     with pytest.raises(ValueError, match="features"):
         build_posterior({"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [0]}, DoorsEnv(), 3)
+
+
+def test_a_posterior_can_read_its_features_squashed():
+    """``posterior.squash``: Q reads tanh(squash · x) of its features, so two observations on the
+    same side of 0, far from it, give (nearly) the same logits, and the two sides differ."""
+    from ilrl.builders import build_posterior
+    from ilrl.envs import make_env
+
+    env = make_env("lane")
+    width = env.observation_spec["observation"].shape[-1]
+    config = {"input": "state", "hidden_sizes": [8], "activation": "tanh", "features": [0], "squash": 50.0}
+    posterior = build_posterior(dict(config), env, 2)
+
+    def logits(x0):
+        observation = torch.zeros(1, width)
+        observation[0, 0] = x0
+        return posterior(TensorDict({"observation": observation}, [1]))["posterior_logits"]
+
+    torch.testing.assert_close(logits(1.0), logits(2.0))
+    assert not torch.allclose(logits(1.0), logits(-1.0))
+    with pytest.raises(ValueError, match="squash"):
+        build_posterior({**config, "squash": -1.0}, env, 2)
+    with pytest.raises(ValueError, match="set features"):
+        build_posterior({k: v for k, v in config.items() if k != "features"}, env, 2)
