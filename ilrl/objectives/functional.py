@@ -341,7 +341,8 @@ def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
                    value: str = "online", regularizer: str = "chi2", chi2_coef: float = 0.5,
                    chi2_policy: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
     """IQ-Learn's inverse soft-Q objective (Garg et al. 2021), negated to be minimised, from each
-    group's per-row ``(r, V(s), γ (1 − terminated) V(s'))`` with r = Q(s, a) − γ (1 − terminated) V(s'):
+    group's per-row ``(r, V(s), γ (1 − terminated) V(s'))`` with r = Q(s, a) − γ (1 − terminated) V(s')
+    (r may be [K, N], a row per critic: its means are then over the critics too):
 
         loss_expert = −mean_expert[ r ]                                   (φ(r) = r: χ² adds the term below)
         loss_value  = mean_{expert ∪ policy}[ V(s) − γ (1 − terminated) V(s') ]   (value="online")
@@ -381,7 +382,7 @@ def iq_learn_terms(expert: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
             if policy is None:
                 raise ValueError("chi2_policy replaces the policy group's rewards, which offline runs do not have")
             rewards[1] = chi2_policy
-        out["loss_chi2"] = torch.cat(rewards).pow(2).mean() / (4 * chi2_coef)
+        out["loss_chi2"] = torch.cat([r.reshape(-1) for r in rewards]).pow(2).mean() / (4 * chi2_coef)
     return out
 
 

@@ -4,6 +4,7 @@ actor-critic style). The objective's terms are :func:`ilrl.objectives.functional
 
 from __future__ import annotations
 
+import contextlib
 import copy
 from dataclasses import dataclass
 
@@ -21,6 +22,27 @@ from ilrl.objectives.functional import IQ_VALUE_TERMS as VALUE_TERMS
 from ilrl.objectives.functional import iq_learn_terms
 
 CHI2_ACTIONS = ("replay", "actor")  # the policy rows' actions the continuous loss's χ² term reads
+
+
+@contextlib.contextmanager
+def detached_parameters(networks):
+    """Within the block, ``networks`` compute with detached copies of their parameters (the same
+    values, no gradient to them); the parameters are put back after."""
+    swapped = [TensorDict.from_module(net).detach().to_module(net) for net in networks]
+    try:
+        yield
+    finally:
+        for net, original in zip(networks, swapped):
+            original.to_module(net)
+
+
+def reinitialised(network: torch.nn.Module) -> torch.nn.Module:
+    """A copy of ``network`` whose layers are initialised afresh (``reset_parameters`` of each)."""
+    fresh = copy.deepcopy(network)
+    for module in fresh.modules():
+        if hasattr(module, "reset_parameters"):
+            module.reset_parameters()
+    return fresh
 
 
 def check_options(*, gamma: float, temperature: float, regularizer: str, chi2_coef: float, value: str) -> None:
@@ -197,6 +219,10 @@ class ContinuousIQLearnLoss(LossModule):
     ``chi2_actions``: which actions the χ² term reads in the policy group's states, ``"replay"`` (the
     replay rows' own, the authors' ``method.chi``) or ``"actor"`` (the actor's fresh ones ã, as the
     authors' ``method.regularize``: r = Q(s, ã) − γ (1 − terminated) V(s')).
+    ``num_qvalue_nets=2``: twin critics (the second a copy of ``qvalue_network`` initialised afresh,
+    in ``extra_qvalue_networks``), as the authors' ``DoubleQCritic``: V(s), V(s') and the actor's term
+    read their minimum, and each critic's own Q(s, a) enters the first term and the χ² (the terms
+    are means over the critics). Step :meth:`critic_parameters` with the critic's optimizer.
 
     Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
     Diagnostics (detached): ``reward_expert``, ``reward_policy``, ``log_prob`` (the mean log π of
@@ -235,7 +261,7 @@ class ContinuousIQLearnLoss(LossModule):
 
     def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
                  temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online",
-                 target_tau: float | None = None, chi2_actions: str = "replay"):
+                 target_tau: float | None = None, chi2_actions: str = "replay", num_qvalue_nets: int = 1):
         check_options(gamma=gamma, temperature=temperature, regularizer=regularizer, chi2_coef=chi2_coef,
                       value=value)
         if chi2_actions not in CHI2_ACTIONS:
@@ -245,15 +271,33 @@ class ContinuousIQLearnLoss(LossModule):
                             f"e.g. ilrl.modules.make_actor), got {type(actor_network).__name__}")
         if target_tau is not None and not 0.0 < target_tau <= 1.0:
             raise ValueError(f"target_tau must be None or in (0, 1], got {target_tau}")
+        if int(num_qvalue_nets) != num_qvalue_nets or num_qvalue_nets < 1:
+            raise ValueError(f"num_qvalue_nets must be an integer >= 1, got {num_qvalue_nets}")
         super().__init__()
         self._set_deprecated_ctor_keys()
         self.actor_network, self.qvalue_network = actor_network, qvalue_network
         self.gamma, self.temperature, self.chi2_coef = float(gamma), float(temperature), float(chi2_coef)
         self.regularizer, self.value, self.chi2_actions = regularizer, value, chi2_actions
         self.target_tau = None if target_tau is None else float(target_tau)
-        # A Polyak-averaged copy of the critic for V(s') (update_target after each step), or none.
+        # More critics: copies of the first, each initialised afresh (the soft value reads their minimum).
+        self.extra_qvalue_networks = torch.nn.ModuleList(
+            [reinitialised(qvalue_network) for _ in range(int(num_qvalue_nets) - 1)])
+        # A Polyak-averaged copy of each critic for V(s') (update_target after each step), or none.
         self.target_qvalue_network = (copy.deepcopy(qvalue_network).requires_grad_(False)
                                       if target_tau is not None else None)
+        self.extra_target_qvalue_networks = torch.nn.ModuleList(
+            [copy.deepcopy(net).requires_grad_(False) for net in self.extra_qvalue_networks]
+            if target_tau is not None else [])
+
+    def critics(self, target: bool = False) -> list[TensorDictModule]:
+        """The critics (``num_qvalue_nets`` of them), or their target copies."""
+        if target:
+            return [self.target_qvalue_network, *self.extra_target_qvalue_networks]
+        return [self.qvalue_network, *self.extra_qvalue_networks]
+
+    def critic_parameters(self):
+        """The parameters of every critic (what the critic's optimizer steps)."""
+        return [p for net in self.critics() for p in net.parameters()]
 
     def _forward_value_estimator_keys(self, **kwargs) -> None:
         pass
@@ -264,13 +308,18 @@ class ContinuousIQLearnLoss(LossModule):
         after each optimizer step; nothing to do without a target)."""
         if self.target_qvalue_network is None:
             return
-        for target, online in zip(self.target_qvalue_network.parameters(), self.qvalue_network.parameters()):
-            target.lerp_(online, self.target_tau)
+        for target_net, online_net in zip(self.critics(target=True), self.critics()):
+            for target, online in zip(target_net.parameters(), online_net.parameters()):
+                target.lerp_(online, self.target_tau)
 
     def _q(self, observation: torch.Tensor, action: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         k = self.tensor_keys
         batch = TensorDict({k.observation: observation, k.action: action}, observation.shape[:1])
         return (network or self.qvalue_network)(batch).get(k.state_action_value).reshape(-1)
+
+    def _q_each(self, observation: torch.Tensor, action: torch.Tensor, target: bool = False) -> torch.Tensor:
+        """Q(s, a) of every critic (or target critic), [num_qvalue_nets, N]."""
+        return torch.stack([self._q(observation, action, net) for net in self.critics(target)])
 
     def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
         """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]. The density is
@@ -285,15 +334,19 @@ class ContinuousIQLearnLoss(LossModule):
 
     def soft_value(self, observation: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N];
-        Q is ``network`` (default: the critic)."""
-        return self._soft_value_parts(observation, network)[0]
+        Q is ``network``, or by default the minimum over the critics."""
+        if network is not None:
+            with torch.no_grad():
+                action, log_prob = self._act(observation, reparameterise=False)
+            return self._q(observation, action, network) - self.temperature * log_prob
+        return self._soft_value_parts(observation)[0]
 
-    def _soft_value_parts(self, observation: torch.Tensor, network: TensorDictModule | None = None):
-        """(V(s), α log π(ã | s)) for one ã ~ π(· | s): Q(s, ã) is their sum."""
+    def _soft_value_parts(self, observation: torch.Tensor, target: bool = False):
+        """V(s) (the critics' minimum at one ã ~ π(· | s)) and each critic's Q(s, ã), [K, N]."""
         with torch.no_grad():
             action, log_prob = self._act(observation, reparameterise=False)
-        entropy_term = self.temperature * log_prob
-        return self._q(observation, action, network) - entropy_term, entropy_term
+        q_each = self._q_each(observation, action, target)
+        return q_each.min(0).values - self.temperature * log_prob, q_each
 
     def _terms(self, rows: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(r(s, a), V(s), γ (1 − terminated) V(s')) of each row, [N]; V(s') from the target
@@ -310,23 +363,30 @@ class ContinuousIQLearnLoss(LossModule):
         observation, next_observation = rows.get(k.observation), rows.get((keys.NEXT, *keys.as_tuple(k.observation)))
         n = observation.shape[0]
         if self.target_qvalue_network is None:
-            # one actor and one critic call for both
-            values, entropy_terms = self._soft_value_parts(torch.cat([observation, next_observation]))
-            value, next_value, entropy_term = values[:n], values[n:], entropy_terms[:n]
+            # one actor call and one call of each critic for both
+            values, q_each = self._soft_value_parts(torch.cat([observation, next_observation]))
+            value, next_value, q_actor = values[:n], values[n:], q_each[:, :n]
         else:
-            value, entropy_term = self._soft_value_parts(observation)
+            value, q_actor = self._soft_value_parts(observation)
             with torch.no_grad():
-                next_value = self.soft_value(next_observation, self.target_qvalue_network)
+                next_value = self._soft_value_parts(next_observation, target=True)[0]
         alive = (~rows.get(k.terminated).reshape(-1)).to(value.dtype)
         next_value = self.gamma * alive * next_value
-        terms = (self._q(observation, rows.get(k.action)) - next_value, value, next_value)
-        return terms, (value + entropy_term - next_value if actor_rewards else None)
+        # each critic's own r(s, a), [K, N] ([N] with one critic)
+        rewards = self._q_each(observation, rows.get(k.action)) - next_value
+        one = len(self.extra_qvalue_networks) == 0
+        terms = (rewards[0] if one else rewards, value, next_value)
+        if not actor_rewards:
+            return terms, None
+        actor_rewards = q_actor - next_value
+        return terms, (actor_rewards[0] if one else actor_rewards)
 
     def reward(self, rows: TensorDictBase) -> torch.Tensor:
         """The recovered reward r(s, a) = Q(s, a) − γ (1 − terminated) V(s') of each row, [N, 1]
         (detached; one sampled action per V(s'); high = expert)."""
         with torch.no_grad():
-            return self._terms(rows.reshape(-1))[0].unsqueeze(-1)
+            rewards = self._terms(rows.reshape(-1))[0]
+            return (rewards.min(0).values if rewards.dim() == 2 else rewards).unsqueeze(-1)
 
     def forward(self, tensordict: TensorDictBase) -> TensorDictBase:
         out, expert_rows, policy_rows = critic_terms(self, tensordict)
@@ -334,8 +394,8 @@ class ContinuousIQLearnLoss(LossModule):
         states = torch.cat([rows.get(self.tensor_keys.observation)
                             for rows in (expert_rows, policy_rows) if rows is not None])
         action, log_prob = self._act(states, reparameterise=True)
-        with TensorDict.from_module(self.qvalue_network).detach().to_module(self.qvalue_network):
-            q = self._q(states, action)
+        with detached_parameters(self.critics()):
+            q = self._q_each(states, action).min(0).values
         out["loss_actor"] = (self.temperature * log_prob - q).mean()
         out["log_prob"] = log_prob.mean().detach()
         return TensorDict(out, [])

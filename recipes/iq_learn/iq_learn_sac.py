@@ -62,7 +62,7 @@ def train(cfg: DictConfig) -> dict:
     actor = build_actor(cfg.policy, env)
     critic = build_state_action_value(cfg.critic, env)
     loss = ContinuousIQLearnLoss(actor, critic, **cfg.loss)
-    critic_optimizer = build_optimizer(critic.parameters(), cfg.critic_optim)
+    critic_optimizer = build_optimizer(loss.critic_parameters(), cfg.critic_optim)  # every critic (loss.num_qvalue_nets)
     actor_optimizer = build_optimizer(actor.parameters(), cfg.actor_optim)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
 

@@ -355,3 +355,67 @@ def test_continuous_soft_value_reads_the_density_at_the_draws_own_preimage():
     # plus the log-Jacobian; far below the atanh estimate's order of magnitude
     assert log_prob.abs().max() < 1e3
     assert dist.log_prob(action).abs().max() > 1e3
+
+
+def test_continuous_twin_critics_match_a_hand_computation():
+    """num_qvalue_nets=2: V(s) reads the critics' minimum, each critic's own Q(s, a) enters the
+    first term and the χ², their means over the critics; the actor's term reads the minimum."""
+    expert, policy = continuous_rows(6, 0, terminated_every=3), continuous_rows(5, 1)
+    loss = continuous_loss(gamma=0.9, temperature=0.2, value="online", num_qvalue_nets=2)
+    second = loss.extra_qvalue_networks[0].module
+    with torch.no_grad():
+        second.u.copy_(torch.tensor([-0.5, 1.5]))
+        second.w.copy_(torch.tensor([2.0]))
+    out = loss(TensorDict({"expert": expert, "policy": policy}, []))
+    m, alpha, gamma = torch.tensor([[0.3], [0.7]]), 0.2, 0.9
+    params = [(torch.tensor([1.0, -2.0]), torch.tensor([0.5])), (torch.tensor([-0.5, 1.5]), torch.tensor([2.0]))]
+
+    def q_each(s, a):
+        return torch.stack([s @ u + a @ w for u, w in params])
+
+    def v(s):
+        a = s @ m
+        return q_each(s, a).min(0).values + alpha * (a ** 2).sum(-1)
+
+    def terms(rows):
+        nv = gamma * (~rows["next", "terminated"].reshape(-1)).float() * v(rows["next", "observation"])
+        return q_each(rows["observation"], rows["action"]) - nv, v(rows["observation"]), nv
+
+    (r_e, v_e, nv_e), (r_p, v_p, nv_p) = terms(expert), terms(policy)
+    states = torch.cat([expert["observation"], policy["observation"]])
+    a = states @ m
+    expected = {
+        "loss_expert": -r_e.mean(),
+        "loss_value": torch.cat([v_e - nv_e, v_p - nv_p]).mean(),
+        "loss_chi2": torch.cat([r_e.reshape(-1), r_p.reshape(-1)]).pow(2).mean() / 2.0,
+        "loss_actor": (alpha * -(a ** 2).sum(-1) - q_each(states, a).min(0).values).mean(),
+    }
+    for key, target in expected.items():
+        assert out[key].item() == pytest.approx(target.item(), rel=1e-5, abs=1e-6), key
+    assert len(loss.critic_parameters()) == 4  # u, w of each critic
+    critic_grads = torch.autograd.grad(out["loss_expert"] + out["loss_chi2"], loss.critic_parameters())
+    assert all(g is not None and g.abs().sum() > 0 for g in critic_grads)
+
+
+def test_continuous_twin_critics_start_apart_and_their_targets_follow():
+    from torchrl.data import Bounded
+
+    from ilrl.modules import make_actor, make_state_action_value
+    from ilrl.objectives import ContinuousIQLearnLoss
+
+    torch.manual_seed(0)
+    loss = ContinuousIQLearnLoss(make_actor(3, Bounded(-1.0, 1.0, shape=(2,))), make_state_action_value(3, 2),
+                                 num_qvalue_nets=2, target_tau=0.5)
+    first, second = (list(net.parameters()) for net in loss.critics())
+    assert not torch.equal(first[0], second[0])  # initialised afresh, not a copy
+    with torch.no_grad():
+        for p in loss.critic_parameters():
+            p.add_(1.0)
+    before = [t.clone() for net in loss.critics(target=True) for t in net.parameters()]
+    loss.update_target()
+    after = [t for net in loss.critics(target=True) for t in net.parameters()]
+    online = loss.critic_parameters()
+    for b, a_, o in zip(before, after, online):
+        torch.testing.assert_close(a_, b + 0.5 * (o - b))
+    with pytest.raises(ValueError, match="num_qvalue_nets"):
+        continuous_loss(num_qvalue_nets=0)
