@@ -72,7 +72,10 @@ CLEAN = ["ilrl", "recipes", "examples", "benchmarks"]
 @pytest.mark.parametrize("name", CLEAN)
 def test_no_development_history_or_machine_timings_in(name):
     path = ROOT / name
-    files = [path] if path.is_file() else sorted(p for p in path.rglob("*.py") if "__pycache__" not in p.parts)
+    # (not under hidden folders: benchmarks/.venv-imitation is a virtual environment of other packages)
+    files = [path] if path.is_file() else sorted(
+        p for p in path.rglob("*.py")
+        if "__pycache__" not in p.parts and not any(part.startswith(".") for part in p.relative_to(path).parts))
     assert files, f"{name} has no Python files"
     offending = {str(p.relative_to(ROOT)): [m.group(0) for m in HISTORY_AND_TIMINGS.finditer(p.read_text())]
                  for p in files}
