@@ -111,10 +111,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: modes_recovered}
-    value: {mean: 1.6, std: 0.894427}
-    per_seed: [2.0, 0.0, 2.0, 2.0, 2.0]
+    value: {mean: 1.0, std: 1.0}
+    per_seed: [1.0, 2.0, 2.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: a00d06b
+    commit: 907d8af
+    duration_s: 2342.3
     cells: {summary: both styles in 4 of 5 seeds}
     tags: [slow]
   lane-score:
@@ -126,11 +127,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 220.8, std: 5.70438}
-    per_seed: [225.0, 211.2, 222.4, 220.4, 225.0]
-    robust: {k: 5}
+    value: {mean: 224.182, std: 1.81953}
+    per_seed: [225.0, 220.927, 225.0, 225.0, 224.982]
+    robust:
+      k: 5
+      value: {mean: 223.233, std: 2.93086}
+      per_seed: [225.0, 218.102, 224.661, 224.907, 223.495]
     tolerance: 5.0
-    commit: a00d06b
+    commit: 907d8af
+    duration_s: 2342.3
     tags: [slow]
   lane-bc:
     label: BC on the lane demonstrations
@@ -186,6 +191,90 @@ rows:
     tolerance: 10.0
     commit: c4dbbcd
     duration_s: 682.4
+    tags: [slow, highway]
+  racetrack-roadoff-styles:
+    label: InfoGAIL, Q reads the offset from the road's centre line, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0]
+    tolerance: 0.5
+    commit: 907d8af
+    tags: [slow, highway]
+  racetrack-roadoff-lanes:
+    label: InfoGAIL, Q reads the offset from the road's centre line, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.55, std: 0.0}
+    per_seed: [0.55]
+    tolerance: 0.2
+    commit: 907d8af
+    tags: [slow, highway]
+  racetrack-roadoff-score:
+    label: InfoGAIL, Q reads the offset from the road's centre line, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 224.936, std: 0.0}
+    per_seed: [224.936]
+    tolerance: 10.0
+    commit: 907d8af
+    tags: [slow, highway]
+  racetrack-squash-styles:
+    label: InfoGAIL, Q reads tanh(5 x) of that offset, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0]
+    tolerance: 0.5
+    commit: af0c532
+    tags: [slow, highway]
+  racetrack-squash-lanes:
+    label: InfoGAIL, Q reads tanh(5 x) of that offset, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.55, std: 0.0}
+    per_seed: [0.55]
+    tolerance: 0.2
+    commit: af0c532
+    tags: [slow, highway]
+  racetrack-squash-score:
+    label: InfoGAIL, Q reads tanh(5 x) of that offset, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 225.0, std: 0.0}
+    per_seed: [225.0]
+    tolerance: 10.0
+    commit: af0c532
     tags: [slow, highway]
   racetrack-fullq-styles:
     label: InfoGAIL, Q reads the whole observation, styles recovered
@@ -328,6 +417,24 @@ tables:
     - row: racetrack-fullq-score
       cells:
         seeds: '{infogail:racetrack-fullq-score.per_seed:.1f}'
+    - row: racetrack-roadoff-styles
+      cells:
+        seeds: '{infogail:racetrack-roadoff-styles.per_seed:g}'
+    - row: racetrack-roadoff-lanes
+      cells:
+        seeds: '{infogail:racetrack-roadoff-lanes.per_seed:.2f}'
+    - row: racetrack-roadoff-score
+      cells:
+        seeds: '{infogail:racetrack-roadoff-score.per_seed:.1f}'
+    - row: racetrack-squash-styles
+      cells:
+        seeds: '{infogail:racetrack-squash-styles.per_seed:g}'
+    - row: racetrack-squash-lanes
+      cells:
+        seeds: '{infogail:racetrack-squash-lanes.per_seed:.2f}'
+    - row: racetrack-squash-score
+      cells:
+        seeds: '{infogail:racetrack-squash-score.per_seed:.1f}'
     - row: racetrack-bc-styles
       cells:
         seeds: '{infogail:racetrack-bc-styles.per_seed:g}'
