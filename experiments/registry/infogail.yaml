@@ -149,8 +149,143 @@ rows:
     commit: 6c319b8
     duration_s: 187.5
     tags: [cheap]
+  racetrack-side-styles:
+    label: InfoGAIL, Q reads the side of the road, no BC warm start, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: modes_recovered}
+    value: {mean: 2.0, std: 0.0}
+    per_seed: [2.0, 2.0, 2.0]
+    tolerance: 0.5
+    commit: af0c532
+    duration_s: 1024.8
+    tags: [slow, highway]
+  racetrack-side-lanes:
+    label: InfoGAIL, Q reads the side of the road, no BC warm start, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.9982, std: 0.001652}
+    per_seed: [0.999, 0.9993, 0.9963]
+    tolerance: 0.2
+    commit: af0c532
+    duration_s: 1024.8
+    tags: [slow, highway]
+  racetrack-side-score:
+    label: InfoGAIL, Q reads the side of the road, no BC warm start, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 224.956767, std: 0.074882}
+    per_seed: [225.0, 224.8703, 225.0]
+    tolerance: 10.0
+    commit: af0c532
+    duration_s: 1024.8
+    tags: [slow, highway]
+  racetrack-offset-scratch-styles:
+    label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 2.0, std: 0.0}
+    per_seed: [2.0]
+    tolerance: 0.5
+    commit: af0c532
+    duration_s: 329.3
+    tags: [slow, highway]
+  racetrack-offset-scratch-lanes:
+    label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.9993, std: 0.0}
+    per_seed: [0.9993]
+    tolerance: 0.2
+    commit: af0c532
+    duration_s: 329.3
+    tags: [slow, highway]
+  racetrack-offset-scratch-score:
+    label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 224.8703, std: 0.0}
+    per_seed: [224.8703]
+    tolerance: 10.0
+    commit: af0c532
+    duration_s: 329.3
+    tags: [slow, highway]
+  racetrack-position-scratch-styles:
+    label: InfoGAIL, Q reads the position, no BC warm start, styles recovered
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: modes_recovered}
+    value: {mean: 0.0, std: 0.0}
+    per_seed: [0.0]
+    tolerance: 0.5
+    commit: af0c532
+    duration_s: 326.4
+    tags: [slow, highway]
+  racetrack-position-scratch-lanes:
+    label: InfoGAIL, Q reads the position, no BC warm start, share of steps in the code's lane
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: mode_accuracy}
+    value: {mean: 0.5, std: 0.0}
+    per_seed: [0.5]
+    tolerance: 0.2
+    commit: af0c532
+    duration_s: 326.4
+    tags: [slow, highway]
+  racetrack-position-scratch-score:
+    label: InfoGAIL, Q reads the position, no BC warm start, score (random codes)
+    command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
+      critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
+      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0]
+    metric: {key: return_mean}
+    value: {mean: 224.9135, std: 0.0}
+    per_seed: [224.9135]
+    tolerance: 10.0
+    commit: af0c532
+    duration_s: 326.4
+    tags: [slow, highway]
   racetrack-styles:
-    label: InfoGAIL, styles recovered
+    label: InfoGAIL, Q reads the position, BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -164,7 +299,7 @@ rows:
     commit: c4dbbcd
     tags: [slow, highway]
   racetrack-lanes:
-    label: InfoGAIL, share of steps in the code's lane
+    label: InfoGAIL, Q reads the position, BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -178,7 +313,7 @@ rows:
     commit: c4dbbcd
     tags: [slow, highway]
   racetrack-score:
-    label: InfoGAIL, score (random codes)
+    label: InfoGAIL, Q reads the position, BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -193,7 +328,7 @@ rows:
     duration_s: 682.4
     tags: [slow, highway]
   racetrack-roadoff-styles:
-    label: InfoGAIL, Q reads the offset from the road's centre line, styles recovered
+    label: InfoGAIL, Q reads the offset from the road's centre line, BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -207,7 +342,7 @@ rows:
     commit: 907d8af
     tags: [slow, highway]
   racetrack-roadoff-lanes:
-    label: InfoGAIL, Q reads the offset from the road's centre line, share of steps in the code's lane
+    label: InfoGAIL, Q reads the offset from the road's centre line, BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -221,7 +356,7 @@ rows:
     commit: 907d8af
     tags: [slow, highway]
   racetrack-roadoff-score:
-    label: InfoGAIL, Q reads the offset from the road's centre line, score (random codes)
+    label: InfoGAIL, Q reads the offset from the road's centre line, BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true
@@ -235,7 +370,7 @@ rows:
     commit: 907d8af
     tags: [slow, highway]
   racetrack-squash-styles:
-    label: InfoGAIL, Q reads tanh(5 x) of that offset, styles recovered
+    label: InfoGAIL, Q reads the side of the road, BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
@@ -249,7 +384,7 @@ rows:
     commit: af0c532
     tags: [slow, highway]
   racetrack-squash-lanes:
-    label: InfoGAIL, Q reads tanh(5 x) of that offset, share of steps in the code's lane
+    label: InfoGAIL, Q reads the side of the road, BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
@@ -263,7 +398,7 @@ rows:
     commit: af0c532
     tags: [slow, highway]
   racetrack-squash-score:
-    label: InfoGAIL, Q reads tanh(5 x) of that offset, score (random codes)
+    label: InfoGAIL, Q reads the side of the road, BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
       posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6
@@ -277,7 +412,7 @@ rows:
     commit: af0c532
     tags: [slow, highway]
   racetrack-fullq-styles:
-    label: InfoGAIL, Q reads the whole observation, styles recovered
+    label: InfoGAIL, Q reads the whole observation, BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
       eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
@@ -291,7 +426,7 @@ rows:
     commit: 860bcd0
     tags: [slow, highway]
   racetrack-fullq-lanes:
-    label: InfoGAIL, Q reads the whole observation, share of steps in the code's lane
+    label: InfoGAIL, Q reads the whole observation, BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
       eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
@@ -305,7 +440,7 @@ rows:
     commit: 860bcd0
     tags: [slow, highway]
   racetrack-fullq-score:
-    label: InfoGAIL, Q reads the whole observation, score (random codes)
+    label: InfoGAIL, Q reads the whole observation, BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state num_envs=16 frames_per_batch=2400
       eval_every=10 bc_warm_start.updates=2000 infogail.mi_coef=0.6 infogail.centered=true posterior_optim.updates_per_iteration=20
@@ -402,6 +537,33 @@ tables:
     - {header: mean, field: mean, format: .2f, align: right}
     - {header: measured at, field: commit}
     rows:
+    - row: racetrack-side-styles
+      cells:
+        seeds: '{infogail:racetrack-side-styles.per_seed:g}'
+    - row: racetrack-side-lanes
+      cells:
+        seeds: '{infogail:racetrack-side-lanes.per_seed:.3f}'
+    - row: racetrack-side-score
+      cells:
+        seeds: '{infogail:racetrack-side-score.per_seed:.1f}'
+    - row: racetrack-offset-scratch-styles
+      cells:
+        seeds: '{infogail:racetrack-offset-scratch-styles.per_seed:g}'
+    - row: racetrack-offset-scratch-lanes
+      cells:
+        seeds: '{infogail:racetrack-offset-scratch-lanes.per_seed:.3f}'
+    - row: racetrack-offset-scratch-score
+      cells:
+        seeds: '{infogail:racetrack-offset-scratch-score.per_seed:.1f}'
+    - row: racetrack-position-scratch-styles
+      cells:
+        seeds: '{infogail:racetrack-position-scratch-styles.per_seed:g}'
+    - row: racetrack-position-scratch-lanes
+      cells:
+        seeds: '{infogail:racetrack-position-scratch-lanes.per_seed:.3f}'
+    - row: racetrack-position-scratch-score
+      cells:
+        seeds: '{infogail:racetrack-position-scratch-score.per_seed:.1f}'
     - row: racetrack-styles
       cells: {seeds: '{infogail:racetrack-styles.per_seed:g}'}
     - row: racetrack-lanes

@@ -29,6 +29,19 @@ rows:
     duration_s: 1500.0
     cells: {curve: 'seed 0: 54.8, 71.4, 103.0, 1000.0, 858.0, 1000.0, 1000.0 / seed 1: 63.6, 200.8, 1000.0, 65.4, 67.0, 115.0, 711.6 / seed 2: 43.6, 83.0, 116.0, 70.2, 119.8, 101.0, 123.4'}
     note: Seed 0 reaches 1000 at 8k env steps and ends there (858 once between); seed 1 reaches 1000 at 6k, falls to about 100 and ends at 711.6; seed 2 stays near 100. The tolerance is twice the spread over seeds, which is that wide.
+  iq-learn-ip-twin:
+    label: IQ-Learn (continuous), twin critics, InvertedPendulum-v5, 10 zoo trajectories, 14k env steps
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 demos.n_trajectories=10 total_frames=14000 init_random_frames=1000 eval_every=2000 eval_episodes=5 loss.num_qvalue_nets=2 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 678.867, std: 556.219}
+    per_seed: [1000.0, 1000.0, 36.6]
+    tolerance: 1112.4
+    commit: 0d5623b
+    duration_s: 2353.0
+    cells: {curve: 'seed 0: 88.0, 81.0, 66.8, 60.4, 79.2, 1000.0, 1000.0 / seed 1: 131.8, 98.2, 72.4, 102.2, 1000.0, 1000.0, 1000.0 / seed 2: 96.2, 59.0, 53.4, 45.2, 68.4, 35.4, 36.6'}
+    note: Seeds 0 and 1 reach 1000 at 12k and 10k env steps and stay there to the end; seed 2 stays below 100. The tolerance is twice the spread over seeds.
 tables:
   pwil:
     columns:
@@ -46,4 +59,4 @@ tables:
     - {header: per seed, field: per_seed}
     - {header: 'evaluations every 2k env steps, per seed', field: cells.curve}
     - {header: measured at, field: commit}
-    rows: [iq-learn-ip]
+    rows: [iq-learn-ip, iq-learn-ip-twin]

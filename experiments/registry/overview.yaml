@@ -79,7 +79,7 @@ tables:
         p: 'Li, Song & Ermon, "InfoGAIL: Interpretable Imitation Learning from Visual Demonstrations", 2017'
         l: '`ilrl.objectives.InfoGAILPosteriorLoss`'
         r: '`recipes/infogail/infogail_ppo.py`'
-        h: '[{infogail:doors-modes.cells.summary}](docs/results/infogail.md)'
+        h: '[{infogail:doors-modes.cells.summary}; racetrack driving styles recovered: {infogail:racetrack-side-styles.mean:g} of 2 ({infogail:racetrack-side-styles.n_seeds} seeds)](docs/results/infogail.md)'
     - cells:
         a: RIL-Co
         p: Tangkaratt, Charoenphakdee & Sugiyama, "Robust Imitation Learning from Noisy Demonstrations", 2021
