@@ -153,53 +153,53 @@ rows:
     label: InfoGAIL, Q reads the side of the road, no BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1, 2]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: modes_recovered}
     value: {mean: 2.0, std: 0.0}
-    per_seed: [2.0, 2.0, 2.0]
+    per_seed: [2.0, 2.0, 2.0, 2.0, 2.0]
     tolerance: 0.5
     commit: af0c532
-    duration_s: 1024.8
+    duration_s: 1725.2
     tags: [slow, highway]
   racetrack-side-lanes:
     label: InfoGAIL, Q reads the side of the road, no BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1, 2]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: mode_accuracy}
-    value: {mean: 0.9982, std: 0.001652}
-    per_seed: [0.999, 0.9993, 0.9963]
+    value: {mean: 0.99866, std: 0.00135}
+    per_seed: [0.999, 0.9993, 0.9963, 0.999, 0.9997]
     tolerance: 0.2
     commit: af0c532
-    duration_s: 1024.8
+    duration_s: 1725.2
     tags: [slow, highway]
   racetrack-side-score:
     label: InfoGAIL, Q reads the side of the road, no BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      posterior.squash=5.0 num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1, 2]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 224.956767, std: 0.074882}
-    per_seed: [225.0, 224.8703, 225.0]
+    value: {mean: 224.929, std: 0.103116}
+    per_seed: [225.0, 224.87, 225.0, 224.774, 225.0]
     tolerance: 10.0
     commit: af0c532
-    duration_s: 1024.8
+    duration_s: 1725.2
     tags: [slow, highway]
   racetrack-offset-scratch-styles:
     label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: modes_recovered}
@@ -213,8 +213,8 @@ rows:
     label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: mode_accuracy}
@@ -228,13 +228,13 @@ rows:
     label: InfoGAIL, Q reads the offset from the road's centre line, no BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[8]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 224.8703, std: 0.0}
-    per_seed: [224.8703]
+    value: {mean: 224.87, std: 0.0}
+    per_seed: [224.87]
     tolerance: 10.0
     commit: af0c532
     duration_s: 329.3
@@ -243,8 +243,8 @@ rows:
     label: InfoGAIL, Q reads the position, no BC warm start, styles recovered
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: modes_recovered}
@@ -258,8 +258,8 @@ rows:
     label: InfoGAIL, Q reads the position, no BC warm start, share of steps in the code's lane
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: mode_accuracy}
@@ -273,13 +273,13 @@ rows:
     label: InfoGAIL, Q reads the position, no BC warm start, score (random codes)
     command: python recipes/infogail/infogail_ppo.py env=highway:racetrack-multimodal normalize=true latent.dim=2 policy.encoding=grid
       critic.encoding=grid discriminator.encoding=grid posterior.encoding=grid posterior.input=state posterior.features=[0,1]
-      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6
-      infogail.centered=true posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
+      num_envs=16 frames_per_batch=2400 eval_every=10 bc_warm_start.updates=0 infogail.mi_coef=0.6 infogail.centered=true
+      posterior_optim.updates_per_iteration=20 total_frames=360000 policy_average_decay=null seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0]
     metric: {key: return_mean}
-    value: {mean: 224.9135, std: 0.0}
-    per_seed: [224.9135]
+    value: {mean: 224.913, std: 0.0}
+    per_seed: [224.913]
     tolerance: 10.0
     commit: af0c532
     duration_s: 326.4
