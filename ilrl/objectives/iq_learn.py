@@ -378,8 +378,8 @@ class ContinuousIQLearnLoss(LossModule):
         terms = (rewards[0] if one else rewards, value, next_value)
         if not actor_rewards:
             return terms, None
-        actor_rewards = q_actor - next_value
-        return terms, (actor_rewards[0] if one else actor_rewards)
+        at_actor = q_actor - next_value
+        return terms, (at_actor[0] if one else at_actor)
 
     def reward(self, rows: TensorDictBase) -> torch.Tensor:
         """The recovered reward r(s, a) = Q(s, a) − γ (1 − terminated) V(s') of each row, [N, 1]
