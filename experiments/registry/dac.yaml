@@ -246,10 +246,9 @@ rows:
     value: {mean: 1000.0, std: 0.0}
     per_seed: [1000.0]
     tolerance: 50.0
-    commit: 4ae0baf
+    commit: 39caab8
+    duration_s: 400.5
     cells: {absorbing: 'on'}
-    note: Measured with absorbing_indicator 1 and a critic that read the action in the absorbing state; the defaults have
-      changed since (absorbing_indicator=10).
     tags: [slow]
   ip-logd-off:
     label: InvertedPendulum-v5, log D reward, absorbing off
@@ -260,7 +259,8 @@ rows:
     value: {mean: 4.2, std: 0.0}
     per_seed: [4.2]
     tolerance: 50.0
-    commit: 4ae0baf
+    commit: 39caab8
+    duration_s: 409.5
     cells: {absorbing: 'off'}
     tags: [slow]
   ip-default:

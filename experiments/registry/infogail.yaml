@@ -59,8 +59,8 @@ rows:
     value: {mean: 16.1202, std: 0.152024}
     per_seed: [16.2668, 15.9335, 16.0002, 16.1335, 16.2668]
     tolerance: 0.1
-    commit: 6c319b8
-    duration_s: 212.6
+    commit: 39caab8
+    duration_s: 63.6
     cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
     tags: [cheap]
   mm-bc.modes:
@@ -72,8 +72,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: 6c319b8
-    duration_s: 212.6
+    commit: 39caab8
+    duration_s: 63.6
     tags: [cheap]
   mm-gail:
     label: GAIL-PPO on multi-modal Doors
