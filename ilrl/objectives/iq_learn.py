@@ -317,9 +317,9 @@ class ContinuousIQLearnLoss(LossModule):
         batch = TensorDict({k.observation: observation, k.action: action}, observation.shape[:1])
         return (network or self.qvalue_network)(batch).get(k.state_action_value).reshape(-1)
 
-    def _q_each(self, observation: torch.Tensor, action: torch.Tensor, target: bool = False) -> torch.Tensor:
-        """Q(s, a) of every critic (or target critic), [num_qvalue_nets, N]."""
-        return torch.stack([self._q(observation, action, net) for net in self.critics(target)])
+    def _q_each(self, observation: torch.Tensor, action: torch.Tensor, networks=None) -> torch.Tensor:
+        """Q(s, a) of each of ``networks`` (default: the critics), [len(networks), N]."""
+        return torch.stack([self._q(observation, action, net) for net in networks or self.critics()])
 
     def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
         """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]. The density is
@@ -335,17 +335,14 @@ class ContinuousIQLearnLoss(LossModule):
     def soft_value(self, observation: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
         """V(s) = Q(s, ã) − α log π(ã | s) with one ã ~ π(· | s) (the actor not differentiated), [N];
         Q is ``network``, or by default the minimum over the critics."""
-        if network is not None:
-            with torch.no_grad():
-                action, log_prob = self._act(observation, reparameterise=False)
-            return self._q(observation, action, network) - self.temperature * log_prob
-        return self._soft_value_parts(observation)[0]
+        return self._soft_value_parts(observation, [network] if network is not None else None)[0]
 
-    def _soft_value_parts(self, observation: torch.Tensor, target: bool = False):
-        """V(s) (the critics' minimum at one ã ~ π(· | s)) and each critic's Q(s, ã), [K, N]."""
+    def _soft_value_parts(self, observation: torch.Tensor, networks=None):
+        """V(s) (the minimum over ``networks``, default the critics, at one ã ~ π(· | s)) and each
+        one's Q(s, ã), [K, N]."""
         with torch.no_grad():
             action, log_prob = self._act(observation, reparameterise=False)
-        q_each = self._q_each(observation, action, target)
+        q_each = self._q_each(observation, action, networks)
         return q_each.min(0).values - self.temperature * log_prob, q_each
 
     def _terms(self, rows: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -369,7 +366,7 @@ class ContinuousIQLearnLoss(LossModule):
         else:
             value, q_actor = self._soft_value_parts(observation)
             with torch.no_grad():
-                next_value = self._soft_value_parts(next_observation, target=True)[0]
+                next_value = self._soft_value_parts(next_observation, self.critics(target=True))[0]
         alive = (~rows.get(k.terminated).reshape(-1)).to(value.dtype)
         next_value = self.gamma * alive * next_value
         # each critic's own r(s, a), [K, N] ([N] with one critic)
