@@ -108,6 +108,7 @@ TYPES: dict[str, Any] = {
     "reward_model": "str",
     "target_entropy": ("'auto'", "number"),
     "compile": ("'auto'", "bool"),
+    "starts": "list",
     "cpus_per_worker": "number",
     "gpus_per_worker": "number",
     "memory_per_worker_gb": "number",

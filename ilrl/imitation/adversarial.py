@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import torch
+from omegaconf import OmegaConf
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.envs import EnvBase
@@ -168,6 +169,16 @@ def iteration_metrics(ppo_stats: Mapping[str, float], batch: TensorDictBase,
     return metrics
 
 
+def env_keywords(options) -> dict:
+    """A config's ``env_options`` group as keyword arguments of :func:`~ilrl.builders.build_env`:
+    its keys whose value is not ``null`` (so one config serves envs that do not take them)."""
+    if not options:
+        return {}
+    if OmegaConf.is_config(options):
+        options = OmegaConf.to_container(options, resolve=True)
+    return {key: value for key, value in options.items() if value is not None}
+
+
 @dataclass
 class ImitationSetup:
     """What every imitation recipe starts from: the demonstrations, the one normalizer fitted on
@@ -209,8 +220,13 @@ class ImitationSetup:
         normalizer = build_normalizer(demos, cfg.normalize)
         # Expert data normalised once, as the env normalises the learner's observations (one normalizer).
         expert = normalizer.apply_to(demos[:]) if normalizer is not None else demos[:]
-        env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer)
-        eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer)
+        # env_options: the env's keyword arguments; eval_env_options override them for evaluation
+        # (e.g. the racetrack's held-out start positions).
+        env_options = env_keywords(cfg.get("env_options"))
+        eval_options = {**env_options, **env_keywords(cfg.get("eval_env_options"))}
+        env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer, **env_options)
+        eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=cfg.seed + 1, normalizer=normalizer,
+                             **eval_options)
         return cls(demos, normalizer, expert, env, eval_env)
 
     def evaluate(self, actor, cfg, *, keep_rollouts: bool = False) -> dict:

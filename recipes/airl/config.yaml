@@ -4,6 +4,12 @@ defaults:
 # AIRL (Fu, Luo & Levine 2018) on PPO: f(s, a, s') = g(s, a) + γ h(s') - h(s), discriminator logit
 # f - log π(a|s) with the current policy; the policy's reward is that logit.
 env: doors
+env_options:                  # keyword arguments of the env (ilrl.envs.make_env); null: left out
+  max_episode_steps: null     # the episodes' time limit (null: the env's own)
+  starts: null                # highway:racetrack-*: lap fractions in [0, 1) the episodes start from (null: anywhere)
+eval_env_options:             # the eval env's, over env_options (e.g. start positions held out from the demonstrations)
+  max_episode_steps: null
+  starts: null
 seed: 0
 demos:
   path: null

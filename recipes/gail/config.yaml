@@ -4,6 +4,12 @@ defaults:
 # GAIL (Ho & Ermon 2016) on PPO: a discriminator between expert and policy transitions, its
 # reward written by DiscriminatorReward on every collected step.
 env: doors
+env_options:                  # keyword arguments of the env (ilrl.envs.make_env); null: left out
+  max_episode_steps: null     # the episodes' time limit (null: the env's own)
+  starts: null                # highway:racetrack-*: lap fractions in [0, 1) the episodes start from (null: anywhere)
+eval_env_options:             # the eval env's, over env_options (e.g. start positions held out from the demonstrations)
+  max_episode_steps: null
+  starts: null
 seed: 0
 demos:
   path: null

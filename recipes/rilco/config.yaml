@@ -4,6 +4,12 @@ defaults:
 # RIL-Co ("Robust Imitation Learning from Noisy Demonstrations", Tangkaratt et al. 2021) on PPO, and the paper's adversarial baselines on the
 # same noisy demonstrations: method=gail with loss=logistic | unhinged | ap, FAIRL by reward.form.
 env: gym:InvertedPendulum-v5
+env_options:                  # keyword arguments of the env (ilrl.envs.make_env); null: left out
+  max_episode_steps: null     # the episodes' time limit (null: the env's own)
+  starts: null                # highway:racetrack-*: lap fractions in [0, 1) the episodes start from (null: anywhere)
+eval_env_options:             # the eval env's, over env_options (e.g. start positions held out from the demonstrations)
+  max_episode_steps: null
+  starts: null
 seed: 0
 method: rilco                  # rilco | gail (BC: the bc recipe on demos.path, see experiments/rilco/compare.py)
 loss: ap                       # margin loss of the classifier(s): ap | unhinged | sigmoid | ramp | normalized_logistic | logistic

@@ -4,6 +4,12 @@ defaults:
 # VILD ("Variational Imitation Learning with Diverse-quality Demonstrations", Tangkaratt, Han, Khan & Sugiyama 2020) on PPO,
 # on the noisy-demonstration builder's sets with each transition's demonstrator (label_demonstrators).
 env: gym:InvertedPendulum-v5
+env_options:                  # keyword arguments of the env (ilrl.envs.make_env); null: left out
+  max_episode_steps: null     # the episodes' time limit (null: the env's own)
+  starts: null                # highway:racetrack-*: lap fractions in [0, 1) the episodes start from (null: anywhere)
+eval_env_options:             # the eval env's, over env_options (e.g. start positions held out from the demonstrations)
+  max_episode_steps: null
+  starts: null
 seed: 0
 loss: logistic                 # the discriminator's margin loss (logistic: GAIL's BCE, VILD's "BCE" variant; wasserstein: its "linear" one)
 demos:                         # ilrl.experts.build_noisy_demonstrations (label_demonstrators is forced on)

@@ -117,6 +117,36 @@ def test_dagger_table_smoke(tmp_path, monkeypatch, capsys):
     assert "| BC (2) | DAgger 1 (4) | expert |" in capsys.readouterr().out
 
 
+def test_dagger_table_infogail_rows(tmp_path, monkeypatch):
+    """``--infogail 0 1``: BC's and DAgger 1's sets are saved as demonstration sets that load
+    against the env (the relabelled learner episodes after the expert's), and InfoGAIL trains on
+    each; the BC and DAgger rows are those of the table without InfoGAIL."""
+    import csv
+    import runpy
+    import sys
+    from pathlib import Path
+
+    from ilrl.data import load_demonstrations
+
+    script = Path(__file__).resolve().parents[2] / "recipes" / "dagger" / "highway_table.py"
+    argv = [str(script), "--seeds", "0", "--train-starts", "2", "--per-start", "1", "--test-starts", "1",
+            "--iterations", "1", "--per-iteration", "2", "--eval-episodes", "2", "--updates", "20",
+            "--horizon", "10", "--hidden-sizes", "16"]
+    scores = {}
+    for name, extra in (("plain", []), ("infogail", ["--infogail", "0", "1", "--infogail-frames", "3200"])):
+        out = tmp_path / name / "table.csv"
+        monkeypatch.setattr(sys, "argv", [*argv, *extra, "--out", str(out)])
+        runpy.run_path(str(script), run_name="__main__")
+        scores[name] = {row["method"]: float(row["score_mean"]) for row in csv.DictReader(open(out))}
+    assert set(scores["infogail"]) == {"BC", "DAgger 1", "expert", "InfoGAIL (BC's data)", "InfoGAIL (DAgger 1's data)"}
+    assert all(scores["infogail"][method] == score for method, score in scores["plain"].items())
+    env = make_env("highway:racetrack-v0", num_envs=1, seed=0)
+    for iteration, episodes in ((0, 2), (1, 4)):
+        demos = load_demonstrations(tmp_path / "infogail" / "datasets" / f"seed0-dagger{iteration}", env=env)
+        assert demos.metadata["n_episodes"] == episodes and demos.metadata["env_name"] == "highway:racetrack-v0"
+        assert (tmp_path / "infogail" / "runs" / f"seed0-infogail-dagger{iteration}" / "metrics.json").exists()
+
+
 def test_observation_is_highway_envs_own():
     """The observation read from the vehicle is highway-env's Kinematics observation, bit for bit,
     along a drive that changes lanes and curves."""

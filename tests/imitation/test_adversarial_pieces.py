@@ -173,3 +173,22 @@ def test_iteration_metrics_and_eval_curves_name_what_a_recipe_logs():
     assert eval_curves({"return_mean": 1.0, "mode_accuracy": None, "returns": [1.0]}) == {"eval/return_mean": 1.0}
     with pytest.raises(TypeError, match="mapping"):
         eval_curves([1.0])
+
+
+def test_env_options_reach_the_training_and_the_eval_env():
+    """``env_options`` go to both envs, ``eval_env_options`` over them to the eval env only, and
+    null values are left out (so one config serves envs that do not take a key)."""
+    from omegaconf import OmegaConf
+
+    from ilrl.imitation.adversarial import ImitationSetup, env_keywords
+    from ilrl.recipes import compose_config
+
+    assert env_keywords(None) == {}
+    assert env_keywords(OmegaConf.create({"starts": None, "max_episode_steps": 7})) == {"max_episode_steps": 7}
+    cfg = compose_config("gail_ppo", ["env=gym:Pendulum-v1", "demos.n_transitions=null", "demos.n_trajectories=2",
+                                      "env_options.max_episode_steps=7", "eval_env_options.max_episode_steps=5",
+                                      "num_envs=2", "eval_num_envs=2"])
+    setup = ImitationSetup.from_config(cfg)
+    for env, steps in ((setup.env, 7), (setup.eval_env, 5)):
+        rollout = env.rollout(20, break_when_any_done=True)
+        assert rollout.shape[-1] == steps and rollout["next", "truncated"][:, -1].all()
