@@ -1,5 +1,5 @@
 """GAIL-PPO throughput on gym:HalfCheetah-v5 (env steps/s per round: collection + discriminator
-updates + reward rewrite + PPO update): ilrl's GAIL recipe beside ilrl's plain PPO (the
+updates + reward rewrite + GAE + PPO epochs): ilrl's GAIL recipe beside ilrl's plain PPO (the
 discriminator's overhead) and beside HumanCompatibleAI/imitation's GAIL, plus the discriminator
 update with gradient penalty against a plain PyTorch loop, all measured side by side in one run.
 
@@ -168,6 +168,9 @@ class IlrlGAIL:
         self.collector = build_collector(setup.env, self.actor, frames_per_batch=cfg.frames_per_batch,
                                          options=cfg.get("collector"), seed=cfg.seed)
         self.collected = batches(self.collector)
+        # GAE, which PPOUpdater.update runs first, timed on its own (the update's part is the rest)
+        self.gae = [0.0, 0.0]
+        self.ppo.advantage = TimedCall(self.ppo.advantage, self.gae)
 
     def iteration(self) -> dict[str, tuple[float, float]]:
         marks = [(time.perf_counter(), time.process_time())]
@@ -179,19 +182,43 @@ class IlrlGAIL:
         marks.append((time.perf_counter(), time.process_time()))
         self.reward(batch)
         marks.append((time.perf_counter(), time.process_time()))
+        self.gae[:] = [0.0, 0.0]
         self.ppo.update(batch)
         sync_weights(self.collector)
         marks.append((time.perf_counter(), time.process_time()))
         names = ("collection", "discriminator", "reward", "ppo_update")
-        return {name: (b[0] - a[0], b[1] - a[1]) for name, a, b in zip(names, marks[:-1], marks[1:])}
+        parts = {name: (b[0] - a[0], b[1] - a[1]) for name, a, b in zip(names, marks[:-1], marks[1:])}
+        update_wall, update_cpu = parts["ppo_update"]
+        parts["ppo_update"] = (update_wall - self.gae[0], update_cpu - self.gae[1])  # the epochs
+        parts["gae"] = tuple(self.gae)
+        return parts
 
     def shutdown(self) -> None:
         self.collector.shutdown()
 
 
-def ppo_parts(ilrl: IlrlPPO) -> dict[str, tuple[float, float]]:
+class TimedCall:
+    """``function`` that adds each call's (wall, CPU) seconds to ``total``."""
+
+    def __init__(self, function: Callable, total: list[float]):
+        self.function, self.total = function, total
+
+    def __call__(self, *args, **kwargs):
+        wall, cpu = time.perf_counter(), time.process_time()
+        try:
+            return self.function(*args, **kwargs)
+        finally:
+            self.total[0] += time.perf_counter() - wall
+            self.total[1] += time.process_time() - cpu
+
+
+def ppo_parts(ilrl: IlrlPPO, gae: list[float]) -> dict[str, tuple[float, float]]:
+    """One round of the PPO row, its GAE (``ilrl.ppo.advantage`` a :class:`TimedCall` adding to
+    ``gae``) apart from the update's epochs."""
+    gae[:] = [0.0, 0.0]
     collect_wall, update_wall, collect_cpu, update_cpu = ilrl.iteration()
-    return {"collection": (collect_wall, collect_cpu), "ppo_update": (update_wall, update_cpu)}
+    return {"collection": (collect_wall, collect_cpu), "gae": tuple(gae),
+            "ppo_update": (update_wall - gae[0], update_cpu - gae[1])}
 
 
 def round_chunk(iteration: Callable[[], dict]) -> Callable[[int], tuple[float, float, dict]]:
@@ -383,6 +410,8 @@ def main(argv: list[str] | None = None) -> dict:
     total = args.rounds * (args.repeats + 1)
     gail = IlrlGAIL(cfg, iterations=total)
     ppo = IlrlPPO(cfg, cfg.num_envs, frames, seed=cfg.seed, iterations=total)
+    ppo_gae = [0.0, 0.0]
+    ppo.ppo.advantage = TimedCall(ppo.ppo.advantage, ppo_gae)
     # the same recipe with its PPO minibatch steps compiled (compiled in the warm-up chunk)
     compiled = None if args.no_compiled else IlrlGAIL(OmegaConf.merge(cfg, {"ppo": {"compile": True}}), iterations=total)
     pair = fixed_pair(gail.setup.expert, gail.setup.env.observation_spec["observation"].shape[-1],
@@ -391,7 +420,7 @@ def main(argv: list[str] | None = None) -> dict:
     # (name, kind, chunk function: n -> (wall s, CPU s, parts)); rounds rows chunk args.rounds rounds
     rows: list[tuple[str, str, Callable]] = [
         (ROW_GAIL, "round", round_chunk(gail.iteration)),
-        (ROW_PPO, "round", round_chunk(lambda: ppo_parts(ppo))),
+        (ROW_PPO, "round", round_chunk(lambda: ppo_parts(ppo, ppo_gae))),
         *([(ROW_GAIL_COMPILED, "round", round_chunk(compiled.iteration))] if compiled is not None else []),
     ]
     imitation_info = None
@@ -481,13 +510,14 @@ def main(argv: list[str] | None = None) -> dict:
               f"us there, {env_step_us:.0f} us for {ENV.removeprefix('gym:')} here")
     round_base = base_of["round"]
     print(f"\n| row | env steps/s (median) | min-max | env steps/CPU s | ratio vs {round_base} | ratio, CPU time "
-          "| collection CPU s/round | discriminator CPU s/round | reward rewrite CPU s/round | PPO update CPU s/round |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "| collection CPU s/round | discriminator CPU s/round | reward rewrite CPU s/round | GAE CPU s/round "
+          "| PPO epochs CPU s/round |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in results:
         if r["kind"] != "round":
             continue
         parts = r["part_cpu_s_per_round"]
-        cells = [f"{parts[p]:.3f}" if p in parts else "-" for p in ("collection", "discriminator", "reward", "ppo_update")]
+        cells = [f"{parts[p]:.3f}" if p in parts else "-" for p in ("collection", "discriminator", "reward", "gae", "ppo_update")]
         print(f"| {r['row']} | {r['per_s']:,.0f} | {r['per_s_min']:,.0f}-{r['per_s_max']:,.0f} | {r['per_cpu_s']:,.0f} "
               f"| {fmt(r['ratio'])} | {fmt(r['ratio_cpu'])} | " + " | ".join(cells) + " |")
     print(f"\nDiscriminator update, batch {DISC_BATCH} + {DISC_BATCH}, logistic loss, interpolated gradient penalty "
@@ -521,6 +551,8 @@ def main(argv: list[str] | None = None) -> dict:
         verdict = "met" if t["met_wall"] and t["met_cpu"] else ("not met" if not (t["met_wall"] or t["met_cpu"])
                                                                else "met on one measure only")
         print(f"- target {key} >= {t['target']}x: {verdict} ({t['wall']:.2f}x wall, {t['cpu']:.2f}x CPU time)")
+    if ROW_IMITATION in by_name:
+        notes.append("imitation's GAE (SB3's compute_returns_and_advantage) runs inside its collection")
     for note in notes:
         print(f"- note: {note}")
 
