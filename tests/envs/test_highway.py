@@ -97,30 +97,9 @@ def test_score_on_constructed_states():
 
 def test_dagger_table_smoke(tmp_path, monkeypatch, capsys):
     """recipes/dagger/highway_table.py end to end at a tiny size: BC, one DAgger iteration, the
-    expert, the table and its CSV."""
-    import csv
-    import runpy
-    import sys
-    from pathlib import Path
-
-    script = Path(__file__).resolve().parents[2] / "recipes" / "dagger" / "highway_table.py"
-    out = tmp_path / "table.csv"
-    monkeypatch.setattr(sys, "argv", [str(script), "--seeds", "0", "--train-starts", "2", "--per-start", "1",
-                                      "--test-starts", "1", "--iterations", "1", "--per-iteration", "2",
-                                      "--eval-episodes", "2", "--updates", "20", "--horizon", "10",
-                                      "--hidden-sizes", "16", "--out", str(out)])
-    runpy.run_path(str(script), run_name="__main__")
-    rows = list(csv.DictReader(open(out)))
-    assert [row["method"] for row in rows] == ["BC", "DAgger 1", "expert"]
-    assert [int(row["trajectories"]) for row in rows[:2]] == [2, 4]
-    assert float(rows[2]["score_mean"]) == pytest.approx(15.0)
-    assert "| BC (2) | DAgger 1 (4) | expert |" in capsys.readouterr().out
-
-
-def test_dagger_table_infogail_rows(tmp_path, monkeypatch):
-    """``--infogail 0 1``: BC's and DAgger 1's sets are saved as demonstration sets that load
-    against the env (the relabelled learner episodes after the expert's), and InfoGAIL trains on
-    each; the BC and DAgger rows are those of the table without InfoGAIL."""
+    expert, the table and its CSV; then with ``--infogail 0 1``: BC's and DAgger 1's sets are saved
+    as demonstration sets that load against the env (the relabelled learner episodes after the
+    expert's), InfoGAIL trains on each, and the BC and DAgger rows are those of the run without it."""
     import csv
     import runpy
     import sys
@@ -132,14 +111,22 @@ def test_dagger_table_infogail_rows(tmp_path, monkeypatch):
     argv = [str(script), "--seeds", "0", "--train-starts", "2", "--per-start", "1", "--test-starts", "1",
             "--iterations", "1", "--per-iteration", "2", "--eval-episodes", "2", "--updates", "20",
             "--horizon", "10", "--hidden-sizes", "16"]
-    scores = {}
+    rows = {}
     for name, extra in (("plain", []), ("infogail", ["--infogail", "0", "1", "--infogail-frames", "3200"])):
         out = tmp_path / name / "table.csv"
         monkeypatch.setattr(sys, "argv", [*argv, *extra, "--out", str(out)])
         runpy.run_path(str(script), run_name="__main__")
-        scores[name] = {row["method"]: float(row["score_mean"]) for row in csv.DictReader(open(out))}
-    assert set(scores["infogail"]) == {"BC", "DAgger 1", "expert", "InfoGAIL (BC's data)", "InfoGAIL (DAgger 1's data)"}
-    assert all(scores["infogail"][method] == score for method, score in scores["plain"].items())
+        rows[name] = list(csv.DictReader(open(out)))
+        if name == "plain":
+            assert "| BC (2) | DAgger 1 (4) | expert |" in capsys.readouterr().out
+    plain = rows["plain"]
+    assert [row["method"] for row in plain] == ["BC", "DAgger 1", "expert"]
+    assert [int(row["trajectories"]) for row in plain[:2]] == [2, 4]
+    assert float(plain[2]["score_mean"]) == pytest.approx(15.0)
+
+    scores = {row["method"]: float(row["score_mean"]) for row in rows["infogail"]}
+    assert set(scores) == {"BC", "DAgger 1", "expert", "InfoGAIL (BC's data)", "InfoGAIL (DAgger 1's data)"}
+    assert all(scores[row["method"]] == float(row["score_mean"]) for row in plain)
     env = make_env("highway:racetrack-v0", num_envs=1, seed=0)
     for iteration, episodes in ((0, 2), (1, 4)):
         demos = load_demonstrations(tmp_path / "infogail" / "datasets" / f"seed0-dagger{iteration}", env=env)
