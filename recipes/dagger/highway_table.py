@@ -17,7 +17,7 @@ the seed). Prints the table (mean ± std over seeds of the mean score) and write
 
 ``--infogail 0 1 2`` adds the paper's InfoGAIL rows: BC's set (0) and the sets after DAgger
 iterations 1 and 2, each saved as a demonstration set (whole raw transitions, the relabelled
-learner states with the expert's actions) under ``datasets/`` beside ``--out``, and
+learner states with the expert's actions) under ``--work-dir``'s ``datasets/``, and
 ``recipes/infogail/infogail_ppo.py`` trained on each (``INFOGAIL``'s settings, ``--infogail-frames``
 env steps, episodes from the demonstration starts) and evaluated on the same held-out starts. The
 InfoGAIL runs come after every seed's table, so the BC and DAgger rows are those of a run without them.
@@ -163,7 +163,7 @@ def one_seed(seed: int, args, datasets: list) -> list[dict]:
         record("BC" if iteration == 0 else f"DAgger {iteration}", actor, trajectories, len(aggregate),
                args.updates * (iteration + 1))
         if iteration in args.infogail:  # InfoGAIL trains on this set after the table's runs
-            saved = save_demonstrations(dataset(pieces), args.out.parent / "datasets" / f"seed{seed}-dagger{iteration}",
+            saved = save_demonstrations(dataset(pieces), args.work_dir / "datasets" / f"seed{seed}-dagger{iteration}",
                                         metadata={"env_name": ENV_ID, "dagger_iteration": iteration,
                                                   "trajectories": trajectories})
             datasets.append((iteration, trajectories, saved))
@@ -200,7 +200,7 @@ def infogail_rows(seed: int, args, datasets: list) -> list[dict]:
             f"env_options.starts={list(train_starts)}", f"eval_env_options.starts={list(test_starts)}",
             f"env_options.max_episode_steps={args.horizon}", f"eval_num_envs={args.eval_episodes}",
             f"eval_episodes={args.eval_episodes}",
-            f"run_dir={args.out.parent / 'runs' / f'seed{seed}-infogail-dagger{iteration}'}"])
+            f"run_dir={args.work_dir / 'runs' / f'seed{seed}-infogail-dagger{iteration}'}"])
         rows.append({"seed": seed, "method": name, "trajectories": trajectories,
                      "transitions": metrics["n_demo_transitions"], "updates": metrics["updates"],
                      "score_mean": metrics["return_mean"], "score_std": metrics["return_std"],
@@ -250,9 +250,11 @@ def main() -> None:
     parser.add_argument("--eval-episodes", type=int, default=20)
     parser.add_argument("--horizon", type=int, default=HORIZON)
     parser.add_argument("--infogail", type=int, nargs="*", default=[],
-                        help="also InfoGAIL on these datasets (0: BC's, i: DAgger iteration i's), saved beside --out")
+                        help="also InfoGAIL on these datasets (0: BC's, i: DAgger iteration i's), saved in --work-dir")
     parser.add_argument("--infogail-frames", type=int, default=360_000, help="env steps of each InfoGAIL run")
     parser.add_argument("--out", type=Path, default=Path("experiments/highway/racetrack_dagger.csv"))
+    parser.add_argument("--work-dir", type=Path, default=Path("runs/highway_table"),
+                        help="where --infogail's datasets (datasets/) and InfoGAIL's run folders (runs/) go")
     args = parser.parse_args()
     torch.set_num_threads(1)
     start = time.perf_counter()

@@ -114,7 +114,7 @@ def test_dagger_table_smoke(tmp_path, monkeypatch, capsys):
     rows = {}
     for name, extra in (("plain", []), ("infogail", ["--infogail", "0", "1", "--infogail-frames", "3200"])):
         out = tmp_path / name / "table.csv"
-        monkeypatch.setattr(sys, "argv", [*argv, *extra, "--out", str(out)])
+        monkeypatch.setattr(sys, "argv", [*argv, *extra, "--out", str(out), "--work-dir", str(tmp_path / name)])
         runpy.run_path(str(script), run_name="__main__")
         rows[name] = list(csv.DictReader(open(out)))
         if name == "plain":
