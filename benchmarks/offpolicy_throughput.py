@@ -92,7 +92,7 @@ class IQLearnUpdate:
     def __init__(self, cfg, env, agent: TensorDictReplayBuffer, expert: TensorDictReplayBuffer):
         actor, critic = build_actor(cfg.policy, env), build_state_action_value(cfg.critic, env)
         self.loss = ContinuousIQLearnLoss(actor, critic, **cfg.loss)
-        self.optimizers = [build_optimizer(critic.parameters(), cfg.critic_optim),
+        self.optimizers = [build_optimizer(self.loss.critic_parameters(), cfg.critic_optim),  # every critic
                            build_optimizer(actor.parameters(), cfg.actor_optim)]
         self.agent, self.expert = agent, expert
 

@@ -17,8 +17,8 @@ rows:
     cells: {curve: '34.6, 67.8, 112.4, 146.4, 88.6, 85.2, 107.4, 141.0, 116.0, 1000.0'}
     note: The evaluation at 18k env steps was 116.0; the run reached 1000 at its last evaluation, so one seed and one budget say little yet.
   iq-learn-ip:
-    label: IQ-Learn (continuous), InvertedPendulum-v5, 10 zoo trajectories, 14k env steps
-    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 demos.n_trajectories=10 total_frames=14000 init_random_frames=1000 eval_every=2000 eval_episodes=5 seed={seed}
+    label: IQ-Learn (continuous), one critic, InvertedPendulum-v5, 10 zoo trajectories, 14k env steps
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 demos.n_trajectories=10 total_frames=14000 init_random_frames=1000 eval_every=2000 eval_episodes=5 loss.num_qvalue_nets=1 seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
@@ -42,6 +42,20 @@ rows:
     duration_s: 2353.0
     cells: {curve: 'seed 0: 88.0, 81.0, 66.8, 60.4, 79.2, 1000.0, 1000.0 / seed 1: 131.8, 98.2, 72.4, 102.2, 1000.0, 1000.0, 1000.0 / seed 2: 96.2, 59.0, 53.4, 45.2, 68.4, 35.4, 36.6'}
     note: Seeds 0 and 1 reach 1000 at 12k and 10k env steps and stay there to the end; seed 2 stays below 100. The tolerance is twice the spread over seeds.
+  iq-learn-hopper-twin:
+    label: IQ-Learn (continuous), twin critics, Hopper-v5, 1 zoo trajectory, 50k env steps
+    command: python recipes/iq_learn/iq_learn_sac.py loss.num_qvalue_nets=2 total_frames=50000 eval_every=10000 eval_episodes=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: normalized_return}
+    value: {mean: 0.9957, std: 0.0335}
+    per_seed: [0.966, 0.989, 1.032]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.8927, std: 0.1213}, per_seed: [0.945, 0.979, 0.754]}
+    tolerance: 0.100
+    commit: 6070468..4590272
+    duration_s: 3600.0
+    cells: {curve: 'seed 0: 0.26, 0.67, 0.88, 0.99, 0.97 / seed 1: 0.29, 0.34, 0.96, 0.99, 0.99 / seed 2: 0.07, 0.94, 0.26, 0.97, 1.03'}
+    note: Read from runs of the same command with a longer total_frames (200000 for seed 0, 80000 for seeds 1 and 2), stopped after their 50k evaluation; total_frames only sets the loop's length, so their evaluations up to 50k are this command's. The recipe's code is the same at both commits. Seed 0 went on to 0.87, 1.01 and 1.02 at 60k, 70k and 80k.
 tables:
   pwil:
     columns:
@@ -60,3 +74,13 @@ tables:
     - {header: 'evaluations every 2k env steps, per seed', field: cells.curve}
     - {header: measured at, field: commit}
     rows: [iq-learn-ip, iq-learn-ip-twin]
+  iq-learn-hopper:
+    columns:
+    - {header: run, field: label}
+    - {header: seeds, field: seeds}
+    - {header: 'normalised return at 50k env steps', template: '**{mean:.2f}** ± {std:.2f}', align: right}
+    - {header: per seed, field: per_seed, format: .2f}
+    - {header: 'mean of the last 3 evaluations', field: robust.mean, format: .2f, align: right}
+    - {header: 'evaluations every 10k env steps, per seed', field: cells.curve}
+    - {header: measured at, field: commit}
+    rows: [iq-learn-hopper-twin]

@@ -39,7 +39,7 @@ loss:                         # ilrl.objectives.ContinuousIQLearnLoss kwargs
   target_tau: 0.005           # V(s') from a Polyak-averaged target critic, θ' ← (1 − τ) θ' + τ θ (the authors' MuJoCo setting); null: from the critic itself
   value: v0                   # online (V(s) − γV(s') over both groups) | expert (over the expert's rows) | v0 ((1 − γ) V over the expert's states)
   chi2_actions: replay         # the χ² term on the agent's states at the replay actions (replay) or at the actor's fresh ones (actor)
-  num_qvalue_nets: 1           # 2: twin critics, V(s) and the actor read their minimum (the authors' MuJoCo critic, but on Hopper)
+  num_qvalue_nets: 2           # twin critics: V(s) and the actor read their minimum (the authors' DoubleQCritic); 1: one critic
 actor_optim:
   name: adam
   lr: 0.00003                 # the authors' MuJoCo actor learning rate
