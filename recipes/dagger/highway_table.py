@@ -154,10 +154,11 @@ def one_seed(seed: int, args, datasets: list) -> list[dict]:
             relabelled = ExpertRelabel(raw_expert)(visited)
             aggregate.extend(relabelled.select(keys.OBSERVATION, keys.ACTION))
             trajectories += args.per_iteration
-            raw = relabelled.exclude(BUFFER_INDEX)  # the env normalised what it gave the learner
-            for key in (keys.OBSERVATION, (keys.NEXT, keys.OBSERVATION)):
-                raw.set(key, normalizer.denormalize(raw.get(key)))
-            pieces.append(raw)
+            if args.infogail:  # InfoGAIL's datasets: raw observations (the env normalised what it gave the learner)
+                raw = relabelled.exclude(BUFFER_INDEX)
+                for key in (keys.OBSERVATION, (keys.NEXT, keys.OBSERVATION)):
+                    raw.set(key, normalizer.denormalize(raw.get(key)))
+                pieces.append(raw)
         for _ in range(args.updates):
             optimizer_step(loss(aggregate.sample()), optimizer)
         record("BC" if iteration == 0 else f"DAgger {iteration}", actor, trajectories, len(aggregate),
