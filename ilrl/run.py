@@ -3,7 +3,7 @@ progress bar, periodic checkpoints with exact resume, clean interrupt, final met
 
 Every logged metric goes to the logger against the run's axis, a counter of ``Run.counters``:
 the env steps collected (``axis="env_steps"``, every recipe that steps an env) or, for BC, the
-demonstration samples read (``axis="samples_seen"``), with ``time/wall_s`` and
+demonstration samples read (``axis="samples_seen"``), with ``time/wall_s``, ``time/cpu_s`` and
 ``time/steps_per_s`` beside it, so that the curves of any two recipes share an x axis.
 
 A recipe's loop::
@@ -420,6 +420,8 @@ class Run:
         self._stop_signal: int | None = None
         self._started = time.time()
         self._elapsed_before = 0.0
+        self._cpu_started = time.process_time()
+        self._cpu_before = 0.0
         self.axis = axis
         self.counters = {"env_steps": 0, "updates": 0, axis: 0}
         self._axis_logged: int | None = None
@@ -583,6 +585,7 @@ class Run:
         self.start_step = int(meta["step"])
         self.counters.update(meta.get("counters", {}))
         self._elapsed_before = float(meta.get("wall_time_s", 0.0))
+        self._cpu_before = float(meta.get("cpu_time_s", 0.0))
         self.guard.replay(self.history.rows)
         tqdm.write(f"resumed {self.dir} at step {self.start_step}")
         return self.start_step
@@ -590,11 +593,19 @@ class Run:
     # --- the loop -----------------------------------------------------------------------------
     def save_checkpoint(self, step: int) -> Path:
         metadata = {"step": step, "counters": self.counters, "wall_time_s": self.wall_time(),
+                    "cpu_time_s": self.cpu_time(),
                     "log_sizes": _log_sizes(self.dir / "logs")}
         return self.rotation.save(self.checkpoint, step=step, metadata=metadata)
 
     def wall_time(self) -> float:
+        """Seconds of wall time since the run began (resumed runs included)."""
         return self._elapsed_before + time.time() - self._started
+
+    def cpu_time(self) -> float:
+        """Seconds of this process's CPU time (all its threads) since the run began, resumed runs
+        included: the run's cost without the time other processes took the cores (worker
+        processes of a ``process`` or ``ray`` collector are not counted)."""
+        return self._cpu_before + time.process_time() - self._cpu_started
 
     def _on_signal(self, signum, frame) -> None:
         if self._stop_signal is not None:  # a second Ctrl-C stops at once
@@ -668,8 +679,9 @@ class Run:
         demonstration samples seen), so that the curves of any two recipes share an x axis;
         ``step`` (the loop's own step, default the current one) is kept in the history and named
         by the divergence guard. With the first values at each axis value go ``train/<axis>``
-        (the axis as a column of its own), ``time/wall_s`` and ``time/steps_per_s`` (axis units
-        per second of wall time since the run began, resumed runs included)."""
+        (the axis as a column of its own), ``time/wall_s``, ``time/cpu_s`` (:meth:`cpu_time`) and
+        ``time/steps_per_s`` (axis units per second of wall time since the run began, resumed runs
+        included)."""
         step = self.step if step is None else step
         values = {k: float(v) for k, v in metrics.items()}
         self.guard.check(values, step)
@@ -680,7 +692,7 @@ class Run:
             if x != self._axis_logged:
                 self._axis_logged = x
                 wall = self.wall_time()
-                logged = {f"train/{self.axis}": float(x), "time/wall_s": wall,
+                logged = {f"train/{self.axis}": float(x), "time/wall_s": wall, "time/cpu_s": self.cpu_time(),
                           "time/steps_per_s": x / wall if wall > 0 else 0.0, **values}
             self.logger.log_metrics(logged, step=x)  # one row per call in wandb's history
         key = self.options["key_metric"]
@@ -744,11 +756,12 @@ class Run:
 
     def finish(self, evaluation: Mapping, **extra) -> dict:
         """Write ``metrics.json`` (the ``evaluation`` entries, the step counters, ``wall_time_s``,
-        ``seed``, ``config``, ``run_dir`` and ``extra``) and ``learning_curve.png``; return the metrics."""
+        ``cpu_time_s``, ``seed``, ``config``, ``run_dir`` and ``extra``) and ``learning_curve.png``; return the metrics."""
         metrics = {
             **dict(evaluation),
             **self.counters,
             "wall_time_s": self.wall_time(),
+            "cpu_time_s": self.cpu_time(),
             "seed": self.seed,
             "config": str(self.config_path.resolve()),
             "run_dir": str(self.dir.resolve()),

@@ -28,7 +28,7 @@ def test_run_writes_config_metrics_and_plot(tmp_path):
         run.log({"loss/x": float(step), "eval/return_mean": 2.0 * step}, step)
     metrics = run.finish({"return_mean": 1.0, "return_std": 0.0, "n_episodes": 1})
     on_disk = json.loads((tmp_path / "r" / "metrics.json").read_text())
-    for key in ("return_mean", "return_std", "n_episodes", "env_steps", "updates", "wall_time_s", "seed", "config"):
+    for key in ("return_mean", "return_std", "n_episodes", "env_steps", "updates", "wall_time_s", "cpu_time_s", "seed", "config"):
         assert key in on_disk
     assert on_disk == json.loads(json.dumps(metrics))
     assert (tmp_path / "r" / "config.yaml").exists() and (tmp_path / "r" / "learning_curve.png").exists()
@@ -87,3 +87,17 @@ def test_will_resume_only_with_a_checkpoint(tmp_path):
         pass
     assert Run(config, algo="toy").will_resume()
     assert not Run({**config, "resume": False}, algo="toy").will_resume()
+
+
+def test_resumed_run_counts_the_time_before_its_checkpoint(tmp_path):
+    config = {"seed": 0, "run_dir": str(tmp_path / "r"), "progress": False, "resume": True, "logger": "none"}
+    run = Run(config, algo="toy")
+    run.register(weight=torch.nn.ParameterList([torch.nn.Parameter(torch.zeros(1))]))
+    for _ in run.steps(2):
+        sum(i * i for i in range(20000))  # some CPU time to count
+    saved = Checkpoint.manifest(run.rotation.latest())["metadata"]
+    assert saved["cpu_time_s"] > 0 and saved["wall_time_s"] > 0
+    resumed = Run(config, algo="toy")
+    resumed.register(weight=torch.nn.ParameterList([torch.nn.Parameter(torch.zeros(1))]))
+    assert resumed.restore() == 2
+    assert resumed.cpu_time() >= saved["cpu_time_s"] and resumed.wall_time() >= saved["wall_time_s"]

@@ -69,7 +69,7 @@ def test_recipe_smoke(name, tmp_path):
     assert all(float(x) == float(value) for x, value in column)
     evaluations = [row.split(",")[0] for row in (scalars / "eval" / "return_mean.csv").read_text().split()]
     assert float(evaluations[-1]) == on_disk[axis] > 0 and set(evaluations) <= {x for x, _ in column}
-    assert (scalars / "time" / "wall_s.csv").exists() and (scalars / "time" / "steps_per_s.csv").exists()
+    assert all((scalars / "time" / f"{scalar}.csv").exists() for scalar in ("wall_s", "cpu_s", "steps_per_s"))
     if on_disk["normalized_return"] is not None and name not in DOORS_RECIPES:  # the zoo's demonstrations
         # the normalised learning curve too, which the results registry's robust figures read
         assert (scalars / "eval" / "normalized_return.csv").exists()
