@@ -25,9 +25,10 @@ cores: with ``--jobs 2`` on 2 cores each run has a core but they share the memor
     python benchmarks/time_to_result.py --report-only    # the table again from the run folders
     python benchmarks/time_to_result.py --quick          # smoke test (InvertedPendulum, tiny budgets)
 
-Runs go to ``--out`` (default ``runs/benchmarks/time_to_result``), one folder per row and seed; a
-folder that already holds ``metrics.json`` is read, not run again. The report is
-``runs/benchmarks/time_to_result.json`` with a plot of each run's curve against CPU minutes beside it.
+The report is ``--out`` (default ``runs/benchmarks/time_to_result.json``), with a plot of each run's
+curve against CPU minutes beside it; the runs go to ``--runs`` (default the report's path without
+``.json``), one folder per row and seed. A folder that already holds ``metrics.json`` is read, not
+run again.
 """
 
 from __future__ import annotations
@@ -160,10 +161,12 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--no-imitation", action="store_true")
     parser.add_argument("--report-only", action="store_true", help="read the run folders; run nothing")
     parser.add_argument("--quick", action="store_true", help="smoke test: InvertedPendulum, tiny budgets")
-    parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "time_to_result"))
-    parser.add_argument("--report", default=None, help="default: <out>.json")
+    parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "time_to_result.json"),
+                        help="the JSON report (the plot beside it)")
+    parser.add_argument("--runs", default=None, help="the run folders (default: --out without .json)")
     args = parser.parse_args(argv)
-    out = Path(args.out)
+    report_path = Path(args.out)
+    out = Path(args.runs) if args.runs else report_path.with_suffix("")
     note = machine_note()
     jobs = []
     for name in args.rows:
@@ -204,7 +207,6 @@ def main(argv: list[str] | None = None) -> dict:
         print(f"| {r['row']} | {r['seed']} | {fmt(r['env_steps_to_target'], ',')} | {fmt(r['wall_s_to_target'], '.0f')} "
               f"| {fmt(r['cpu_s_to_target'], '.0f')} | {fmt(r['best_normalized_return'], '.3f')} "
               f"| {fmt(r['final_normalized_return'], '.3f')} ({fmt(r['final_env_steps'], ',')}) |")
-    report_path = Path(args.report) if args.report else out.with_suffix(".json")
     plot(rows, args.target, report_path.with_suffix(".png"))
     report = {"benchmark": "time_to_result", "command": command_line(argv), "target": args.target,
               "machine": {**note, "loadavg_end": os.getloadavg()}, "rows": rows}

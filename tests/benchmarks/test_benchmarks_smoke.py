@@ -138,3 +138,13 @@ def test_offpolicy_throughput_quick(tmp_path):
     assert {r["row"] for r in report["rows"]} >= {"SQIL-SAC", "IQ-Learn, continuous", "ValueDICE, online"}
     assert all(r["updates_per_s"] > 0 and r["ratio_vs_dac_cpu"] > 0 for r in report["rows"])
     assert report["pwil_reward_env_steps_per_s"] > 0
+
+
+def test_time_to_result_quick(tmp_path):
+    stdout, report = run_script("time_to_result", tmp_path, "--no-imitation", "--seeds", "0")
+    rows = table_rows(stdout)
+    assert len(rows) == len(report["rows"]) == 2
+    for row in report["rows"]:
+        assert row["curve"] and all(p["cpu_s"] > 0 and p["wall_s"] > 0 for p in row["curve"])
+        assert row["reached"] == (row["env_steps_to_target"] is not None)
+    assert (tmp_path / "time_to_result.png").exists()
