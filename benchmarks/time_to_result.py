@@ -12,8 +12,8 @@ Rows:
   evaluation every 25 iterations, 622,592 env steps), with the recipe's default ``ppo.compile=auto``.
 - **imitation GAIL**: ``benchmarks/imitation_gail_train.py`` in ``benchmarks/.venv-imitation``
   (imitation 1.0.1's tuned seals-Hopper GAIL settings, on Hopper-v4), on the same zoo
-  demonstrations, for a CPU budget: by default the largest CPU time any ilrl run took to reach the
-  target, or its whole run where none reached it.
+  demonstrations, for the CPU budget of ilrl's GAIL-PPO (by default the longest of its runs, whole;
+  the longest run of any row without the GAIL-PPO row).
 
 Every time counts from the process's start: set-up, demonstrations, BC warm start, compilation,
 evaluations. The recipes log ``time/wall_s`` and ``time/cpu_s`` at each evaluation; the
@@ -157,7 +157,7 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--jobs", type=int, default=1, help="ilrl runs at a time")
     parser.add_argument("--imitation-seeds", type=int, nargs="*", default=[0])
     parser.add_argument("--imitation-budget-cpu-s", type=float, default=None,
-                        help="default: the largest CPU time of an ilrl run to the target (or of its whole run)")
+                        help="default: the longest ilrl GAIL-PPO run's CPU time (whole run)")
     parser.add_argument("--no-imitation", action="store_true")
     parser.add_argument("--report-only", action="store_true", help="read the run folders; run nothing")
     parser.add_argument("--quick", action="store_true", help="smoke test: InvertedPendulum, tiny budgets")
@@ -188,7 +188,8 @@ def main(argv: list[str] | None = None) -> dict:
     if not args.no_imitation:
         budget = args.imitation_budget_cpu_s
         if budget is None:
-            budget = max((r["cpu_s_to_target"] if r["reached"] else r["total_cpu_s"]) for r in rows)
+            gail = [r for r in rows if r["row"] == "ilrl GAIL-PPO"] or rows
+            budget = max(r["total_cpu_s"] for r in gail)
         for seed in args.imitation_seeds:
             result = out / f"imitation-seed{seed}.jsonl"
             if args.report_only and not result.exists():
