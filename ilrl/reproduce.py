@@ -904,7 +904,9 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
                bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} s of the recorded time [{elapsed}<{remaining}]")
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         futures = {}
-        for key, (_, _, run_dir) in planned.items():
+        # longest first (by the recorded times), so that a long run does not start last
+        for key in sorted(planned, key=lambda k: -estimate[k]):
+            run_dir = planned[key][2]
             run_dir.parent.mkdir(parents=True, exist_ok=True)
             log = run_dir.parent / f"{run_dir.name}.log"
             futures[pool.submit(_execute, key[0], key[1], run_dir, log)] = key
@@ -1059,16 +1061,17 @@ def update_rows(studies: Mapping[str, Study], results: Sequence[RunResult], comm
 
 
 def estimate_s(rows: Sequence[Row], jobs: int = 1, seeds: Sequence[int] | None = None) -> float:
-    """The recorded wall time of ``rows``' runs divided over ``jobs`` (a run that rows share counts
-    once; rows with no record count 0).
+    """The recorded wall time of ``rows``' runs with ``jobs`` at a time, started longest first as
+    :func:`reproduce` starts them (a run that rows share counts once; rows with no record count 0).
 
     Example:
         >>> fields = {"label": "x", "command": "true {seed}", "seeds": [0], "metric": {"key": "return_mean"},
         ...           "value": {"mean": 1.0}, "tolerance": 0.1, "commit": "abc1234"}
         >>> a = Row.from_dict("a", {**fields, "duration_s": 90})
         >>> b = Row.from_dict("b", {**fields, "command": "false {seed}", "duration_s": 30})
-        >>> estimate_s([a, b], jobs=2), estimate_s([a, a])   # a run two rows share counts once
-        (60.0, 90.0)
+        >>> c = Row.from_dict("c", {**fields, "command": "c {seed}", "duration_s": 50})
+        >>> estimate_s([a, b, c], jobs=2), estimate_s([a, b, c]), estimate_s([a, a])   # a shared run counts once
+        (90.0, 170.0, 90.0)
     """
     per_run: dict[tuple[str, str], float] = {}
     for r in rows:
@@ -1077,7 +1080,10 @@ def estimate_s(rows: Sequence[Row], jobs: int = 1, seeds: Sequence[int] | None =
             for command, _, _ in _jobs(r, Path("."), seeds):  # rows sharing a run count it once
                 key = (command, r.run_args)
                 per_run[key] = max(per_run.get(key, 0.0), (r.duration_s or 0.0) / every_seed)
-    return sum(per_run.values()) / max(1, jobs)
+    slots = [0.0] * max(1, jobs)
+    for duration in sorted(per_run.values(), reverse=True):  # each run on the slot that frees first
+        slots[slots.index(min(slots))] += duration
+    return max(slots)
 
 
 def main(args) -> int:

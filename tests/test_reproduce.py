@@ -111,7 +111,7 @@ def test_rows_are_selected_by_study_row_and_tag(tmp_path, capsys):
     studies = rp.load_registry(repo)
     assert [r.id for r in rp.select_rows(studies, tag=["slow"])] == ["b"]
     assert [r.id for r in rp.select_rows(studies, row=["toy:a"])] == ["a"]
-    assert rp.estimate_s(rp.select_rows(studies), jobs=2) == 301.0
+    assert rp.estimate_s(rp.select_rows(studies), jobs=2) == 301.0  # two 300 s seeds of b, one on each slot
     with pytest.raises(rp.RegistryError, match="--study dors: no such study"):
         rp.select_rows(studies, study=["dors"])
     assert _reproduce(repo, "--list", "--tag", "slow") == 0
