@@ -12,8 +12,11 @@ Rows:
   evaluation every 25 iterations, 622,592 env steps), with the recipe's default ``ppo.compile=auto``.
 - **imitation GAIL**: ``benchmarks/imitation_gail_train.py`` in ``benchmarks/.venv-imitation``
   (imitation 1.0.1's tuned seals-Hopper GAIL settings, on Hopper-v4), on the same zoo
-  demonstrations, for the CPU budget of ilrl's GAIL-PPO (by default the longest of its runs, whole;
-  the longest run of any row without the GAIL-PPO row).
+  demonstrations, for the CPU budget of ilrl's GAIL-PPO (by default the longest of its runs; the
+  longest run of any row without the GAIL-PPO row).
+
+An ilrl run stops after its first evaluation at the target (``--full-runs``: it runs to its end);
+the imitation run stops at its budget.
 
 Every time counts from the process's start: set-up, demonstrations, BC warm start, compilation,
 evaluations. The recipes log ``time/wall_s`` and ``time/cpu_s`` at each evaluation; the
@@ -38,8 +41,10 @@ import csv
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -81,16 +86,41 @@ def first_at(curve: list[dict], target: float) -> dict | None:
     return next((point for point in curve if point["normalized_return"] >= target), None)
 
 
-def run_ilrl(script: str, overrides: list[str], run_dir: Path) -> list[dict]:
-    if not (run_dir / "metrics.json").exists():
+def reached_target(run_dir: Path, target: float) -> bool:
+    """Whether an evaluation logged so far reached ``target`` (a line still being written is skipped)."""
+    path = run_dir / "logs" / "scalars" / "eval" / "normalized_return.csv"
+    if not path.exists():
+        return False
+    for line in path.read_text().splitlines():
+        try:
+            if float(line.split(",")[1]) >= target:
+                return True
+        except (IndexError, ValueError):
+            continue
+    return False
+
+
+def run_ilrl(script: str, overrides: list[str], run_dir: Path, target: float, stop_at_target: bool) -> list[dict]:
+    """Run a recipe (unless its folder holds a finished run) and read its evaluations. With
+    ``stop_at_target`` the run is stopped (Ctrl-C: it checkpoints and exits) after its first
+    evaluation at ``target``: the figure is read there, and the rest of the run would change nothing."""
+    if not (run_dir / "metrics.json").exists() and not (stop_at_target and reached_target(run_dir, target)):
         shutil.rmtree(run_dir, ignore_errors=True)
         cmd = [sys.executable, str(REPO / script), *overrides, f"run_dir={run_dir}", "progress=false"]
         log = run_dir.with_suffix(".log")
         log.parent.mkdir(parents=True, exist_ok=True)
         print("running:", " ".join(cmd[1:]), flush=True)
         with open(log, "w") as out:
-            subprocess.run(cmd, check=True, stdout=out, stderr=subprocess.STDOUT, cwd=REPO,
-                           env={**os.environ, "OMP_NUM_THREADS": "1"})
+            proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=REPO,
+                                    env={**os.environ, "OMP_NUM_THREADS": "1"})
+            while proc.poll() is None:
+                time.sleep(5)
+                if stop_at_target and reached_target(run_dir, target):
+                    proc.send_signal(signal.SIGINT)
+                    proc.wait()
+                    break
+        if proc.returncode not in (0, 130):  # 130: stopped at the target
+            raise subprocess.CalledProcessError(proc.returncode, cmd)
     return ilrl_curve(run_dir)
 
 
@@ -159,6 +189,8 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--imitation-budget-cpu-s", type=float, default=None,
                         help="default: the longest ilrl GAIL-PPO run's CPU time (whole run)")
     parser.add_argument("--no-imitation", action="store_true")
+    parser.add_argument("--full-runs", action="store_true",
+                        help="run each ilrl recipe to its end (default: stop after its first evaluation at the target)")
     parser.add_argument("--report-only", action="store_true", help="read the run folders; run nothing")
     parser.add_argument("--quick", action="store_true", help="smoke test: InvertedPendulum, tiny budgets")
     parser.add_argument("--out", default=str(REPO / "runs" / "benchmarks" / "time_to_result.json"),
@@ -180,7 +212,8 @@ def main(argv: list[str] | None = None) -> dict:
 
     def one(job):
         name, seed, script, overrides, run_dir = job
-        curve = ilrl_curve(run_dir) if args.report_only else run_ilrl(script, overrides, run_dir)
+        curve = (ilrl_curve(run_dir) if args.report_only
+                 else run_ilrl(script, overrides, run_dir, args.target, not args.full_runs))
         return summary(name, seed, curve, args.target)
 
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
