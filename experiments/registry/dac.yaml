@@ -271,13 +271,15 @@ rows:
     metric: {key: return_mean}
     value: {mean: 1000.0, std: 0.0}
     per_seed: [1000.0, 1000.0, 1000.0]
-    robust: {k: 3}
+    robust:
+      k: 3
+      value: {mean: 1000.0, std: 0.0}
+      per_seed: [1000.0, 1000.0, 1000.0]
     tolerance: 50.0
-    commit: de8efee
-    duration_s: 1950.0
+    commit: 8f88a85
+    duration_s: 3422.5
     cells: {first: '14k, 16k, 12k'}
-    note: 'Seed 0 re-run at 97dd343: 1000.0 (normalised 1.000), first at 1000 after 14k env steps, as recorded; seeds 1 and
-      2 were not re-run there.'
+    note: All three seeds re-run at 8f88a85 reach 1000 first after 14k, 16k and 12k env steps, as recorded.
     tags: [cheap]
   ip-default.normalised:
     label: 'DAC-SAC, InvertedPendulum-v5, the defaults: normalised'
@@ -288,7 +290,8 @@ rows:
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.05
-    commit: de8efee
+    commit: 8f88a85
+    duration_s: 3422.5
     tags: [cheap]
 tables:
   gail-ratio:

@@ -15,8 +15,8 @@ rows:
     value: {mean: 16.3335, std: 0.0}
     per_seed: [16.3335, 16.3335, 16.3335, 16.3335, 16.3335]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: 16.33 ± 1.97}
     tags: [cheap]
   expert.episode_std:
@@ -30,8 +30,8 @@ rows:
       key: episode_std
     value: {mean: 1.97076, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   expert.normalised:
     label: 'Expert (scripted): normalised'
@@ -44,8 +44,8 @@ rows:
       key: normalized_return
     value: {mean: 1.0, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-grid:
     label: BC, grid encoding
@@ -59,8 +59,8 @@ rows:
     value: {mean: 11.3333, std: 0.121236}
     per_seed: [11.2973, 11.2973, 11.2973, 11.2307, 11.544]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: 11.49 ± 5.34, overrides: '(none: grid encoding)', blog_short: BC 11.49}
     tags: [cheap]
   bc-grid.episode_std:
@@ -74,8 +74,8 @@ rows:
       key: episode_std
     value: {mean: 5.39737, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-grid.normalised:
     label: 'BC, grid encoding: normalised'
@@ -88,8 +88,8 @@ rows:
       key: normalized_return
     value: {mean: 0.644386, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ent-grid:
     label: BC with entropy 0.5, grid
@@ -103,8 +103,8 @@ rows:
     value: {mean: 10.8445, std: 0.0}
     per_seed: [10.8445, 10.8445, 10.8445, 10.8445, 10.8445]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: 11.56 ± 5.32, overrides: '`loss.entropy_coef=0.5`', blog_short: BC+entropy 11.56}
     tags: [cheap]
   bc-ent-grid.episode_std:
@@ -118,8 +118,8 @@ rows:
       key: episode_std
     value: {mean: 5.76928, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ent-grid.normalised:
     label: 'BC with entropy 0.5, grid: normalised'
@@ -132,8 +132,8 @@ rows:
       key: normalized_return
     value: {mean: 0.609621, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ego:
     label: BC, egocentric encoding
@@ -147,8 +147,8 @@ rows:
     value: {mean: 14.7527, std: 0.40898}
     per_seed: [15.0668, 14.1088, 14.5919, 15.0668, 14.9293]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: 11.49 ± 5.34, overrides: '`policy.encoding=egocentric`', blog_short: —}
     tags: [cheap]
   bc-ego.episode_std:
@@ -162,8 +162,8 @@ rows:
       key: episode_std
     value: {mean: 2.56962, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ego.normalised:
     label: 'BC, egocentric encoding: normalised'
@@ -176,8 +176,8 @@ rows:
       key: normalized_return
     value: {mean: 0.887575, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ent-ego:
     label: BC with entropy 0.5, egocentric
@@ -191,8 +191,8 @@ rows:
     value: {mean: 12.1879, std: 0.363563}
     per_seed: [12.7685, 12.3018, 12.0656, 11.9018, 11.9018]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells:
       blog: 11.56 ± 5.32
       overrides: '`policy.encoding=egocentric loss.entropy_coef=0.5`'
@@ -209,8 +209,8 @@ rows:
       key: episode_std
     value: {mean: 4.94414, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   bc-ent-ego.normalised:
     label: 'BC with entropy 0.5, egocentric: normalised'
@@ -223,8 +223,8 @@ rows:
       key: normalized_return
     value: {mean: 0.705165, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   dagger-grid:
     label: DAgger (6 rounds x 480 steps), grid
@@ -238,8 +238,8 @@ rows:
     value: {mean: 16.0848, std: 0.133638}
     per_seed: [15.984, 16.1725, 15.9448, 16.2668, 16.056]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: —, overrides: '(none: grid encoding)', env_steps: '2880'}
     tags: [cheap]
   dagger-grid.episode_std:
@@ -253,8 +253,8 @@ rows:
       key: episode_std
     value: {mean: 2.07964, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   dagger-grid.normalised:
     label: 'DAgger (6 rounds x 480 steps), grid: normalised'
@@ -267,8 +267,8 @@ rows:
       key: normalized_return
     value: {mean: 0.982315, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   dagger-ego:
     label: DAgger (6 rounds x 480 steps), egocentric
@@ -283,8 +283,8 @@ rows:
     value: {mean: 16.3335, std: 0.0}
     per_seed: [16.3335, 16.3335, 16.3335, 16.3335, 16.3335]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: —, overrides: '`policy.encoding=egocentric`', env_steps: '2880'}
     tags: [cheap]
   dagger-ego.episode_std:
@@ -299,8 +299,8 @@ rows:
       key: episode_std
     value: {mean: 1.97076, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   dagger-ego.normalised:
     label: 'DAgger (6 rounds x 480 steps), egocentric: normalised'
@@ -314,8 +314,8 @@ rows:
       key: normalized_return
     value: {mean: 1.0, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   maxent-goal:
     label: MaxEnt IRL (tabular, exact; cell + goal-offset features)
@@ -330,8 +330,8 @@ rows:
     value: {mean: 16.3305, std: 0.0}
     per_seed: [16.3305, 16.3305, 16.3305, 16.3305, 16.3305]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: —}
     tags: [cheap]
   maxent-goal.episode_std:
@@ -346,8 +346,8 @@ rows:
       key: episode_std
     value: {mean: 1.96856, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   maxent-goal.normalised:
     label: 'MaxEnt IRL (tabular, exact; cell + goal-offset features): normalised'
@@ -361,8 +361,8 @@ rows:
       key: normalized_return
     value: {mean: 0.999791, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   maxent-cells:
     label: MaxEnt IRL (tabular, exact; cell features)
@@ -377,8 +377,8 @@ rows:
     value: {mean: 10.3258, std: 0.0}
     per_seed: [10.3258, 10.3258, 10.3258, 10.3258, 10.3258]
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     cells: {blog: —}
     tags: [cheap]
   maxent-cells.episode_std:
@@ -393,8 +393,8 @@ rows:
       key: episode_std
     value: {mean: 3.68607, std: 0.0}
     tolerance: 0.05
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   maxent-cells.normalised:
     label: 'MaxEnt IRL (tabular, exact; cell features): normalised'
@@ -408,8 +408,8 @@ rows:
       key: normalized_return
     value: {mean: 0.572727, std: 0.0}
     tolerance: 0.005
-    commit: 98fc41d
-    duration_s: 2031.6
+    commit: 8f88a85
+    duration_s: 1171.1
     tags: [cheap]
   ppo:
     label: PPO, env reward

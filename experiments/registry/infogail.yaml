@@ -59,8 +59,8 @@ rows:
     value: {mean: 16.1202, std: 0.152024}
     per_seed: [16.2668, 15.9335, 16.0002, 16.1335, 16.2668]
     tolerance: 0.1
-    commit: 39caab8
-    duration_s: 63.6
+    commit: 8f88a85
+    duration_s: 192.1
     cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
     tags: [cheap]
   mm-bc.modes:
@@ -72,8 +72,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: 39caab8
-    duration_s: 63.6
+    commit: 8f88a85
+    duration_s: 192.1
     tags: [cheap]
   mm-gail:
     label: GAIL-PPO on multi-modal Doors
@@ -146,8 +146,8 @@ rows:
     value: {mean: -172.493, std: 208.068}
     per_seed: [-307.823, -330.087, -54.021, 139.195, -309.729]
     tolerance: 10.0
-    commit: 6c319b8
-    duration_s: 187.5
+    commit: 8f88a85
+    duration_s: 372.2
     tags: [cheap]
   racetrack-side-styles:
     label: InfoGAIL, Q reads the side of the road, no BC warm start, styles recovered
@@ -464,7 +464,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: c4dbbcd
+    commit: 8f88a85
+    duration_s: 529.2
     tags: [cheap, highway]
   racetrack-bc-lanes:
     label: BC, share of steps in the code's lane
@@ -473,10 +474,11 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: mode_accuracy}
-    value: {mean: 0.4987, std: 0.0145}
-    per_seed: [0.5118, 0.4832, 0.5012]
+    value: {mean: 0.498742, std: 0.0144558}
+    per_seed: [0.511801, 0.483209, 0.501217]
     tolerance: 0.2
-    commit: c4dbbcd
+    commit: 8f88a85
+    duration_s: 529.2
     tags: [cheap, highway]
   racetrack-bc-score:
     label: BC, score
@@ -488,8 +490,8 @@ rows:
     value: {mean: -245.838, std: 12.8432}
     per_seed: [-257.553, -247.856, -232.105]
     tolerance: 60.0
-    commit: c4dbbcd
-    duration_s: 168.8
+    commit: 8f88a85
+    duration_s: 529.2
     tags: [cheap, highway]
 tables:
   doors-seeds:

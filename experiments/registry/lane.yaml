@@ -232,8 +232,8 @@ rows:
     value: {mean: -438.28, std: 0.0}
     per_seed: [-438.28]
     tolerance: 50.0
-    commit: 907d8af
-    duration_s: 78.6
+    commit: 8f88a85
+    duration_s: 127.7
     cells: {env_steps: '0'}
     tags: [cheap]
   pendulum-bc.episode_std:
@@ -246,8 +246,8 @@ rows:
     value: {mean: 93.3895, std: 0.0}
     per_seed: [93.3895]
     tolerance: 50.0
-    commit: 907d8af
-    duration_s: 78.6
+    commit: 8f88a85
+    duration_s: 127.7
     tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
@@ -260,8 +260,8 @@ rows:
     value: {mean: -119.337, std: 0.0}
     per_seed: [-119.337]
     tolerance: 50.0
-    commit: 907d8af
-    duration_s: 63.7
+    commit: 8f88a85
+    duration_s: 101.5
     cells: {env_steps: '8000'}
     tags: [cheap]
   pendulum-dagger.episode_std:
@@ -275,8 +275,8 @@ rows:
     value: {mean: 51.8036, std: 0.0}
     per_seed: [51.8036]
     tolerance: 50.0
-    commit: 907d8af
-    duration_s: 63.7
+    commit: 8f88a85
+    duration_s: 101.5
     tags: [cheap]
 tables:
   lane:

@@ -14,8 +14,8 @@ rows:
     value: {mean: -0.973461, std: 0.0}
     ci: [-1.01234, -0.935501]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   bc.reset_cliff.lower_bound.h:
     label: 'bc, reset_cliff, lower_bound ρ: H-exponent'
@@ -28,8 +28,8 @@ rows:
     value: {mean: 1.88416, std: 0.0}
     ci: [1.8411, 1.93512]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   bc.reset_cliff.uniform.h:
     label: 'bc, reset_cliff, uniform ρ: H-exponent'
@@ -42,8 +42,8 @@ rows:
     value: {mean: 1.88806, std: 0.0}
     ci: [1.68136, 2.16729]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   bc.standard_imitation.lower_bound.n:
     label: 'bc, standard_imitation, lower_bound ρ: N-slope'
@@ -56,8 +56,8 @@ rows:
     value: {mean: -0.917148, std: 0.0}
     ci: [-1.04575, -0.781829]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   bc.standard_imitation.lower_bound.h:
     label: 'bc, standard_imitation, lower_bound ρ: H-exponent'
@@ -70,8 +70,8 @@ rows:
     value: {mean: 0.949387, std: 0.0}
     ci: [0.79651, 1.11174]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   vail_worst.standard_imitation.uniform.n:
     label: 'vail_worst, standard_imitation, uniform ρ: N-slope'
@@ -84,8 +84,8 @@ rows:
     value: {mean: -0.518231, std: 0.0}
     ci: [-0.592465, -0.451458]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   vail_worst.standard_imitation.uniform.h:
     label: 'vail_worst, standard_imitation, uniform ρ: H-exponent'
@@ -98,8 +98,8 @@ rows:
     value: {mean: 1.05695, std: 0.0}
     ci: [0.992895, 1.12438]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   vail_worst.reset_cliff.uniform.n:
     label: 'vail_worst, reset_cliff, uniform ρ: N-slope'
@@ -112,8 +112,8 @@ rows:
     value: {mean: -0.420413, std: 0.0}
     ci: [-0.498844, -0.330292]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   vail_worst.reset_cliff.uniform.h:
     label: 'vail_worst, reset_cliff, uniform ρ: H-exponent'
@@ -126,8 +126,8 @@ rows:
     value: {mean: 0.0172286, std: 0.0}
     ci: [-0.0649298, 0.10317]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   fem.standard_imitation.uniform.n:
     label: 'fem, standard_imitation, uniform ρ: N-slope'
@@ -140,8 +140,8 @@ rows:
     value: {mean: -0.508593, std: 0.0}
     ci: [-0.580374, -0.433891]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   gtal.standard_imitation.uniform.n:
     label: 'gtal, standard_imitation, uniform ρ: N-slope'
@@ -154,8 +154,8 @@ rows:
     value: {mean: -0.475537, std: 0.0}
     ci: [-0.54774, -0.402673]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   fem.standard_imitation.uniform.h:
     label: 'fem, standard_imitation, uniform ρ: H-exponent'
@@ -168,8 +168,8 @@ rows:
     value: {mean: 1.05771, std: 0.0}
     ci: [0.985218, 1.13028]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   gtal.standard_imitation.uniform.h:
     label: 'gtal, standard_imitation, uniform ρ: H-exponent'
@@ -182,8 +182,8 @@ rows:
     value: {mean: 1.05547, std: 0.0}
     ci: [0.980554, 1.1233]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_vail.standard_imitation.uniform.n:
     label: 'error_vail, standard_imitation, uniform ρ: N-slope'
@@ -196,8 +196,8 @@ rows:
     value: {mean: -0.518231, std: 0.0}
     ci: [-0.590362, -0.442493]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_vail.reset_cliff.uniform.n:
     label: 'error_vail, reset_cliff, uniform ρ: N-slope'
@@ -210,8 +210,8 @@ rows:
     value: {mean: -0.499704, std: 0.0}
     ci: [-0.520533, -0.479428]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_vail.standard_imitation.uniform.h:
     label: 'error_vail, standard_imitation, uniform ρ: H-exponent'
@@ -224,8 +224,8 @@ rows:
     value: {mean: 1.05695, std: 0.0}
     ci: [0.983113, 1.12518]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_vail.reset_cliff.uniform.h:
     label: 'error_vail, reset_cliff, uniform ρ: H-exponent'
@@ -238,8 +238,8 @@ rows:
     value: {mean: 1.00274, std: 0.0}
     ci: [0.98544, 1.02298]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_mimic_md.reset_cliff.lower_bound.n:
     label: 'error_mimic_md, reset_cliff, lower_bound ρ: N-slope'
@@ -252,8 +252,8 @@ rows:
     value: {mean: -0.980843, std: 0.0}
     ci: [-1.05533, -0.896472]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   error_mimic_md.reset_cliff.lower_bound.h:
     label: 'error_mimic_md, reset_cliff, lower_bound ρ: H-exponent'
@@ -266,8 +266,8 @@ rows:
     value: {mean: 1.26944, std: 0.0}
     ci: [1.18001, 1.35914]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   mimic_md_worst.reset_cliff.lower_bound.n:
     label: 'mimic_md_worst, reset_cliff, lower_bound ρ: N-slope'
@@ -280,8 +280,8 @@ rows:
     value: {mean: -0.966308, std: 0.0}
     ci: [-1.12781, -0.79002]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   tail.reset_cliff.lower_bound.n:
     label: 'tail, reset_cliff, lower_bound ρ: N-slope'
@@ -294,8 +294,8 @@ rows:
     value: {mean: -1.00049, std: 0.0}
     ci: [-1.13135, -0.849405]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   mimic_md_worst.reset_cliff.lower_bound.h:
     label: 'mimic_md_worst, reset_cliff, lower_bound ρ: H-exponent'
@@ -308,8 +308,8 @@ rows:
     value: {mean: 0.16687, std: 0.0}
     ci: [-0.0305042, 0.361084]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   tail.reset_cliff.lower_bound.h:
     label: 'tail, reset_cliff, lower_bound ρ: H-exponent'
@@ -322,8 +322,8 @@ rows:
     value: {mean: -0.0942209, std: 0.0}
     ci: [-0.278334, 0.111325]
     tolerance: 0.02
-    commit: b6a3197
-    duration_s: 1296.8
+    commit: 8f88a85
+    duration_s: 472.8
     tags: [cheap]
   maxent-cells:
     label: MaxEnt IRL on Doors, cells features
@@ -334,8 +334,8 @@ rows:
     metric: {key: return_mean}
     value: {mean: 10.3258, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 39.0
+    commit: 8f88a85
+    duration_s: 27.8
     cells: {features: '`cells` (the 225 cells)', K: '225'}
     tags: [cheap]
   maxent-cells.std:
@@ -347,8 +347,8 @@ rows:
     metric: {key: return_std}
     value: {mean: 3.68607, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 39.0
+    commit: 8f88a85
+    duration_s: 27.8
     tags: [cheap]
   maxent-cells.normalised:
     label: 'MaxEnt IRL on Doors, cells features: normalised'
@@ -359,8 +359,8 @@ rows:
     metric: {key: normalized_return}
     value: {mean: 0.572727, std: 0.0}
     tolerance: 0.005
-    commit: b6a3197
-    duration_s: 39.0
+    commit: 8f88a85
+    duration_s: 27.8
     tags: [cheap]
   maxent-cells.greedy:
     label: 'MaxEnt IRL on Doors, cells features: greedy policy'
@@ -371,8 +371,8 @@ rows:
     metric: {key: greedy_return_mean}
     value: {mean: 9.33349, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 39.0
+    commit: 8f88a85
+    duration_s: 27.8
     tags: [cheap]
   maxent-cells.greedy_std:
     label: 'MaxEnt IRL on Doors, cells features: greedy policy''s std'
@@ -383,8 +383,8 @@ rows:
     metric: {key: greedy_return_std}
     value: {mean: 4.74874, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 39.0
+    commit: 8f88a85
+    duration_s: 27.8
     tags: [cheap]
   maxent-goal_offset:
     label: MaxEnt IRL on Doors, goal_offset features
@@ -395,8 +395,8 @@ rows:
     metric: {key: return_mean}
     value: {mean: 16.3322, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 27.5
+    commit: 8f88a85
+    duration_s: 33.9
     cells:
       features: '`goal_offset` (the cell''s offset from the goal)'
       K: '435'
@@ -410,8 +410,8 @@ rows:
     metric: {key: return_std}
     value: {mean: 1.97084, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 27.5
+    commit: 8f88a85
+    duration_s: 33.9
     tags: [cheap]
   maxent-goal_offset.normalised:
     label: 'MaxEnt IRL on Doors, goal_offset features: normalised'
@@ -422,8 +422,8 @@ rows:
     metric: {key: normalized_return}
     value: {mean: 0.999911, std: 0.0}
     tolerance: 0.005
-    commit: b6a3197
-    duration_s: 27.5
+    commit: 8f88a85
+    duration_s: 33.9
     tags: [cheap]
   maxent-goal_offset.greedy:
     label: 'MaxEnt IRL on Doors, goal_offset features: greedy policy'
@@ -434,8 +434,8 @@ rows:
     metric: {key: greedy_return_mean}
     value: {mean: 16.3335, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 27.5
+    commit: 8f88a85
+    duration_s: 33.9
     tags: [cheap]
   maxent-goal_offset.greedy_std:
     label: 'MaxEnt IRL on Doors, goal_offset features: greedy policy''s std'
@@ -446,8 +446,8 @@ rows:
     metric: {key: greedy_return_std}
     value: {mean: 1.97076, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 27.5
+    commit: 8f88a85
+    duration_s: 33.9
     tags: [cheap]
   maxent-cells-goal_offset:
     label: MaxEnt IRL on Doors, cells+goal_offset features
@@ -458,8 +458,8 @@ rows:
     metric: {key: return_mean}
     value: {mean: 16.3305, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 29.8
+    commit: 8f88a85
+    duration_s: 28.8
     cells: {features: '`cells+goal_offset` (default)', K: '660'}
     tags: [cheap]
   maxent-cells-goal_offset.std:
@@ -471,8 +471,8 @@ rows:
     metric: {key: return_std}
     value: {mean: 1.96856, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 29.8
+    commit: 8f88a85
+    duration_s: 28.8
     tags: [cheap]
   maxent-cells-goal_offset.normalised:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: normalised'
@@ -483,8 +483,8 @@ rows:
     metric: {key: normalized_return}
     value: {mean: 0.999791, std: 0.0}
     tolerance: 0.005
-    commit: b6a3197
-    duration_s: 29.8
+    commit: 8f88a85
+    duration_s: 28.8
     tags: [cheap]
   maxent-cells-goal_offset.greedy:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: greedy policy'
@@ -495,8 +495,8 @@ rows:
     metric: {key: greedy_return_mean}
     value: {mean: 16.3335, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 29.8
+    commit: 8f88a85
+    duration_s: 28.8
     tags: [cheap]
   maxent-cells-goal_offset.greedy_std:
     label: 'MaxEnt IRL on Doors, cells+goal_offset features: greedy policy''s std'
@@ -507,8 +507,8 @@ rows:
     metric: {key: greedy_return_std}
     value: {mean: 1.97076, std: 0.0}
     tolerance: 0.01
-    commit: b6a3197
-    duration_s: 29.8
+    commit: 8f88a85
+    duration_s: 28.8
     tags: [cheap]
 tables:
   theorems:
