@@ -10,10 +10,12 @@ Rows:
 - **ilrl GAIL-PPO**: ``recipes/gail/gail_ppo.py`` with the Hopper command of ``recipes/gail`` (10
   trajectories, 8 envs, 2048 frames per batch, 10 PPO epochs, a BC warm start of 5000 updates, an
   evaluation every 25 iterations, 622,592 env steps), with the recipe's default ``ppo.compile=auto``.
+- **ilrl GAIL-PPO, no BC warm start**: the same with ``bc_warm_start.updates=0`` and 716,800 env
+  steps (``recipes/gail``'s cold Hopper command): adversarial training alone, as imitation's GAIL.
 - **imitation GAIL**: ``benchmarks/imitation_gail_train.py`` in ``benchmarks/.venv-imitation``
-  (imitation 1.0.1's tuned seals-Hopper GAIL settings, on Hopper-v4), on the same zoo
-  demonstrations, for the CPU budget of ilrl's GAIL-PPO (by default the longest of its runs; the
-  longest run of any row without the GAIL-PPO row).
+  (imitation 1.0.1's tuned seals-Hopper GAIL settings, on Hopper-v4; no BC warm start), on the same
+  zoo demonstrations, for the CPU budget of ilrl's GAIL-PPO without a warm start: by default the
+  longest of those runs (the GAIL-PPO row's, or any row's, where that row is not run).
 
 An ilrl run stops after its first evaluation at the target (``--full-runs``: it runs to its end);
 the imitation run stops at its budget.
@@ -53,12 +55,13 @@ from reporting import command_line, machine_note, write_report
 REPO = Path(__file__).resolve().parents[1]
 IMITATION_PYTHON = REPO / "benchmarks" / ".venv-imitation" / "bin" / "python"
 HOPPER_DEMOS = ["env=gym:Hopper-v5", "demos.n_trajectories=10", "normalize=true"]
+GAIL_HOPPER = [*HOPPER_DEMOS, "demos.n_transitions=null", "num_envs=8", "frames_per_batch=2048", "ppo.epochs=10",
+               "ppo.entropy_coeff=0.0", "eval_every=25", "eval_episodes=10", "checkpoint_every=25"]
+GAIL_COLD = "ilrl GAIL-PPO, no BC warm start"
 ROWS = {
     "ilrl DAC-SAC": ("recipes/dac/dac_sac.py", [*HOPPER_DEMOS, "init_random_frames=5000", "eval_every=10000"]),
-    "ilrl GAIL-PPO": ("recipes/gail/gail_ppo.py", [
-        *HOPPER_DEMOS, "demos.n_transitions=null", "num_envs=8", "frames_per_batch=2048", "total_frames=622592",
-        "ppo.epochs=10", "ppo.entropy_coeff=0.0", "bc_warm_start.updates=5000", "eval_every=25",
-        "eval_episodes=10", "checkpoint_every=25"]),
+    "ilrl GAIL-PPO": ("recipes/gail/gail_ppo.py", [*GAIL_HOPPER, "total_frames=622592", "bc_warm_start.updates=5000"]),
+    GAIL_COLD: ("recipes/gail/gail_ppo.py", [*GAIL_HOPPER, "total_frames=716800", "bc_warm_start.updates=0"]),
 }
 QUICK = {
     "ilrl DAC-SAC": ["env=gym:InvertedPendulum-v5", "total_frames=400", "init_random_frames=100", "eval_every=200",
@@ -66,6 +69,8 @@ QUICK = {
     "ilrl GAIL-PPO": ["env=gym:InvertedPendulum-v5", "num_envs=2", "frames_per_batch=128", "total_frames=256",
                       "ppo.epochs=1", "ppo.compile=false", "eval_every=1", "eval_episodes=2", "eval_num_envs=2"],
 }
+QUICK[GAIL_COLD] = QUICK["ilrl GAIL-PPO"]
+FOLDERS = {"ilrl DAC-SAC": "DAC-SAC", "ilrl GAIL-PPO": "GAIL-PPO", GAIL_COLD: "GAIL-PPO-cold"}
 IMITATION = "imitation GAIL (tuned seals-Hopper settings)"
 
 
@@ -187,7 +192,7 @@ def main(argv: list[str] | None = None) -> dict:
     parser.add_argument("--jobs", type=int, default=1, help="ilrl runs at a time")
     parser.add_argument("--imitation-seeds", type=int, nargs="*", default=[0])
     parser.add_argument("--imitation-budget-cpu-s", type=float, default=None,
-                        help="default: the longest ilrl GAIL-PPO run's CPU time (whole run)")
+                        help="default: the longest CPU time of ilrl's GAIL-PPO runs without a warm start")
     parser.add_argument("--no-imitation", action="store_true")
     parser.add_argument("--full-runs", action="store_true",
                         help="run each ilrl recipe to its end (default: stop after its first evaluation at the target)")
@@ -208,7 +213,7 @@ def main(argv: list[str] | None = None) -> dict:
         elif name == "ilrl DAC-SAC":
             overrides.append(f"total_frames={args.dac_frames}")
         for seed in args.seeds:
-            jobs.append((name, seed, script, [*overrides, f"seed={seed}"], out / f"{name.split()[-1]}-seed{seed}"))
+            jobs.append((name, seed, script, [*overrides, f"seed={seed}"], out / f"{FOLDERS[name]}-seed{seed}"))
 
     def one(job):
         name, seed, script, overrides, run_dir = job
@@ -221,7 +226,8 @@ def main(argv: list[str] | None = None) -> dict:
     if not args.no_imitation:
         budget = args.imitation_budget_cpu_s
         if budget is None:
-            gail = [r for r in rows if r["row"] == "ilrl GAIL-PPO"] or rows
+            gail = ([r for r in rows if r["row"] == GAIL_COLD] or [r for r in rows if r["row"] == "ilrl GAIL-PPO"]
+                    or rows)
             budget = max(r["total_cpu_s"] for r in gail)
         for seed in args.imitation_seeds:
             result = out / f"imitation-seed{seed}.jsonl"
