@@ -233,7 +233,7 @@ def main(argv: list[str] | None = None) -> dict:
             result = out / f"imitation-seed{seed}.jsonl"
             if args.report_only and not result.exists():
                 continue
-            if not IMITATION_PYTHON.exists():
+            if not result.exists() and not IMITATION_PYTHON.exists():
                 print(f"imitation rows skipped: {IMITATION_PYTHON} not found (benchmarks/setup_imitation_venv.sh)")
                 break
             demos = out / "hopper_demos.npz"
