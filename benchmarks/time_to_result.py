@@ -171,7 +171,8 @@ def plot(rows: list[dict], target: float, path: Path) -> None:
         ax.plot([p["cpu_s"] / 60 for p in row["curve"]], [p["normalized_return"] for p in row["curve"]],
                 color=colour, marker=".", label=row["row"] if first else None)
     ax.axhline(target, color="grey", linestyle="--", linewidth=0.8)
-    ax.set_xlabel("CPU minutes since the run's start (one thread)")
+    ax.set_xscale("log")  # GAIL-PPO's minutes beside DAC's tens of minutes
+    ax.set_xlabel("CPU minutes since the run's start (one thread; log scale)")
     ax.set_ylabel("normalised return (Hopper)")
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
