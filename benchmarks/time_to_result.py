@@ -163,7 +163,7 @@ def plot(rows: list[dict], target: float, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = plt.subplots(figsize=(7, 4.6))
     colours: dict[str, str] = {}
     for row in rows:
         first = row["row"] not in colours  # one legend entry per row, on its first seed
@@ -174,7 +174,7 @@ def plot(rows: list[dict], target: float, path: Path) -> None:
     ax.set_xscale("log")  # GAIL-PPO's minutes beside DAC's tens of minutes
     ax.set_xlabel("CPU minutes since the run's start (one thread; log scale)")
     ax.set_ylabel("normalised return (Hopper)")
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=8, frameon=False)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
