@@ -91,7 +91,7 @@ def test_collection_throughput_quick(tmp_path):
 def test_ppo_throughput_quick(tmp_path):
     stdout, report = run_script("ppo_throughput", tmp_path)
     rows = table_rows(stdout)
-    assert len(rows) == len(report["rows"]) == 3
+    assert len(rows) == len(report["rows"]) == 2
     assert {r["row"] for r in report["rows"]} == {"plain PyTorch PPO (SyncVectorEnv)",
                                                   "ilrl PPO (build_collector + PPOUpdater)"}
     assert all(r["env_steps_per_s"] > 0 and r["ratio"] > 0 and r["ratio_cpu"] > 0 for r in report["rows"])
