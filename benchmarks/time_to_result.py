@@ -26,14 +26,14 @@ evaluations are 10 deterministic episodes on both sides, normalised with the zoo
 returns. The CPU time (one torch thread per run) is the figure to compare where runs share the
 cores: with ``--jobs 2`` on 2 cores each run has a core but they share the memory bus.
 
-    python benchmarks/time_to_result.py --jobs 2     # 3 seeds of each ilrl row, then imitation; ~3 core-hours
+    python benchmarks/time_to_result.py --jobs 2     # 3 seeds of each ilrl row, then imitation; 2-3 core-hours
     python benchmarks/time_to_result.py --report-only    # the table again from the run folders
     python benchmarks/time_to_result.py --quick          # smoke test (InvertedPendulum, tiny budgets)
 
 The report is ``--out`` (default ``runs/benchmarks/time_to_result.json``), with a plot of each run's
 curve against CPU minutes beside it; the runs go to ``--runs`` (default the report's path without
-``.json``), one folder per row and seed. A folder that already holds ``metrics.json`` is read, not
-run again.
+``.json``), one folder per row and seed. A folder that already holds a finished run (``metrics.json``)
+or an evaluation at the target is read, not run again.
 """
 
 from __future__ import annotations
@@ -212,7 +212,7 @@ def main(argv: list[str] | None = None) -> dict:
         if args.quick:
             overrides = QUICK[name]
         elif name == "ilrl DAC-SAC":
-            overrides.append(f"total_frames={args.dac_frames}")
+            overrides = [*overrides, f"total_frames={args.dac_frames}"]
         for seed in args.seeds:
             jobs.append((name, seed, script, [*overrides, f"seed={seed}"], out / f"{FOLDERS[name]}-seed{seed}"))
 
