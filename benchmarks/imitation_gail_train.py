@@ -42,7 +42,7 @@ from imitation.policies.base import NormalizeFeaturesExtractor  # noqa: E402
 from imitation.rewards.reward_nets import BasicRewardNet, NormalizedRewardNet  # noqa: E402
 from imitation.util import logger as imit_logger  # noqa: E402
 from imitation.util import networks  # noqa: E402
-from imitation_gail import load_transitions  # noqa: E402
+from imitation_gail import TimedPPOTrain, load_transitions, timed_rounds  # noqa: E402
 from stable_baselines3 import PPO  # noqa: E402
 from stable_baselines3.common.evaluation import evaluate_policy  # noqa: E402
 from stable_baselines3.common.vec_env import DummyVecEnv  # noqa: E402
@@ -55,7 +55,7 @@ PPO_KWARGS = {"batch_size": 512, "clip_range": 0.1, "ent_coef": 0.00125529942541
 GAIL_KWARGS = {"demo_batch_size": 128, "gen_replay_buffer_capacity": 4096, "n_disc_updates_per_round": 8}
 
 
-def make_gail(env_id: str, demos: str, seed: int) -> GAIL:
+def make_gail(env_id: str, demos: str, seed: int) -> tuple[GAIL, TimedPPOTrain]:
     torch.manual_seed(seed)
     venv = DummyVecEnv([lambda: gym.make(env_id) for _ in range(NUM_ENVS)])
     venv.seed(seed)
@@ -66,16 +66,19 @@ def make_gail(env_id: str, demos: str, seed: int) -> GAIL:
                        "features_extractor_kwargs": {"normalize_class": networks.RunningNorm}},
         **PPO_KWARGS,
     )
+    timer = TimedPPOTrain(learner.train)  # what imitation_gail.timed_rounds reads
+    learner.train = timer
     reward_net = NormalizedRewardNet(
         BasicRewardNet(venv.observation_space, venv.action_space, normalize_input_layer=networks.RunningNorm),
         normalize_output_layer=networks.RunningNorm,
     )
-    return GAIL(
+    trainer = GAIL(
         demonstrations=load_transitions(demos, 0, seed), venv=venv, gen_algo=learner, reward_net=reward_net,
         custom_logger=imit_logger.configure(tempfile.mkdtemp(prefix="imitation_gail_"), format_strs=[]),
         allow_variable_horizon=True,  # Hopper-v4 terminates when it falls (seals' Hopper has a fixed horizon)
         **GAIL_KWARGS,
     )
+    return trainer, timer
 
 
 def main() -> None:
@@ -92,17 +95,12 @@ def main() -> None:
     warnings.filterwarnings("ignore", category=UserWarning, module="stable_baselines3")
     torch.set_num_threads(1)
     cpu0, wall0 = time.process_time(), time.perf_counter()
-    trainer = make_gail(args.env, args.demos, args.seed)
+    trainer, timer = make_gail(args.env, args.demos, args.seed)
     eval_env = DummyVecEnv([lambda: gym.make(args.env)])
     eval_env.seed(args.seed + 1000)
     env_steps, eval_cpu = 0, 0.0
     while True:
-        trainer.train_gen(trainer.gen_train_timesteps)  # GAIL.train's loop body, one round
-        for _ in range(trainer.n_disc_updates_per_round):
-            with networks.training(trainer.reward_train):
-                trainer.train_disc()
-        trainer.logger.dump(trainer._global_step)
-        env_steps += trainer.gen_train_timesteps
+        env_steps += timed_rounds(trainer, timer, 1)["env_steps"]  # GAIL.train's loop body, one round
         spent = time.process_time() - cpu0
         if env_steps % args.eval_every == 0 or spent >= args.budget_cpu_s:
             start = time.process_time()

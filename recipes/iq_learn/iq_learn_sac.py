@@ -1,7 +1,8 @@
 """IQ-Learn for continuous actions (Garg, Chakraborty, Cundy, Song & Ermon 2021, "IQ-Learn: Inverse
 soft-Q Learning for Imitation", the soft actor-critic form). A critic Q(s, a) (twin critics by
-default, ``loss.num_qvalue_nets``) is trained by the inverse soft-Q objective, from which the reward r(s, a) = Q(s, a) − γ V(s') is recovered; a
-tanh-Gaussian actor by SAC's actor loss on Q; the env's reward is never read.
+default, ``loss.num_qvalue_nets``) is trained by the inverse soft-Q objective, from which the reward
+r(s, a) = Q(s, a) − γ V(s') is recovered; a tanh-Gaussian actor by SAC's actor loss on Q; the env's
+reward is never read.
 
     online (default): every frames_per_batch env steps: collect with π into the replay buffer
         for each update owed at utd_ratio: one step of ContinuousIQLearnLoss on batch_size expert
