@@ -12,7 +12,8 @@ recipe's own config (read, never changed):
 - PWIL-SAC (``recipes/pwil/pwil_sac.py``): a SAC update on stored rewards (PWIL rewards each step
   as it is collected; that per-step cost is the second table, env steps/s of ``PWILReward``).
 - IQ-Learn (continuous, ``recipes/iq_learn/iq_learn_sac.py``): one step of
-  ``ContinuousIQLearnLoss`` on an expert and an agent batch, the critic's and the actor's Adams.
+  ``ContinuousIQLearnLoss`` on an expert and an agent batch, the critic's and the actor's Adams;
+  a context row runs the loss's stock path (``direct=False``).
 - ValueDICE online (``recipes/valuedice/valuedice.py online=true``): one step of
   ``ValueDICELoss``, ν's and the actor's Adams on their own terms.
 
@@ -87,11 +88,12 @@ class SACOnBatches:
 
 class IQLearnUpdate:
     """``recipes/iq_learn/iq_learn_sac.py``'s update: the loss on an expert and an agent batch, one
-    backward, the critic's and the actor's Adams."""
+    backward, the critic's and the actor's Adams. ``direct=False``: the loss's stock path (every
+    network called as its TensorDictModule), as context for its direct calls."""
 
-    def __init__(self, cfg, env, agent: TensorDictReplayBuffer, expert: TensorDictReplayBuffer):
+    def __init__(self, cfg, env, agent: TensorDictReplayBuffer, expert: TensorDictReplayBuffer, direct: bool = True):
         actor, critic = build_actor(cfg.policy, env), build_state_action_value(cfg.critic, env)
-        self.loss = ContinuousIQLearnLoss(actor, critic, **cfg.loss)
+        self.loss = ContinuousIQLearnLoss(actor, critic, **cfg.loss, direct=direct)
         self.optimizers = [build_optimizer(self.loss.critic_parameters(), cfg.critic_optim),  # every critic
                            build_optimizer(actor.parameters(), cfg.actor_optim)]
         self.agent, self.expert = agent, expert
@@ -139,10 +141,13 @@ def build_rows(args) -> list[tuple[str, callable]]:
     pwil = SACOnBatches(pwil_cfg, plain_env, lambda: stored_sample(pwil_buffer))
     iq = IQLearnUpdate(iq_cfg, plain_env, buffer_of(plain_agent, iq_cfg.batch_size),
                        buffer_of(plain_expert, iq_cfg.batch_size))
+    iq_stock = IQLearnUpdate(iq_cfg, plain_env, buffer_of(plain_agent, iq_cfg.batch_size),
+                             buffer_of(plain_expert, iq_cfg.batch_size), direct=False)
     vd = ValueDICEUpdate(vd_cfg, plain_env, buffer_of(plain_agent, vd_cfg.batch_size),
                          buffer_of(plain_expert, vd_cfg.batch_size))
     return [("DAC-SAC (recipe's update)", dac.update), ("SQIL-SAC", sqil.update), ("PWIL-SAC (update only)", pwil.update),
-            ("IQ-Learn, continuous", iq.update), ("ValueDICE, online", vd.update)]
+            ("IQ-Learn, continuous", iq.update), ("IQ-Learn, continuous, direct=False (context)", iq_stock.update),
+            ("ValueDICE, online", vd.update)]
 
 
 def pwil_reward_rate(args) -> float:

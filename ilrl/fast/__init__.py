@@ -20,6 +20,10 @@ path instead, and has an equivalence test against that path under ``tests/fast/`
   ``tests/fast/test_toolchain.py``.
 - :class:`~ilrl.fast.sac.DirectSACLoss`: ``SACLoss.forward`` computed on the networks' tensors.
   Stock path: ``SACUpdater(direct=False)``. Test: ``tests/fast/test_sac_direct.py``.
+- :class:`~ilrl.fast.iq_learn.DirectStateActionValue`, :class:`~ilrl.fast.iq_learn.DirectTanhNormalActor`,
+  :class:`~ilrl.fast.iq_learn.PolyakPairs`: ``ContinuousIQLearnLoss``'s critic and actor calls on
+  tensors and its target critics' Polyak step as one foreach lerp, bitwise the same. Stock path:
+  ``ContinuousIQLearnLoss(direct=False)``. Test: ``tests/fast/test_iq_direct.py``.
 - :class:`~ilrl.fast.targets.ForeachSoftUpdate`: ``SoftUpdate.step()``, the Polyak target update,
   as one foreach lerp. Stock path: ``SACUpdater(direct=False)``, ``TD3Updater(direct=False)``.
   Test: ``tests/fast/test_sac_direct.py``.
@@ -73,8 +77,11 @@ _EXPORTS = {
     "DirectPPOLoss": "ilrl.fast.ppo",
     "DirectSACLoss": "ilrl.fast.sac",
     "DirectSampler": "ilrl.fast.direct",
+    "DirectStateActionValue": "ilrl.fast.iq_learn",
+    "DirectTanhNormalActor": "ilrl.fast.iq_learn",
     "ForeachSoftUpdate": "ilrl.fast.targets",
     "LeanTransformedEnv": "ilrl.fast.envs",
+    "PolyakPairs": "ilrl.fast.iq_learn",
     "lean_doors_step_and_maybe_reset": "ilrl.fast.envs",
     "lean_step_and_maybe_reset": "ilrl.fast.envs",
     "direct_network": "ilrl.fast.direct",

@@ -97,10 +97,21 @@ def _linear(x: torch.Tensor, layer: nn.Linear) -> torch.Tensor:
     return F.linear(x, layer.weight, layer.bias)
 
 
-def run_layer_calls(calls: list, x: torch.Tensor):
-    """Apply :func:`layer_calls`' list to ``x``."""
+def _linear_detached(x: torch.Tensor, layer: nn.Linear) -> torch.Tensor:
+    bias = layer.bias.detach() if layer.bias is not None else None
+    return F.linear(x, layer.weight.detach(), bias)
+
+
+def run_layer_calls(calls: list, x: torch.Tensor, detach: bool = False):
+    """Apply :func:`layer_calls`' list to ``x``; ``detach=True``: the linear layers on detached views
+    of their parameters (the same values; the gradient reaches ``x`` and not the parameters)."""
     for function, module in calls:
-        x = function(x) if module is None else function(x, module)
+        if module is None:
+            x = function(x)
+        elif detach and function is _linear:
+            x = _linear_detached(x, module)
+        else:
+            x = function(x, module)
     return x
 
 

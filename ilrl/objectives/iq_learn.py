@@ -17,6 +17,7 @@ from torchrl.objectives.sac import compute_rsample_log_prob
 
 from ilrl.data import keys
 from ilrl.fast.direct import module_output
+from ilrl.fast.iq_learn import DirectStateActionValue, DirectTanhNormalActor, PolyakPairs
 from ilrl.objectives.functional import IQ_REGULARIZERS as REGULARIZERS
 from ilrl.objectives.functional import IQ_VALUE_TERMS as VALUE_TERMS
 from ilrl.objectives.functional import iq_learn_terms
@@ -223,6 +224,9 @@ class ContinuousIQLearnLoss(LossModule):
     in ``extra_qvalue_networks``), as the authors' ``DoubleQCritic``: V(s), V(s') and the actor's term
     read their minimum, and each critic's own Q(s, a) enters the first term and the χ² (the terms
     are means over the critics). Step :meth:`critic_parameters` with the critic's optimizer.
+    ``direct`` (default): the networks of :func:`ilrl.modules.make_actor` (tanh-Gaussian) and
+    :func:`ilrl.modules.make_state_action_value` are called on tensors (:mod:`ilrl.fast.iq_learn`,
+    bitwise the same results); ``direct=False`` calls every network as its ``TensorDictModule``.
 
     Sign convention: the recovered reward (:meth:`reward`) is high on the expert's transitions.
     Diagnostics (detached): ``reward_expert``, ``reward_policy``, ``log_prob`` (the mean log π of
@@ -261,7 +265,8 @@ class ContinuousIQLearnLoss(LossModule):
 
     def __init__(self, actor_network: TensorDictModule, qvalue_network: TensorDictModule, *, gamma: float = 0.99,
                  temperature: float = 0.01, regularizer: str = "chi2", chi2_coef: float = 0.5, value: str = "online",
-                 target_tau: float | None = None, chi2_actions: str = "replay", num_qvalue_nets: int = 1):
+                 target_tau: float | None = None, chi2_actions: str = "replay", num_qvalue_nets: int = 1,
+                 direct: bool = True):
         check_options(gamma=gamma, temperature=temperature, regularizer=regularizer, chi2_coef=chi2_coef,
                       value=value)
         if chi2_actions not in CHI2_ACTIONS:
@@ -288,6 +293,9 @@ class ContinuousIQLearnLoss(LossModule):
         self.extra_target_qvalue_networks = torch.nn.ModuleList(
             [copy.deepcopy(net).requires_grad_(False) for net in self.extra_qvalue_networks]
             if target_tau is not None else [])
+        self.direct = bool(direct)
+        self._direct_calls: dict[int, tuple] = {}  # id(network) -> (network, its direct call or None)
+        self._polyak = PolyakPairs()  # the target step's parameter pairs (direct only)
 
     def critics(self, target: bool = False) -> list[TensorDictModule]:
         """The critics (``num_qvalue_nets`` of them), or their target copies."""
@@ -308,24 +316,55 @@ class ContinuousIQLearnLoss(LossModule):
         after each optimizer step; nothing to do without a target)."""
         if self.target_qvalue_network is None:
             return
+        if self.direct:
+            self._polyak.step(self.critics(target=True), self.critics(), self.target_tau)
+            return
         for target_net, online_net in zip(self.critics(target=True), self.critics()):
             for target, online in zip(target_net.parameters(), online_net.parameters()):
                 target.lerp_(online, self.target_tau)
 
-    def _q(self, observation: torch.Tensor, action: torch.Tensor, network: TensorDictModule | None = None) -> torch.Tensor:
+    def _direct(self, network: TensorDictModule):
+        """``network``'s direct call (:mod:`ilrl.fast.iq_learn`), or ``None`` where it has none or
+        ``direct`` is off; built on first use."""
+        if not self.direct:
+            return None
+        entry = self._direct_calls.get(id(network))
+        if entry is None or entry[0] is not network:
+            if network is self.actor_network:
+                call = DirectTanhNormalActor.build(network)
+            else:
+                k = self.tensor_keys
+                call = DirectStateActionValue.build(network, k.observation, k.action, k.state_action_value)
+            entry = self._direct_calls[id(network)] = (network, call)
+        return entry[1]
+
+    def _q(self, observation: torch.Tensor, action: torch.Tensor, network: TensorDictModule | None = None,
+           detach: bool = False) -> torch.Tensor:
+        """Q(s, a) of ``network`` (default: the first critic), [N]; ``detach``: with its parameters
+        detached (the gradient reaches the action only)."""
+        network = network or self.qvalue_network
+        call = self._direct(network)
+        if call is not None:
+            return call(observation, action, detach=detach).reshape(-1)
+        if detach:
+            with detached_parameters([network]):
+                return self._q(observation, action, network)
         k = self.tensor_keys
         batch = TensorDict({k.observation: observation, k.action: action}, observation.shape[:1])
-        return (network or self.qvalue_network)(batch).get(k.state_action_value).reshape(-1)
+        return network(batch).get(k.state_action_value).reshape(-1)
 
-    def _q_each(self, observation: torch.Tensor, action: torch.Tensor, networks=None) -> torch.Tensor:
+    def _q_each(self, observation: torch.Tensor, action: torch.Tensor, networks=None, detach: bool = False) -> torch.Tensor:
         """Q(s, a) of each of ``networks`` (default: the critics), [len(networks), N]."""
-        return torch.stack([self._q(observation, action, net) for net in networks or self.critics()])
+        return torch.stack([self._q(observation, action, net, detach) for net in networks or self.critics()])
 
     def _act(self, observation: torch.Tensor, reparameterise: bool) -> tuple[torch.Tensor, torch.Tensor]:
         """ã ~ π(· | s) (reparameterised or not) and log π(ã | s), [N, A] and [N]. The density is
         taken at the draw's own pre-image (TorchRL's ``compute_rsample_log_prob``, as SAC's loss
         does): recovering it through the atanh of a saturated tanh action gives log π of order
         −10⁴, which would swamp V(s) = Q − α log π."""
+        call = self._direct(self.actor_network)
+        if call is not None:
+            return call(observation, reparameterise)
         batch = TensorDict({self.actor_network.in_keys[0]: observation}, observation.shape[:1])
         dist = self.actor_network.get_dist(batch)
         with torch.set_grad_enabled(reparameterise and torch.is_grad_enabled()):
@@ -391,8 +430,7 @@ class ContinuousIQLearnLoss(LossModule):
         states = torch.cat([rows.get(self.tensor_keys.observation)
                             for rows in (expert_rows, policy_rows) if rows is not None])
         action, log_prob = self._act(states, reparameterise=True)
-        with detached_parameters(self.critics()):
-            q = self._q_each(states, action).min(0).values
+        q = self._q_each(states, action, detach=True).min(0).values
         out["loss_actor"] = (self.temperature * log_prob - q).mean()
         out["log_prob"] = log_prob.mean().detach()
         return TensorDict(out, [])

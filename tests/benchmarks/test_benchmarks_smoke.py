@@ -133,7 +133,7 @@ def test_gail_throughput_quick(tmp_path):
 def test_offpolicy_throughput_quick(tmp_path):
     stdout, report = run_script("offpolicy_throughput", tmp_path)
     rows = table_rows(stdout)
-    assert len(rows) == len(report["rows"]) == 5
+    assert len(rows) == len(report["rows"]) == 6
     assert report["rows"][0]["row"].startswith("DAC") and report["rows"][0]["ratio_vs_dac"] == 1.0
     assert {r["row"] for r in report["rows"]} >= {"SQIL-SAC", "IQ-Learn, continuous", "ValueDICE, online"}
     assert all(r["updates_per_s"] > 0 and r["ratio_vs_dac_cpu"] > 0 for r in report["rows"])
