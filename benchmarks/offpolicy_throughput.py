@@ -15,7 +15,7 @@ recipe's own config (read, never changed):
   ``ContinuousIQLearnLoss`` on an expert and an agent batch, the critic's and the actor's Adams;
   a context row runs the loss's stock path (``direct=False``).
 - ValueDICE online (``recipes/valuedice/valuedice.py online=true``): one step of
-  ``ValueDICELoss``, ν's and the actor's Adams on their own terms.
+  ``ValueDICELoss``, one backward, ν's and the actor's Adams.
 
 Every row is timed in chunks of ``--updates`` updates; the repeats interleave the rows (the order
 rotates each repeat), the table reports the median chunk, and the ratios divide by DAC's rate in
@@ -46,7 +46,7 @@ from ilrl.data.replay import stored_sample
 from ilrl.envs.transforms import AbsorbingStateTransform
 from ilrl.imitation import sqil_sampler
 from ilrl.objectives import ContinuousIQLearnLoss, ValueDICELoss
-from ilrl.objectives.training import optimizer_step, optimizer_step_per_loss
+from ilrl.objectives.training import optimizer_step
 from ilrl.rewards import PWILReward
 from ilrl.rl import SACUpdater
 
@@ -104,18 +104,19 @@ class IQLearnUpdate:
 
 
 class ValueDICEUpdate:
-    """``recipes/valuedice/valuedice.py online=true``'s update: ν and π each on their own term."""
+    """``recipes/valuedice/valuedice.py online=true``'s update: one backward (π's actions behind a
+    gradient reversal), ν's and π's Adams."""
 
     def __init__(self, cfg, env, agent: TensorDictReplayBuffer, expert: TensorDictReplayBuffer):
         actor, nu = build_actor(cfg.policy, env), build_state_action_value(cfg.nu, env)
         self.loss = ValueDICELoss(actor, nu, **cfg.loss)
-        self.optimizers = {"loss_nu": build_optimizer(nu.parameters(), cfg.nu_optim),
-                           "loss_actor": build_optimizer(actor.parameters(), cfg.actor_optim)}
+        self.optimizers = [build_optimizer(nu.parameters(), cfg.nu_optim),
+                           build_optimizer(actor.parameters(), cfg.actor_optim)]
         self.agent, self.expert = agent, expert
 
     def update(self) -> dict:
         batch = TensorDict({"expert": self.expert.sample(), "replay": self.agent.sample()}, [])
-        return optimizer_step_per_loss(self.loss(batch), self.optimizers)
+        return optimizer_step(self.loss(batch), self.optimizers)
 
 
 def build_rows(args) -> list[tuple[str, callable]]:

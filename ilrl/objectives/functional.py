@@ -317,6 +317,31 @@ def valuedice_objective(expert_difference: torch.Tensor, initial_nu: torch.Tenso
     return torch.logsumexp(torch.cat(terms), 0) - linear
 
 
+class _ReverseGradient(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, x):
+        return x.view_as(x)
+
+    @staticmethod
+    def backward(ctx, grad):
+        return -grad
+
+
+def reverse_gradient(x: torch.Tensor) -> torch.Tensor:
+    """``x`` itself, whose gradient is negated on the way back (the gradient reversal of Ganin &
+    Lempitsky 2015, "Unsupervised Domain Adaptation by Backpropagation"): in a min-max objective,
+    what flows through it climbs the objective that the rest of the graph descends, so one backward
+    pass gives both players their gradients.
+
+    Example:
+        >>> x = torch.tensor(2.0, requires_grad=True)
+        >>> (reverse_gradient(x) ** 2).backward()
+        >>> x.grad.item()
+        -4.0
+    """
+    return _ReverseGradient.apply(x)
+
+
 def orthogonal_regularization(weights: list[torch.Tensor]) -> torch.Tensor:
     """Σ_W ‖(W Wᵀ) ⊙ (1 - I)‖²_F over weight matrices W [out, in]: the orthogonality penalty
     (Brock et al. 2019, "Large Scale GAN Training") ValueDICE puts on its actor's hidden layers.

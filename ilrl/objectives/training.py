@@ -78,9 +78,11 @@ def optimizer_step_per_loss(
     step: int | None = None,
 ) -> dict[str, float]:
     """One step of each optimizer on its own ``loss_*`` term, backpropagated into its own parameters only
-    (``optimizers`` maps a term's name to its optimizer): for min-max losses whose terms share a graph
-    with opposite signs, such as :class:`ilrl.objectives.ValueDICELoss` (``loss_nu`` for ν,
-    ``loss_actor`` for π). Every optimizer steps after all the backward passes. Returns the scalar
+    (``optimizers`` maps a term's name to its optimizer): for min-max losses whose players' terms share
+    a graph with opposite signs. (A loss can instead put a gradient reversal,
+    :func:`ilrl.objectives.functional.reverse_gradient`, where one player's output enters the other's
+    network, as :class:`ilrl.objectives.ValueDICELoss` does, and take one backward pass with
+    :func:`optimizer_step`.) Every optimizer steps after all the backward passes. Returns the scalar
     entries as floats.
 
     Example:

@@ -26,13 +26,21 @@ class ValueDICELoss(LossModule):
     regularisation (the paper's eq. (16); the terms are :func:`ilrl.objectives.functional.valuedice_objective`).
     At ν's minimum ``J = -KL((1 - α) d^π + α d^RB || (1 - α) d^E + α d^RB)``.
 
-    Sign convention: ν minimises J and π maximises it. The outputs are
-    ``loss_nu = J + gradient_penalty · mean (‖∇_{s,a} ν‖ - 1)²`` (step ν's optimizer on it alone) and
-    ``loss_actor = -J + orthogonal_regularization · Σ ‖W Wᵀ ⊙ (1 - I)‖²`` over the actor's hidden layers (step
-    the actor's optimizer on it alone): they share one graph with opposite signs, so do not sum them
-    (:func:`ilrl.objectives.training.optimizer_step_per_loss` backpropagates each into its own parameters).
-    The gradient penalty is taken at random interpolates of expert and replay pairs, ``(s, a)`` and
-    ``(s', a')`` (the paper's default weight 10).
+    Sign convention: ν minimises J and π maximises it. The ``loss_*`` outputs are summed and
+    backpropagated once, as every TorchRL loss's are, and that gives each player its own gradient:
+
+    - ``loss_objective = J``. ν descends it. The actor's sampled actions a' and a0 enter ν through a
+      gradient reversal (:func:`ilrl.objectives.functional.reverse_gradient`), so the actor's gradient
+      from this term is -∇_π J: π ascends J.
+    - ``loss_gradient_penalty = gradient_penalty · mean (‖∇_{s,a} ν‖ - 1)²``, ν's alone: it is taken at
+      random interpolates of expert and replay pairs, ``(s, a)`` and ``(s', a')`` (the paper's default
+      weight 10), detached from the actor.
+    - ``loss_orthogonal = orthogonal_regularization · Σ ‖W Wᵀ ⊙ (1 - I)‖²`` over the actor's hidden
+      layers, the actor's alone.
+
+    Step ν's and the actor's optimizers after that one backward
+    (:func:`ilrl.objectives.training.optimizer_step` with both). The players' own losses are
+    ``J + loss_gradient_penalty`` for ν and ``-J + loss_orthogonal`` for π.
 
     Offline (expert data only): put a second batch of expert transitions in the ``replay`` group; the lecture
     "Imitation Learning: An Introduction" notes that offline ValueDICE then reduces to BC in the tabular case
@@ -57,8 +65,8 @@ class ValueDICELoss(LossModule):
         ...         "next": {"observation": torch.randn(n, 3), "terminated": torch.zeros(n, 1, dtype=torch.bool)}}, [n])
         >>> out = loss(TensorDict({"expert": group(8), "replay": group(8)}, []))
         >>> sorted(k for k in out.keys() if k.startswith("loss_"))
-        ['loss_actor', 'loss_nu']
-        >>> torch.allclose(out["loss_actor"], -out["objective"] + out["orthogonal_penalty"] * 1e-4)
+        ['loss_gradient_penalty', 'loss_objective', 'loss_orthogonal']
+        >>> torch.allclose(out["loss_orthogonal"], out["orthogonal_penalty"] * 1e-4)
         True
     """
 
@@ -168,7 +176,8 @@ class ValueDICELoss(LossModule):
         # One actor call for every a' ~ π(s') and a0 ~ π(s0), one ν call for every pair: fewer,
         # larger network calls than one per group (the update is dominated by per-call overhead).
         next_observations = [group.get(k.next_observation) for group in groups]
-        sampled = self._sample_action(torch.cat([*next_observations, initial_observation]))
+        # π ascends J: its actions reach ν through a gradient reversal (one backward for both players).
+        sampled = Fn.reverse_gradient(self._sample_action(torch.cat([*next_observations, initial_observation])))
         sampled = sampled.split([x.shape[0] for x in next_observations] + [initial_observation.shape[0]])
         observations, actions = [], []
         for group, next_observation, next_action in zip(groups, next_observations, sampled):
@@ -186,11 +195,10 @@ class ValueDICELoss(LossModule):
         objective = Fn.valuedice_objective(expert_difference, initial_nu, self.gamma, self.alpha, replay_difference)
         zero = torch.zeros((), device=objective.device)
         orthogonal = Fn.orthogonal_regularization(self._hidden_weights) if self._hidden_weights else zero
-        loss_nu = objective if penalty is None else objective + self.gradient_penalty * penalty
-        loss_actor = -objective + self.orthogonal_regularization * orthogonal if self.orthogonal_regularization else -objective
         return TensorDict({
-            "loss_nu": loss_nu,
-            "loss_actor": loss_actor,
+            "loss_objective": objective,
+            "loss_gradient_penalty": self.gradient_penalty * penalty if penalty is not None else zero,
+            "loss_orthogonal": self.orthogonal_regularization * orthogonal if self.orthogonal_regularization else zero,
             "objective": objective.detach(),
             "gradient_penalty": (zero if penalty is None else penalty).detach(),
             "orthogonal_penalty": orthogonal.detach(),

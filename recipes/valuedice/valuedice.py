@@ -4,7 +4,8 @@ default) or online (with a replay buffer of the agent's transitions).
 
     offline: for each update:
         expert = a batch of demonstrations; replay = a second, independent batch of demonstrations
-        one step of ν on loss_nu = J + 10 · gradient penalty, one of π on loss_actor = -J (+ orthogonal reg.)
+        one backward of loss_objective (J) + 10 · gradient penalty (ν's) + orthogonal reg. (π's), π's
+        actions behind a gradient reversal (ν descends J, π ascends it); one Adam step of each
     online=true: every frames_per_batch env steps: collect with π into the replay buffer
         for each update owed at utd_ratio: the same two steps, replay = a replay-buffer batch
     every eval_every updates (offline) / env steps (online): evaluate π (deterministic)
@@ -44,7 +45,7 @@ from ilrl.experts import reference_returns
 from ilrl.imitation import eval_curves
 from ilrl.imitation.dac import expert_transitions
 from ilrl.objectives import ValueDICELoss
-from ilrl.objectives.training import optimizer_step_per_loss
+from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run, UpdateBudget
 
@@ -69,14 +70,14 @@ def train(cfg: DictConfig) -> dict:
     loss = ValueDICELoss(actor, nu, **cfg.loss)
     actor_optimizer = build_optimizer(actor.parameters(), cfg.actor_optim)
     nu_optimizer = build_optimizer(nu.parameters(), cfg.nu_optim)
-    optimizers = {"loss_nu": nu_optimizer, "loss_actor": actor_optimizer}
+    optimizers = [nu_optimizer, actor_optimizer]
     reference = {} if cfg.demos.path else reference_returns(cfg.env)
 
     def update() -> dict:
         # Offline the replay role is played by a second batch of expert data.
         replay = buffer.sample() if cfg.online else expert_buffer.sample()
-        stats = optimizer_step_per_loss(loss(TensorDict({"expert": expert_buffer.sample(), "replay": replay}, [])),
-                                        optimizers, step=run.counters["updates"])
+        stats = optimizer_step(loss(TensorDict({"expert": expert_buffer.sample(), "replay": replay}, [])),
+                               optimizers, step=run.counters["updates"])
         run.counters["updates"] += 1
         if not cfg.online:
             run.counters["samples_seen"] += 2 * cfg.batch_size  # the expert batch and the one in the replay role

@@ -11,7 +11,7 @@ from torchrl.data import Bounded
 
 from ilrl.modules import make_actor, make_state_action_value
 from ilrl.objectives import ValueDICELoss
-from ilrl.objectives.training import adam, optimizer_step_per_loss
+from ilrl.objectives.training import adam, optimizer_step
 
 
 class HalfActor(torch.nn.Module):
@@ -56,14 +56,14 @@ def linear_nu(s, a):
     return 2 * s + 3 * a
 
 
-def hand_objective(gamma, alpha, initial):
-    """J by hand for ν(s, a) = 2s + 3a and a = 0.5 s."""
+def hand_objective(gamma, alpha, initial, k=0.5):
+    """J by hand for ν(s, a) = 2s + 3a and the actor's a = k s."""
     def differences(g):
-        return [linear_nu(s, a) - gamma * (0.0 if t else linear_nu(n, 0.5 * n))
+        return [linear_nu(s, a) - gamma * (0.0 if t else linear_nu(n, k * n))
                 for s, a, n, t in zip(g["s"], g["a"], g["s_next"], g["terminated"])]
     expert, replay = differences(EXPERT), differences(REPLAY)
     mix = sum((1 - alpha) / 2 * math.exp(x) for x in expert) + sum(alpha / 2 * math.exp(x) for x in replay)
-    initial_nu = sum(linear_nu(s, 0.5 * s) for s in initial) / len(initial)
+    initial_nu = sum(linear_nu(s, k * s) for s in initial) / len(initial)
     return math.log(mix) - (1 - alpha) * (1 - gamma) * initial_nu - alpha * sum(replay) / 2
 
 
@@ -77,8 +77,9 @@ def test_loss_against_a_hand_computation(alpha):
     assert out["objective"].item() == pytest.approx(objective, rel=1e-5)
     # ν is linear: ‖∇_{s,a} ν‖ = √(2² + 3²) at every interpolate
     assert out["gradient_penalty"].item() == pytest.approx((math.sqrt(13) - 1) ** 2, rel=1e-5)
-    assert out["loss_nu"].item() == pytest.approx(objective + 10 * (math.sqrt(13) - 1) ** 2, rel=1e-5)
-    assert out["loss_actor"].item() == pytest.approx(-objective, rel=1e-5)  # the actor has no hidden layer
+    assert out["loss_objective"].item() == pytest.approx(objective, rel=1e-5)
+    assert out["loss_gradient_penalty"].item() == pytest.approx(10 * (math.sqrt(13) - 1) ** 2, rel=1e-5)
+    assert out["loss_orthogonal"].item() == 0.0  # the actor has no hidden layer
 
 
 def test_initial_states_default_to_the_expert_observations_and_terminated_masks_the_next_value():
@@ -97,20 +98,24 @@ def test_gradient_penalty_against_a_hand_computation_at_fixed_points():
     points = [(s, a) for s, a in zip(EXPERT["s"], EXPERT["a"])] + [(n, 0.5 * n) for n in EXPERT["s_next"]]
     hand = sum((math.hypot(a, s) - 1) ** 2 for s, a in points) / len(points)  # ∇(s·a) = (a, s)
     assert out["gradient_penalty"].item() == pytest.approx(hand, rel=1e-5)
-    assert out["loss_nu"].item() == pytest.approx(out["objective"].item() + 2.0 * hand, rel=1e-5)
+    assert out["loss_gradient_penalty"].item() == pytest.approx(2.0 * hand, rel=1e-5)
 
 
-def test_each_term_steps_its_own_parameters_with_the_papers_signs():
+def test_one_backward_steps_each_player_with_the_papers_signs():
     actor, nu = HalfActor(), nu_network(linear_nu)
     loss = ValueDICELoss(actor, nu, gamma=0.9, alpha=0.0, gradient_penalty=0.0)
     batch = TensorDict({"expert": group(**EXPERT)}, [])
-    d_nu, d_actor = torch.autograd.grad(loss(batch)["loss_nu"], [nu.module.scale, actor.k])  # dJ/dν, dJ/dk
+    # dJ/dν (ν scales linear_nu, so it is J's ν-part over the scale 1) and dJ/dk by central differences
+    h = 1e-3
+    d_actor = (hand_objective(0.9, 0.0, EXPERT["s"], k=0.5 + h) - hand_objective(0.9, 0.0, EXPERT["s"], k=0.5 - h)) / (2 * h)
+    d_nu = torch.autograd.grad(loss(batch)["loss_objective"], [nu.module.scale])[0].item()
     out = loss(batch)
     nu_opt, actor_opt = torch.optim.SGD(nu.parameters(), lr=0.1), torch.optim.SGD(actor.parameters(), lr=0.1)
-    optimizer_step_per_loss(out, {"loss_nu": nu_opt, "loss_actor": actor_opt})
-    # ν descends J (loss_nu = J), the actor ascends it (loss_actor = -J)
-    assert nu.module.scale.item() == pytest.approx(1.0 - 0.1 * d_nu.item(), rel=1e-5)
-    assert actor.k.item() == pytest.approx(0.5 + 0.1 * d_actor.item(), rel=1e-5)
+    optimizer_step(out, [nu_opt, actor_opt])
+    # ν descends J, the actor ascends it (its actions reach ν through the gradient reversal)
+    assert d_actor != 0.0
+    assert nu.module.scale.item() == pytest.approx(1.0 - 0.1 * d_nu, rel=1e-5)
+    assert actor.k.item() == pytest.approx(0.5 + 0.1 * d_actor, rel=1e-4)
 
 
 def test_bad_input_names_the_field():
@@ -130,8 +135,7 @@ def test_orthogonal_regulariser_on_the_actors_hidden_layers():
                          orthogonal_regularization=0.5)
     out = loss(TensorDict({"expert": group(**EXPERT)}, []))
     assert out["orthogonal_penalty"] > 0
-    assert out["loss_actor"].item() == pytest.approx(-out["objective"].item() + 0.5 * out["orthogonal_penalty"].item(),
-                                                     rel=1e-5)
+    assert out["loss_orthogonal"].item() == pytest.approx(0.5 * out["orthogonal_penalty"].item(), rel=1e-5)
 
 
 def test_it_learns_the_expert_action_offline():
@@ -158,8 +162,7 @@ def test_it_learns_the_expert_action_offline():
 
     before = error()
     for _ in range(800):
-        optimizer_step_per_loss(loss(TensorDict({"expert": expert_batch(), "replay": expert_batch()}, [])),
-                                {"loss_nu": nu_opt, "loss_actor": actor_opt})
+        optimizer_step(loss(TensorDict({"expert": expert_batch(), "replay": expert_batch()}, [])), [nu_opt, actor_opt])
     after = error()
     assert after < 0.4 * before, (before, after)
 
