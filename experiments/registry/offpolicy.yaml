@@ -56,6 +56,20 @@ rows:
     duration_s: 3600.0
     cells: {curve: 'seed 0: 0.26, 0.67, 0.88, 0.99, 0.97 / seed 1: 0.29, 0.34, 0.96, 0.99, 0.99 / seed 2: 0.07, 0.94, 0.26, 0.97, 1.03'}
     note: Read from runs of the same command with a longer total_frames (200000 for seed 0, 80000 for seeds 1 and 2), stopped after their 50k evaluation; total_frames only sets the loop's length, so their evaluations up to 50k are this command's. The recipe's code is the same at both commits. Seed 0 went on to 0.87, 1.01 and 1.02 at 60k, 70k and 80k.
+  iq-learn-halfcheetah-twin:
+    label: IQ-Learn (continuous), twin critics, HalfCheetah-v5, 1 zoo trajectory, 50k env steps
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:HalfCheetah-v5 total_frames=50000 eval_every=10000 eval_episodes=5 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: normalized_return}
+    value: {mean: 0.3225, std: 0.2246}
+    per_seed: [0.103, 0.312, 0.552]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.3483, std: 0.0741}, per_seed: [0.267, 0.413, 0.365]}
+    tolerance: 0.450
+    commit: 76b249d..c3e4b5f
+    duration_s: 8343.0
+    cells: {curve: 'seed 0: 0.02, 0.13, 0.27, 0.43, 0.10 / seed 1: 0.01, 0.23, 0.42, 0.51, 0.31 / seed 2: 0.01, 0.14, 0.28, 0.26, 0.55'}
+    note: Seed 0 ran at 76b249d, seeds 1 and 2 at c3e4b5f, whose IQ-Learn update computes bitwise the same (tests/fast/test_iq_direct.py). The evaluations swing between consecutive evaluations (seed 0 at 0.43 at 40k and 0.10 at 50k; its five final episodes returned -192 to 1164). The tolerance is twice the spread over seeds.
 tables:
   pwil:
     columns:
@@ -74,7 +88,7 @@ tables:
     - {header: 'evaluations every 2k env steps, per seed', field: cells.curve}
     - {header: measured at, field: commit}
     rows: [iq-learn-ip, iq-learn-ip-twin]
-  iq-learn-hopper:
+  iq-learn-mujoco:
     columns:
     - {header: run, field: label}
     - {header: seeds, field: seeds}
@@ -83,4 +97,4 @@ tables:
     - {header: 'mean of the last 3 evaluations', field: robust.mean, format: .2f, align: right}
     - {header: 'evaluations every 10k env steps, per seed', field: cells.curve}
     - {header: measured at, field: commit}
-    rows: [iq-learn-hopper-twin]
+    rows: [iq-learn-hopper-twin, iq-learn-halfcheetah-twin]

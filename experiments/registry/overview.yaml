@@ -73,7 +73,7 @@ tables:
         p: 'Garg, Chakraborty, Cundy, Song & Ermon, "IQ-Learn: Inverse soft-Q Learning for Imitation", 2021'
         l: '`ilrl.objectives.IQLearnLoss`, `ContinuousIQLearnLoss`'
         r: '`recipes/iq_learn/iq_learn.py`, `iq_learn_sac.py`'
-        h: '[Doors {doors:iq-learn-ego.mean:.2f} ± {doors:iq-learn-ego.std:.2f}, egocentric ({doors:iq-learn-ego.n_seeds} seeds)](recipes/iq_learn/README.md); [Hopper {offpolicy:iq-learn-hopper-twin.mean:.2f} normalised from 1 trajectory at 50k steps, twin critics ({offpolicy:iq-learn-hopper-twin.n_seeds} seeds)](recipes/iq_learn/README.md)'
+        h: '[Doors {doors:iq-learn-ego.mean:.2f} ± {doors:iq-learn-ego.std:.2f}, egocentric ({doors:iq-learn-ego.n_seeds} seeds)](recipes/iq_learn/README.md); [Hopper {offpolicy:iq-learn-hopper-twin.mean:.2f} normalised from 1 trajectory at 50k steps, twin critics ({offpolicy:iq-learn-hopper-twin.n_seeds} seeds); HalfCheetah {offpolicy:iq-learn-halfcheetah-twin.mean:.2f}](recipes/iq_learn/README.md)'
     - cells:
         a: InfoGAIL
         p: 'Li, Song & Ermon, "InfoGAIL: Interpretable Imitation Learning from Visual Demonstrations", 2017'
