@@ -34,8 +34,8 @@ class DirectStateActionValue:
     the same values, no gradient to the parameters, what a ``to_module`` swap for detached copies
     gives). The layers are read when it is built."""
 
-    def __init__(self, critic: TensorDictModuleBase, mlp: _StateActionMLP, calls: list):
-        self.critic, self.absorbing, self.calls = critic, mlp.absorbing, calls
+    def __init__(self, absorbing: bool, calls: list):
+        self.absorbing, self.calls = absorbing, calls
 
     @classmethod
     def build(cls, critic: TensorDictModuleBase, observation_key, action_key, out_key) -> DirectStateActionValue | None:
@@ -47,7 +47,7 @@ class DirectStateActionValue:
         if mlp._forward_hooks or mlp._forward_pre_hooks:
             return None
         calls = layer_calls(mlp.net)
-        return cls(critic, mlp, calls) if calls is not None else None
+        return cls(mlp.absorbing, calls) if calls is not None else None
 
     def __call__(self, observation: torch.Tensor, action: torch.Tensor, detach: bool = False) -> torch.Tensor:
         if self.absorbing:
