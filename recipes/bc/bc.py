@@ -36,6 +36,7 @@ from ilrl.experts import build_noisy_demonstrations, reference_returns
 from ilrl.experts.noisy import NOISY_OPTIONS
 from ilrl.fast.compiled import CompiledStep
 from ilrl.fast.toolchain import BC_AUTO_MIN_UPDATES, resolve_compile
+from ilrl.imitation import eval_curves
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
 from ilrl.run import Run
@@ -56,11 +57,10 @@ def bc_demonstrations(cfg: DictConfig, run: Run):
     return build_demonstrations(cfg.env, demos)
 
 
-def with_reference(metrics: dict, cfg: DictConfig) -> dict:
-    """With the zoo's own demonstrations (clean or noisy; not a ``demos.path`` of the user's),
-    fill in its expert-demonstration and random returns, and so ``normalized_return``, on the
-    zoo's non-Doors envs, where ``evaluate`` does not know them."""
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
+def with_reference(metrics: dict, reference: dict) -> dict:
+    """Fill in the expert-demonstration and random returns of ``reference`` (the zoo's
+    :func:`~ilrl.experts.reference_returns`; ``{}`` for a ``demos.path`` of the user's), and so
+    ``normalized_return``, on the zoo's non-Doors envs, where ``evaluate`` does not know them."""
     if metrics.get("normalized_return") is None and reference:
         expert, random = reference["expert_return"], reference["random_return"]
         metrics = {**metrics, "expert_return": expert, "random_return": random,
@@ -87,8 +87,11 @@ def train(cfg: DictConfig) -> dict:
                                    repays=cfg.updates >= BC_AUTO_MIN_UPDATES)
     compiled = CompiledStep(actor, loss, optimizer) if use_compiled else None
 
+    # the zoo's own demonstrations (clean or noisy) are normalised by its expert and random returns
+    reference = {} if cfg.demos.path else reference_returns(cfg.env)
+
     def evaluation() -> dict:
-        return evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg))
+        return with_reference(evaluate_with_modes(actor, eval_env, cfg.env, eval_episodes(cfg)), reference)
 
     for step in run.steps(cfg.updates):
         # The buffer's own indices without its per-sample bookkeeping, and only the fields the loss
@@ -102,10 +105,10 @@ def train(cfg: DictConfig) -> dict:
         if (step + 1) % 50 == 0:
             run.log({f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}, step + 1)
         if (step + 1) % cfg.eval_every == 0:
-            run.log({"eval/return_mean": evaluation()["return_mean"]}, step + 1)
+            run.log(eval_curves(evaluation()), step + 1)
     run.record_video(actor, partial(build_env, cfg.env, seed=cfg.seed + 1, normalizer=normalizer))  # record_video=true
     noise = demos.metadata.get("noise", {})
-    return run.finish(with_reference(evaluation(), cfg), n_demo_transitions=len(demos),
+    return run.finish(evaluation(), n_demo_transitions=len(demos),
                       noise_rate=noise.get("noise_rate"), realised_noise_rate=noise.get("realised_noise_rate"))
 
 
