@@ -94,4 +94,5 @@ nav:
       - RIL-Co under noise: results/rilco.md
       - InfoGAIL's modes: results/infogail.md
       - DAC's sample efficiency: results/dac.md
+      - Offline ValueDICE against BC: results/offline.md
       - BC vs DAgger on lane keeping: results/lane.md

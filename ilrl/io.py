@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import os
 import tempfile
@@ -27,3 +29,19 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
 
 def atomic_write_json(path: str | os.PathLike, value) -> Path:
     return atomic_write_text(path, json.dumps(value, indent=2, sort_keys=True) + "\n")
+
+
+def atomic_write_csv(path: str | os.PathLike, fields: list[str], rows: list[dict]) -> Path:
+    """Write ``rows`` (mappings keyed by ``fields``) as CSV with a header line, atomically.
+
+    Example:
+        >>> import tempfile
+        >>> path = atomic_write_csv(Path(tempfile.mkdtemp()) / "runs.csv", ["seed", "return"], [{"seed": 0, "return": 1.5}])
+        >>> path.read_text().splitlines()
+        ['seed,return', '0,1.5']
+    """
+    buffer = io.StringIO(newline="")
+    writer = csv.DictWriter(buffer, fieldnames=fields, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return atomic_write_text(path, buffer.getvalue())

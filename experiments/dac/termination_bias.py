@@ -23,10 +23,11 @@ else): success, pit and time-out rates, return and episode length, each a mean o
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 from pathlib import Path
+
+from ilrl.io import atomic_write_csv
 
 FORMS = ("gail", "log_d", "airl")
 LABELS = {"gail": "gail −log(1−D)", "log_d": "log_d log D", "airl": "airl logit"}
@@ -85,7 +86,7 @@ def gather(out: Path) -> list[dict]:
             "env_steps": metrics["env_steps"], "updates": metrics["updates"], "wall_time_s": metrics["wall_time_s"],
             "run_dir": str(path.parent),
         })
-    _write_csv(out / "runs.csv", RUN_FIELDS, rows)
+    atomic_write_csv(out / "runs.csv", RUN_FIELDS, rows)
     return rows
 
 
@@ -113,7 +114,7 @@ def table(rows: list[dict], out: Path) -> list[dict]:
                 "success_rate_std": _std([r["success_rate"] for r in mine]),
                 "success_per_seed": " ".join(f"{r['success_rate']:.2f}" for r in mine),
             })
-    _write_csv(out / "table.csv", TABLE_FIELDS, cells)
+    atomic_write_csv(out / "table.csv", TABLE_FIELDS, cells)
     lines = ["| reward form | absorbing | success rate | pit rate | time-out rate | return | episode length "
              "| success per seed |", "|---|---|---:|---:|---:|---:|---:|---|"]
     for c in cells:
@@ -158,13 +159,6 @@ def plot(cells: list[dict], path: Path) -> Path | None:
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
-
-
-def _write_csv(path: Path, fields: list[str], rows: list[dict]) -> None:
-    with open(path, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -97,7 +97,7 @@ tables:
         p: Kostrikov, Nachum & Tompson, "Imitation Learning via Off-Policy Distribution Matching", 2020
         l: '`ilrl.objectives.ValueDICELoss`, `ilrl.tabular.valuedice`'
         r: '`recipes/valuedice/valuedice.py`'
-        h: '[tabular: offline ValueDICE equals BC on visited states, exactly](docs/results/tabular.md)'
+        h: '[tabular: offline ValueDICE equals BC on visited states, exactly](docs/results/tabular.md); [Hopper, 10 trajectories, offline: {valuedice:hopper-n10-valuedice.mean:.2f} vs BC {valuedice:hopper-n10-bc.mean:.2f} ({valuedice:hopper-n10-bc.n_seeds} seeds)](docs/results/offline.md)'
     - cells:
         a: PPO, DQN, SAC, TD3 (env reward)
         p: Schulman et al. 2017; Mnih et al. 2015; Haarnoja et al. 2018; Fujimoto et al. 2018

@@ -28,10 +28,11 @@ range shaded, one panel per environment and demonstration count).
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import statistics
 from pathlib import Path
+
+from ilrl.io import atomic_write_csv
 
 METHODS = ("valuedice", "bc", "bc_wd")
 LABELS = {"valuedice": "offline ValueDICE", "bc": "BC", "bc_wd": "BC + weight decay"}
@@ -89,7 +90,7 @@ def gather(out: Path) -> list[dict]:
             "return_mean": metrics["return_mean"],
             "updates": metrics["updates"], "wall_time_s": metrics["wall_time_s"], "run_dir": str(seed_dir),
         })
-    _write_csv(out / "runs.csv", RUN_FIELDS, rows)
+    atomic_write_csv(out / "runs.csv", RUN_FIELDS, rows)
     return rows
 
 
@@ -110,7 +111,7 @@ def table(rows: list[dict], out: Path) -> list[dict]:
                               "per_seed": " ".join(f"{v:.3f}" for v in values),
                               "last_k": statistics.fmean(r["last_k"] for r in mine),
                               "updates_to_level": ", ".join(_thousands(r["updates_to_level"]) for r in mine)})
-    _write_csv(out / "table.csv", TABLE_FIELDS, cells)
+    atomic_write_csv(out / "table.csv", TABLE_FIELDS, cells)
     lines = [f"| env | N | method | seeds | normalised return | per seed | mean of the last {LAST_K} evaluations "
              f"| first evaluation ≥ {LEVEL} (updates) |", "|---|---:|---|---:|---:|---|---:|---|"]
     for c in cells:
@@ -165,19 +166,12 @@ def plot(rows: list[dict], path: Path) -> Path | None:
         ax.set_title(f"{env.removeprefix('gym:')}, {n} expert trajector{'y' if n == 1 else 'ies'}", fontsize=10)
         ax.set_xlabel("updates")
         ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower right")
     axes[0][0].set_ylabel("normalised return")
-    axes[0][0].legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
-
-
-def _write_csv(path: Path, fields: list[str], rows: list[dict]) -> None:
-    with open(path, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=fields)
-        writer.writeheader()
-        writer.writerows(rows)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,68 @@
+study: valuedice
+title: Offline ValueDICE against BC and BC with weight decay on MuJoCo (the lecture's offline claim)
+defaults:
+  tags: [valuedice, slow]
+  run_args: run_dir={run_dir} progress=false
+  metric: {key: normalized_return}
+rows:
+  hopper-n10-valuedice:
+    label: offline ValueDICE, Hopper-v5, 10 zoo trajectories, 100k updates
+    command: python recipes/valuedice/valuedice.py env=gym:Hopper-v5 demos.n_trajectories=10 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.6219, std: 0.3592}
+    per_seed: [1.0066, 0.5636, 0.2954]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.7899, std: 0.1944}, per_seed: [0.9954, 0.6089, 0.7655]}
+    tolerance: 0.718
+    commit: dedd596
+    duration_s: 10733
+    cells: {env: Hopper-v5, n: '10', method: offline ValueDICE, first: '50k, 30k, 65k'}
+    note: 'Seed 0 stays at 0.93-1.01 from 45k updates on. Seeds 1 and 2 reach 0.97-1.01 too (seed 1 at 55k, seed 2 at 65k and again from 80k after 0.62 and 0.72) and hold it to 90k and 95k, then fall in the last evaluations: seed 1 to 0.29 at 95k and 0.56 at 100k (its final episodes returned 1122-3300), seed 2 to 0.30 at 100k (960-1064). The tolerance is twice the spread over seeds.'
+  hopper-n10-bc:
+    label: BC, Hopper-v5, 10 zoo trajectories, 100k updates
+    command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.9980, std: 0.0068}
+    per_seed: [1.0058, 0.9937, 0.9944]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.9985, std: 0.0023}, per_seed: [1.0008, 0.9984, 0.9962]}
+    tolerance: 0.1
+    commit: dedd596
+    duration_s: 1840
+    cells: {env: Hopper-v5, n: '10', method: BC, first: '5k, 5k, 5k'}
+    note: 'Every seed is at 0.89-1.01 from its first evaluation (5k updates) to the end.'
+  hopper-n10-bc-wd:
+    label: BC + weight decay, Hopper-v5, 10 zoo trajectories, 100k updates
+    command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 optim.name=adamw optim.weight_decay=0.01 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.8327, std: 0.2810}
+    per_seed: [0.9998, 0.5083, 0.9901]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.9080, std: 0.1573}, per_seed: [1.0009, 0.7263, 0.9967]}
+    tolerance: 0.562
+    commit: dedd596
+    duration_s: 2326
+    cells: {env: Hopper-v5, n: '10', method: BC + weight decay, first: '5k, 5k, 5k'}
+    note: 'Seed 1 is at 0.99-1.00 to 20k updates, then drifts down to 0.54-0.83 after 60k and ends at 0.51 (its final episodes returned 1007-3339). Seeds 0 and 2 stay at 0.99-1.01 but for one evaluation each (0.92 at 25k, 0.49 at 10k). The tolerance is twice the spread over seeds.'
+  hopper-n1-bc:
+    label: BC, Hopper-v5, 1 zoo trajectory, 100k updates
+    command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.8984, std: 0.1222}
+    per_seed: [0.7619, 0.9975, 0.9358]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.8606, std: 0.1460}, per_seed: [0.6978, 0.9801, 0.9038]}
+    tolerance: 0.244
+    commit: dedd596
+    duration_s: 884
+    cells: {env: Hopper-v5, n: '1', method: BC, first: 'never, 20k, 5k'}
+    note: 'The one trajectory is 1000 env steps. Seeds 1 and 2 are at 0.83-1.00 from 20k and 15k updates on. Seed 0 climbs from 0.29-0.41 (0.77 once, at 45k) to 0.85 at 100k; its final evaluation is 0.76 (episodes 1735-3326). The tolerance is twice the spread over seeds.'
+tables:
+  offline-mujoco:
+    columns:
+    - {header: env, field: cells.env}
+    - {header: N, field: cells.n, align: right}
+    - {header: method, field: cells.method}
+    - {header: seeds, field: seeds}
+    - {header: 'normalised return, final evaluation', template: '**{mean:.3f}** ± {std:.3f}', align: right}
+    - {header: per seed, field: per_seed, format: .3f}
+    - {header: 'mean of the last 3 evaluations', field: robust.mean, format: .3f, align: right}
+    - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
+    - {header: measured at, field: commit}
+    rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-bc]
