@@ -27,7 +27,7 @@ import json
 import math
 from pathlib import Path
 
-from ilrl.io import atomic_write_csv
+from ilrl.io import atomic_write_csv, atomic_write_text
 
 FORMS = ("gail", "log_d", "airl")
 LABELS = {"gail": "gail −log(1−D)", "log_d": "log_d log D", "airl": "airl logit"}
@@ -121,7 +121,7 @@ def table(rows: list[dict], out: Path) -> list[dict]:
         lines.append(f"| {LABELS[c['form']]} | {'on' if c['absorbing'] else 'off'} | {c['success_rate']:.2f} "
                      f"| {c['pit_rate']:.2f} | {c['timeout_rate']:.2f} | {c['return_mean']:.2f} "
                      f"| {c['episode_length_mean']:.1f} | {c['success_per_seed']} |")
-    (out / "table.md").write_text("\n".join(lines) + "\n")
+    atomic_write_text(out / "table.md", "\n".join(lines) + "\n")
     return cells
 
 

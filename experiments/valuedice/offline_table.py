@@ -32,7 +32,7 @@ import json
 import statistics
 from pathlib import Path
 
-from ilrl.io import atomic_write_csv
+from ilrl.io import atomic_write_csv, atomic_write_text
 
 METHODS = ("valuedice", "bc", "bc_wd")
 LABELS = {"valuedice": "offline ValueDICE", "bc": "BC", "bc_wd": "BC + weight decay"}
@@ -118,7 +118,7 @@ def table(rows: list[dict], out: Path) -> list[dict]:
         lines.append(f"| {c['env']} | {c['n_trajectories']} | {LABELS[c['method']]} | {c['seeds']} "
                      f"| {c['normalized_return']:.3f} ± {c['normalized_return_std']:.3f} | {c['per_seed']} "
                      f"| {c['last_k']:.3f} | {c['updates_to_level']} |")
-    (out / "table.md").write_text("\n".join(lines) + "\n")
+    atomic_write_text(out / "table.md", "\n".join(lines) + "\n")
     return cells
 
 
