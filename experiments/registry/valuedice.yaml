@@ -41,6 +41,18 @@ rows:
     duration_s: 2326
     cells: {env: Hopper-v5, n: '10', method: BC + weight decay, first: '5k, 5k, 5k'}
     note: 'Seed 1 is at 0.99-1.00 to 20k updates, then drifts down to 0.54-0.83 after 60k and ends at 0.51 (its final episodes returned 1007-3339). Seeds 0 and 2 stay at 0.99-1.01 but for one evaluation each (0.92 at 25k, 0.49 at 10k). The tolerance is twice the spread over seeds.'
+  hopper-n1-valuedice:
+    label: offline ValueDICE, Hopper-v5, 1 zoo trajectory, 100k updates
+    command: python recipes/valuedice/valuedice.py env=gym:Hopper-v5 demos.n_trajectories=1 seed={seed}
+    seeds: [0]
+    value: {mean: 1.0032, std: 0.0000}
+    per_seed: [1.0032]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.9126, std: 0.0000}, per_seed: [0.9126]}
+    tolerance: 0.1
+    commit: dedd596
+    duration_s: 4302
+    cells: {env: Hopper-v5, n: '1', method: offline ValueDICE, first: '70k'}
+    note: 'One seed. It ran to 43,628 updates, was stopped (Ctrl-C, which checkpoints) and resumed with resume=true. Its evaluations stay at 0.05-0.51 to 65k updates but for 0.78 at 45k, then swing between 0.38 and 1.00 (0.98, 0.98, 0.88, 0.38, 0.92, 0.82, 1.00 from 70k on).'
   hopper-n1-bc:
     label: BC, Hopper-v5, 1 zoo trajectory, 100k updates
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
@@ -53,6 +65,18 @@ rows:
     duration_s: 884
     cells: {env: Hopper-v5, n: '1', method: BC, first: 'never, 20k, 5k'}
     note: 'The one trajectory is 1000 env steps. Seeds 1 and 2 are at 0.83-1.00 from 20k and 15k updates on. Seed 0 climbs from 0.29-0.41 (0.77 once, at 45k) to 0.85 at 100k; its final evaluation is 0.76 (episodes 1735-3326). The tolerance is twice the spread over seeds.'
+  hopper-n1-bc-wd:
+    label: BC + weight decay, Hopper-v5, 1 zoo trajectory, 100k updates
+    command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 optim.name=adamw optim.weight_decay=0.01 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.7234, std: 0.1805}
+    per_seed: [0.5165, 0.8489, 0.8048]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.7034, std: 0.2129}, per_seed: [0.4978, 0.923, 0.6893]}
+    tolerance: 0.361
+    commit: dedd596
+    duration_s: 1123
+    cells: {env: Hopper-v5, n: '1', method: BC + weight decay, first: '5k, 5k, never'}
+    note: 'Seeds 0 and 2 fall from 1.00 and 0.72 at 5k updates to 0.36-0.74 for the rest of the run; seed 1 swings between 0.70 and 1.00. The tolerance is twice the spread over seeds.'
 tables:
   offline-mujoco:
     columns:
@@ -65,4 +89,4 @@ tables:
     - {header: 'mean of the last 3 evaluations', field: robust.mean, format: .3f, align: right}
     - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
     - {header: measured at, field: commit}
-    rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-bc]
+    rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd]
