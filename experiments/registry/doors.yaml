@@ -449,17 +449,17 @@ rows:
     label: GAIL-PPO, flat grid
     command: python recipes/gail/gail_ppo.py seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 5.35134, std: 0.0}
-    per_seed: [5.35134]
+    value: {mean: 7.87319, std: 0.990763}
+    per_seed: [8.59236, 7.81102, 6.19219, 8.55152, 8.21887]
     robust:
       k: 5
-      value: {mean: 7.323, std: 0.0}
-      per_seed: [7.323]
+      value: {mean: 7.58515, std: 0.683743}
+      per_seed: [7.56251, 7.98129, 6.78323, 8.49855, 7.10018]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 64.2
+    commit: 5ffd173
+    duration_s: 425.1
     cells:
       blog: 12.07 ± 3.42
       overrides: '(none: flat grid)'
@@ -472,17 +472,17 @@ rows:
     label: GAIL-PPO, gradient penalty + BC warm start
     command: python recipes/gail/gail_ppo.py discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 6.07439, std: 0.0}
-    per_seed: [6.07439]
+    value: {mean: 7.23568, std: 1.31211}
+    per_seed: [5.43075, 8.3175, 8.65809, 7.19476, 6.57726]
     robust:
       k: 5
-      value: {mean: 5.94343, std: 0.0}
-      per_seed: [5.94343]
+      value: {mean: 7.66811, std: 1.22639}
+      per_seed: [7.0917, 8.92843, 8.76047, 7.59379, 5.96613]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 78.3
+    commit: 5ffd173
+    duration_s: 494.3
     cells:
       blog: 12.07 ± 3.42
       overrides: '`discriminator_loss.gradient_penalty=10 bc_warm_start.updates=2000`'
@@ -496,17 +496,17 @@ rows:
     command: python recipes/gail/gail_ppo.py policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric
       seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 11.1869, std: 0.0}
-    per_seed: [11.1869]
+    value: {mean: 11.7824, std: 1.75853}
+    per_seed: [13.2668, 9.90959, 10.9745, 14.007, 10.754]
     robust:
       k: 5
-      value: {mean: 11.4852, std: 0.0}
-      per_seed: [11.4852]
+      value: {mean: 11.4631, std: 0.466801}
+      per_seed: [10.7799, 11.4389, 11.3391, 11.7315, 12.026]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 95.3
+    commit: 5ffd173
+    duration_s: 510.3
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric`'
@@ -543,17 +543,17 @@ rows:
     label: AIRL-PPO, flat grid
     command: python recipes/airl/airl_ppo.py seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1, 2]
+    seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 9.22476, std: 0.445529}
-    per_seed: [9.48364, 9.48034, 8.71031]
+    value: {mean: 9.22917, std: 1.04632}
+    per_seed: [7.96095, 8.6421, 9.00164, 10.591, 9.95012]
     robust:
       k: 5
-      value: {mean: 9.73481, std: 0.365654}
-      per_seed: [9.7177, 9.37801, 10.1087]
+      value: {mean: 9.68687, std: 0.291604}
+      per_seed: [9.68724, 9.25736, 9.60076, 9.85647, 10.0325]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 232.4
+    commit: 5ffd173
+    duration_s: 504.3
     cells: {blog: 10.74 ± 4.27, overrides: '(none: flat grid)', method: AIRL-PPO (`recipes/airl/airl_ppo.py`)}
     note: Each final evaluation of the Doors adversarial runs is one point of an oscillation of about ±2 over the last ten
       evaluations, so a single seed's last evaluation swings; robust.* is the mean of the last 5.
