@@ -44,15 +44,15 @@ rows:
   hopper-n1-valuedice:
     label: offline ValueDICE, Hopper-v5, 1 zoo trajectory, 100k updates
     command: python recipes/valuedice/valuedice.py env=gym:Hopper-v5 demos.n_trajectories=1 seed={seed}
-    seeds: [0]
-    value: {mean: 1.0032, std: 0.0000}
-    per_seed: [1.0032]
-    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.9126, std: 0.0000}, per_seed: [0.9126]}
-    tolerance: 0.1
-    commit: dedd596
-    duration_s: 4302
-    cells: {env: Hopper-v5, n: '1', method: offline ValueDICE, first: '70k'}
-    note: 'One seed. It ran to 43,628 updates, was stopped (Ctrl-C, which checkpoints) and resumed with resume=true. Its evaluations stay at 0.05-0.51 to 65k updates but for 0.78 at 45k, then swing between 0.38 and 1.00 (0.98, 0.98, 0.88, 0.38, 0.92, 0.82, 1.00 from 70k on).'
+    seeds: [0, 1, 2]
+    value: {mean: 0.8019, std: 0.2028}
+    per_seed: [1.0032, 0.8050, 0.5976]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.6202, std: 0.2533}, per_seed: [0.9126, 0.4802, 0.4678]}
+    tolerance: 0.406
+    commit: dedd596..5ffd173
+    duration_s: 13697
+    cells: {env: Hopper-v5, n: '1', method: offline ValueDICE, first: '70k, 30k, 50k'}
+    note: 'Seed 0 ran at dedd596 (stopped at 43,628 updates with Ctrl-C, which checkpoints, and resumed with resume=true), seeds 1 and 2 at 5ffd173, whose ValueDICE and BC code is the same. Every seed swings: seed 1 is at 0.94 at 30k updates and at 0.27-0.46 from 35k to 95k, seed 2 between 0.39 and 1.01 from 50k on.'
   hopper-n1-bc:
     label: BC, Hopper-v5, 1 zoo trajectory, 100k updates
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
