@@ -77,6 +77,19 @@ rows:
     duration_s: 1123
     cells: {env: Hopper-v5, n: '1', method: BC + weight decay, first: '5k, 5k, never'}
     note: 'Seeds 0 and 2 fall from 1.00 and 0.72 at 5k updates to 0.36-0.74 for the rest of the run; seed 1 swings between 0.70 and 1.00. The tolerance is twice the spread over seeds.'
+  ip-online-valuedice:
+    label: 'online ValueDICE, InvertedPendulum-v5, 10 zoo trajectories, 20k env steps'
+    command: python recipes/valuedice/valuedice.py online=true env=gym:InvertedPendulum-v5 normalize=false total_frames=20000 eval_every=2000 eval_episodes=5 seed={seed}
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 40.4, std: 13.4715}
+    per_seed: [42, 26.2, 53]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 41.1556, std: 12.5011}, per_seed: [43.2667, 27.7333, 52.4667]}
+    tolerance: 26.9429
+    commit: 5ffd173
+    duration_s: 3787.8
+    cells: {first: 'never, never, never', curve: 'seed 0: 30.0, 37.8, 41.8, 45.6, 51.4, 42.4, 45.4, 45.4, 42.4, 42.0 / seed 1: 43.4, 37.2, 35.0, 32.4, 28.4, 27.0, 26.2, 25.6, 31.4, 26.2 / seed 2: 31.0, 33.2, 35.0, 38.8, 55.0, 55.0, 54.6, 52.0, 52.4, 53.0'}
+    note: 'The recipe''s defaults (the paper''s learning rates: actor 1e-5, nu 1e-3; alpha 0.1; gradient penalty 10; one update pair per env step), with DAC''s InvertedPendulum budget and evaluation (recipes/dac/config.yaml: 20k env steps, 1000 random, an evaluation of 5 episodes every 2k env steps) and, as DAC there, no observation normalisation. No evaluation of any seed reaches 56 in 20k env steps, where DAC-SAC reaches 1000 at 12k-16k.'
 tables:
   offline-mujoco:
     columns:
@@ -90,3 +103,12 @@ tables:
     - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
     - {header: measured at, field: commit}
     rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd]
+  online-ip:
+    columns:
+    - {header: method, field: label}
+    - {header: seeds, field: seeds}
+    - {header: 'final return (of 1000)', template: '**{mean:.1f}** ± {std:.1f}', align: right}
+    - {header: per seed, field: per_seed, format: .1f}
+    - {header: 'first evaluation at 1000 (env steps), per seed', field: cells.first}
+    - {header: measured at, field: commit}
+    rows: [ip-online-valuedice, 'dac:ip-default']
