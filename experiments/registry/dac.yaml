@@ -241,26 +241,26 @@ rows:
     label: InvertedPendulum-v5, log D reward, absorbing on
     command: python recipes/dac/dac_sac.py reward.form=log_d absorbing=true seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 1000.0, std: 0.0}
-    per_seed: [1000.0]
+    per_seed: [1000.0, 1000.0, 1000.0]
     tolerance: 50.0
-    commit: 39caab8
-    duration_s: 400.5
+    commit: 5ffd173
+    duration_s: 2356.5
     cells: {absorbing: 'on'}
     tags: [slow]
   ip-logd-off:
     label: InvertedPendulum-v5, log D reward, absorbing off
     command: python recipes/dac/dac_sac.py reward.form=log_d absorbing=false seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 4.2, std: 0.0}
-    per_seed: [4.2]
+    per_seed: [4.2, 4.2, 4.2]
     tolerance: 50.0
-    commit: 39caab8
-    duration_s: 409.5
+    commit: 5ffd173
+    duration_s: 2523.6
     cells: {absorbing: 'off'}
     tags: [slow]
   ip-default:
@@ -344,7 +344,8 @@ tables:
     columns:
     - {header: absorbing, field: cells.absorbing}
     - {header: command, field: command}
-    - {header: final return, field: mean, format: .1f, align: right}
+    - {header: seeds, field: seeds}
+    - {header: 'final return, per seed', field: per_seed, format: .1f}
     - {header: measured at, field: commit}
     rows: [ip-logd-on, ip-logd-off]
   inverted-pendulum:

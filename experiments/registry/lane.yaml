@@ -227,13 +227,13 @@ rows:
     command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
       policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: -438.28, std: 0.0}
-    per_seed: [-438.28]
+    value: {mean: -448.001, std: 112.625}
+    per_seed: [-438.28, -565.172, -340.552]
     tolerance: 50.0
-    commit: 8f88a85
-    duration_s: 127.7
+    commit: 5ffd173
+    duration_s: 174.3
     cells: {env_steps: '0'}
     tags: [cheap]
   pendulum-bc.episode_std:
@@ -241,13 +241,13 @@ rows:
     command: python recipes/bc/bc.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=2 normalize=true policy.activation=relu
       policy.hidden_sizes=[256,256] updates=10000 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_std}
-    value: {mean: 93.3895, std: 0.0}
-    per_seed: [93.3895]
+    value: {mean: 211.905, std: 158.528}
+    per_seed: [93.3895, 150.345, 391.979]
     tolerance: 50.0
-    commit: 8f88a85
-    duration_s: 127.7
+    commit: 5ffd173
+    duration_s: 174.3
     tags: [cheap]
   pendulum-dagger:
     label: Pendulum-v1, DAgger, 4 rounds of 2000 relabelled steps
@@ -255,13 +255,13 @@ rows:
       policy.activation=relu policy.hidden_sizes=[256,256] dagger.rounds=4 dagger.frames_per_round=2000 dagger.num_envs=5
       dagger.updates_per_round=2000 dagger.beta.beta0=0.5 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: -119.337, std: 0.0}
-    per_seed: [-119.337]
+    value: {mean: -111.026, std: 13.7087}
+    per_seed: [-119.337, -95.2029, -118.536]
     tolerance: 50.0
-    commit: 8f88a85
-    duration_s: 101.5
+    commit: 5ffd173
+    duration_s: 161.6
     cells: {env_steps: '8000'}
     tags: [cheap]
   pendulum-dagger.episode_std:
@@ -270,13 +270,13 @@ rows:
       policy.activation=relu policy.hidden_sizes=[256,256] dagger.rounds=4 dagger.frames_per_round=2000 dagger.num_envs=5
       dagger.updates_per_round=2000 dagger.beta.beta0=0.5 eval_episodes=10 eval_num_envs=5 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_std}
-    value: {mean: 51.8036, std: 0.0}
-    per_seed: [51.8036]
+    value: {mean: 75.2714, std: 26.5065}
+    per_seed: [51.8036, 69.9894, 104.021]
     tolerance: 50.0
-    commit: 8f88a85
-    duration_s: 101.5
+    commit: 5ffd173
+    duration_s: 161.6
     tags: [cheap]
 tables:
   lane:
@@ -311,7 +311,10 @@ tables:
   pendulum:
     columns:
     - {header: method, field: label}
-    - {header: return over 10 episodes (± episode std), template: '{mean:.1f} ± {line.std}', align: right}
+    - {header: seeds, field: seeds}
+    - {header: 'return over 10 episodes (mean ± std over seeds)', template: '**{mean:.1f}** ± {std:.1f}', align: right}
+    - {header: per seed, field: per_seed, format: .1f}
+    - {header: 'episode std, mean over seeds', field: line.std, align: right}
     - {header: env steps, field: cells.env_steps, align: right}
     - {header: measured at, field: commit}
     rows:
