@@ -70,6 +70,84 @@ rows:
     duration_s: 8343.0
     cells: {curve: 'seed 0: 0.02, 0.13, 0.27, 0.43, 0.10 / seed 1: 0.01, 0.23, 0.42, 0.51, 0.31 / seed 2: 0.01, 0.14, 0.28, 0.26, 0.55'}
     note: Seed 0 ran at 76b249d, seeds 1 and 2 at c3e4b5f, whose IQ-Learn update computes bitwise the same (tests/fast/test_iq_direct.py). The evaluations swing between consecutive evaluations (seed 0 at 0.43 at 40k and 0.10 at 50k; its five final episodes returned -192 to 1164). The tolerance is twice the spread over seeds.
+  iq-offline-ip-n1:
+    label: 'offline IQ-Learn (continuous, twin critics), InvertedPendulum-v5, 1 zoo trajectory, 5000 updates'
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 online=false loss.value=expert updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=1 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 22.9333, std: 4.41059}
+    per_seed: [27.8, 21.8, 19.2]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 23.8, std: 4.45421}, per_seed: [28.6, 23, 19.8]}
+    tolerance: 8.82119
+    commit: 5ffd173
+    duration_s: 558.0
+    cells: {first: 'never, never, never', n: '1', method: 'offline IQ-Learn', curve: 'seed 0: 31.2, 31.2, 28.8, 29.2, 27.8 / seed 1: 25.4, 26.0, 25.0, 22.2, 21.8 / seed 2: 19.2, 23.8, 21.0, 19.2, 19.2'}
+  bc-offline-ip-n1:
+    label: 'BC, InvertedPendulum-v5, 1 zoo trajectory, 5000 updates'
+    command: python recipes/bc/bc.py env=gym:InvertedPendulum-v5 demos.n_transitions=null updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=1 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 22.9333, std: 3.25781}
+    per_seed: [25.2, 24.4, 19.2]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 23.5111, std: 0.976008}, per_seed: [24.4, 22.4667, 23.6667]}
+    tolerance: 6.51562
+    commit: 5ffd173
+    duration_s: 28.2
+    cells: {first: 'never, never, never', n: '1', method: 'BC', curve: 'seed 0: 21.8, 23.0, 24.8, 25.0, 23.4 / seed 1: 22.6, 19.6, 19.8, 18.6, 29.0 / seed 2: 25.2, 15.4, 22.2, 24.8, 24.0'}
+  iq-offline-ip-n3:
+    label: 'offline IQ-Learn (continuous, twin critics), InvertedPendulum-v5, 3 zoo trajectories, 5000 updates'
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 online=false loss.value=expert updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=3 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 35.2667, std: 10.0426}
+    per_seed: [45.8, 34.2, 25.8]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 33.1556, std: 6.83011}, per_seed: [40.8667, 30.7333, 27.8667]}
+    tolerance: 20.0852
+    commit: 5ffd173
+    duration_s: 470.9
+    cells: {first: 'never, never, never', n: '3', method: 'offline IQ-Learn', curve: 'seed 0: 31.4, 34.6, 36.2, 40.6, 45.8 / seed 1: 26.2, 26.2, 28.6, 29.4, 34.2 / seed 2: 19.2, 25.0, 26.8, 31.0, 25.8'}
+  bc-offline-ip-n3:
+    label: 'BC, InvertedPendulum-v5, 3 zoo trajectories, 5000 updates'
+    command: python recipes/bc/bc.py env=gym:InvertedPendulum-v5 demos.n_transitions=null updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=3 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 71.8, std: 22.6424}
+    per_seed: [95.2, 70.2, 50]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 69.4, std: 17.7114}, per_seed: [87.4667, 68.6667, 52.0667]}
+    tolerance: 45.2849
+    commit: 5ffd173
+    duration_s: 26.5
+    cells: {first: 'never, never, never', n: '3', method: 'BC', curve: 'seed 0: 65.8, 63.4, 84.4, 90.0, 88.0 / seed 1: 41.6, 43.4, 61.6, 71.2, 73.2 / seed 2: 31.6, 38.8, 44.6, 57.0, 54.6'}
+  iq-offline-ip-n10:
+    label: 'offline IQ-Learn (continuous, twin critics), InvertedPendulum-v5, 10 zoo trajectories, 5000 updates'
+    command: python recipes/iq_learn/iq_learn_sac.py env=gym:InvertedPendulum-v5 online=false loss.value=expert updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=10 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 28.4, std: 25.329}
+    per_seed: [57, 8.8, 19.4]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 31.8889, std: 16.2697}, per_seed: [50.6667, 22, 23]}
+    tolerance: 50.6581
+    commit: 5ffd173
+    duration_s: 506.7
+    cells: {first: 'never, never, never', n: '10', method: 'offline IQ-Learn', curve: 'seed 0: 34.2, 52.8, 46.6, 48.4, 57.0 / seed 1: 31.6, 38.8, 31.4, 25.8, 8.8 / seed 2: 21.8, 29.6, 27.0, 22.6, 19.4'}
+  bc-offline-ip-n10:
+    label: 'BC, InvertedPendulum-v5, 10 zoo trajectories, 5000 updates'
+    command: python recipes/bc/bc.py env=gym:InvertedPendulum-v5 demos.n_transitions=null updates=5000 eval_every=1000 eval_episodes=5 demos.n_trajectories=10 seed={seed}
+    run_args: run_dir={run_dir} progress=false
+    seeds: [0, 1, 2]
+    metric: {key: return_mean}
+    value: {mean: 1000, std: 0}
+    per_seed: [1000, 1000, 1000]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 917.156, std: 143.491}, per_seed: [1000, 1000, 751.467]}
+    tolerance: 50.0
+    commit: 5ffd173
+    duration_s: 74.0
+    cells: {first: '2000, 3000, 4000', n: '10', method: 'BC', curve: 'seed 0: 99.4, 1000.0, 1000.0, 1000.0, 1000.0 / seed 1: 71.6, 150.2, 1000.0, 1000.0, 1000.0 / seed 2: 72.0, 68.8, 254.4, 1000.0, 1000.0'}
 tables:
   pwil:
     columns:
@@ -98,3 +176,14 @@ tables:
     - {header: 'evaluations every 10k env steps, per seed', field: cells.curve}
     - {header: measured at, field: commit}
     rows: [iq-learn-hopper-twin, iq-learn-halfcheetah-twin]
+  offline-ip:
+    columns:
+    - {header: N, field: cells.n, align: right}
+    - {header: method, field: cells.method}
+    - {header: seeds, field: seeds}
+    - {header: 'final return (of 1000)', template: '**{mean:.1f}** ± {std:.1f}', align: right}
+    - {header: per seed, field: per_seed, format: .1f}
+    - {header: 'first evaluation at 1000 (updates)', field: cells.first}
+    - {header: 'evaluations every 1000 updates, per seed', field: cells.curve}
+    - {header: measured at, field: commit}
+    rows: [iq-offline-ip-n1, bc-offline-ip-n1, iq-offline-ip-n3, bc-offline-ip-n3, iq-offline-ip-n10, bc-offline-ip-n10]
