@@ -417,15 +417,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 16.1202, std: 0.109544}
-    per_seed: [16.2002, 16.1335, 16.2002, 16.1335, 15.9335]
+    value: {mean: 15.7546, std: 0.468074}
+    per_seed: [16.2002, 15.9059, 15.1335, 15.4002, 16.1335]
     robust:
       k: 5
-      value: {mean: 15.4053, std: 0.271642}
-      per_seed: [15.3868, 15.3997, 15.5863, 14.9735, 15.6802]
+      value: {mean: 15.2601, std: 0.359657}
+      per_seed: [15.0387, 14.9643, 15.013, 15.7602, 15.5243]
     tolerance: 0.8
-    commit: bb2d78a
-    duration_s: 351.1
+    commit: 5ffd173
+    duration_s: 187.6
     cells: {blog: 15.26 ± 3.03, overrides: (none), method: 'PPO, env reward (`recipes/ppo/ppo.py`)', episode_std: '2.57'}
     tags: [slow]
   dqn:
@@ -441,8 +441,8 @@ rows:
       value: {mean: 15.5707, std: 0.159459}
       per_seed: [15.4476, 15.4163, 15.5833, 15.5858, 15.8203]
     tolerance: 0.3
-    commit: bb2d78a
-    duration_s: 307.9
+    commit: 5ffd173
+    duration_s: 188.6
     cells: {blog: 15.15 ± 4.42, overrides: (none), method: 'DQN, env reward (`recipes/dqn/dqn.py`)', episode_std: '2.27'}
     tags: [slow]
   gail-grid:
@@ -522,15 +522,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 12.2899, std: 1.62473}
-    per_seed: [10.0668, 14.4668, 11.9011, 11.9451, 13.0695]
+    value: {mean: 12.9195, std: 1.69104}
+    per_seed: [15.0705, 13.5372, 11.1856, 13.6039, 11.2005]
     robust:
       k: 5
-      value: {mean: 12.9626, std: 0.828703}
-      per_seed: [12.9313, 11.7748, 14.0869, 12.8277, 13.1925]
+      value: {mean: 12.3081, std: 1.68326}
+      per_seed: [13.8983, 9.70418, 11.5897, 13.1121, 13.2364]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 441.7
+    commit: 5ffd173
+    duration_s: 271.3
     cells:
       blog: 12.07 ± 3.42
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric discriminator.encoding=egocentric bc_warm_start.updates=2000`'
@@ -565,15 +565,15 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2, 3, 4]
     metric: {key: return_mean}
-    value: {mean: 14.1981, std: 1.30967}
-    per_seed: [14.6627, 12.0304, 15.5335, 14.6002, 14.164]
+    value: {mean: 14.0612, std: 0.701505}
+    per_seed: [13.5053, 14.5335, 15.0668, 13.6002, 13.6002]
     robust:
       k: 5
-      value: {mean: 12.8602, std: 0.714327}
-      per_seed: [13.5911, 11.6713, 13.0141, 12.9041, 13.1204]
+      value: {mean: 13.2359, std: 0.892549}
+      per_seed: [13.8356, 12.6808, 14.4268, 12.2076, 13.0287]
     tolerance: 2.0
-    commit: bb2d78a
-    duration_s: 568.8
+    commit: 5ffd173
+    duration_s: 322.2
     cells:
       blog: 10.74 ± 4.27
       overrides: '`policy.encoding=egocentric critic.encoding=egocentric airl.encoding=egocentric bc_warm_start.updates=2000`'
