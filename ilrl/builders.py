@@ -13,6 +13,7 @@ from ilrl.collectors.backends import build_collector  # noqa: F401  (the recipes
 from ilrl.data import ObservationNormalizer, load_demonstrations, subset_trajectories
 from ilrl.data.validate import DemonstrationError, validate_demonstrations
 from ilrl.envs import make_env
+from ilrl.envs.doors import LOW_DATA_TRANSITIONS
 from ilrl.envs.make import base_env
 from ilrl.modules import make_q_values, make_state_action_value, make_value
 from ilrl.modules.from_config import (
@@ -26,6 +27,11 @@ from ilrl.modules.from_config import (
 def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
     """``demos.path`` or, when null, the zoo expert's demonstrations for ``env_id``; then the first
     ``demos.n_trajectories`` trajectories and the first ``demos.n_transitions`` rows.
+
+    ``demos.n_transitions="auto"`` keeps the first
+    :data:`~ilrl.envs.doors.LOW_DATA_TRANSITIONS` (240) rows of Doors' zoo set, the low-data protocol
+    of the "Hands-On Imitation Learning" blog, and every row of any other env's set or of a
+    ``demos.path``; null keeps every row.
 
     ``demos.path`` is an ilrl set (a folder saved by :func:`~ilrl.data.save_demonstrations`), an
     HDF5 file with D4RL keys (``.h5``/``.hdf5``), ``minari:<dataset-id>`` (a dataset under
@@ -61,7 +67,10 @@ def build_demonstrations(env_id: str, demos: Mapping) -> TensorDictReplayBuffer:
                 raise DemonstrationError(f"the zoo's demonstrations for {env_id}: {error}") from None
     finally:
         env.close()
-    return subset_trajectories(buffer, n_trajectories=demos.get("n_trajectories"), n_transitions=demos.get("n_transitions"))
+    n_transitions = demos.get("n_transitions")
+    if n_transitions == "auto":
+        n_transitions = LOW_DATA_TRANSITIONS if env_id == "doors" and not demos.get("path") else None
+    return subset_trajectories(buffer, n_trajectories=demos.get("n_trajectories"), n_transitions=n_transitions)
 
 
 def build_normalizer(demonstrations: TensorDictReplayBuffer, enabled: bool) -> ObservationNormalizer | None:

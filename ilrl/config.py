@@ -94,7 +94,7 @@ TYPES: dict[str, Any] = {
     "return_collapse": "number",
     "demos.path": "str",
     "n_trajectories": "int",
-    "n_transitions": "int",
+    "n_transitions": ("'auto'", "int"),
     "n_expert_samples": "int",
     "noise_rate": "number",
     "max_episode_steps": "int",

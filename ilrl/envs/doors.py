@@ -32,6 +32,9 @@ WALL_ROW = 7
 DOOR_COLUMNS = (4, 9, 14)
 HORIZON = 32
 START_ROW = SIZE - 1
+# The low-data protocol of the "Hands-On Imitation Learning" blog: the first 240 state-action pairs
+# of the scripted expert's 15 trajectories, ordered by start column (what `demos.n_transitions=auto` keeps).
+LOW_DATA_TRANSITIONS = 240
 # (row, column) deltas of actions 0 stay, 1 right, 2 down, 3 left, 4 up
 ACTION_DELTAS = torch.tensor([[0, 0], [0, 1], [1, 0], [0, -1], [-1, 0]])
 N_ACTIONS = 5

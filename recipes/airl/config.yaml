@@ -15,7 +15,7 @@ demos:
   path: null
   float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null
-  n_transitions: 240           # the Hands-On Imitation Learning blog's low-data protocol on Doors
+  n_transitions: auto          # auto: Doors' zoo set cut to its first 240 pairs (the Hands-On Imitation Learning blog's low-data protocol), every other set whole; null: whole
 normalize: false               # fit the one observation normalizer on the demonstrations
 num_envs: 64
 frames_per_batch: 2048

@@ -6,8 +6,8 @@ Doors table the Doors defaults reproduce.
 
     python recipes/bc/bc.py                                   # Doors, 240 expert pairs (Hands-On IL's protocol)
     python recipes/bc/bc.py loss.entropy_coef=0.5             # BC with entropy (Hands-On IL's MaxEnt row)
-    python recipes/bc/bc.py env=gym:Hopper-v5 demos.path=... normalize=true demos.n_transitions=null
-    python recipes/bc/bc.py env=gym:Pendulum-v1 demos.noise_rate=0.4 demos.n_transitions=null normalize=true
+    python recipes/bc/bc.py env=gym:Hopper-v5 demos.path=... normalize=true
+    python recipes/bc/bc.py env=gym:Pendulum-v1 demos.noise_rate=0.4 normalize=true
 """
 
 from __future__ import annotations

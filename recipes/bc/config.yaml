@@ -9,11 +9,11 @@ demos:
   path: null            # an ilrl set, an .hdf5 file (D4RL keys) or minari:<dataset-id>; null = the zoo expert (Doors: scripted)
   float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null
-  n_transitions: 240    # the Hands-On Imitation Learning blog's protocol: the first 240 pairs of the 15 ordered trajectories
+  n_transitions: auto   # auto: Doors' zoo set cut to its first 240 pairs (the Hands-On Imitation Learning blog's low-data protocol), every other set whole; null: whole
   # Noisy demonstrations (ilrl.experts.build_noisy_demonstrations, the keys of recipes/rilco's demos.*):
   # noise_rate null = the clean set above; a rate in [0, 1) = the zoo expert's first n_expert_samples
   # transitions mixed with its weaker snapshots (or Gaussian action noise) at that rate, saved under
-  # <run_dir>/demos, then cut by n_trajectories / n_transitions (set demos.n_transitions=null).
+  # <run_dir>/demos, then cut by n_trajectories / n_transitions.
   noise_rate: null
   n_expert_samples: null  # null: all of the zoo expert's transitions
   noise: snapshots        # snapshots | gaussian

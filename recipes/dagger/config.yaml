@@ -9,7 +9,7 @@ demos:
   path: null
   float64_to_float32: false  # true: cast float64 data float32 cannot hold (beyond its range); see docs/guides/data.md
   n_trajectories: null
-  n_transitions: 240    # start from the Hands-On blog's low-data set
+  n_transitions: auto   # auto: Doors' zoo set cut to its first 240 pairs (the Hands-On Imitation Learning blog's low-data protocol), every other set whole; null: whole
 normalize: false
 policy:
   hidden_sizes: [64, 64]

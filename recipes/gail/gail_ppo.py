@@ -10,7 +10,7 @@
     python recipes/gail/gail_ppo.py                                  # Doors, 240 expert pairs (the Hands-On
                                                                      # Imitation Learning blog's protocol)
     python recipes/gail/gail_ppo.py discriminator_loss.loss=unhinged reward.form=airl
-    python recipes/gail/gail_ppo.py env=gym:Pendulum-v1 demos.n_transitions=null demos.n_trajectories=10 \
+    python recipes/gail/gail_ppo.py env=gym:Pendulum-v1 demos.n_trajectories=10 \
         normalize=true num_envs=8 frames_per_batch=2048
 
 Every option is in ``config.yaml``. ``collector.rewards_on=workers`` puts the reward on the

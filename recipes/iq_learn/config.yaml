@@ -10,7 +10,7 @@ seed: 0
 demos:
   path: null                  # null = the zoo expert (Doors: scripted)
   n_trajectories: null
-  n_transitions: 240          # the blog's protocol: the first 240 pairs of the 15 ordered trajectories
+  n_transitions: auto         # auto: Doors' zoo set cut to its first 240 pairs (the Hands-On Imitation Learning blog's low-data protocol), every other set whole; null: whole
 num_envs: 64                  # envs stepped together
 frames_per_batch: 256         # env steps collected between updates (over all envs)
 total_frames: 100000

@@ -209,6 +209,20 @@ def test_subset_gives_source_001s_first_240_pairs(doors_demos, assert_same):
     assert_same(subset_trajectories(doors_demos[:], n_transitions=240), doors_demos[:240])
 
 
+def test_auto_transitions_cut_only_doors_zoo_set(tmp_path, small_demos, assert_same):
+    from ilrl.builders import build_demonstrations
+    from ilrl.experts import expert_demonstrations
+
+    assert len(build_demonstrations("doors", {"n_transitions": "auto"})) == 240
+    assert len(build_demonstrations("doors", {"n_transitions": None})) == len(expert_demonstrations("doors"))
+    # another env's zoo set, and a set of the user's (even on Doors), are used whole
+    pendulum = build_demonstrations("gym:Pendulum-v1", {"n_transitions": "auto", "n_trajectories": 2})
+    assert len(pendulum) == len(expert_demonstrations("gym:Pendulum-v1", 2))
+    path = tmp_path / "mine"
+    save_demonstrations(small_demos, path)
+    assert_same(build_demonstrations("doors", {"path": str(path), "n_transitions": "auto"}), small_demos)
+
+
 def test_subset_takes_the_first_trajectories_by_id_not_by_position(small_demos):
     td = small_demos[:].exclude("index")
     reordered = torch.cat([td[HORIZON:], td[:HORIZON]])  # episode 1 stored first

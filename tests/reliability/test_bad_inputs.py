@@ -11,12 +11,12 @@ One parametrised case per bad input, by class:
     missing fields                          8
     data against the env                    12
     HDF5 and Minari imports                 12
-    configs                                 20
+    configs                                 21
     run folders and resume                  6
     zoo integrity                           7
     silent fallbacks                        3
     divergence                              5
-    total                                   116
+    total                                   117
 
 Each case asserts the error's type and that its message names the field, file or key (the
 code-execution cases whose data is otherwise sound load it, with the pickle never opened); where
@@ -25,7 +25,7 @@ for every case, that a marker file which any pickled payload in this module woul
 exist. :func:`test_the_table_counts_the_cases` checks this table against the parametrisation
 lists, so the counts above are the cases run:
 
-    bad inputs tried 116, named clearly 116 (the sound sets with a planted pickle load with the
+    bad inputs tried 117, named clearly 117 (the sound sets with a planted pickle load with the
     pickle ignored: 4 of the 9 code-execution cases), silent 0, data changed 0, code executed 0.
 """
 
@@ -643,6 +643,8 @@ CONFIGS = [
                  id="compile=yes"),
     pytest.param("gail_ppo", ["ppo.compile=1"], ConfigError, "ppo.compile: expects 'auto' or true or false, got 1",
                  id="ppo.compile=1"),
+    pytest.param("bc", ["demos.n_transitions=all"], ConfigError,
+                 "demos.n_transitions: expects 'auto' or an integer, got 'all'", id="n_transitions=all"),
     pytest.param("bc", ["env=gym:Hoper-v5"], UnknownEnvError, "unknown env id 'gym:Hoper-v5'", id="gym-typo"),
     pytest.param("bc", ["env=doorz"], UnknownEnvError, "unknown env id 'doorz' (did you mean 'doors'?)",
                  id="local-typo"),
