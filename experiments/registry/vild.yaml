@@ -10,13 +10,13 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 3002.96, std: 245.72}
-    per_seed: [2725.94, 3194.59, 3088.36]
-    tolerance: 491.4
-    commit: 2abb261
-    cells: {normalised: '0.822, 0.964, 0.932', env: Hopper-v5, noise: Gaussian}
-    note: All three seeds ran eager PPO updates (the recipe had ppo.compile=false then; seeds 0-1 at 250a695, seed 2 at 2abb261);
-      the default now compiles them (add ppo.compile=false to re-run as measured).
+    value: {mean: 2070.53, std: 1558.05}
+    per_seed: [2702.13, 295.853, 3213.62]
+    tolerance: 3116.1
+    commit: 2cc93cc
+    duration_s: 684.5
+    cells: {normalised: '0.815, 0.086, 0.970', env: Hopper-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto. The six evaluations: seed 0 939, 2384, 2174, 2117, 2619, 2719; seed 1 154, 198, 225, 263, 274, 360 (it never learns); seed 2 1916, 490, 2768, 3136, 3279, 3215. At 2abb261, with eager PPO updates, the seeds ended at 2726, 3195 and 3088.'
   hopper-gauss-gail:
     label: GAIL (logistic), Hopper-v5, Gaussian noise
     command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian env=gym:Hopper-v5 normalize=true
@@ -24,12 +24,13 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 3068.27, std: 196.44}
-    per_seed: [2858.12, 3247.29, 3099.41]
-    tolerance: 392.9
-    commit: 2abb261
-    cells: {normalised: '0.862, 0.980, 0.935', env: Hopper-v5, noise: Gaussian}
-    note: Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).
+    value: {mean: 3087.73, std: 202.473}
+    per_seed: [3300.2, 3065.97, 2897.01]
+    tolerance: 404.9
+    commit: 2cc93cc
+    duration_s: 425.7
+    cells: {normalised: '0.996, 0.925, 0.874', env: Hopper-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto. The six evaluations: seed 0 493, 2827, 2818, 3211, 3368, 3300; seed 1 869, 2757, 296, 574, 310, 3067; seed 2 1628, 1406, 1775, 1498, 2839, 2809.'
   hopper-gauss-rilco:
     label: RIL-Co (AP), Hopper-v5, Gaussian noise
     command: python recipes/rilco/rilco_ppo.py demos.noise=gaussian env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0
@@ -37,12 +38,13 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 2569.19, std: 173.51}
-    per_seed: [2452.18, 2486.86, 2768.54]
-    tolerance: 347.0
-    commit: 2abb261
-    cells: {normalised: '0.739, 0.749, 0.835', env: Hopper-v5, noise: Gaussian}
-    note: Seeds 0 and 1 ran eager PPO updates (before compile=auto); seed 2 ran the current default (ppo.compile=auto).
+    value: {mean: 2052.23, std: 831.984}
+    per_seed: [2143.49, 1178.38, 2834.83]
+    tolerance: 1664.0
+    commit: 2cc93cc
+    duration_s: 370.0
+    cells: {normalised: '0.646, 0.353, 0.855', env: Hopper-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto. The six evaluations: seed 0 857, 2231, 1020, 1011, 985, 2145; seed 1 1713, 224, 219, 228, 249, 1767; seed 2 1591, 2211, 2362, 2583, 2716, 2850. At 2abb261, with eager PPO updates, the seeds ended at 2452, 2487 and 2769.'
   hopper-snap-vild:
     label: VILD (PPO), Hopper-v5, snapshot mixture
     command: python recipes/vild/vild_ppo.py demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0
@@ -56,11 +58,13 @@ rows:
     commit: 5f9b35f..5ffd173
     duration_s: 541.4
     cells: {normalised: '1.018, 0.082, 0.945', env: Hopper-v5, noise: snapshots}
-    note: 'Seed 0 ran at 5f9b35f, seeds 1 and 2 at 5ffd173 (the same VILD, RIL-Co and PPO code), all with the default ppo.compile=auto. The six evaluations: seed 0 577, 562, 2997, 298, 3306, 3410; seed 1 830, 1067, 3073, 3141, 3247, 282; seed 2 2496, 819, 2278, 2071, 1762, 3071. The last evaluation of one seed swings by 3000.'
+    note: 'Seed 0 ran at 5f9b35f, seeds 1 and 2 at 5ffd173 (the same VILD, RIL-Co and PPO code), all with the default ppo.compile=auto.
+      The six evaluations: seed 0 577, 562, 2997, 298, 3306, 3410; seed 1 830, 1067, 3073, 3141, 3247, 282; seed 2 2496, 819,
+      2278, 2071, 1762, 3071. The last evaluation of one seed swings by 3000.'
   hopper-snap-gail:
     label: GAIL (logistic), Hopper-v5, snapshot mixture
-    command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0
-      bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=snapshots env=gym:Hopper-v5 normalize=true
+      total_frames=307200 ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
@@ -70,11 +74,12 @@ rows:
     commit: 5f9b35f..5ffd173
     duration_s: 468.8
     cells: {normalised: '1.011, 1.028, 0.155', env: Hopper-v5, noise: snapshots}
-    note: 'Seed 0 ran at 5f9b35f, seeds 1 and 2 at 5ffd173 (the same code), with the default ppo.compile=auto. Evaluations of seeds 1 and 2: 1308, 2567, 3149, 2946, 3302, 3412 and 313, 2394, 288, 3436, 3460, 530.'
+    note: 'Seed 0 ran at 5f9b35f, seeds 1 and 2 at 5ffd173 (the same code), with the default ppo.compile=auto. Evaluations
+      of seeds 1 and 2: 1308, 2567, 3149, 2946, 3302, 3412 and 313, 2394, 288, 3436, 3460, 530.'
   hopper-snap-rilco:
     label: RIL-Co (AP), Hopper-v5, snapshot mixture
-    command: python recipes/rilco/rilco_ppo.py demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200 ppo.entropy_coeff=0.0
-      bc_warm_start.updates=5000 eval_every=25 seed={seed}
+    command: python recipes/rilco/rilco_ppo.py demos.noise=snapshots env=gym:Hopper-v5 normalize=true total_frames=307200
+      ppo.entropy_coeff=0.0 bc_warm_start.updates=5000 eval_every=25 seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
@@ -84,11 +89,13 @@ rows:
     commit: 5ffd173
     duration_s: 323.0
     cells: {normalised: '0.984, 0.533, 0.516', env: Hopper-v5, noise: snapshots}
-    note: 'Evaluations: seed 0 1244, 741, 910, 2363, 2969, 3257; seed 1 660, 2633, 2539, 1215, 2999, 1774; seed 2 2071, 2387, 2688, 3110, 1248, 1897.'
+    note: 'Evaluations: seed 0 1244, 741, 910, 2363, 2969, 3257; seed 1 660, 2633, 2539, 1215, 2999, 1774; seed 2 2071, 2387,
+      2688, 3110, 1248, 1897.'
   hopper-gauss-bc:
     label: BC, Hopper-v5, Gaussian noise
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.noise_rate=0.4 demos.n_expert_samples=10000 demos.n_transitions=null
-      normalize=true policy.hidden_sizes=[256,256] policy.activation=relu batch_size=256 updates=10000 demos.noise=gaussian seed={seed}
+      normalize=true policy.hidden_sizes=[256,256] policy.activation=relu batch_size=256 updates=10000 demos.noise=gaussian
+      seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
@@ -98,11 +105,13 @@ rows:
     commit: 5ffd173
     duration_s: 164.0
     cells: {normalised: '0.474, 0.845, 0.540', env: Hopper-v5, noise: Gaussian}
-    note: 'BC builds the same noisy set as the VILD, GAIL and RIL-Co rows of its seed (ilrl.experts.build_noisy_demonstrations with the same keys). Its 20 evaluations (every 500 updates) stay between 162 and 2960.'
+    note: BC builds the same noisy set as the VILD, GAIL and RIL-Co rows of its seed (ilrl.experts.build_noisy_demonstrations
+      with the same keys). Its 20 evaluations (every 500 updates) stay between 162 and 2960.
   hopper-snap-bc:
     label: BC, Hopper-v5, snapshot mixture
     command: python recipes/bc/bc.py env=gym:Hopper-v5 demos.noise_rate=0.4 demos.n_expert_samples=10000 demos.n_transitions=null
-      normalize=true policy.hidden_sizes=[256,256] policy.activation=relu batch_size=256 updates=10000 demos.noise=snapshots seed={seed}
+      normalize=true policy.hidden_sizes=[256,256] policy.activation=relu batch_size=256 updates=10000 demos.noise=snapshots
+      seed={seed}
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
@@ -112,46 +121,46 @@ rows:
     commit: 5ffd173
     duration_s: 196.0
     cells: {normalised: '0.354, 0.505, 0.252', env: Hopper-v5, noise: snapshots}
-    note: 'Its 20 evaluations (every 500 updates) swing between about 860 and 3340 on every seed.'
+    note: Its 20 evaluations (every 500 updates) swing between about 860 and 3340 on every seed.
   ip-gauss-vild:
     label: VILD (PPO), InvertedPendulum-v5, Gaussian noise
     command: python recipes/vild/vild_ppo.py total_frames=102400 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [1]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 1000.0, std: 0.0}
-    per_seed: [1000.0]
+    per_seed: [1000.0, 1000.0, 1000.0]
     tolerance: 50.0
-    commit: 5f9b35f
-    duration_s: 164.0
-    cells: {normalised: '1.000', env: InvertedPendulum-v5, noise: Gaussian}
-    note: Measured with the default ppo.compile=auto; an eager run at 250a695 (ppo.compile=false) gave the same 1000 on every seed.
+    commit: 2cc93cc
+    duration_s: 327.0
+    cells: {normalised: '1.000, 1.000, 1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto: every seed ends at 1000.'
   ip-gauss-gail:
     label: GAIL (logistic), InvertedPendulum-v5, Gaussian noise
     command: python recipes/rilco/rilco_ppo.py method=gail loss=logistic demos.noise=gaussian total_frames=102400 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 1000.0, std: 0.0}
-    per_seed: [1000.0, 1000.0]
+    per_seed: [1000.0, 1000.0, 1000.0]
     tolerance: 50.0
-    commit: 5f9b35f
-    duration_s: 334.0
-    cells: {normalised: '1.000, 1.000', env: InvertedPendulum-v5, noise: Gaussian}
-    note: Measured with the default ppo.compile=auto; an eager run at 250a695 (ppo.compile=false) gave the same 1000 on every seed.
+    commit: 2cc93cc
+    duration_s: 426.1
+    cells: {normalised: '1.000, 1.000, 1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto: every seed ends at 1000.'
   ip-gauss-rilco:
     label: RIL-Co (AP), InvertedPendulum-v5, Gaussian noise
     command: python recipes/rilco/rilco_ppo.py demos.noise=gaussian total_frames=102400 seed={seed}
     run_args: run_dir={run_dir} progress=false
-    seeds: [0]
+    seeds: [0, 1, 2]
     metric: {key: return_mean}
     value: {mean: 1000.0, std: 0.0}
-    per_seed: [1000.0]
+    per_seed: [1000.0, 1000.0, 1000.0]
     tolerance: 50.0
-    commit: 5f9b35f
-    duration_s: 163.4
-    cells: {normalised: '1.000', env: InvertedPendulum-v5, noise: Gaussian}
-    note: Measured with the default ppo.compile=auto; an eager run at 250a695 (ppo.compile=false) gave the same 1000 on every seed.
+    commit: 2cc93cc
+    duration_s: 295.8
+    cells: {normalised: '1.000, 1.000, 1.000', env: InvertedPendulum-v5, noise: Gaussian}
+    note: 'Re-run at 2cc93cc with the default ppo.compile=auto: every seed ends at 1000.'
 tables:
   noisy:
     columns:
