@@ -90,6 +90,42 @@ rows:
     duration_s: 3787.8
     cells: {first: 'never, never, never', curve: 'seed 0: 30.0, 37.8, 41.8, 45.6, 51.4, 42.4, 45.4, 45.4, 42.4, 42.0 / seed 1: 43.4, 37.2, 35.0, 32.4, 28.4, 27.0, 26.2, 25.6, 31.4, 26.2 / seed 2: 31.0, 33.2, 35.0, 38.8, 55.0, 55.0, 54.6, 52.0, 52.4, 53.0'}
     note: 'The recipe''s defaults (the paper''s learning rates: actor 1e-5, nu 1e-3; alpha 0.1; gradient penalty 10; one update pair per env step), with DAC''s InvertedPendulum budget and evaluation (recipes/dac/config.yaml: 20k env steps, 1000 random, an evaluation of 5 episodes every 2k env steps) and, as DAC there, no observation normalisation. No evaluation of any seed reaches 56 in 20k env steps, where DAC-SAC reaches 1000 at 12k-16k.'
+  halfcheetah-n10-valuedice:
+    label: 'offline ValueDICE, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
+    command: python recipes/valuedice/valuedice.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 seed={seed}
+    seeds: [0]
+    value: {mean: 0.983591, std: 0}
+    per_seed: [0.983591]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.957051, std: 0}, per_seed: [0.957051]}
+    tolerance: 0.12
+    commit: 400e2f2
+    duration_s: 4858.9
+    cells: {env: 'HalfCheetah-v5', n: '10', method: 'offline ValueDICE', first: '15k'}
+    note: 'One seed so far (3535 CPU s). Its evaluations: -0.03, 0.07, 0.97, 0.98, 0.58, 0.28, 0.58, 0.88, 0.88, then 0.88-1.00 from 50k updates on. The tolerance is the spread of its evaluations from 50k on.'
+  halfcheetah-n10-bc:
+    label: 'BC, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
+    command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.996622, std: 0.00236862}
+    per_seed: [0.994538, 0.99613, 0.999198]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.997035, std: 0.00277926}, per_seed: [0.997371, 0.999631, 0.994103]}
+    tolerance: 0.1
+    commit: 400e2f2
+    duration_s: 1843.8
+    cells: {env: 'HalfCheetah-v5', n: '10', method: 'BC', first: '5k, 5k, 5k'}
+    note: 'Every evaluation of every seed is at 0.89-1.00 (CPU s per run: 351, 454, 439).'
+  halfcheetah-n10-bc-wd:
+    label: 'BC + weight decay, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
+    command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 optim.name=adamw optim.weight_decay=0.01 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.995982, std: 0.00234727}
+    per_seed: [0.996332, 0.993479, 0.998134]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.995647, std: 0.00214844}, per_seed: [0.995452, 0.993602, 0.997886]}
+    tolerance: 0.1
+    commit: 400e2f2
+    duration_s: 2278.9
+    cells: {env: 'HalfCheetah-v5', n: '10', method: 'BC + weight decay', first: '5k, 5k, 5k'}
+    note: 'Every evaluation of every seed is at 0.90-1.00 (CPU s per run: 476, 508, 516).'
 tables:
   offline-mujoco:
     columns:
@@ -102,7 +138,8 @@ tables:
     - {header: 'mean of the last 3 evaluations', field: robust.mean, format: .3f, align: right}
     - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
     - {header: measured at, field: commit}
-    rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd]
+    rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd,
+      halfcheetah-n10-valuedice, halfcheetah-n10-bc, halfcheetah-n10-bc-wd]
   online-ip:
     columns:
     - {header: method, field: label}
