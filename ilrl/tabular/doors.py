@@ -144,7 +144,7 @@ def doors_features(kind: str = "cells+goal_offset") -> sparse.csr_matrix:
     return sparse.hstack(matrices, format="csr")
 
 
-def doors_demonstrations(n_transitions: int | None = 240) -> tuple[Trajectories, torch.Tensor]:
+def doors_demonstrations(n_transitions: int | None = doors.LOW_DATA_TRANSITIONS) -> tuple[Trajectories, torch.Tensor]:
     """The blog's expert data as tabular trajectories: ``(Trajectories [N, 32], lengths [N])``.
 
     The first ``n_transitions`` state-action pairs of the 15 scripted-expert trajectories ordered
@@ -206,7 +206,7 @@ def greedy(policy: torch.Tensor) -> torch.Tensor:
 
 
 def maxent_doors(
-    n_transitions: int | None = 240,
+    n_transitions: int | None = doors.LOW_DATA_TRANSITIONS,
     seed: int = 0,
     features: str = "cells+goal_offset",
     learning_rate: float = 5.0,
