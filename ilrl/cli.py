@@ -118,6 +118,9 @@ def main(argv: list[str] | None = None) -> int:
     repro.add_argument("--list", action="store_true", help="list the selected rows and the time estimate; run nothing")
     repro.add_argument("--tables", action="store_true", help="regenerate the pages' tables from the registry; run nothing")
     repro.add_argument("--out", default="runs/reproduce", help="where the runs go (default runs/reproduce)")
+    repro.add_argument("--resume", action="store_true",
+                       help="keep the runs an earlier call into the same --out finished with the same command, "
+                            "and continue interrupted ones from their last checkpoint")
     repro.add_argument("--root", default=".", help="the repository root (default: the current folder)")
     repro.add_argument("--no-progress", action="store_true", help="no progress bar")
     curves = sub.add_parser("curves", help="learning curves of runs, grouped, against the env steps their logs "

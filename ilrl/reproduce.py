@@ -860,33 +860,69 @@ def _jobs(row: Row, out: Path, seeds: Sequence[int] | None = None) -> list[tuple
     return jobs
 
 
-def _execute(command: str, run_args: str, run_dir: Path, log: Path) -> tuple[float, str | None]:
+def _stamp_path(run_dir: Path) -> Path:
+    """Beside a run's folder and log: the command it ran and whether it finished (``--resume``)."""
+    return run_dir.parent / f"{run_dir.name}.json"
+
+
+def _read_stamp(path: Path) -> dict:
+    import json
+
+    try:
+        stamp = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    return stamp if isinstance(stamp, dict) else {}
+
+
+def _execute(command: str, run_args: str, run_dir: Path, log: Path, resume: bool = False) -> tuple[float, str | None]:
+    """Run one job into ``run_dir`` (emptied first); returns its wall time and an error or ``None``.
+
+    With ``resume``, a job whose stamp shows it finished with the same command is not run again (its
+    recorded time is returned), and one that was interrupted keeps its folder and continues:
+    recipe commands (``run_dir={run_dir}`` in ``run_args``) with ``resume=true``, which restores their
+    last checkpoint; other commands, such as the sweeps that skip their finished runs, as they are."""
     import shutil
 
-    if run_dir.exists():
-        shutil.rmtree(run_dir)
-    run_dir.mkdir(parents=True)
-    command = command + (" " + run_args if run_args else "")
-    argv = _argv(command.replace("{run_dir}", shlex.quote(str(run_dir))))
+    from ilrl.io import atomic_write_json
+
+    recorded = command + (" " + run_args if run_args else "")
+    stamp_path = _stamp_path(run_dir)
+    previous = _read_stamp(stamp_path) if resume else {}
+    continuing = previous.get("command") == recorded and run_dir.exists()
+    if continuing and previous.get("finished"):
+        return float(previous.get("elapsed_s", 0.0)), None
+    if not continuing:
+        if run_dir.exists():
+            shutil.rmtree(run_dir)
+        run_dir.mkdir(parents=True)
+    full = recorded + (" resume=true" if continuing and "run_dir={run_dir}" in run_args else "")
+    atomic_write_json(stamp_path, {"command": recorded, "finished": False})
+    argv = _argv(full.replace("{run_dir}", shlex.quote(str(run_dir))))
     start = time.monotonic()
-    with open(log, "w") as handle:
+    with open(log, "a" if continuing else "w") as handle:  # a continued run's log keeps the interrupted part
         done = subprocess.run(argv, stdout=handle, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
     elapsed = time.monotonic() - start
     if done.returncode != 0:
         tail = log.read_text().strip().splitlines()[-1:] or [""]
         return elapsed, f"exit status {done.returncode}: {tail[0][:200]} (log: {log})"
+    atomic_write_json(stamp_path, {"command": recorded, "finished": True, "elapsed_s": round(elapsed, 1)})
     return elapsed, None
 
 
 def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce", jobs: int = 1,
-              progress: bool = True, seeds: Sequence[int] | None = None) -> list[RunResult]:
+              progress: bool = True, seeds: Sequence[int] | None = None, resume: bool = False) -> list[RunResult]:
     """Re-run ``rows`` (their commands over their seeds, ``jobs`` at a time) and read each run's
     metric; runs shared by rows (the same command and seed) run once. Returns one
     :class:`RunResult` per row, in order. Rows marked ``reproducible: false`` are skipped.
 
     ``seeds`` makes it a spot check: only those of each row's seeds run (a row holding none of
     them is skipped; a command that runs every seed at once runs whole), and a re-run holds when
-    each value lies within the row's recorded spread widened by its tolerance."""
+    each value lies within the row's recorded spread widened by its tolerance.
+
+    ``resume``: keep the runs that an earlier call into the same ``out`` finished with the same
+    command, and continue the interrupted ones from their last checkpoint (see :func:`_execute`), so
+    that a long re-run can be stopped and started again."""
     from tqdm.auto import tqdm
 
     out = Path(out)
@@ -909,7 +945,7 @@ def reproduce(rows: Sequence[Row], *, out: str | os.PathLike = "runs/reproduce",
             run_dir = planned[key][2]
             run_dir.parent.mkdir(parents=True, exist_ok=True)
             log = run_dir.parent / f"{run_dir.name}.log"
-            futures[pool.submit(_execute, key[0], key[1], run_dir, log)] = key
+            futures[pool.submit(_execute, key[0], key[1], run_dir, log, resume)] = key
         for future in as_completed(futures):
             key = futures[future]
             done[key] = future.result()
@@ -1115,7 +1151,8 @@ def main(args) -> int:
         return 0
     start = time.monotonic()
     results = reproduce(rows, out=root / args.out if not Path(args.out).is_absolute() else args.out,
-                        jobs=args.jobs, progress=not args.no_progress, seeds=seeds)
+                        jobs=args.jobs, progress=not args.no_progress, seeds=seeds,
+                        resume=getattr(args, "resume", False))
     elapsed = time.monotonic() - start
     print(check_report(results), end="")
     counts = {s: sum(r.status == s for r in results) for s in ("holds", "drifted", "failed")}

@@ -299,3 +299,38 @@ def test_the_commit_is_dirty_for_code_changes_not_for_what_update_writes(tmp_pat
     assert rp.current_commit(repo) == clean  # the registry and the pages, as --update writes them
     (repo / "recipe.py").write_text("x = 2\n")
     assert rp.current_commit(repo) == clean + "+dirty"
+
+
+# A fake recipe: key=value arguments, appends them to run_dir/calls.txt, exits 1 while a file 'stop'
+# lies beside the run folders, else writes metrics.json with return_mean = 10 + seed.
+RECIPE = (f"{sys.executable} -c \"import json, pathlib, sys; kv = dict(a.split('=', 1) for a in sys.argv[1:]); "
+          "d = pathlib.Path(kv['run_dir']); open(d / 'calls.txt', 'a').write(' '.join(sys.argv[1:]) + chr(10)); "
+          "sys.exit(1) if (d.parent / 'stop').exists() else "
+          "(d / 'metrics.json').write_text(json.dumps({'return_mean': 10.0 + float(kv['seed'])}))\"")
+
+
+def test_resume_keeps_finished_runs_and_continues_interrupted_ones(tmp_path, capsys):
+    repo = _repo(tmp_path, {"r": _row(command=RECIPE + " seed={seed}", run_args="run_dir={run_dir}")})
+    folders = repo / "runs" / "toy" / "r"
+    folders.mkdir(parents=True)
+    (folders / "stop").touch()  # the first call is interrupted
+    assert _reproduce(repo, "--check") == 1
+
+    def calls(seed: int) -> list[str]:
+        return (folders / f"seed{seed}" / "calls.txt").read_text().splitlines()
+
+    (folders / "stop").unlink()
+    assert _reproduce(repo, "--check", "--resume") == 0
+    # the interrupted run kept its folder and was continued with resume=true
+    assert calls(0) == [f"seed=0 run_dir={folders / 'seed0'}", f"seed=0 run_dir={folders / 'seed0'} resume=true"]
+    assert _reproduce(repo, "--check", "--resume") == 0
+    assert len(calls(0)) == 2 and len(calls(1)) == 2  # finished with the same command: not run again
+    assert "1 holds" in capsys.readouterr().out
+    # without --resume, a run starts over in an emptied folder
+    assert _reproduce(repo, "--check") == 0
+    assert calls(0) == [f"seed=0 run_dir={folders / 'seed0'}"]
+    # with --resume, a changed command starts over too
+    changed = {"study": "toy", "rows": {"r": _row(command=RECIPE + " seed={seed} extra=1", run_args="run_dir={run_dir}")}}
+    (repo / "experiments" / "registry" / "toy.yaml").write_text(yaml.safe_dump(changed, sort_keys=False))
+    assert _reproduce(repo, "--check", "--resume") == 0
+    assert calls(0) == [f"seed=0 extra=1 run_dir={folders / 'seed0'}"]

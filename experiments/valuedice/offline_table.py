@@ -17,7 +17,8 @@ three side by side on the same demonstrations and the same actor network (2 x 25
 
 Each run is the recipe's own ``train`` through ``ilrl.recipes.run_recipe`` with the overrides the
 recipe README gives (the same run as its command line), in ``<out>/runs/<method>/<env>/n<N>/seed<k>``.
-Resumable: a run with ``metrics.json`` is skipped. Writes ``<out>/runs.csv`` (one row per run:
+Resumable: a run with ``metrics.json`` is skipped, and an interrupted one continues from its last
+checkpoint (``resume=true``). Writes ``<out>/runs.csv`` (one row per run:
 the final deterministic evaluation's normalised return, 0 = random and 1 = the zoo's
 demonstrations; the mean of the last :data:`LAST_K` evaluations; the updates at the first evaluation
 at or above :data:`LEVEL`), ``<out>/table.csv`` and ``<out>/table.md`` (means and sample standard
@@ -57,7 +58,7 @@ def run_dir(out: Path, method: str, env: str, n: int, seed: int) -> Path:
 def overrides(method: str, env: str, n: int, seed: int, folder: Path, extra: list[str]) -> list[str]:
     """The recipe overrides of one run: the README's command for ``method``, then ``extra``."""
     return [f"env={env}", f"demos.n_trajectories={n}", *OVERRIDES[method], *extra, f"seed={seed}",
-            f"run_dir={folder}", "progress=false"]
+            f"run_dir={folder}", "resume=true", "progress=false"]
 
 
 def sweep(methods, envs, trajectories, seeds, out: Path, extra: list[str]) -> None:
