@@ -93,15 +93,15 @@ rows:
   halfcheetah-n10-valuedice:
     label: 'offline ValueDICE, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
     command: python recipes/valuedice/valuedice.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 seed={seed}
-    seeds: [0]
-    value: {mean: 0.983591, std: 0}
-    per_seed: [0.983591]
-    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.957051, std: 0}, per_seed: [0.957051]}
+    seeds: [0, 1]
+    value: {mean: 0.98585, std: 0.00319452}
+    per_seed: [0.983591, 0.988109]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.95488, std: 0.0030714}, per_seed: [0.957051, 0.952708]}
     tolerance: 0.12
-    commit: 400e2f2
-    duration_s: 4858.9
-    cells: {env: 'HalfCheetah-v5', n: '10', method: 'offline ValueDICE', first: '15k'}
-    note: 'One seed so far (3535 CPU s). Its evaluations: -0.03, 0.07, 0.97, 0.98, 0.58, 0.28, 0.58, 0.88, 0.88, then 0.88-1.00 from 50k updates on. The tolerance is the spread of its evaluations from 50k on.'
+    commit: 400e2f2..d89406e
+    duration_s: 9245.2
+    cells: {env: 'HalfCheetah-v5', n: '10', method: 'offline ValueDICE', first: '15k, 10k'}
+    note: 'Seed 0 ran at 400e2f2, seed 1 at d89406e; the ValueDICE recipe and loss are the same at both commits. Seed 0''s evaluations: -0.03, 0.07, 0.97, 0.98, 0.58, 0.28, 0.58, 0.88, 0.88, then 0.88-1.00 from 50k updates on. Seed 1 is at 0.95 from 10k updates, with dips to 0.81 (30k), 0.66 (60k) and 0.78 (75k), and ends at 0.99. Seed 2 is still to run (3535 CPU s a seed). The tolerance is the spread of the evaluations from 50k on.'
   halfcheetah-n10-bc:
     label: 'BC, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
     command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
@@ -126,6 +126,30 @@ rows:
     duration_s: 2278.9
     cells: {env: 'HalfCheetah-v5', n: '10', method: 'BC + weight decay', first: '5k, 5k, 5k'}
     note: 'Every evaluation of every seed is at 0.90-1.00 (CPU s per run: 476, 508, 516).'
+  halfcheetah-n1-bc:
+    label: 'BC, HalfCheetah-v5, 1 zoo trajectory, 100k updates'
+    command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.992566, std: 0.00226913}
+    per_seed: [0.993896, 0.993857, 0.989946]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.993258, std: 0.00229424}, per_seed: [0.991039, 0.993115, 0.995621]}
+    tolerance: 0.1
+    commit: d89406e
+    duration_s: 1405.6
+    cells: {env: 'HalfCheetah-v5', n: '1', method: 'BC', first: '5k, 5k, 5k'}
+    note: 'The one trajectory is 1000 env steps. Every evaluation of every seed is at 0.89-1.00 from the first (5k updates).'
+  halfcheetah-n1-bc-wd:
+    label: 'BC + weight decay, HalfCheetah-v5, 1 zoo trajectory, 100k updates'
+    command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 optim.name=adamw optim.weight_decay=0.01 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.895467, std: 0.0962376}
+    per_seed: [0.99033, 0.797911, 0.89816]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.992851, std: 0.00244011}, per_seed: [0.990036, 0.99415, 0.994365]}
+    tolerance: 0.2
+    commit: d89406e
+    duration_s: 2383.1
+    cells: {env: 'HalfCheetah-v5', n: '1', method: 'BC + weight decay', first: '5k, 5k, 5k'}
+    note: 'The final evaluations of seeds 1 and 2 hold episodes where the cheetah flips over and goes nowhere (returns -263 twice and -151 once, of 10 episodes each; the other episodes 5758-6015), while the last three logged evaluations of every seed are at 0.99. The tolerance is twice the spread over seeds.'
 tables:
   offline-mujoco:
     columns:
@@ -139,7 +163,7 @@ tables:
     - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
     - {header: measured at, field: commit}
     rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd,
-      halfcheetah-n10-valuedice, halfcheetah-n10-bc, halfcheetah-n10-bc-wd]
+      halfcheetah-n10-valuedice, halfcheetah-n10-bc, halfcheetah-n10-bc-wd, halfcheetah-n1-bc, halfcheetah-n1-bc-wd]
   online-ip:
     columns:
     - {header: method, field: label}
