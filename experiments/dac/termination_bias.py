@@ -16,8 +16,8 @@ Each run is ``recipes/dac/dac_sac.py``'s ``train`` through ``ilrl.recipes.run_re
 with the budget of ``BUDGET`` (small networks, 3000 env steps; about a minute on one core).
 Resumable: a run with ``metrics.json`` is skipped. Outcomes come from the final evaluation's
 per-episode returns (the env pays +1 at the goal, −1 in the pit, 0 on a time-out, and nothing
-else): success, pit and time-out rates, return and episode length, each a mean over seeds. Writes
-``<out>/runs.csv`` (one row per run), ``<out>/table.csv``, ``<out>/table.md`` and ``<out>/table.png``.
+else): success, pit and time-out rates, return and episode length, each a mean over seeds. Writes each
+run's rates to ``outcomes.json`` in its folder, ``<out>/runs.csv`` (one row per run), ``<out>/table.csv``, ``<out>/table.md`` and ``<out>/table.png``.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ import json
 import math
 from pathlib import Path
 
-from ilrl.io import atomic_write_csv, atomic_write_text
+from ilrl.io import atomic_write_csv, atomic_write_json, atomic_write_text
 
 FORMS = ("gail", "log_d", "airl")
 LABELS = {"gail": "gail −log(1−D)", "log_d": "log_d log D", "airl": "airl logit"}
@@ -79,9 +79,11 @@ def gather(out: Path) -> list[dict]:
     for path in sorted(out.glob("runs/*-absorbing_*/seed*/metrics.json")):
         metrics = json.loads(path.read_text())
         form, absorbing = path.parent.parent.name.split("-absorbing_")
+        rates = outcomes(metrics["returns"])
+        atomic_write_json(path.parent / "outcomes.json", rates)  # what the results registry's rows read
         rows.append({
             "form": form, "absorbing": absorbing == "true", "seed": int(path.parent.name.removeprefix("seed")),
-            **outcomes(metrics["returns"]), "return_mean": metrics["return_mean"],
+            **rates, "return_mean": metrics["return_mean"],
             "episode_length_mean": metrics["episode_length_mean"], "n_episodes": metrics["n_episodes"],
             "env_steps": metrics["env_steps"], "updates": metrics["updates"], "wall_time_s": metrics["wall_time_s"],
             "run_dir": str(path.parent),

@@ -128,7 +128,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/gail-absorbing_true/seed{seed}/metrics.json
+      file: runs/gail-absorbing_true/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 0.783333, std: 0.375278}
     per_seed: [1.0, 0.35, 1.0]
@@ -147,7 +147,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/gail-absorbing_false/seed{seed}/metrics.json
+      file: runs/gail-absorbing_false/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0]
@@ -166,7 +166,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/log_d-absorbing_true/seed{seed}/metrics.json
+      file: runs/log_d-absorbing_true/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
@@ -185,7 +185,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/log_d-absorbing_false/seed{seed}/metrics.json
+      file: runs/log_d-absorbing_false/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
@@ -204,7 +204,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/airl-absorbing_true/seed{seed}/metrics.json
+      file: runs/airl-absorbing_true/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
@@ -223,7 +223,7 @@ rows:
     command: python experiments/dac/termination_bias.py --out {run_dir}
     seeds: [0, 1, 2]
     metric:
-      file: runs/airl-absorbing_false/seed{seed}/metrics.json
+      file: runs/airl-absorbing_false/seed{seed}/outcomes.json
       key: success_rate
     value: {mean: 0.666667, std: 0.57735}
     per_seed: [1.0, 0.0, 1.0]

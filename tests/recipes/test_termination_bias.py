@@ -6,6 +6,7 @@ from pathlib import Path
 
 from ilrl.recipes import available_recipes
 from ilrl.recipes import load_script as load_file
+from ilrl.reproduce import load_registry, read_metric
 
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "dac" / "termination_bias.py"
 
@@ -34,6 +35,11 @@ def test_quick_sweep_writes_the_table_and_skips_finished_runs(tmp_path):
     markdown = (tmp_path / "table.md").read_text().splitlines()
     assert len(markdown) == 2 + 2 and "| on |" in markdown[2] and "| off |" in markdown[3]
     assert (tmp_path / "table.png").stat().st_size > 0
+    # the results registry's goal-chain rows read each run's outcomes.json
+    registry = load_registry(SCRIPT.parents[2])["dac"].rows
+    for row in runs:
+        absorbing = "on" if row["absorbing"] == "True" else "off"
+        assert read_metric(registry[f"goal-chain-gail-{absorbing}"], tmp_path, seed=0) == float(row["success_rate"])
     metrics = sorted(tmp_path.glob("runs/*/seed*/metrics.json"))
     assert len(metrics) == 2
     config = (metrics[0].parent / "config.yaml").read_text()
