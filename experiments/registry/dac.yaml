@@ -15,7 +15,7 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: 53ba425
-    cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**7.0x** (563k / 80k on the means)', ratio_short: 7.0x fewer
+    cells: {env: Hopper-v5, first: '60k, 70k, 110k', ratio: '**4.5x** (358k / 80k on the means)', ratio_short: 4.5x fewer
         steps than GAIL-PPO}
     spot_checks:
     - commit: fa34414
@@ -54,7 +54,7 @@ rows:
     cells:
       env: Walker2d-v5
       first: 130k, 100k, 80k
-      ratio: '**> 7.7x** (seed 0; GAIL-PPO best 0.83 in 1.0M)'
+      ratio: '**> 7.7x** (GAIL-PPO best 0.63 in 1.0M, 3 seeds; DAC by 130k)'
     tags: [slow]
   walker-walk:
     label: DAC-SAC, dmc:walker-walk, 10 trajectories, 200k steps
@@ -68,7 +68,10 @@ rows:
     robust: {k: 5, curve: eval/normalized_return}
     tolerance: 0.05
     commit: '4164665'
-    cells: {env: 'dmc:walker-walk', first: 110k, ratio: '**> 9x** (GAIL-PPO best 0.60 in 1.0M)'}
+    cells:
+      env: dmc:walker-walk
+      first: 110k
+      ratio: '**> 9x** (GAIL-PPO best 0.82 in 1.0M, 3 seeds)'
     tags: [slow]
   traj1:
     label: DAC-SAC, Hopper-v5, 1 trajectory, 100k steps
@@ -130,16 +133,17 @@ rows:
     metric:
       file: runs/gail-absorbing_true/seed{seed}/outcomes.json
       key: success_rate
-    value: {mean: 0.783333, std: 0.375278}
-    per_seed: [1.0, 0.35, 1.0]
+    value: {mean: 0.816667, std: 0.317543}
+    per_seed: [1.0, 0.45, 1.0]
     tolerance: 0.2
-    commit: 36558aa
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: gail −log(1−D)
       absorbing: 'on'
-      pit: '0.22'
-      length: '31.7'
-      success_text: 1.00 0.35 1.00
+      pit: '0.17'
+      length: '33.4'
+      success_text: 1.00 0.45 1.00
     note: The pit rate and episode length (cells) are the script's table; the registry checks the success rate.
     tags: [slow]
   goal-chain-gail-off:
@@ -152,7 +156,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0]
     tolerance: 0.2
-    commit: dc3eb61
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: gail −log(1−D)
       absorbing: 'off'
@@ -171,7 +176,8 @@ rows:
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
-    commit: 36558aa
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: log_d log D
       absorbing: 'on'
@@ -190,7 +196,8 @@ rows:
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
-    commit: dc3eb61
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: log_d log D
       absorbing: 'off'
@@ -209,7 +216,8 @@ rows:
     value: {mean: 1.0, std: 0.0}
     per_seed: [1.0, 1.0, 1.0]
     tolerance: 0.2
-    commit: 36558aa
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: airl logit
       absorbing: 'on'
@@ -228,7 +236,8 @@ rows:
     value: {mean: 0.666667, std: 0.57735}
     per_seed: [1.0, 0.0, 1.0]
     tolerance: 0.2
-    commit: dc3eb61
+    commit: '9929244'
+    duration_s: 397.4
     cells:
       form: airl logit
       absorbing: 'off'

@@ -61,7 +61,7 @@ rows:
     tolerance: 0.1
     commit: 8f88a85
     duration_s: 192.1
-    cells: {modes: '0, 0, 0, 0, 0', modes_text: 0 on every seed, blog: —, method: 'BC, egocentric + position encoding'}
+    cells: {modes: '0, 0, 0, 0, 0', blog: —, method: 'BC, egocentric + position encoding'}
     tags: [cheap]
   mm-bc.modes:
     label: 'BC on multi-modal Doors: modes recovered'
@@ -83,11 +83,16 @@ rows:
     run_args: run_dir={run_dir} progress=false
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 10.47, std: 0.0}
-    robust: {k: 5}
+    value: {mean: 14.038, std: 0.197046}
+    per_seed: [14.2513, 13.8627, 14.0002]
+    robust:
+      k: 5
+      value: {mean: 12.5641, std: 0.71806}
+      per_seed: [12.735, 11.7761, 13.1814]
     tolerance: 1.0
-    commit: 772f809
-    cells: {modes_text: 0 on every seed, method: GAIL-PPO}
+    commit: d89406e
+    duration_s: 194.1
+    cells: {method: GAIL-PPO}
     tags: [slow]
   mm-gail.modes:
     label: 'GAIL-PPO on multi-modal Doors: modes recovered'
@@ -100,7 +105,8 @@ rows:
     value: {mean: 0.0, std: 0.0}
     per_seed: [0.0, 0.0, 0.0]
     tolerance: 0.5
-    commit: 772f809
+    commit: d89406e
+    duration_s: 194.1
     tags: [slow]
   lane-styles:
     label: styles recovered
@@ -517,10 +523,14 @@ tables:
     - {header: method, template: '{cells.method}'}
     - {header: command, field: command}
     - {header: seeds, field: seeds}
-    - {header: modes recovered, field: cells.modes_text}
-    - {header: return, field: mean, format: .2f, align: right}
+    - {header: modes recovered, template: '{line.modes}'}
+    - {header: return, template: '**{mean:.2f}** ± {std:.2f}', align: right}
     - {header: measured at, field: commit}
-    rows: [mm-bc, mm-gail]
+    rows:
+    - row: mm-bc
+      cells: {modes: '{infogail:mm-bc.modes.per_seed:g}'}
+    - row: mm-gail
+      cells: {modes: '{infogail:mm-gail.modes.per_seed:g}'}
   lane:
     columns:
     - {header: figure, field: label}
