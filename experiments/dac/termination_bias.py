@@ -16,8 +16,9 @@ Each run is ``recipes/dac/dac_sac.py``'s ``train`` through ``ilrl.recipes.run_re
 with the budget of ``BUDGET`` (small networks, 3000 env steps; about a minute on one core).
 Resumable: a run with ``metrics.json`` is skipped. Outcomes come from the final evaluation's
 per-episode returns (the env pays +1 at the goal, −1 in the pit, 0 on a time-out, and nothing
-else): success, pit and time-out rates, return and episode length, each a mean over seeds. Writes each
-run's rates to ``outcomes.json`` in its folder, ``<out>/runs.csv`` (one row per run), ``<out>/table.csv``, ``<out>/table.md`` and ``<out>/table.png``.
+else): success, pit and time-out rates, return and episode length, each a mean over seeds. Writes
+each run's rates to ``outcomes.json`` in its folder (what the results registry reads),
+``<out>/runs.csv`` (one row per run), ``<out>/table.csv``, ``<out>/table.md`` and ``<out>/table.png``.
 """
 
 from __future__ import annotations
