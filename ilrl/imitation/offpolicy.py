@@ -71,26 +71,27 @@ class OffPolicySetup:
     zoo_demos: bool = True
 
     @classmethod
-    def from_config(cls, cfg, *, expert_batch_size: int | None = None) -> OffPolicySetup:
+    def from_config(cls, cfg, *, expert_batch_size: int | None = None, absorbing: bool | None = None) -> OffPolicySetup:
         """Builds every piece from a recipe's config (the keys in the module docstring, and
         ``absorbing`` / ``absorbing_indicator`` where the recipe has them: absent means off).
         ``expert_batch_size`` is the expert buffer's ``sample()`` size (``None``: a size is given
-        at each call, as :class:`~ilrl.data.replay.MixedBatchSampler` does)."""
+        at each call, as :class:`~ilrl.data.replay.MixedBatchSampler` does). ``absorbing``, when
+        given, replaces the config's ``absorbing`` (a recipe that uses them in one mode only)."""
         demos = build_demonstrations(cfg.env, cfg.demos)
         normalizer = build_normalizer(demos, cfg.normalize)
-        use_absorbing = bool(cfg.get("absorbing", False))
+        use_absorbing = bool(cfg.get("absorbing", False) if absorbing is None else absorbing)
         indicator = cfg.absorbing_indicator if use_absorbing else None
-        absorbing = AbsorbingStateTransform(indicator=indicator) if use_absorbing else None
+        transform = AbsorbingStateTransform(indicator=indicator) if use_absorbing else None
         eval_seed = cfg.seed + EVAL_SEED_OFFSET
         max_steps = cfg.get("max_episode_steps")
         env = build_dac_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer,
                             max_episode_steps=max_steps, absorbing_indicator=indicator)
         eval_env = build_dac_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer,
                                  max_episode_steps=max_steps, absorbing_indicator=indicator)
-        observed, expert = expert_transitions(demos, normalizer=normalizer, absorbing=absorbing)
+        observed, expert = expert_transitions(demos, normalizer=normalizer, absorbing=transform)
         expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]), batch_size=expert_batch_size)
         expert_buffer.extend(expert)
-        return cls(demos, normalizer, absorbing, env, eval_env, observed, expert, expert_buffer, env_id=cfg.env,
+        return cls(demos, normalizer, transform, env, eval_env, observed, expert, expert_buffer, env_id=cfg.env,
                    eval_seed=eval_seed, max_episode_steps=max_steps, zoo_demos=not cfg.demos.get("path"))
 
     def store(self, transitions: TensorDictBase) -> TensorDictBase:

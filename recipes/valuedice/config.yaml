@@ -35,6 +35,9 @@ eval_every: 5000              # offline: updates; online: env steps
 eval_episodes: 10
 eval_num_envs: 10
 # online=true only:
+absorbing: true               # absorbing states on termination, never on truncation (as recipes/dac); offline runs read the demonstrations as they are
+absorbing_indicator: 10.0     # the absorbing state's indicator feature (recipes/dac's default)
+max_episode_steps: null
 num_envs: 1
 frames_per_batch: 8
 total_frames: 200000

@@ -6,7 +6,8 @@ default) or online (with a replay buffer of the agent's transitions).
         expert = a batch of demonstrations; replay = a second, independent batch of demonstrations
         one backward of loss_objective (J) + 10 · gradient penalty (ν's) + orthogonal reg. (π's), π's
         actions behind a gradient reversal (ν descends J, π ascends it); one Adam step of each
-    online=true: every frames_per_batch env steps: collect with π into the replay buffer
+    online=true: every frames_per_batch env steps: collect with π into the replay buffer (with an
+                 absorbing self-loop after each termination, as DAC)
         for each update owed at utd_ratio: the same two steps, replay = a replay-buffer batch
     every eval_every updates (offline) / env steps (online): evaluate π (deterministic)
 
@@ -31,19 +32,13 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from ilrl.builders import (
     build_actor,
     build_collector,
-    build_demonstrations,
-    build_env,
-    build_normalizer,
     build_optimizer,
     build_state_action_value,
     register_env_state,
 )
 from ilrl.collectors.backends import batches, restart_episodes_at_checkpoints, sync_weights
 from ilrl.config import user_errors
-from ilrl.evaluation import evaluate
-from ilrl.experts import reference_returns
-from ilrl.imitation import eval_curves
-from ilrl.imitation.dac import expert_transitions
+from ilrl.imitation import OffPolicySetup, eval_curves
 from ilrl.objectives import ValueDICELoss
 from ilrl.objectives.training import optimizer_step
 from ilrl.recipes import print_result
@@ -55,23 +50,18 @@ def train(cfg: DictConfig) -> dict:
     # Offline, no env is stepped: the axis is the expert samples read, as BC's.
     run = Run(cfg, algo="valuedice", axis="env_steps" if cfg.online else "samples_seen")
 
-    # Demonstrations with the one observation normalizer fitted on them, as the actor sees them.
-    demos = build_demonstrations(cfg.env, cfg.demos)
-    normalizer = build_normalizer(demos, cfg.normalize)
-    eval_seed = cfg.seed + 1000  # every evaluation starts from the same states
-    eval_env = build_env(cfg.env, num_envs=cfg.eval_num_envs, seed=eval_seed, normalizer=normalizer)
-    expert, _ = expert_transitions(demos, normalizer=normalizer)
-    expert_buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(expert.shape[0]), batch_size=cfg.batch_size)
-    expert_buffer.extend(expert)
+    # Demonstrations, the one observation normalizer fitted on them, the envs and the expert buffer;
+    # online, with absorbing states (DAC's), an absorbing self-loop after each termination.
+    setup = OffPolicySetup.from_config(cfg, expert_batch_size=cfg.batch_size, absorbing=cfg.online and cfg.absorbing)
+    expert_buffer, absorbing = setup.expert_buffer, setup.absorbing is not None
 
     # The actor π (tanh-Gaussian, reparameterised) and ν(s, a), each with its own optimizer.
-    actor = build_actor(cfg.policy, eval_env)
-    nu = build_state_action_value(cfg.nu, eval_env)
+    actor = build_actor(cfg.policy, setup.eval_env)
+    nu = build_state_action_value(cfg.nu, setup.eval_env, absorbing=absorbing)  # ν ignores the absorbing state's action
     loss = ValueDICELoss(actor, nu, **cfg.loss)
     actor_optimizer = build_optimizer(actor.parameters(), cfg.actor_optim)
     nu_optimizer = build_optimizer(nu.parameters(), cfg.nu_optim)
     optimizers = [nu_optimizer, actor_optimizer]
-    reference = {} if cfg.demos.path else reference_returns(cfg.env)
 
     def update() -> dict:
         # Offline the replay role is played by a second batch of expert data.
@@ -84,33 +74,34 @@ def train(cfg: DictConfig) -> dict:
         return stats
 
     def log(stats: dict, step: int) -> None:
-        evaluated = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
+        evaluated = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
         run.log({**eval_curves(evaluated),
                  **{f"loss/{k}" if k.startswith("loss") else f"train/{k}": v for k, v in stats.items()}}, step)
 
     stats = {}
     if not cfg.online:
         run.register(actor=actor, nu=nu, actor_optimizer=actor_optimizer, nu_optimizer=nu_optimizer,
-                     **register_env_state(eval_env, normalizer))
+                     **register_env_state(setup.eval_env, setup.normalizer))
         for step in run.steps(cfg.updates):
             stats = update()
             if (step + 1) % cfg.eval_every == 0:
                 log(stats, step + 1)
     else:
-        env = build_env(cfg.env, num_envs=cfg.num_envs, seed=cfg.seed, normalizer=normalizer)
+        env = setup.env
         buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size)
         budget = UpdateBudget(cfg.utd_ratio)  # updates owed at the update-to-data ratio
         run.register(actor=actor, nu=nu, actor_optimizer=actor_optimizer, nu_optimizer=nu_optimizer, buffer=buffer,
-                     **register_env_state(env, normalizer), budget=budget)
+                     **register_env_state(env, setup.normalizer), budget=budget)
         collector = build_collector(env, actor, frames_per_batch=cfg.frames_per_batch, total_frames=-1,
                                     init_random_frames=cfg.init_random_frames, options=cfg.collector, seed=cfg.seed)
         restart_episodes_at_checkpoints(run, collector, cfg.seed)
         collected = batches(collector)
         eval_period = max(1, cfg.eval_every // cfg.frames_per_batch)
         for iteration in run.steps(math.ceil(cfg.total_frames / cfg.frames_per_batch)):
-            # 1. Collect with π (uniform random actions for the first init_random_frames).
+            # 1. Collect with π (uniform random actions for the first init_random_frames); store the
+            #    transitions with an absorbing self-loop after each termination.
             transitions = next(collected).reshape(-1)
-            buffer.extend(transitions)
+            buffer.extend(setup.store(transitions))
             run.counters["env_steps"] += transitions.numel()
             # 2. The ν and π steps owed, expert batches against replay batches.
             if run.counters["env_steps"] >= cfg.init_random_frames:
@@ -122,8 +113,8 @@ def train(cfg: DictConfig) -> dict:
         collector.shutdown()
 
     # The final evaluation (expert-normalised with the zoo's demonstrations) into metrics.json.
-    metrics = evaluate(actor, eval_env, cfg.eval_episodes, seed=eval_seed, **reference)
-    return run.finish(metrics, n_demo_transitions=len(demos))
+    metrics = setup.evaluate(actor, cfg.eval_episodes, normalized=True)
+    return run.finish(metrics, n_demo_transitions=len(setup.demos))
 
 
 @hydra.main(config_path=".", config_name="config", version_base="1.3")

@@ -44,6 +44,13 @@ def test_a_config_without_absorbing_keys_means_absorbing_off():
     assert OffPolicySetup.from_config(cfg).absorbing is None
 
 
+def test_the_absorbing_argument_replaces_the_configs_key():
+    """A recipe with absorbing states in one mode only (recipes/valuedice: online) overrides the key."""
+    assert OffPolicySetup.from_config(config(), absorbing=False).absorbing is None
+    setup = OffPolicySetup.from_config(config(absorbing=False), absorbing=True)
+    assert setup.absorbing is not None and setup.env.reset()["observation"].shape[-1] == 5
+
+
 def test_store_adds_the_absorbing_transition_after_a_termination_only():
     setup = OffPolicySetup.from_config(config())
     steps = setup.env.rollout(60, break_when_any_done=False)[0]  # one env's [T] transitions, random actions

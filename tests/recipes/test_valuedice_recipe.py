@@ -15,6 +15,29 @@ def test_valuedice_online_collects_and_updates(tmp_path):
     assert (tmp_path / "logs" / "scalars" / "train" / "gradient_penalty.csv").exists()
 
 
+def test_valuedice_online_stores_absorbing_states_after_terminations(tmp_path, monkeypatch):
+    """InvertedPendulum's random episodes end by termination within a few steps: what the replay buffer
+    stores has an absorbing self-loop after each (OffPolicySetup.store, as recipes/dac)."""
+    from ilrl.imitation import OffPolicySetup
+
+    counts = {"collected": 0, "stored": 0, "terminated": 0}
+    store = OffPolicySetup.store
+
+    def counting_store(setup, transitions):
+        stored = store(setup, transitions)
+        counts["collected"] += transitions.shape[0]
+        counts["terminated"] += int(transitions["next", "terminated"].sum())
+        counts["stored"] += stored.shape[0]
+        return stored
+
+    monkeypatch.setattr(OffPolicySetup, "store", counting_store)
+    run_recipe("valuedice", ["online=true", "env=gym:InvertedPendulum-v5", "normalize=false", "total_frames=64",
+                             "init_random_frames=48", "eval_every=64", "batch_size=16", "eval_episodes=1",
+                             "eval_num_envs=1", "demos.n_trajectories=1", f"run_dir={tmp_path}", "progress=false"])
+    assert counts["collected"] == 64 and counts["terminated"] >= 2
+    assert counts["stored"] == counts["collected"] + counts["terminated"]
+
+
 def test_regularised_bc_runs_on_the_same_zoo_data(tmp_path):
     """The README's regularised BC (AdamW weight decay, ValueDICE's actor network) on Hopper's zoo trajectories."""
     metrics = run_recipe("bc", ["env=gym:Hopper-v5", "demos.n_transitions=null", "demos.n_trajectories=2",
