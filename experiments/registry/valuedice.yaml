@@ -93,15 +93,15 @@ rows:
   halfcheetah-n10-valuedice:
     label: 'offline ValueDICE, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
     command: python recipes/valuedice/valuedice.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 seed={seed}
-    seeds: [0, 1]
-    value: {mean: 0.98585, std: 0.00319452}
-    per_seed: [0.983591, 0.988109]
-    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.95488, std: 0.0030714}, per_seed: [0.957051, 0.952708]}
-    tolerance: 0.12
-    commit: 400e2f2..d89406e
-    duration_s: 9245.2
-    cells: {env: 'HalfCheetah-v5', n: '10', method: 'offline ValueDICE', first: '15k, 10k'}
-    note: 'Seed 0 ran at 400e2f2, seed 1 at d89406e; the ValueDICE recipe and loss are the same at both commits. Seed 0''s evaluations: -0.03, 0.07, 0.97, 0.98, 0.58, 0.28, 0.58, 0.88, 0.88, then 0.88-1.00 from 50k updates on. Seed 1 is at 0.95 from 10k updates, with dips to 0.81 (30k), 0.66 (60k) and 0.78 (75k), and ends at 0.99. Seed 2 is still to run (3535 CPU s a seed). The tolerance is the spread of the evaluations from 50k on.'
+    seeds: [0, 1, 2]
+    value: {mean: 0.917149, std: 0.119015}
+    per_seed: [0.983591, 0.988109, 0.779747]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.931864, std: 0.0399241}, per_seed: [0.957051, 0.952708, 0.885831]}
+    tolerance: 0.24
+    commit: 400e2f2..0220a24
+    duration_s: 12738.8
+    cells: {env: 'HalfCheetah-v5', n: '10', method: 'offline ValueDICE', first: '15k, 10k, 10k'}
+    note: 'Seed 0 ran at 400e2f2, seed 1 at d89406e, seed 2 at 0220a24 (stopped at 50k updates and resumed); the ValueDICE recipe and loss are the same at the three commits. Seed 0''s evaluations: -0.03, 0.07, 0.97, 0.98, 0.58, 0.28, 0.58, 0.88, 0.88, then 0.88-1.00 from 50k updates on. Seed 1 is at 0.95 from 10k updates, with dips to 0.81 (30k), 0.66 (60k) and 0.78 (75k), and ends at 0.99. Seed 2 is at 0.87-1.00 from 10k updates and ends at 0.78: 2 of its 10 final episodes flip the cheetah (-379, -404), the other 8 are at 5659-5910. The tolerance is twice the spread over seeds.'
   halfcheetah-n10-bc:
     label: 'BC, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
     command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=10 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
