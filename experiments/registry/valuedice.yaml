@@ -82,14 +82,14 @@ rows:
     command: python recipes/valuedice/valuedice.py online=true env=gym:InvertedPendulum-v5 normalize=false total_frames=20000 eval_every=2000 eval_episodes=5 seed={seed}
     seeds: [0, 1, 2]
     metric: {key: return_mean}
-    value: {mean: 40.4, std: 13.4715}
-    per_seed: [42, 26.2, 53]
-    robust: {k: 3, curve: eval/return_mean, value: {mean: 41.1556, std: 12.5011}, per_seed: [43.2667, 27.7333, 52.4667]}
-    tolerance: 26.9429
-    commit: 5ffd173
-    duration_s: 3787.8
-    cells: {first: 'never, never, never', curve: 'seed 0: 30.0, 37.8, 41.8, 45.6, 51.4, 42.4, 45.4, 45.4, 42.4, 42.0 / seed 1: 43.4, 37.2, 35.0, 32.4, 28.4, 27.0, 26.2, 25.6, 31.4, 26.2 / seed 2: 31.0, 33.2, 35.0, 38.8, 55.0, 55.0, 54.6, 52.0, 52.4, 53.0'}
-    note: 'The recipe''s defaults (the paper''s learning rates: actor 1e-5, nu 1e-3; alpha 0.1; gradient penalty 10; one update pair per env step), with DAC''s InvertedPendulum budget and evaluation (recipes/dac/config.yaml: 20k env steps, 1000 random, an evaluation of 5 episodes every 2k env steps) and, as DAC there, no observation normalisation. No evaluation of any seed reaches 56 in 20k env steps, where DAC-SAC reaches 1000 at 12k-16k.'
+    value: {mean: 30.2, std: 11.5879}
+    per_seed: [32.6, 40.4, 17.6]
+    robust: {k: 3, curve: eval/return_mean, value: {mean: 28.3556, std: 9.4284}, per_seed: [31.6, 35.7333, 17.7333]}
+    tolerance: 23.1759
+    commit: 07db089
+    duration_s: 5384.1
+    cells: {first: 'never, never, never', curve: 'seed 0: 32.4, 29.4, 35.2, 37.4, 38.2, 35.6, 31.6, 30.8, 31.4, 32.6 / seed 1: 21.2, 29.8, 32.0, 31.4, 30.4, 30.8, 32.8, 32.8, 34.0, 40.4 / seed 2: 28.0, 30.8, 27.0, 31.0, 23.6, 20.2, 18.4, 18.2, 17.4, 17.6'}
+    note: 'The recipe''s defaults (the paper''s learning rates: actor 1e-5, nu 1e-3; alpha 0.1; gradient penalty 10; absorbing states on termination; one update pair per env step, where the paper makes 5), with DAC''s InvertedPendulum budget and evaluation (recipes/dac/config.yaml: 20k env steps, 1000 random, an evaluation of 5 episodes every 2k env steps) and, as DAC there, no observation normalisation. No evaluation of any seed reaches 41 in 20k env steps, where DAC-SAC reaches 1000 at 12k-16k. 737-742 CPU s a run, five runs sharing the 2 cores. Before absorbing states (ν masked to 0 after a termination, at 5ffd173) the three seeds ended at 42.0, 26.2 and 53.0.'
   halfcheetah-n10-valuedice:
     label: 'offline ValueDICE, HalfCheetah-v5, 10 zoo trajectories, 100k updates'
     command: python recipes/valuedice/valuedice.py env=gym:HalfCheetah-v5 demos.n_trajectories=10 seed={seed}

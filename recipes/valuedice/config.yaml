@@ -2,7 +2,8 @@ defaults:
   - _self_
   - override hydra/job_logging: stdout
 # ValueDICE (Kostrikov, Nachum & Tompson 2020). Every key here is read by recipes/valuedice/valuedice.py;
-# the defaults are the paper's hyperparameters (networks, learning rates, alpha, regularisers, batch).
+# the defaults are the paper's hyperparameters (networks, learning rates, alpha, regularisers, batch);
+# online, one update pair per env step, where the paper makes 5 (utd_ratio=5).
 env: gym:Hopper-v5
 seed: 0
 online: false                 # false: expert data only (the replay group is a second expert batch); true: a replay buffer of the agent's transitions
@@ -42,7 +43,7 @@ num_envs: 1
 frames_per_batch: 8
 total_frames: 200000
 init_random_frames: 1000
-utd_ratio: 1.0                # (nu, pi) updates per env step
+utd_ratio: 1.0                # (nu, pi) update pairs per env step; the paper makes 5 (its updates_per_step)
 buffer_size: 1000000
 collector:                    # ilrl.collectors.backends.build_collector
   backend: direct             # direct (one process) | process (worker processes) | ray (Ray actors)
