@@ -126,6 +126,18 @@ rows:
     duration_s: 2278.9
     cells: {env: 'HalfCheetah-v5', n: '10', method: 'BC + weight decay', first: '5k, 5k, 5k'}
     note: 'Every evaluation of every seed is at 0.90-1.00 (CPU s per run: 476, 508, 516).'
+  halfcheetah-n1-valuedice:
+    label: 'offline ValueDICE, HalfCheetah-v5, 1 zoo trajectory, 100k updates'
+    command: python recipes/valuedice/valuedice.py env=gym:HalfCheetah-v5 demos.n_trajectories=1 seed={seed}
+    seeds: [0, 1, 2]
+    value: {mean: 0.920854, std: 0.118315}
+    per_seed: [0.980364, 0.9976, 0.784599]
+    robust: {k: 3, curve: eval/normalized_return, value: {mean: 0.940676, std: 0.0813837}, per_seed: [0.986768, 0.988552, 0.846708]}
+    tolerance: 0.24
+    commit: d89406e..0220a24
+    duration_s: 16240.3
+    cells: {env: 'HalfCheetah-v5', n: '1', method: 'offline ValueDICE', first: '10k, 10k, 15k'}
+    note: 'The one trajectory is 1000 env steps. Seed 0 started at d89406e and was resumed at 0220a24 from 55k updates; seeds 1 and 2 ran at 0220a24; the ValueDICE recipe and loss are the same at both commits. Seeds 0 and 1 are at 0.88-1.00 from 30k and 25k updates on and end at 0.98 and 1.00. Seed 2 swings between 0.42 and 0.99 to the end; its final episodes: 7 at 5770-5944, 1 at 4746, 2 at 190 and 209. 2554-3298 CPU s a run. The tolerance is twice the spread over seeds.'
   halfcheetah-n1-bc:
     label: 'BC, HalfCheetah-v5, 1 zoo trajectory, 100k updates'
     command: python recipes/bc/bc.py env=gym:HalfCheetah-v5 demos.n_transitions=null demos.n_trajectories=1 normalize=true 'policy.hidden_sizes=[256,256]' policy.activation=relu policy.distribution=tanh_normal batch_size=256 updates=100000 eval_every=5000 seed={seed}
@@ -163,7 +175,8 @@ tables:
     - {header: 'first evaluation ≥ 0.9 (updates), per seed', field: cells.first}
     - {header: measured at, field: commit}
     rows: [hopper-n10-valuedice, hopper-n10-bc, hopper-n10-bc-wd, hopper-n1-valuedice, hopper-n1-bc, hopper-n1-bc-wd,
-      halfcheetah-n10-valuedice, halfcheetah-n10-bc, halfcheetah-n10-bc-wd, halfcheetah-n1-bc, halfcheetah-n1-bc-wd]
+      halfcheetah-n10-valuedice, halfcheetah-n10-bc, halfcheetah-n10-bc-wd, halfcheetah-n1-valuedice, halfcheetah-n1-bc,
+      halfcheetah-n1-bc-wd]
   online-ip:
     columns:
     - {header: method, field: label}
